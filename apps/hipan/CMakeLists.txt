@@ -1,0 +1,6 @@
+add_library(hipan_bench_workloads STATIC ${CMAKE_SOURCE_DIR}/bench/workloads.cc)
+target_include_directories(hipan_bench_workloads PUBLIC ${CMAKE_SOURCE_DIR}/bench)
+target_link_libraries(hipan_bench_workloads PUBLIC hipan_plan hipan_world)
+
+add_executable(hipan main.cc world_cmd.cc plan_cmd.cc bench_cmd.cc)
+target_link_libraries(hipan PRIVATE hipan_viz hipan_plan hipan_world hipan_bench_workloads CLI11::CLI11)

@@ -1,0 +1,47 @@
+// hipan bench NAME [--json]
+#include <fmt/format.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "hipan/core/progress.h"
+#include "workloads.h"
+
+namespace hipan::cli {
+
+namespace {
+
+struct BenchArgs {
+  std::string name;
+  bool json{false};
+  int repeats{9};
+};
+
+void run_bench(const BenchArgs& a) {
+  Progress::set_quiet(true);
+  const nlohmann::json figures = bench::run_bench(a.name, a.repeats);
+  if (a.json) {
+    std::cout << figures.dump() << "\n";
+    return;
+  }
+  std::cout << fmt::format("benchmark {} (medians of {} runs)\n", a.name, a.repeats);
+  for (const auto& [k, v] : figures.items()) {
+    if (v.is_number_float()) std::cout << fmt::format("  {:34s} {:.4g}\n", k, v.get<double>());
+    else std::cout << fmt::format("  {:34s} {}\n", k, v.dump());
+  }
+}
+
+}  // namespace
+
+void add_bench_commands(CLI::App& app, Action& action) {
+  auto* bench = app.add_subcommand("bench", "run a named benchmark (world)");
+  auto a = std::make_shared<BenchArgs>();
+  bench->add_option("name", a->name, "benchmark name: world")->required();
+  bench->add_flag("--json", a->json, "print one json object of the figures");
+  bench->add_option("--repeats", a->repeats, "timed runs; the median is reported (default 9)")
+      ->check(CLI::PositiveNumber);
+  bench->callback([&action, a] { action = [a] { run_bench(*a); }; });
+}
+
+}  // namespace hipan::cli

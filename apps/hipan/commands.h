@@ -1,0 +1,27 @@
+// the hipan cli: one file per subcommand group. each group registers its
+// subcommands and sets `action`, which main runs after parsing.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+#include "hipan/core/math.h"
+
+namespace hipan::cli {
+
+using Action = std::function<void()>;
+
+struct Globals {
+  int threads{0};
+  int verbosity{0};
+};
+
+void add_world_commands(CLI::App& app, Action& action);
+void add_plan_commands(CLI::App& app, Action& action);
+void add_bench_commands(CLI::App& app, Action& action);
+
+/// Parses "x,y" (throws UsageError naming the option).
+Vec2 parse_xy(const std::string& text, const std::string& option);
+
+}  // namespace hipan::cli

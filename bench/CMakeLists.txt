@@ -1,0 +1,3 @@
+# google benchmark binaries, one per layer; they share their workloads with `hipan bench`
+add_executable(hipan_bench_world world_bench.cc)
+target_link_libraries(hipan_bench_world PRIVATE hipan_bench_workloads benchmark::benchmark)

@@ -1,0 +1,29 @@
+// benchmark workloads, shared by `hipan bench` and the google benchmark
+// binaries, so both time the same code.
+#pragma once
+
+#include <functional>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "hipan/core/math.h"
+#include "hipan/plan/planner.h"
+#include "hipan/world/family.h"
+
+namespace hipan::bench {
+
+/// Median wall time (s) of `repeats` runs of fn, after one warm-up run.
+double median_seconds(const std::function<void()>& fn, int repeats);
+
+/// The two far corners of the largest free region: a long path across the world.
+std::pair<Vec2, Vec2> far_corners(const Planner& planner);
+
+/// The `world` benchmark: generation, maps, traversability, gvd, paths, tasks.
+nlohmann::json bench_world(int repeats);
+
+/// Names of the benchmarks `hipan bench` runs.
+std::vector<std::string> bench_names();
+nlohmann::json run_bench(const std::string& name, int repeats);
+
+}  // namespace hipan::bench

@@ -1,0 +1,18 @@
+# Room (paper §V-A, Fig. 5): semi-enclosed rooms, with overhanging obstacles
+# in the middle of the map; going under them is the efficient path.
+family: room
+description: semi-enclosed rooms and overhangs in the middle of the map
+benchmark_seed: 2001
+size: [20, 20]
+ground: {resolution: 0.1}
+wfc:
+  tiles: tiles.yaml
+  weights: {flat: 6, rough: 2, half: 0.1, corner: 0.1, inner-corner: 0.0, pillar: 0.1}
+placement:
+  segments: {count: 2, length: [2.0, 4.0], axis_aligned_prob: 1.0}
+  dead_ends: {count: 0}
+  rooms: {count: 4, size: [4.0, 7.0], doors_min: 1, doors_max: 1, door_width: [1.0, 1.4]}
+  tables: {count: 4, length: [1.4, 2.2], width: [1.0, 1.4]}
+  floating: {count: 4, size: [1.0, 1.8]}
+  overhang_region: [0.3, 0.3, 0.7, 0.7]
+  overhang_spacing: 0.3

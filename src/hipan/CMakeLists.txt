@@ -1,0 +1,22 @@
+# one static library per layer; a layer links only the layers above it (docs: DESIGN.md)
+add_library(hipan_core STATIC
+  core/error.cc core/rng.cc core/config.cc core/files.cc core/progress.cc core/log.cc)
+target_include_directories(hipan_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(hipan_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+  spdlog::spdlog fmt::fmt TBB::tbb)
+
+add_library(hipan_world STATIC
+  world/world.cc world/world_io.cc world/maps.cc world/wfc.cc world/placement.cc
+  world/family.cc world/tasks.cc)
+target_link_libraries(hipan_world PUBLIC hipan_core)
+
+add_library(hipan_robot STATIC robot/robot_shape.cc)
+target_link_libraries(hipan_robot PUBLIC hipan_core)
+
+add_library(hipan_plan STATIC
+  plan/traversability.cc plan/gvd.cc plan/search.cc plan/path.cc plan/task_sampler.cc
+  plan/planner.cc)
+target_link_libraries(hipan_plan PUBLIC hipan_world hipan_robot)
+
+add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc)
+target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan PkgConfig::CAIRO)

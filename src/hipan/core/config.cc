@@ -1,0 +1,149 @@
+#include "hipan/core/config.h"
+
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+
+namespace hipan {
+
+ConfigReader ConfigReader::load(const std::filesystem::path& path) {
+  return parse(read_file(path), path.string());
+}
+
+ConfigReader ConfigReader::parse(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(origin + ": malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " +
+                e.msg);
+  }
+  if (!root.IsMap()) throw Error(origin + ": expected a YAML mapping at the top level");
+  return ConfigReader(root, origin, "");
+}
+
+ConfigReader::ConfigReader(YAML::Node node, std::string file, std::string prefix)
+    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+std::string ConfigReader::where(const std::string& key) const {
+  return file_ + ": field '" + (prefix_.empty() ? key : prefix_ + "." + key) + "'";
+}
+
+void ConfigReader::fail(const std::string& key, const std::string& expected) const {
+  throw Error(where(key) + ": expected " + expected);
+}
+
+bool ConfigReader::has(const std::string& key) const {
+  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+ConfigReader ConfigReader::child(const std::string& key) const {
+  const std::string p = prefix_.empty() ? key : prefix_ + "." + key;
+  if (!has(key)) return ConfigReader(YAML::Node(), file_, p);
+  if (!node_[key].IsMap()) fail(key, "a mapping");
+  return ConfigReader(node_[key], file_, p);
+}
+
+std::vector<std::string> ConfigReader::keys() const {
+  std::vector<std::string> out;
+  if (!node_ || !node_.IsMap()) return out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+std::vector<ConfigReader> ConfigReader::list(const std::string& key) const {
+  std::vector<ConfigReader> out;
+  if (!has(key)) return out;
+  const YAML::Node seq = node_[key];
+  if (!seq.IsSequence()) fail(key, "a list");
+  const std::string p = prefix_.empty() ? key : prefix_ + "." + key;
+  for (size_t i = 0; i < seq.size(); ++i) {
+    if (!seq[i].IsMap()) fail(key + "[" + std::to_string(i) + "]", "a mapping");
+    out.emplace_back(seq[i], file_, p + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+double ConfigReader::get_double(const std::string& key, double fallback) const {
+  if (!has(key)) return fallback;
+  try {
+    return node_[key].as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, "a number");
+  }
+}
+
+double ConfigReader::get_positive(const std::string& key, double fallback) const {
+  const double v = get_double(key, fallback);
+  if (!(v > 0.0)) fail(key, "a positive number, got " + std::to_string(v));
+  return v;
+}
+
+double ConfigReader::get_nonnegative(const std::string& key, double fallback) const {
+  const double v = get_double(key, fallback);
+  if (!(v >= 0.0)) fail(key, "a non-negative number, got " + std::to_string(v));
+  return v;
+}
+
+int64_t ConfigReader::get_int(const std::string& key, int64_t fallback) const {
+  if (!has(key)) return fallback;
+  try {
+    return node_[key].as<int64_t>();
+  } catch (const YAML::Exception&) {
+    fail(key, "an integer");
+  }
+}
+
+bool ConfigReader::get_bool(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  try {
+    return node_[key].as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(key, "true or false");
+  }
+}
+
+std::string ConfigReader::get_string(const std::string& key, const std::string& fallback) const {
+  if (!has(key)) return fallback;
+  if (!node_[key].IsScalar()) fail(key, "a string");
+  return node_[key].as<std::string>();
+}
+
+std::string ConfigReader::require_string(const std::string& key) const {
+  if (!has(key)) fail(key, "a string (the field is missing)");
+  return get_string(key, "");
+}
+
+std::vector<std::string> ConfigReader::get_strings(const std::string& key,
+                                                   const std::vector<std::string>& fallback) const {
+  if (!has(key)) return fallback;
+  try {
+    return node_[key].as<std::vector<std::string>>();
+  } catch (const YAML::Exception&) {
+    fail(key, "a list of strings");
+  }
+}
+
+std::vector<double> ConfigReader::get_doubles(const std::string& key,
+                                              const std::vector<double>& fallback) const {
+  if (!has(key)) return fallback;
+  try {
+    return node_[key].as<std::vector<double>>();
+  } catch (const YAML::Exception&) {
+    fail(key, "a list of numbers");
+  }
+}
+
+std::array<double, 2> ConfigReader::get_range(const std::string& key,
+                                              std::array<double, 2> fallback) const {
+  if (!has(key)) return fallback;
+  std::vector<double> v;
+  try {
+    v = node_[key].as<std::vector<double>>();
+  } catch (const YAML::Exception&) {
+    fail(key, "a range [lo, hi]");
+  }
+  if (v.size() != 2 || !(v[0] <= v[1])) fail(key, "a range [lo, hi] with lo <= hi");
+  return {v[0], v[1]};
+}
+
+}  // namespace hipan

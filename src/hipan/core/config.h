@@ -1,0 +1,60 @@
+// yaml config reading with errors that name the file, the field and the
+// expected form. config structs keep their defaults in code; a yaml file
+// overrides them field by field.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hipan {
+
+/// A view of one yaml mapping, remembering which file and field it came from.
+class ConfigReader {
+ public:
+  /// Loads a yaml file; a syntax error names the file and line.
+  static ConfigReader load(const std::filesystem::path& path);
+  /// Parses yaml text; `origin` names it in errors.
+  static ConfigReader parse(const std::string& text, const std::string& origin);
+
+  ConfigReader(YAML::Node node, std::string file, std::string prefix);
+
+  bool has(const std::string& key) const;
+  /// The sub-mapping `key`; an empty reader when absent.
+  ConfigReader child(const std::string& key) const;
+  /// Keys of this mapping, in file order.
+  std::vector<std::string> keys() const;
+  /// Elements of the sequence `key` as readers (each a mapping).
+  std::vector<ConfigReader> list(const std::string& key) const;
+
+  double get_double(const std::string& key, double fallback) const;
+  double get_positive(const std::string& key, double fallback) const;
+  double get_nonnegative(const std::string& key, double fallback) const;
+  int64_t get_int(const std::string& key, int64_t fallback) const;
+  bool get_bool(const std::string& key, bool fallback) const;
+  std::string get_string(const std::string& key, const std::string& fallback) const;
+  std::string require_string(const std::string& key) const;
+  std::vector<std::string> get_strings(const std::string& key,
+                                       const std::vector<std::string>& fallback) const;
+  /// A [lo, hi] pair with lo <= hi.
+  std::array<double, 2> get_range(const std::string& key, std::array<double, 2> fallback) const;
+  std::vector<double> get_doubles(const std::string& key, const std::vector<double>& fallback) const;
+
+  /// "file: field 'a.b'" for error messages.
+  std::string where(const std::string& key) const;
+  const std::string& file() const { return file_; }
+  const YAML::Node& node() const { return node_; }
+
+  /// Throws Error naming `key` with the expected form.
+  [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string prefix_;
+};
+
+}  // namespace hipan

@@ -1,0 +1,73 @@
+#include "hipan/core/files.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hipan/core/error.h"
+
+namespace hipan {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(path.string() + ": no such file");
+  if (fs::is_directory(path, ec)) throw Error(path.string() + ": is a directory, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string() + ": cannot open for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_file_atomic(const fs::path& path, const std::string& content) {
+  std::error_code ec;
+  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  fs::create_directories(parent, ec);
+  if (ec) throw Error(path.string() + ": cannot create directory " + parent.string());
+  const fs::path tmp = parent / ("." + path.filename().string() + ".tmp." + std::to_string(getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path.string() + ": cannot open for writing");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      fs::remove(tmp, ec);
+      throw Error(path.string() + ": write failed");
+    }
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error(path.string() + ": cannot move the finished file into place");
+  }
+}
+
+nlohmann::json read_json(const fs::path& path) {
+  const std::string text = read_file(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(path.string() + ": malformed JSON at byte " + std::to_string(e.byte) +
+                " (expected a JSON document)");
+  }
+}
+
+void write_json_atomic(const fs::path& path, const nlohmann::json& j, int indent) {
+  write_file_atomic(path, j.dump(indent) + "\n");
+}
+
+void require_writable_output(const fs::path& path) {
+  std::error_code ec;
+  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  fs::create_directories(parent, ec);
+  if (ec || !fs::is_directory(parent) || access(parent.c_str(), W_OK) != 0) {
+    throw UsageError(path.string() + ": output directory " + parent.string() + " is not writable");
+  }
+}
+
+}  // namespace hipan

@@ -1,0 +1,26 @@
+// file i/o: whole-file reads with clear errors, and atomic writes (temporary
+// file in the same directory, then rename), so no half-written output survives.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+namespace hipan {
+
+/// Reads a whole file; throws Error naming the file when it cannot.
+std::string read_file(const std::filesystem::path& path);
+
+/// Writes content to path atomically; creates missing parent directories.
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+/// Parses a JSON file; a syntax error names the file and the byte position.
+nlohmann::json read_json(const std::filesystem::path& path);
+
+/// Writes JSON atomically, with a trailing newline. indent < 0 writes one line.
+void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& j, int indent = 1);
+
+/// Throws UsageError unless path's directory can be created and written.
+void require_writable_output(const std::filesystem::path& path);
+
+}  // namespace hipan

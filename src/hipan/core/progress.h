@@ -1,0 +1,33 @@
+// a progress line for long work: done/total, rate, eta. it redraws in place on
+// a terminal and prints a plain line every few seconds otherwise.
+#pragma once
+
+#include <chrono>
+#include <mutex>
+#include <string>
+
+namespace hipan {
+
+class Progress {
+ public:
+  Progress(std::string label, int64_t total, std::string unit = "items");
+  ~Progress();
+  /// Adds n finished items (thread-safe); `extra` is appended to the line.
+  void advance(int64_t n = 1, const std::string& extra = "");
+  void finish(const std::string& extra = "");
+  /// Quiet progress prints nothing (tests, --json runs).
+  static void set_quiet(bool quiet);
+
+ private:
+  void draw(bool final_line, const std::string& extra);
+  std::string label_, unit_;
+  int64_t total_{0}, done_{0};
+  bool finished_{false}, tty_{false};
+  std::chrono::steady_clock::time_point start_, last_draw_;
+  std::mutex mutex_;
+};
+
+/// Formats seconds as "1h02m", "3m05s" or "4.2s".
+std::string format_duration(double seconds);
+
+}  // namespace hipan

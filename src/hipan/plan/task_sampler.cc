@@ -1,0 +1,68 @@
+#include "hipan/plan/task_sampler.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "hipan/core/error.h"
+#include "hipan/core/parallel.h"
+#include "hipan/core/rng.h"
+
+namespace hipan {
+
+TaskSet sample_tasks(const Planner& planner, const TaskSamplerConfig& config, uint64_t seed) {
+  const Traversability& trav = planner.traversability();
+  const std::vector<int>& comp = planner.components();
+  // standing cells, grouped by connected component
+  std::vector<int> standing;
+  for (size_t c = 0; c < trav.standing.size(); ++c) {
+    if (trav.standing[c] && comp[c] >= 0) standing.push_back(static_cast<int>(c));
+  }
+  if (standing.empty()) throw Error("task sampling: the world has no free standing place");
+  const double res = trav.resolution;
+
+  TaskSet set;
+  set.world_family = planner.world().family;
+  set.world_seed = planner.world().seed;
+  set.seed = seed;
+  // draws are sequential and cheap; the path lengths are computed in parallel after
+  for (size_t bi = 0; bi < config.bands.size(); ++bi) {
+    const auto band = config.bands[bi];
+    Rng rng(seed, bi);
+    int made = 0, tries = 0;
+    while (made < config.per_band) {
+      if (++tries > config.max_tries) {
+        throw Error(fmt::format("task sampling: only {} of {} start-goal pairs found in band "
+                                "[{}, {}] m after {} draws",
+                                made, config.per_band, band[0], band[1], config.max_tries));
+      }
+      const int s = standing[rng.uniform_int(standing.size())];
+      const int g = standing[rng.uniform_int(standing.size())];
+      if (comp[s] != comp[g]) continue;
+      // a uniform point inside each cell, so tasks do not sit on the grid
+      const Vec2 start = planner.cell_center(s) + Vec2(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)) * res;
+      const Vec2 goal = planner.cell_center(g) + Vec2(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)) * res;
+      const double d = (goal - start).norm();
+      if (d < band[0] || d > band[1]) continue;
+      NavTask t;
+      t.id = static_cast<int>(set.tasks.size());
+      t.band = band;
+      t.start = {start.x(), start.y(), rng.uniform(-kPi, kPi)};
+      t.goal = {goal.x(), goal.y(), planner.world().ground_height(goal.x(), goal.y())};
+      set.tasks.push_back(t);
+      ++made;
+    }
+  }
+  std::vector<uint8_t> ok(set.tasks.size(), 0);
+  parallel_for(static_cast<int64_t>(set.tasks.size()), [&](int64_t i) {
+    NavTask& t = set.tasks[i];
+    const PlannedPath p = planner.shortest_path({t.start.x(), t.start.y()}, {t.goal.x(), t.goal.y()});
+    ok[i] = p.found;
+    t.shortest_path_m = p.length;
+  });
+  for (size_t i = 0; i < ok.size(); ++i) {
+    if (!ok[i]) throw Error(fmt::format("task sampling: task {} has no path (planner disagreement)", i));
+  }
+  return set;
+}
+
+}  // namespace hipan

@@ -1,0 +1,59 @@
+#include "hipan/viz/canvas.h"
+
+#include <unistd.h>
+
+#include "hipan/core/error.h"
+
+namespace hipan {
+
+namespace fs = std::filesystem;
+
+Canvas::Canvas(int width, int height) : width_(width), height_(height) {
+  surface_ = cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height);
+  cr_ = cairo_create(surface_);
+  cairo_set_source_rgb(cr_, 1, 1, 1);
+  cairo_paint(cr_);
+}
+
+Canvas::~Canvas() {
+  cairo_destroy(cr_);
+  cairo_surface_destroy(surface_);
+}
+
+void Canvas::set_view(double left, double top, double ppm, Vec2 world_size) {
+  left_ = left;
+  top_ = top;
+  ppm_ = ppm;
+  size_ = world_size;
+}
+
+Vec2 Canvas::to_px(Vec2 w) const { return {left_ + w.x() * ppm_, top_ + (size_.y() - w.y()) * ppm_}; }
+
+void Canvas::set_color(const Rgb& c, double alpha) { cairo_set_source_rgba(cr_, c.r, c.g, c.b, alpha); }
+
+void Canvas::text(double x, double y, const std::string& s, double size, bool bold) {
+  cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr_, size);
+  cairo_move_to(cr_, x, y);
+  cairo_show_text(cr_, s.c_str());
+}
+
+void Canvas::save_png(const fs::path& path) const {
+  std::error_code ec;
+  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  fs::create_directories(parent, ec);
+  const fs::path tmp = parent / ("." + path.filename().string() + ".tmp." + std::to_string(getpid()));
+  cairo_surface_flush(surface_);
+  if (cairo_surface_write_to_png(surface_, tmp.c_str()) != CAIRO_STATUS_SUCCESS) {
+    fs::remove(tmp, ec);
+    throw Error(path.string() + ": cannot write the png");
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error(path.string() + ": cannot move the finished png into place");
+  }
+}
+
+}  // namespace hipan

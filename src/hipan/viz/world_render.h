@@ -1,0 +1,33 @@
+// top-down world pictures: ground shading, boxes by kind with overhangs
+// hatched and labelled with their gap, tasks, paths, the gvd, a scale bar
+// and a legend.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hipan/plan/gvd.h"
+#include "hipan/plan/path.h"
+#include "hipan/world/tasks.h"
+#include "hipan/world/world.h"
+
+namespace hipan {
+
+class Canvas;
+
+struct RenderOptions {
+  int map_pixels{1000};  // the map's side in pixels
+  const TaskSet* tasks{nullptr};
+  std::vector<const PlannedPath*> paths;
+  const Gvd* gvd{nullptr};
+  std::string title;
+};
+
+/// Draws the map (ground, boxes) into canvas at its current view.
+void draw_world(Canvas& canvas, const World& world);
+
+void render_world_png(const World& world, const RenderOptions& options,
+                      const std::filesystem::path& out);
+
+}  // namespace hipan

@@ -1,0 +1,46 @@
+// world families (configs/worlds/<name>.yaml): tile rules and weights for the
+// wave function collapse, then obstacle placement. the same family and seed
+// always give the same world, byte for byte.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hipan/world/placement.h"
+#include "hipan/world/wfc.h"
+#include "hipan/world/world.h"
+
+namespace hipan {
+
+struct FamilyConfig {
+  std::string name;
+  std::string description;
+  uint64_t benchmark_seed{0};          // the fixed benchmark world of this family
+  std::vector<uint64_t> training_seeds;  // the train family's six worlds (SPEC §2)
+  Vec2 size{20.0, 20.0};               // m (SPEC §2: 20 x 20 m worlds)
+  double ground_resolution{0.1};       // heightfield cell, m
+  TileSet tiles;
+  WfcConfig wfc;
+  PlacementConfig placement;
+  std::filesystem::path source;  // the yaml it came from
+
+  static FamilyConfig from_config(const ConfigReader& c, const std::filesystem::path& dir);
+  static FamilyConfig load(const std::filesystem::path& path);
+};
+
+/// The configs/ directory: $HIPAN_CONFIG_DIR, else the source tree's.
+std::filesystem::path config_dir();
+/// Families found in configs/worlds/, sorted.
+std::vector<std::string> list_families();
+/// Loads configs/worlds/<name>.yaml; an unknown name is a UsageError listing the known ones.
+FamilyConfig load_family(const std::string& name);
+
+/// Generates the family's world for `seed`.
+World generate_world(const FamilyConfig& family, uint64_t seed);
+
+/// The tile layout of a world (the first step of generate_world).
+WfcResult generate_tiles(const FamilyConfig& family, uint64_t seed);
+
+}  // namespace hipan

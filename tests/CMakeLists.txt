@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# one test binary per layer, mirroring src/hipan/
+function(hipan_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE HIPAN_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hipan_test(test_core SOURCES core/rng_test.cc core/config_test.cc core/files_test.cc LIBS hipan_core)
+hipan_test(test_world SOURCES world/world_io_test.cc world/maps_test.cc world/wfc_test.cc
+  world/family_test.cc LIBS hipan_world)
+hipan_test(test_robot SOURCES robot/robot_shape_test.cc LIBS hipan_robot)
+hipan_test(test_plan SOURCES plan/search_test.cc plan/traversability_test.cc plan/planner_test.cc
+  plan/path_test.cc LIBS hipan_plan)
+hipan_test(test_viz SOURCES viz/world_render_test.cc LIBS hipan_viz)
+hipan_test(test_cli SOURCES apps/cli_test.cc LIBS hipan_core)
+add_dependencies(test_cli hipan)

@@ -1,0 +1,132 @@
+// the cli from the outside: exit codes (2 usage, 1 runtime), messages, and
+// no output file when a command fails.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code{0};
+  std::string err;
+};
+
+// ctest runs each test in its own process, maybe in parallel: one folder each
+const fs::path kTmp = fs::temp_directory_path() / ("hipan_cli_test_" + std::to_string(getpid()));
+
+Result run(const std::string& args) {
+  fs::create_directories(kTmp);
+  const fs::path err = kTmp / "stderr.txt";
+  const std::string cmd = std::string(HIPAN_BINARY_DIR) + "/bin/hipan " + args + " > " +
+                          (kTmp / "stdout.txt").string() + " 2> " + err.string();
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return {WEXITSTATUS(status), text};
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  out << text;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  static void TearDownTestSuite() { fs::remove_all(kTmp); }
+  void SetUp() override {
+    fs::create_directories(kTmp);
+    world_ = (kTmp / "w.json").string();
+    ASSERT_EQ(run("world generate --family complex-1 --seed 4 --out " + world_).code, 0);
+  }
+  std::string world_;
+};
+
+TEST_F(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"", "world", "world generate", "world tasks", "world render", "world info",
+                          "plan", "bench"}) {
+    EXPECT_EQ(run(std::string(sub) + " --help").code, 0) << sub;
+  }
+}
+
+TEST_F(Cli, UsageErrorsExitTwoAndNameTheProblem) {
+  const fs::path out = kTmp / "never.json";
+  fs::remove(out);
+  Result r = run("world generate --family forest --seed 1 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown family 'forest'"), std::string::npos);
+  r = run("world generate --family room --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  r = run("world generate --family room --seed 1 --size 0,20 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--size"), std::string::npos);
+  r = run("plan " + world_ + " --from 25,3 --to 1,1 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("outside the map"), std::string::npos);
+  r = run("plan " + world_ + " --from '1;1' --to 2,3 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--from"), std::string::npos);
+  r = run("world tasks " + world_ + " --per-band 0 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  r = run("bench nothing");
+  EXPECT_EQ(r.code, 2);
+  r = run("world tasks " + world_ + " --out /proc/nope/tasks.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not writable"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, RuntimeErrorsExitOneAndNameTheFile) {
+  const fs::path out = kTmp / "never.json";
+  fs::remove(out);
+  Result r = run("world tasks " + (kTmp / "missing.json").string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("missing.json: no such file"), std::string::npos);
+  write(kTmp / "bad.json", "{\"format\": \"hipan-world/1\", ");
+  r = run("plan " + (kTmp / "bad.json").string() + " --from 1,1 --to 2,2 --out " + out.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("malformed JSON"), std::string::npos);
+  write(kTmp / "bad.yaml", "family: x\nplacement: [1, 2\n");
+  r = run("world generate --config " + (kTmp / "bad.yaml").string() + " --seed 1 --out " + out.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("malformed YAML"), std::string::npos);
+  // tile rules that cannot be satisfied
+  write(kTmp / "tiles.yaml", "tiles:\n  - {name: a, sockets: [ab, ab, ab, ab], geometry: {type: flat}}\n");
+  write(kTmp / "fam.yaml", "family: broken\nwfc: {tiles: tiles.yaml, max_restarts: 2}\n");
+  r = run("world generate --config " + (kTmp / "fam.yaml").string() + " --seed 1 --out " + out.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("could not be satisfied"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, TasksFromAnotherWorldAreRefused) {
+  const std::string other = (kTmp / "other.json").string();
+  ASSERT_EQ(run("world generate --family room --seed 4 --out " + other).code, 0);
+  const std::string tasks = (kTmp / "tasks.json").string();
+  ASSERT_EQ(run("world tasks " + other + " --per-band 2 --out " + tasks).code, 0);
+  const Result r = run("world render " + world_ + " --tasks " + tasks + " --out " + (kTmp / "x.png").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("belong"), std::string::npos);
+}
+
+TEST_F(Cli, PlanAndRenderWriteTheirFiles) {
+  const fs::path path = kTmp / "path.json", png = kTmp / "w.png";
+  fs::remove(path);
+  const Result r = run("plan " + world_ + " --from 1,1 --to 1,1.5 --out " + path.string());
+  if (r.code == 0) {
+    EXPECT_TRUE(fs::exists(path));
+  } else {
+    EXPECT_EQ(r.code, 2) << r.err;  // (1, 1) may sit inside a tile block in this world
+  }
+  EXPECT_EQ(run("world render " + world_ + " --gvd --out " + png.string()).code, 0);
+  EXPECT_GT(fs::file_size(png), 10000u);
+}
+
+}  // namespace

@@ -1,0 +1,35 @@
+// small worlds written inline for tests.
+#pragma once
+
+#include "hipan/core/rng.h"
+#include "hipan/world/world.h"
+
+namespace hipan::testing {
+
+inline Box make_box(BoxKind kind, double cx, double cy, double bottom, double top, double hx,
+                    double hy, double yaw = 0.0) {
+  Box b;
+  b.kind = kind;
+  b.center = {cx, cy, 0.5 * (bottom + top)};
+  b.half_extents = {hx, hy, 0.5 * (top - bottom)};
+  b.yaw = yaw;
+  return b;
+}
+
+/// A random world: bumpy ground and yawed boxes of every kind at random heights.
+inline World random_world(uint64_t seed, Vec2 size = {6.0, 5.0}, int boxes = 25) {
+  Rng rng(seed, 99);
+  World w = make_flat_world(size, 0.1);
+  w.seed = seed;
+  for (auto& h : w.ground.heights) h = static_cast<float>(rng.uniform(0.0, 0.05));
+  for (int i = 0; i < boxes; ++i) {
+    const auto kind = static_cast<BoxKind>(rng.uniform_int(5));
+    const double bottom = rng.bernoulli(0.5) ? -0.05 : rng.uniform(0.1, 0.6);
+    w.boxes.push_back(make_box(kind, rng.uniform(0, size.x()), rng.uniform(0, size.y()), bottom,
+                               bottom + rng.uniform(0.05, 0.8), rng.uniform(0.03, 0.8),
+                               rng.uniform(0.03, 0.8), rng.uniform(-kPi, kPi)));
+  }
+  return w;
+}
+
+}  // namespace hipan::testing

@@ -1,0 +1,96 @@
+#include "hipan/world/family.h"
+
+#include <gtest/gtest.h>
+
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+#include "hipan/world/world_io.h"
+
+namespace hipan {
+
+namespace fs = std::filesystem;
+
+TEST(Family, AllPaperFamiliesExist) {
+  const auto names = list_families();
+  for (const char* n : {"train", "corridor", "room", "complex-1", "complex-2"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+  }
+  EXPECT_EQ(load_family("train").training_seeds.size(), 6u);  // SPEC §2: six training worlds
+}
+
+TEST(Family, SameFamilyAndSeedGiveByteIdenticalFiles) {
+  const fs::path a = fs::temp_directory_path() / "hipan_fam_a.json";
+  const fs::path b = fs::temp_directory_path() / "hipan_fam_b.json";
+  for (const std::string& name : list_families()) {
+    const FamilyConfig f = load_family(name);
+    save_world(generate_world(f, 77), a);
+    save_world(generate_world(load_family(name), 77), b);
+    EXPECT_EQ(read_file(a), read_file(b)) << name;
+    save_world(generate_world(f, 78), b);
+    EXPECT_NE(read_file(a), read_file(b)) << name;
+  }
+}
+
+TEST(Family, UnknownFamilyIsAUsageError) {
+  EXPECT_THROW(load_family("forest"), UsageError);
+}
+
+namespace {
+
+struct Census {
+  int walls{0}, tables{0}, floating{0}, tiles{0};
+  int overhangs_in_middle{0}, overhangs{0};
+};
+
+Census census(const World& w) {
+  Census c;
+  for (const Box& b : w.boxes) {
+    c.walls += b.kind == BoxKind::kWall;
+    c.tables += b.kind == BoxKind::kTable;
+    c.floating += b.kind == BoxKind::kFloating;
+    c.tiles += b.kind == BoxKind::kTile;
+    if (b.kind == BoxKind::kFloating || (b.kind == BoxKind::kTable && b.half_extents.z() < 0.1)) {
+      ++c.overhangs;
+      const double fx = b.center.x() / w.size.x(), fy = b.center.y() / w.size.y();
+      c.overhangs_in_middle += fx > 0.25 && fx < 0.75 && fy > 0.25 && fy < 0.75;
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(Family, FamiliesHaveTheirCharacter) {
+  // paper §V-A: corridor = walls and dead ends, no overhangs; room = overhangs in the
+  // middle; complex = dense clutter with overhangs
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    const Census corridor = census(generate_world(load_family("corridor"), seed));
+    EXPECT_GE(corridor.walls, 10);
+    EXPECT_EQ(corridor.overhangs, 0);
+    const Census room = census(generate_world(load_family("room"), seed));
+    EXPECT_GE(room.walls, 12);
+    EXPECT_GE(room.overhangs, 4);
+    EXPECT_EQ(room.overhangs_in_middle, room.overhangs);
+    const Census c1 = census(generate_world(load_family("complex-1"), seed));
+    const Census c2 = census(generate_world(load_family("complex-2"), seed));
+    EXPECT_GE(c1.overhangs, 6);
+    EXPECT_GT(c2.walls + c2.tiles, corridor.walls / 2);
+    EXPECT_GE(c2.overhangs, c1.overhangs - 2);
+  }
+}
+
+TEST(Family, GeneratedBoxesStayInsideTheWorld) {
+  for (const std::string& name : list_families()) {
+    const World w = generate_world(load_family(name), 5);
+    for (const Box& b : w.boxes) {
+      for (const Vec2& c : b.corners()) {
+        EXPECT_GE(c.x(), -1e-9);
+        EXPECT_GE(c.y(), -1e-9);
+        EXPECT_LE(c.x(), w.size.x() + 1e-9);
+        EXPECT_LE(c.y(), w.size.y() + 1e-9);
+      }
+    }
+  }
+}
+
+}  // namespace hipan
