@@ -63,8 +63,13 @@ json bench_world(int repeats) {
   PlannedPath gpath;
   const double t_gpath = median_seconds([&] { gpath = planner.gvd_path(from, to); }, repeats);
   TaskSamplerConfig tasks_config;  // 3 bands x 100 tasks
-  const double t_tasks = median_seconds([&] { sample_tasks(planner, tasks_config, 0); },
-                                        std::max(1, repeats / 4));
+  // what `hipan world tasks` does: build the planner, then sample and measure l
+  const double t_tasks = median_seconds(
+      [&] {
+        const Planner fresh(world);
+        sample_tasks(fresh, tasks_config, 0);
+      },
+      std::max(1, repeats / 3));
   const double world_maps_ms = 1e3 * (t_world + t_maps);
   // targets from the foundation issue; a ratio <= 1 meets the target
   return {{"benchmark", "world"},

@@ -119,11 +119,20 @@ void run_info(const std::string& path) {
       posture += needs;
     }
   }
+  // how much of the free standing space one connected region holds
+  std::map<int, size_t> region;
+  for (size_t c = 0; c < t.standing.size(); ++c) {
+    if (t.standing[c] && planner.components()[c] >= 0) region[planner.components()[c]]++;
+  }
+  size_t largest = 0;
+  for (const auto& [id, count] : region) largest = std::max(largest, count);
   const double n = static_cast<double>(t.nx) * t.ny;
   std::cout << fmt::format("{}: {} world, seed {}, {} x {} m\n", path, w.family, w.seed, w.size.x(), w.size.y());
   for (const auto& [k, c] : kinds) std::cout << fmt::format("  {:9s} {}\n", k, c);
   std::cout << fmt::format("  free standing {:.1f}% | passable {:.1f}% | posture needed somewhere {:.1f}%\n",
                            100 * standing / n, 100 * any / n, 100 * posture / n);
+  std::cout << fmt::format("  the largest connected region holds {:.1f}% of the standing space ({} regions)\n",
+                           standing ? 100.0 * largest / standing : 0.0, region.size());
 }
 
 }  // namespace

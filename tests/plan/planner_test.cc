@@ -6,6 +6,7 @@
 
 #include "../test_worlds.h"
 #include "hipan/core/error.h"
+#include "hipan/core/parallel.h"
 #include "hipan/plan/task_sampler.h"
 #include "hipan/world/family.h"
 
@@ -101,6 +102,27 @@ TEST(Planner, TaskSamplingIsDeterministic) {
   for (size_t i = 0; i < a.tasks.size(); ++i) {
     EXPECT_EQ(a.tasks[i].start, b.tasks[i].start);
     EXPECT_EQ(a.tasks[i].shortest_path_m, b.tasks[i].shortest_path_m);
+  }
+}
+
+TEST(Planner, ResultsDoNotDependOnTheThreadCount) {
+  const World w = generate_world(load_family("complex-2"), 8);
+  TaskSamplerConfig config;
+  config.per_band = 10;
+  TaskSet one, all;
+  std::vector<Passage> trav_one;
+  {
+    const ThreadLimit limit(1);
+    const Planner planner(w);
+    trav_one = planner.traversability().passage;
+    one = sample_tasks(planner, config, 4);
+  }
+  const Planner planner(w);
+  EXPECT_EQ(trav_one, planner.traversability().passage);
+  all = sample_tasks(planner, config, 4);
+  ASSERT_EQ(one.tasks.size(), all.tasks.size());
+  for (size_t i = 0; i < one.tasks.size(); ++i) {
+    EXPECT_EQ(one.tasks[i].shortest_path_m, all.tasks[i].shortest_path_m);
   }
 }
 
