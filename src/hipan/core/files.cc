@@ -24,27 +24,37 @@ std::string read_file(const fs::path& path) {
   return ss.str();
 }
 
-void write_file_atomic(const fs::path& path, const std::string& content) {
+fs::path temp_path_for(const fs::path& path) {
   std::error_code ec;
   const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
   if (ec) throw Error(path.string() + ": cannot create directory " + parent.string());
-  const fs::path tmp = parent / ("." + path.filename().string() + ".tmp." + std::to_string(getpid()));
+  return parent / ("." + path.filename().string() + ".tmp." + std::to_string(getpid()));
+}
+
+void commit_temp_file(const fs::path& tmp, const fs::path& path) {
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw Error(path.string() + ": cannot move the finished file into place");
+  }
+}
+
+void write_file_atomic(const fs::path& path, const std::string& content) {
+  const fs::path tmp = temp_path_for(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(path.string() + ": cannot open for writing");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
+      std::error_code ec;
       fs::remove(tmp, ec);
       throw Error(path.string() + ": write failed");
     }
   }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error(path.string() + ": cannot move the finished file into place");
-  }
+  commit_temp_file(tmp, path);
 }
 
 nlohmann::json read_json(const fs::path& path) {

@@ -11,6 +11,12 @@ namespace hipan {
 /// Reads a whole file; throws Error naming the file when it cannot.
 std::string read_file(const std::filesystem::path& path);
 
+/// A temporary path next to `path` (same directory, so a rename is atomic);
+/// creates missing parent directories.
+std::filesystem::path temp_path_for(const std::filesystem::path& path);
+/// Moves a finished temporary file onto `path`; removes it and throws on failure.
+void commit_temp_file(const std::filesystem::path& tmp, const std::filesystem::path& path);
+
 /// Writes content to path atomically; creates missing parent directories.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 

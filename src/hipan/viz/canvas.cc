@@ -1,8 +1,7 @@
 #include "hipan/viz/canvas.h"
 
-#include <unistd.h>
-
 #include "hipan/core/error.h"
+#include "hipan/core/files.h"
 
 namespace hipan {
 
@@ -40,20 +39,14 @@ void Canvas::text(double x, double y, const std::string& s, double size, bool bo
 }
 
 void Canvas::save_png(const fs::path& path) const {
-  std::error_code ec;
-  const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  fs::create_directories(parent, ec);
-  const fs::path tmp = parent / ("." + path.filename().string() + ".tmp." + std::to_string(getpid()));
+  const fs::path tmp = temp_path_for(path);
   cairo_surface_flush(surface_);
   if (cairo_surface_write_to_png(surface_, tmp.c_str()) != CAIRO_STATUS_SUCCESS) {
+    std::error_code ec;
     fs::remove(tmp, ec);
     throw Error(path.string() + ": cannot write the png");
   }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw Error(path.string() + ": cannot move the finished png into place");
-  }
+  commit_temp_file(tmp, path);
 }
 
 }  // namespace hipan

@@ -289,22 +289,18 @@ void render_world_png(const World& w, const RenderOptions& o, const std::filesys
     ly += 28;
   }
   if (!o.paths.empty()) {
-    c.set_color(kPathColor);
-    cairo_set_line_width(cr, 3.5);
-    cairo_move_to(cr, lx, ly - 5);
-    cairo_line_to(cr, lx + 26, ly - 5);
-    cairo_stroke(cr);
-    c.set_color({0, 0, 0});
-    c.text(lx + 36, ly, "path, nominal posture", 14);
-    ly += 24;
-    c.set_color(kPostureColor);
-    cairo_set_line_width(cr, 5);
-    cairo_move_to(cr, lx, ly - 5);
-    cairo_line_to(cr, lx + 26, ly - 5);
-    cairo_stroke(cr);
-    c.set_color({0, 0, 0});
-    c.text(lx + 36, ly, "path, crouch or tilt needed", 14);
-    ly += 24;
+    auto line_item = [&](const Rgb& color, double width, const char* label) {
+      c.set_color(color);
+      cairo_set_line_width(cr, width);
+      cairo_move_to(cr, lx, ly - 5);
+      cairo_line_to(cr, lx + 26, ly - 5);
+      cairo_stroke(cr);
+      c.set_color({0, 0, 0});
+      c.text(lx + 36, ly, label, 14);
+      ly += 24;
+    };
+    line_item(kPathColor, 3.5, "path, nominal posture");
+    line_item(kPostureColor, 5, "path, crouch or tilt needed");
     for (size_t pi = 0; pi < o.paths.size(); ++pi) {
       if (!o.paths[pi]) continue;
       c.set_color(kPathColors[pi % 3]);

@@ -150,6 +150,19 @@ Vec2 region_point(const World& w, Rng& rng, const std::array<double, 4>& region,
 
 double random_axis_yaw(Rng& rng) { return static_cast<double>(rng.uniform_int(4)) * 0.5 * kPi; }
 
+double random_yaw(Rng& rng, const PlacementConfig& p) {
+  return rng.bernoulli(p.axis_aligned_prob) ? random_axis_yaw(rng) : rng.uniform(-kPi, kPi);
+}
+
+// puts b (its half extents set) at a random place and yaw in the overhang
+// region; true if it lies inside the margin and clear of every other box
+bool place_clear(const World& w, const PlacementConfig& p, Rng& rng, Box& b) {
+  const Vec2 c = region_point(w, rng, p.overhang_region, p.border_margin + 1.0);
+  b.yaw = random_yaw(rng, p);
+  b.center = {c.x(), c.y(), 0.0};
+  return inside_margin(w, b, p.border_margin) && !overlaps_any(w.boxes, b, p.overhang_spacing);
+}
+
 void add_walls_if_inside(World& w, const std::vector<Box>& walls, double margin) {
   for (const Box& b : walls) {
     if (!inside_margin(w, b, margin)) return;
@@ -218,8 +231,7 @@ void place_obstacles(World& w, const PlacementConfig& p, Rng& rng) {
   for (int i = 0; i < p.segments; ++i) {
     for (int tries = 0; tries < p.max_tries; ++tries) {
       const Vec2 a = random_point(w, rng, p.border_margin);
-      const double yaw = rng.bernoulli(p.axis_aligned_prob) ? random_axis_yaw(rng)
-                                                            : rng.uniform(-kPi, kPi);
+      const double yaw = random_yaw(rng, p);
       const double len = draw(rng, p.segment_length);
       const Box wall = make_wall(w, a, a + rotate({len, 0}, yaw), t, draw(rng, p.wall_height));
       if (inside_margin(w, wall, p.border_margin)) {
@@ -231,17 +243,11 @@ void place_obstacles(World& w, const PlacementConfig& p, Rng& rng) {
   // tables: a slab at a crouch-only height on four legs, clear of other boxes
   for (int i = 0; i < p.tables; ++i) {
     for (int tries = 0; tries < p.max_tries; ++tries) {
-      const Vec2 c = region_point(w, rng, p.overhang_region, p.border_margin + 1.0);
       Box slab;
       slab.kind = BoxKind::kTable;
-      slab.yaw = rng.bernoulli(p.axis_aligned_prob) ? random_axis_yaw(rng) : rng.uniform(-kPi, kPi);
       slab.half_extents = {0.5 * draw(rng, p.table_length), 0.5 * draw(rng, p.table_width),
                            0.5 * p.table_thickness};
-      slab.center = {c.x(), c.y(), 0.0};
-      if (!inside_margin(w, slab, p.border_margin) ||
-          overlaps_any(w.boxes, slab, p.overhang_spacing)) {
-        continue;
-      }
+      if (!place_clear(w, p, rng, slab)) continue;
       const auto span = ground_span(w, slab);
       const double bottom = span[1] + draw(rng, p.table_clearance);
       slab.center.z() = bottom + 0.5 * p.table_thickness;
@@ -251,7 +257,7 @@ void place_obstacles(World& w, const PlacementConfig& p, Rng& rng) {
       const std::array<Vec2, 4> leg_corners = {Vec2(lx, ly), Vec2(-lx, ly), Vec2(-lx, -ly),
                                                Vec2(lx, -ly)};
       for (const Vec2& corner : leg_corners) {
-        const Vec2 pos = c + rotate(corner, slab.yaw);
+        const Vec2 pos = Vec2(slab.center.x(), slab.center.y()) + rotate(corner, slab.yaw);
         Box leg;
         leg.kind = BoxKind::kTable;
         leg.yaw = slab.yaw;
@@ -267,16 +273,11 @@ void place_obstacles(World& w, const PlacementConfig& p, Rng& rng) {
   // floating boxes: a low gap under a tall block, clear of other boxes
   for (int i = 0; i < p.floating; ++i) {
     for (int tries = 0; tries < p.max_tries; ++tries) {
-      const Vec2 c = region_point(w, rng, p.overhang_region, p.border_margin + 1.0);
       Box b;
       b.kind = BoxKind::kFloating;
-      b.yaw = rng.bernoulli(p.axis_aligned_prob) ? random_axis_yaw(rng) : rng.uniform(-kPi, kPi);
       b.half_extents = {0.5 * draw(rng, p.floating_size), 0.5 * draw(rng, p.floating_size),
                         0.5 * draw(rng, p.floating_height)};
-      b.center = {c.x(), c.y(), 0.0};
-      if (!inside_margin(w, b, p.border_margin) || overlaps_any(w.boxes, b, p.overhang_spacing)) {
-        continue;
-      }
+      if (!place_clear(w, p, rng, b)) continue;
       const auto span = ground_span(w, b);
       b.center.z() = span[1] + draw(rng, p.floating_clearance) + b.half_extents.z();
       w.boxes.push_back(b);
