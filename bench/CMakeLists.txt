@@ -1,3 +1,5 @@
 # google benchmark binaries, one per layer; they share their workloads with `hipan bench`
 add_executable(hipan_bench_world world_bench.cc)
 target_link_libraries(hipan_bench_world PRIVATE hipan_bench_workloads benchmark::benchmark)
+add_executable(hipan_bench_sense sense_bench.cc)
+target_link_libraries(hipan_bench_sense PRIVATE hipan_bench_workloads benchmark::benchmark)

@@ -5,7 +5,12 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "embree_scene.h"
 #include "hipan/core/error.h"
+#include "hipan/core/parallel.h"
+#include "hipan/core/rng.h"
+#include "hipan/sense/depth_renderer.h"
+#include "hipan/sense/local_maps.h"
 #include "hipan/plan/task_sampler.h"
 #include "hipan/world/maps.h"
 
@@ -95,10 +100,84 @@ json bench_world(int repeats) {
           {"tasks_300_ratio_vs_target", t_tasks / 2.0}};
 }
 
-std::vector<std::string> bench_names() { return {"world"}; }
+std::vector<BasePose> standing_poses(const Planner& planner, int n, uint64_t seed) {
+  const auto& st = planner.traversability().standing;
+  std::vector<int> cells;
+  for (size_t c = 0; c < st.size(); ++c) if (st[c]) cells.push_back(static_cast<int>(c));
+  Rng rng(seed);
+  std::vector<BasePose> poses;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p = planner.cell_center(cells[rng.uniform_int(cells.size())]);
+    BasePose b;
+    b.position = {p.x(), p.y(), planner.world().ground_height(p.x(), p.y()) + rng.uniform(0.15, 0.40)};
+    b.roll = rng.uniform(-0.3, 0.3);
+    b.pitch = rng.uniform(-0.2, 0.2);
+    b.yaw = rng.uniform(-kPi, kPi);
+    poses.push_back(b);
+  }
+  return poses;
+}
+
+json bench_depth(int repeats) {
+  const FamilyConfig family = load_family("complex-2");
+  const World world = generate_world(family, family.benchmark_seed);
+  const Planner planner(world);
+  const CameraConfig camera;
+  const DepthRenderer renderer(world, camera);
+  const auto bases = standing_poses(planner, 32, 7);
+  std::vector<CameraPose> poses;
+  for (const auto& b : bases) poses.push_back(camera_pose(camera, b));
+  std::vector<float> image(renderer.pixels());
+  // one core each: a frame is rendered on the calling thread
+  const double ours = median_seconds([&] { for (const auto& p : poses) renderer.render(p, image.data()); },
+                                     repeats) / poses.size();
+  double ref = 0;
+  {
+    // embree's device limits the whole process's tbb pool to its thread count while
+    // it lives, so it is gone before the batch runs
+    const EmbreeScene embree(renderer.mesh());
+    ref = median_seconds([&] { for (const auto& p : poses) embree.render(camera, p, image.data()); },
+                         std::max(1, repeats / 3)) / poses.size();
+  }
+  // a batch of robots over the pool, against the same batch on one thread
+  std::vector<float> batch;
+  const double batch_all = median_seconds([&] { renderer.render_batch(poses, batch); }, repeats) / poses.size();
+  double batch_one = 0;
+  {
+    const ThreadLimit one(1);
+    batch_one = median_seconds([&] { renderer.render_batch(poses, batch); }, repeats) / poses.size();
+  }
+  // a pair of local-map crops for one robot
+  const WorldMaps& maps = planner.maps();
+  const LocalMapsConfig mc;
+  std::vector<float> m3(mc.map3d_size()), m25(mc.map25d_size());
+  const double crops = median_seconds([&] {
+    for (int k = 0; k < 100; ++k) {
+      for (const auto& b : bases) crop_local_maps(maps, mc, {b.position.x(), b.position.y(), b.yaw}, m3.data(), m25.data());
+    }
+  }, repeats) / (100.0 * bases.size());
+  return {{"benchmark", "depth"},
+          {"family", "complex-2"},
+          {"world_seed", family.benchmark_seed},
+          {"boxes", world.boxes.size()},
+          {"triangles", renderer.mesh().triangle_count()},
+          {"image", {camera.width, camera.height}},
+          {"frames", poses.size()},
+          {"ms_per_frame", 1e3 * ours},
+          {"embree_ms_per_frame", 1e3 * ref},
+          {"speedup_vs_embree", ref / ours},
+          {"target_ms_per_frame", 2.5},
+          {"batch_ms_per_frame", 1e3 * batch_all},
+          {"batch_thread_scaling", batch_one / batch_all},
+          {"crop_pair_us", 1e6 * crops},
+          {"crop_pair_target_us", 20.0}};
+}
+
+std::vector<std::string> bench_names() { return {"world", "depth"}; }
 
 json run_bench(const std::string& name, int repeats) {
   if (name == "world") return bench_world(repeats);
+  if (name == "depth") return bench_depth(repeats);
   std::string known;
   for (const auto& n : bench_names()) known += (known.empty() ? "" : ", ") + n;
   throw UsageError("unknown benchmark '" + name + "' (known: " + known + ")");

@@ -9,6 +9,7 @@
 
 #include "hipan/core/math.h"
 #include "hipan/plan/planner.h"
+#include "hipan/sense/camera.h"
 #include "hipan/world/family.h"
 
 namespace hipan::bench {
@@ -21,6 +22,12 @@ std::pair<Vec2, Vec2> far_corners(const Planner& planner);
 
 /// The `world` benchmark: generation, maps, traversability, gvd, paths, tasks.
 nlohmann::json bench_world(int repeats);
+
+/// Random standing base poses in a world (for sensing benchmarks).
+std::vector<BasePose> standing_poses(const Planner& planner, int n, uint64_t seed);
+
+/// The `depth` benchmark: our renderer against embree's rtcIntersect1, and crops.
+nlohmann::json bench_depth(int repeats);
 
 /// Names of the benchmarks `hipan bench` runs.
 std::vector<std::string> bench_names();

@@ -16,6 +16,8 @@ hipan_test(test_world SOURCES world/world_io_test.cc world/maps_test.cc world/wf
 hipan_test(test_robot SOURCES robot/robot_shape_test.cc LIBS hipan_robot)
 hipan_test(test_plan SOURCES plan/search_test.cc plan/traversability_test.cc plan/planner_test.cc
   plan/path_test.cc LIBS hipan_plan)
+hipan_test(test_sense SOURCES sense/depth_renderer_test.cc sense/local_maps_test.cc
+  sense/augment_test.cc sense/preprocess_test.cc LIBS hipan_sense hipan_bench_workloads)
 hipan_test(test_viz SOURCES viz/world_render_test.cc LIBS hipan_viz)
 hipan_test(test_cli SOURCES apps/cli_test.cc LIBS hipan_core)
 add_dependencies(test_cli hipan)

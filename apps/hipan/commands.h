@@ -19,6 +19,7 @@ struct Globals {
 
 void add_world_commands(CLI::App& app, Action& action);
 void add_plan_commands(CLI::App& app, Action& action);
+void add_sense_commands(CLI::App& app, Action& action);
 void add_bench_commands(CLI::App& app, Action& action);
 
 /// Parses "x,y" (throws UsageError naming the option).

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   cli::Action action;
   cli::add_world_commands(app, action);
   cli::add_plan_commands(app, action);
+  cli::add_sense_commands(app, action);
   cli::add_bench_commands(app, action);
   try {
     app.parse(argc, argv);

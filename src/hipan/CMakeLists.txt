@@ -18,5 +18,10 @@ add_library(hipan_plan STATIC
   plan/planner.cc)
 target_link_libraries(hipan_plan PUBLIC hipan_world hipan_robot)
 
-add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc)
-target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan PkgConfig::CAIRO)
+add_library(hipan_sense STATIC
+  sense/camera.cc sense/scene_mesh.cc sense/depth_renderer.cc sense/local_maps.cc sense/augment.cc
+  sense/preprocess.cc sense/sense_config.cc)
+target_link_libraries(hipan_sense PUBLIC hipan_world hipan_robot)
+
+add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc)
+target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan hipan_sense PkgConfig::CAIRO)

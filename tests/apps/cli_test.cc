@@ -51,7 +51,7 @@ class Cli : public ::testing::Test {
 
 TEST_F(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "world", "world generate", "world tasks", "world render", "world info",
-                          "plan", "bench"}) {
+                          "plan", "sense", "sense depth", "sense maps", "sense preprocess", "bench"}) {
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0) << sub;
   }
 }
@@ -114,6 +114,38 @@ TEST_F(Cli, TasksFromAnotherWorldAreRefused) {
   const Result r = run("world render " + world_ + " --tasks " + tasks + " --out " + (kTmp / "x.png").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("belong"), std::string::npos);
+}
+
+TEST_F(Cli, SenseRefusesBadPosesAndRawSizes) {
+  const fs::path out = kTmp / "never.png";
+  fs::remove(out);
+  Result r = run("sense depth " + world_ + " --base 25,3,0.3,0,0,0 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("outside the map"), std::string::npos);
+  r = run("sense depth " + world_ + " --base 5,3,nan,0,0,0 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("finite"), std::string::npos);
+  r = run("sense maps " + world_ + " --base 5,3,0.3 --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("6 numbers"), std::string::npos);
+  write(kTmp / "raw.u16", std::string(100, '\0'));
+  r = run("sense preprocess " + (kTmp / "raw.u16").string() + " --width 10 --height 10 --out " + out.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("200 bytes"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, SenseWritesDepthAndMaps) {
+  const fs::path png = kTmp / "d.png", raw = kTmp / "d.f32", maps = kTmp / "m.png", m3 = kTmp / "m3.f32";
+  ASSERT_EQ(run("sense depth " + world_ + " --base 10,10,0.3,0,0,0.4 --out " + png.string() +
+                " --raw " + raw.string() + " --augment 3").code, 0);
+  EXPECT_EQ(fs::file_size(raw), 320u * 180u * 4u);
+  ASSERT_EQ(run("sense maps " + world_ + " --base 10,10,0.3,0,0,0.4 --out " + maps.string() +
+                " --raw-3d " + m3.string()).code, 0);
+  EXPECT_EQ(fs::file_size(m3), 14u * 11u * 11u * 4u);
+  // the raw metres, preprocessed as a sensor image would be, give a policy image
+  ASSERT_EQ(run("sense preprocess " + raw.string() + " --width 320 --height 180 --format f32 --out " +
+                (kTmp / "p.png").string()).code, 0);
 }
 
 TEST_F(Cli, PlanAndRenderWriteTheirFiles) {
