@@ -11,6 +11,7 @@
 #include "hipan/sense/depth_renderer.h"
 #include "hipan/sense/sense_config.h"
 #include "hipan/viz/sense_render.h"
+#include "hipan/world/family.h"
 #include "hipan/world/maps.h"
 #include "hipan/world/world_io.h"
 
@@ -25,8 +26,7 @@ struct SenseArgs {
 };
 
 SenseConfig sense_config(const std::string& path) {
-  return SenseConfig::load(path.empty() ? (std::filesystem::path(HIPAN_SOURCE_DIR) / "configs" / "sense.yaml").string()
-                                        : path);
+  return SenseConfig::load(path.empty() ? config_dir() / "sense.yaml" : std::filesystem::path(path));
 }
 
 // the base pose, refused when it is not finite or lies outside the world
