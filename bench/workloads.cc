@@ -11,6 +11,7 @@
 #include "hipan/core/rng.h"
 #include "hipan/sense/depth_renderer.h"
 #include "hipan/sense/local_maps.h"
+#include "hipan/sim/sim_batch.h"
 #include "hipan/plan/task_sampler.h"
 #include "hipan/world/maps.h"
 
@@ -173,11 +174,104 @@ json bench_depth(int repeats) {
           {"crop_pair_target_us", 20.0}};
 }
 
-std::vector<std::string> bench_names() { return {"world", "depth"}; }
+namespace {
+
+// bare mujoco: the same robots standing under the same pd, with nothing else per step
+double raw_physics_steps_per_s(const SimModel& model, const std::vector<Vec3>& spawns, int steps) {
+  const mjModel* base = model.model();
+  const RobotIndex& ix = model.index();
+  const RobotSpec& spec = RobotSpec::go1();
+  std::vector<mjData*> data;
+  for (const Vec3& p : spawns) {
+    mjData* d = mj_makeData(base);
+    for (int k = 0; k < 3; ++k) d->qpos[ix.root_qpos + k] = p[k];
+    for (int j = 0; j < kNumJoints; ++j) d->qpos[ix.qpos[j]] = spec.q0[j];
+    mj_forward(base, d);
+    data.push_back(d);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  for (mjData* d : data) {
+    for (int s = 0; s < steps; ++s) {
+      for (int j = 0; j < kNumJoints; ++j) {
+        d->ctrl[ix.actuator[j]] = std::clamp(spec.kp * (spec.q0[j] - d->qpos[ix.qpos[j]]) - spec.kd * d->qvel[ix.dof[j]],
+                                             -spec.torque_limit[j], spec.torque_limit[j]);
+      }
+      mj_step(base, d);
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (mjData* d : data) mj_deleteData(d);
+  return static_cast<double>(steps) * spawns.size() / wall;
+}
+
+// our batch: policy steps of zero actions (standing), physics steps per second
+double env_physics_steps_per_s(const SimModel& model, const std::vector<Vec3>& spawns, int policy_steps) {
+  SimConfig config;
+  SimBatch sim(model, static_cast<int>(spawns.size()), 1, config);
+  std::vector<int> ids;
+  for (size_t i = 0; i < spawns.size(); ++i) {
+    sim.set_spawn(static_cast<int>(i), spawns[i], 0.0);
+    ids.push_back(static_cast<int>(i));
+  }
+  sim.reset(ids);
+  const std::vector<float> zeros(spawns.size() * kNumJoints, 0.0f);
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < policy_steps; ++s) sim.step(zeros);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return static_cast<double>(policy_steps) * config.decimation * spawns.size() / wall;
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+json bench_physics(int repeats) {
+  const FamilyConfig family = load_family("complex-2");
+  const World world = generate_world(family, family.benchmark_seed);
+  const Planner planner(world);
+  const auto model = SimModel::build(&world);
+  const auto flat = SimModel::build(nullptr);
+  std::vector<Vec3> spawns, flat_spawns;
+  for (const BasePose& b : standing_poses(planner, 8, 3)) {
+    spawns.push_back({b.position.x(), b.position.y(), world.ground_height(b.position.x(), b.position.y()) + 0.32});
+    flat_spawns.push_back({b.position.x(), b.position.y(), 0.32});
+  }
+  const int policy_steps = 100;  // 2 s
+  std::vector<double> raw, env, env1, env_flat;
+  for (int r = 0; r < std::max(1, repeats / 3); ++r) {
+    raw.push_back(raw_physics_steps_per_s(*model, spawns, policy_steps * 4));
+    {
+      const ThreadLimit one(1);
+      env1.push_back(env_physics_steps_per_s(*model, spawns, policy_steps));
+      env_flat.push_back(env_physics_steps_per_s(*flat, flat_spawns, policy_steps));
+    }
+    env.push_back(env_physics_steps_per_s(*model, spawns, policy_steps));
+  }
+  const double raw_m = median_of(raw), env1_m = median_of(env1), env_m = median_of(env);
+  return {{"benchmark", "physics"},
+          {"family", "complex-2"},
+          {"world_seed", family.benchmark_seed},
+          {"robots", spawns.size()},
+          {"raw_physics_steps_per_s", raw_m},
+          {"env_physics_steps_per_s", env1_m},
+          {"ratio_vs_raw", env1_m / raw_m},
+          {"ratio_target", 0.9},
+          {"env_physics_steps_per_s_all_threads", env_m},
+          {"thread_scaling", env_m / env1_m},
+          {"thread_scaling_target", 1.8},
+          {"flat_env_physics_steps_per_s", median_of(env_flat)},
+          {"flat_target_steps_per_s", 35000.0}};
+}
+
+std::vector<std::string> bench_names() { return {"world", "depth", "physics"}; }
 
 json run_bench(const std::string& name, int repeats) {
   if (name == "world") return bench_world(repeats);
   if (name == "depth") return bench_depth(repeats);
+  if (name == "physics") return bench_physics(repeats);
   std::string known;
   for (const auto& n : bench_names()) known += (known.empty() ? "" : ", ") + n;
   throw UsageError("unknown benchmark '" + name + "' (known: " + known + ")");

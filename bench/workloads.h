@@ -29,6 +29,9 @@ std::vector<BasePose> standing_poses(const Planner& planner, int n, uint64_t see
 /// The `depth` benchmark: our renderer against embree's rtcIntersect1, and crops.
 nlohmann::json bench_depth(int repeats);
 
+/// The `physics` benchmark: our batched env against bare mj_step, and thread scaling.
+nlohmann::json bench_physics(int repeats);
+
 /// Names of the benchmarks `hipan bench` runs.
 std::vector<std::string> bench_names();
 nlohmann::json run_bench(const std::string& name, int repeats);

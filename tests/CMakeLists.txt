@@ -18,6 +18,7 @@ hipan_test(test_plan SOURCES plan/search_test.cc plan/traversability_test.cc pla
   plan/path_test.cc LIBS hipan_plan)
 hipan_test(test_sense SOURCES sense/depth_renderer_test.cc sense/local_maps_test.cc
   sense/augment_test.cc sense/preprocess_test.cc LIBS hipan_sense hipan_bench_workloads)
+hipan_test(test_sim SOURCES sim/sim_test.cc LIBS hipan_sim)
 hipan_test(test_viz SOURCES viz/world_render_test.cc LIBS hipan_viz)
 hipan_test(test_cli SOURCES apps/cli_test.cc LIBS hipan_core)
 add_dependencies(test_cli hipan)

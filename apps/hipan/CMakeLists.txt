@@ -3,7 +3,7 @@ find_package(embree 3 REQUIRED)
 add_library(hipan_bench_workloads STATIC ${CMAKE_SOURCE_DIR}/bench/workloads.cc
   ${CMAKE_SOURCE_DIR}/bench/embree_scene.cc)
 target_include_directories(hipan_bench_workloads PUBLIC ${CMAKE_SOURCE_DIR}/bench)
-target_link_libraries(hipan_bench_workloads PUBLIC hipan_plan hipan_world hipan_sense embree)
+target_link_libraries(hipan_bench_workloads PUBLIC hipan_plan hipan_world hipan_sense hipan_sim embree)
 
-add_executable(hipan main.cc world_cmd.cc plan_cmd.cc sense_cmd.cc bench_cmd.cc)
-target_link_libraries(hipan PRIVATE hipan_viz hipan_plan hipan_world hipan_bench_workloads CLI11::CLI11)
+add_executable(hipan main.cc world_cmd.cc plan_cmd.cc sense_cmd.cc sim_cmd.cc bench_cmd.cc)
+target_link_libraries(hipan PRIVATE hipan_viz hipan_sim hipan_plan hipan_world hipan_bench_workloads CLI11::CLI11)

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   cli::add_world_commands(app, action);
   cli::add_plan_commands(app, action);
   cli::add_sense_commands(app, action);
+  cli::add_sim_commands(app, action);
   cli::add_bench_commands(app, action);
   try {
     app.parse(argc, argv);

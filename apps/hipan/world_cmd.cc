@@ -170,6 +170,8 @@ void add_world_commands(CLI::App& app, Action& action) {
   render->add_option("--out", ra->out, "output png")->required();
   render->callback([&action, ra] { action = [ra] { run_render(*ra); }; });
 
+  add_export_mjcf_command(*world, action);
+
   auto* info = world->add_subcommand("info", "summarise a world: boxes and traversability");
   auto path = std::make_shared<std::string>();
   info->add_option("world", *path, "world file")->required();

@@ -10,7 +10,7 @@ add_library(hipan_world STATIC
   world/family.cc world/tasks.cc)
 target_link_libraries(hipan_world PUBLIC hipan_core)
 
-add_library(hipan_robot STATIC robot/robot_shape.cc)
+add_library(hipan_robot STATIC robot/robot_shape.cc robot/robot_spec.cc robot/obs_layout.cc)
 target_link_libraries(hipan_robot PUBLIC hipan_core)
 
 add_library(hipan_plan STATIC
@@ -22,6 +22,14 @@ add_library(hipan_sense STATIC
   sense/camera.cc sense/scene_mesh.cc sense/depth_renderer.cc sense/local_maps.cc sense/augment.cc
   sense/preprocess.cc sense/sense_config.cc)
 target_link_libraries(hipan_sense PUBLIC hipan_world hipan_robot)
+
+# debian's mujoco cmake package names an include path (libqhull_r) that its -dev package
+# does not bring, so the library is found directly
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+add_library(hipan_sim STATIC sim/scene.cc sim/sim_batch.cc)
+target_include_directories(hipan_sim PUBLIC ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(hipan_sim PUBLIC hipan_world hipan_robot ${MUJOCO_LIBRARY})
 
 add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc)
 target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan hipan_sense PkgConfig::CAIRO)

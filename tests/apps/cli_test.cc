@@ -51,7 +51,8 @@ class Cli : public ::testing::Test {
 
 TEST_F(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "world", "world generate", "world tasks", "world render", "world info",
-                          "plan", "sense", "sense depth", "sense maps", "sense preprocess", "bench"}) {
+                          "plan", "sense", "sense depth", "sense maps", "sense preprocess", "sim",
+                          "sim stand", "world export-mjcf", "bench"}) {
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0) << sub;
   }
 }
@@ -146,6 +147,23 @@ TEST_F(Cli, SenseWritesDepthAndMaps) {
   // the raw metres, preprocessed as a sensor image would be, give a policy image
   ASSERT_EQ(run("sense preprocess " + raw.string() + " --width 320 --height 180 --format f32 --out " +
                 (kTmp / "p.png").string()).code, 0);
+}
+
+TEST_F(Cli, SimStandsAndExportsAScene) {
+  const fs::path traj = kTmp / "traj.csv";
+  Result r = run("sim stand --seconds 2 --json --trajectory " + traj.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(kTmp / "stdout.txt");
+  std::string out((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(out.find("\"base_height_mean\""), std::string::npos);
+  EXPECT_NE(out.find("\"falls\":0"), std::string::npos);
+  EXPECT_GT(fs::file_size(traj), 1000u);
+  r = run("sim stand --dr moon --seconds 1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown domain-randomisation preset 'moon'"), std::string::npos);
+  const fs::path scene = kTmp / "scene.xml";
+  ASSERT_EQ(run("world export-mjcf " + world_ + " --out " + scene.string()).code, 0);
+  EXPECT_TRUE(fs::exists(kTmp / "scene.terrain.bin"));
 }
 
 TEST_F(Cli, PlanAndRenderWriteTheirFiles) {

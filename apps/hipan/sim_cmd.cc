@@ -1,0 +1,160 @@
+// hipan sim stand | hipan world export-mjcf
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+#include "hipan/plan/planner.h"
+#include "hipan/sim/sim_batch.h"
+#include "hipan/world/family.h"
+#include "hipan/world/world_io.h"
+
+namespace hipan::cli {
+
+namespace {
+
+// a standing place near the world's centre (the planner's standing cells)
+Vec2 central_standing_place(const World& w) {
+  const Planner planner(w);
+  const auto& st = planner.traversability().standing;
+  const Vec2 mid = 0.5 * w.size;
+  double best = 1e18;
+  Vec2 at = mid;
+  for (size_t c = 0; c < st.size(); ++c) {
+    if (!st[c]) continue;
+    const Vec2 p = planner.cell_center(static_cast<int>(c));
+    if ((p - mid).norm() < best) best = (p - mid).norm(), at = p;
+  }
+  if (best > 1e17) throw Error("the world has no free standing place for the robot");
+  return at;
+}
+
+struct StandArgs {
+  SolverConfig solver;
+  std::string world{"flat"}, dr{"none"}, trajectory;
+  double seconds{10};
+  int robots{1};
+  int64_t seed{0};
+  bool json{false};
+};
+
+void run_stand(const StandArgs& a) {
+  if (!a.trajectory.empty()) require_writable_output(a.trajectory);
+  const DomainRandomization dr = DomainRandomization::load(config_dir() / "sim" / "domain_randomization.yaml", a.dr);
+  World world;
+  Vec2 spawn(0, 0);
+  const bool flat = a.world == "flat";
+  if (!flat) {
+    world = load_world(a.world);
+    spawn = central_standing_place(world);
+  }
+  const auto model = SimModel::build(flat ? nullptr : &world, a.solver);
+  SimConfig config;
+  config.solver = a.solver;
+  SimBatch sim(*model, a.robots, static_cast<uint64_t>(a.seed), config, dr);
+  const double ground = flat ? 0.0 : world.ground_height(spawn.x(), spawn.y());
+  std::vector<int> all;
+  for (int i = 0; i < a.robots; ++i) {
+    sim.set_spawn(i, {spawn.x(), spawn.y(), ground + 0.32}, 0.0);
+    all.push_back(i);
+  }
+  sim.reset(all);
+  const double policy_dt = config.decimation * config.solver.timestep;
+  const int steps = static_cast<int>(std::lround(a.seconds / policy_dt));
+  const std::vector<float> zeros(static_cast<size_t>(a.robots) * kNumJoints, 0.0f);
+  double sum = 0, sum2 = 0, contacts = 0;
+  int64_t samples = 0, falls = 0;
+  std::vector<uint8_t> fallen(a.robots, 0);
+  std::string csv = "step,time_s,robot,x,y,z,roll,pitch,yaw";
+  for (int j = 0; j < kNumJoints; ++j) csv += "," + RobotSpec::go1().joint_names[j];
+  csv += "\n";
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps; ++s) {
+    sim.step(zeros);
+    for (int i = 0; i < a.robots; ++i) {
+      if (sim.fell(i) && !fallen[i]) fallen[i] = 1, ++falls;
+      // statistics after one second of settling
+      if ((s + 1) * policy_dt > 1.0) {
+        const double h = sim.base_height(i);
+        sum += h, sum2 += h * h, ++samples;
+        for (double f : sim.foot_forces(i)) contacts += f > 1.0;
+      }
+      if (!a.trajectory.empty()) {
+        const Vec3 p = sim.base_position(i), e = sim.euler(i);
+        csv += fmt::format("{},{:.3f},{},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f}", s, (s + 1) * policy_dt, i, p.x(),
+                           p.y(), p.z(), e.x(), e.y(), e.z());
+        const mjData* d = sim.data(i);
+        for (int j = 0; j < kNumJoints; ++j) csv += fmt::format(",{:.5f}", d->qpos[model->index().qpos[j]]);
+        csv += "\n";
+      }
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double mean = samples ? sum / samples : 0, var = samples ? sum2 / samples - mean * mean : 0;
+  const double physics_steps = static_cast<double>(steps) * config.decimation * a.robots;
+  if (!a.trajectory.empty()) write_file_atomic(a.trajectory, csv);
+  const nlohmann::json out = {{"world", a.world},
+                              {"robots", a.robots},
+                              {"seconds", a.seconds},
+                              {"dr", a.dr},
+                              {"base_height_mean", mean},
+                              {"base_height_std", std::sqrt(std::max(0.0, var))},
+                              {"feet_in_contact_mean", samples ? contacts / samples : 0},
+                              {"falls", falls},
+                              {"instabilities", sim.instabilities()},
+                              {"physics_steps_per_s", physics_steps / wall}};
+  if (a.json) {
+    std::cout << out.dump() << "\n";
+  } else {
+    std::cout << fmt::format(
+        "stand {} s on {}: base height {:.4f} +- {:.4f} m, {:.2f} feet in contact, {} falls, {} instabilities, "
+        "{:.0f} physics steps/s\n",
+        a.seconds, a.world, mean, std::sqrt(std::max(0.0, var)), samples ? contacts / samples : 0, falls,
+        sim.instabilities(), physics_steps / wall);
+  }
+}
+
+}  // namespace
+
+void add_sim_commands(CLI::App& app, Action& action) {
+  CLI::App* sim = app.add_subcommand("sim", "the go1 in mujoco");
+  sim->require_subcommand(1);
+  auto* stand = sim->add_subcommand("stand", "hold q0 with the pd controller and report the base height");
+  auto a = std::make_shared<StandArgs>();
+  stand->add_option("--world", a->world, "world file, or 'flat' (default)");
+  stand->add_option("--seconds", a->seconds, "simulated seconds (default 10)")->check(CLI::PositiveNumber);
+  stand->add_option("--robots", a->robots, "robots in the batch (default 1)")->check(CLI::Range(1, 4096));
+  stand->add_option("--dr", a->dr, "domain randomisation preset: none, train, test (default none)");
+  stand->add_option("--seed", a->seed, "seed")->check(CLI::NonNegativeNumber);
+  stand->add_option("--trajectory", a->trajectory, "write base pose and joints per policy step (csv)");
+  stand->add_flag("--json", a->json, "print one json object");
+  stand->add_option("--cone", a->solver.cone, "friction cone: elliptic (default) or pyramidal")
+      ->check(CLI::IsMember({"pyramidal", "elliptic"}));
+  stand->add_option("--impratio", a->solver.impratio, "mujoco impratio (default 100)")->check(CLI::PositiveNumber);
+  stand->add_option("--iterations", a->solver.iterations, "solver iterations (default 20)")->check(CLI::PositiveNumber);
+  stand->callback([&action, a] { action = [a] { run_stand(*a); }; });
+}
+
+void add_export_mjcf_command(CLI::App& world_app, Action& action) {
+  auto* exp = world_app.add_subcommand("export-mjcf", "write the world and the go1 as a mujoco scene");
+  auto world = std::make_shared<std::string>(), out = std::make_shared<std::string>();
+  exp->add_option("world", *world, "world file")->required();
+  exp->add_option("--out", *out, "scene xml (a terrain .bin is written beside it)")->required();
+  exp->callback([&action, world, out] {
+    action = [world, out] {
+      require_writable_output(*out);
+      const World w = load_world(*world);
+      const auto model = SimModel::build(&w);
+      model->export_xml(*out);
+      std::cout << fmt::format("{}: {} geoms, {} bodies; opens with mujoco's mj_loadXML\n", *out,
+                               model->model()->ngeom, model->model()->nbody);
+    };
+  });
+}
+
+}  // namespace hipan::cli

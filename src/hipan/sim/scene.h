@@ -1,0 +1,75 @@
+// a world in mujoco: one compiled mjModel per world, holding the ground (an
+// hfield, or a plane when the ground is flat), the boxes with their yaw, and
+// our go1 (assets/go1/go1.xml).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hipan/core/config.h"
+#include "hipan/robot/robot_spec.h"
+#include "hipan/world/world.h"
+
+namespace hipan {
+
+struct SolverConfig {
+  double timestep{0.005};       // s (legged_gym: dt = 0.005, decimation 4)
+  std::string cone{"elliptic"};  // pyramidal | elliptic (docs/PERFORMANCE.md: the measured choice)
+  int iterations{20};
+  double impratio{100.0};
+  static SolverConfig from_config(const ConfigReader& c);
+};
+
+/// The scene as mjcf text plus the terrain file it names (empty when flat).
+struct SceneXml {
+  std::string xml;
+  std::string terrain_file;   // file name referenced by the xml
+  std::string terrain_bytes;  // mujoco's custom hfield format: int32 nrow, ncol, float32 data
+};
+
+/// The path of assets/go1/go1.xml ($HIPAN_ASSET_DIR overrides the assets folder).
+std::filesystem::path go1_asset_path();
+
+/// Builds the scene text; world = nullptr gives flat ground.
+SceneXml build_scene_xml(const World* world, const SolverConfig& solver,
+                         const std::filesystem::path& robot_xml = go1_asset_path());
+
+/// Indices into mjModel / mjData for the robot.
+struct RobotIndex {
+  int trunk_body{-1};
+  int root_qpos{-1}, root_dof{-1};
+  std::array<int, kNumJoints> qpos{}, dof{}, actuator{};
+  std::array<int, kNumFeet> foot_geom{};
+  std::vector<int> robot_geoms;      // every geom of the robot
+  std::vector<uint8_t> is_robot_geom;  // (ngeom)
+  std::vector<uint8_t> is_foot_geom;   // (ngeom)
+  std::vector<int> trunk_geoms;
+};
+
+/// One compiled model (the data of the model/data split), shared by all robots.
+class SimModel {
+ public:
+  static std::unique_ptr<SimModel> build(const World* world, const SolverConfig& solver = {});
+  ~SimModel();
+  SimModel(const SimModel&) = delete;
+  SimModel& operator=(const SimModel&) = delete;
+
+  const mjModel* model() const { return model_; }
+  const RobotIndex& index() const { return index_; }
+  const SceneXml& scene() const { return scene_; }
+  /// Writes the scene as out (xml) plus its terrain file beside it; mj_loadXML opens it.
+  void export_xml(const std::filesystem::path& out) const;
+
+ private:
+  SimModel() = default;
+  mjModel* model_{nullptr};
+  RobotIndex index_;
+  SceneXml scene_;
+};
+
+}  // namespace hipan

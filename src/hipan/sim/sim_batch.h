@@ -1,0 +1,129 @@
+// n go1s in one world: one shared compiled model, one mjData per robot (the
+// robots never meet: each lives in its own copy of the world). pd control at
+// the physics rate, domain randomisation per episode, proprioception and the
+// privileged state, falls and numerical trouble handled per robot.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hipan/core/config.h"
+#include "hipan/core/rng.h"
+#include "hipan/sim/scene.h"
+
+namespace hipan {
+
+/// One domain-randomisation preset (SPEC §6): each parameter ~ U(lo, hi).
+struct DomainRandomization {
+  std::string name{"none"};
+  std::array<double, 2> payload{0, 0};       // kg, on the trunk
+  std::array<double, 2> com_offset{0, 0};    // m, each axis
+  std::array<double, 2> friction{0.8, 0.8};  // foot and leg friction
+  std::array<double, 2> restitution{0, 0};   // mapped to the contact damping ratio
+  std::array<double, 2> torque_scale{1, 1};  // per motor
+  double push_interval{10.0};                // s between pushes (paper §IV-D); <= 0 disables
+  double push_velocity{0.5};                 // m/s: the impulse's planar velocity change, each axis ~ U(-v, v)
+
+  /// Loads preset `name` from a yaml of presets (configs/sim/domain_randomization.yaml).
+  static DomainRandomization load(const std::filesystem::path& file, const std::string& name);
+};
+
+/// What a robot's episode drew.
+struct DrawnParameters {
+  double payload{0};
+  Vec3 com_offset{Vec3::Zero()};
+  double friction{0.8};
+  double restitution{0};
+  std::array<double, kNumJoints> torque_scale{};
+};
+
+struct FallLimits {
+  double min_height{0.05};   // m: trunk below this above the ground is a fall
+  double roll_margin{0.8};   // rad beyond the commanded roll
+  double max_pitch{1.0};     // rad
+  bool trunk_contact{true};  // the trunk touching the world is a fall
+};
+
+struct SimConfig {
+  SolverConfig solver;
+  int decimation{4};  // physics steps per policy step: 50 hz policy at dt = 0.005
+  FallLimits falls;
+  double max_joint_velocity{100.0};  // rad/s: beyond this the state is unstable
+};
+
+/// A robot state to set directly (curricula, tests).
+struct RobotState {
+  Vec3 position{0, 0, 0.32};
+  double roll{0}, pitch{0}, yaw{0};
+  std::array<double, kNumJoints> q{};
+  Vec3 linear_velocity{Vec3::Zero()};  // world frame
+};
+
+class SimBatch {
+ public:
+  SimBatch(const SimModel& model, int num_robots, uint64_t seed, const SimConfig& config = {},
+           const DomainRandomization& dr = {});
+  ~SimBatch();
+
+  int size() const { return static_cast<int>(data_.size()); }
+  const SimModel& model() const { return model_; }
+
+  /// Resets robots: draws new parameters and puts them at their spawn (standing at q0).
+  void reset(const std::vector<int>& ids);
+  void set_spawn(int id, const Vec3& position, double yaw);
+  void set_state(int id, const RobotState& state);
+  /// The commanded posture, so a commanded low body is not a fall.
+  void set_posture_command(int id, double height, double roll);
+
+  /// One policy step: actions (num_robots x 12) are the joint offsets a (targets q0 + scale a).
+  /// NaN actions are refused. Robots that fall or go unstable are flagged (and unstable ones reset).
+  void step(const std::vector<float>& actions);
+
+  // --- per-robot state after a step ---
+  /// o_p (57): q, qdot, feet in the body frame (4x3), contacts (4), roll, pitch,
+  /// body angular velocity, previous action (SPEC §4).
+  void proprioception(int id, float* out) const;
+  /// x_m (5): body linear velocity in the body frame, height above the ground, world roll.
+  void motion_state(int id, float* out) const;
+  double base_height(int id) const;
+  Vec3 base_position(int id) const;
+  Vec3 euler(int id) const;  // roll, pitch, yaw
+  std::array<double, kNumFeet> foot_forces(int id) const;
+  std::array<double, kNumJoints> torques(int id) const;
+  bool collided(int id) const { return robots_[id].collision; }
+  bool joint_limit(int id) const { return robots_[id].joint_limit; }
+  bool fell(int id) const { return robots_[id].fell; }
+  const DrawnParameters& parameters(int id) const { return robots_[id].params; }
+  /// Count of robots reset for numerical instability since construction.
+  int64_t instabilities() const { return instabilities_; }
+  const mjData* data(int id) const { return data_[id]; }
+  const mjModel* robot_model(int id) const { return models_[id]; }
+
+ private:
+  struct Robot {
+    Rng rng;
+    DrawnParameters params;
+    std::array<double, kNumJoints> target{}, last_action{}, torque{};
+    Vec3 spawn{0, 0, 0.32};
+    double spawn_yaw{0};
+    double command_roll{0}, command_height{0.3};
+    double time_since_push{0};
+    bool collision{false}, joint_limit{false}, fell{false};
+  };
+  void reset_one(int id);
+  void physics_step(int id);
+  void update_flags(int id);
+  bool unstable(int id) const;
+
+  const SimModel& model_;
+  SimConfig config_;
+  DomainRandomization dr_;
+  std::vector<mjModel*> models_;  // a copy per robot for its randomised parameters
+  std::vector<mjData*> data_;
+  std::vector<Robot> robots_;
+  int64_t instabilities_{0};
+};
+
+}  // namespace hipan

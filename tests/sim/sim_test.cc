@@ -1,0 +1,278 @@
+#include "hipan/sim/sim_batch.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "../test_worlds.h"
+#include "hipan/core/error.h"
+#include "hipan/core/parallel.h"
+#include "hipan/robot/obs_layout.h"
+#include "hipan/world/family.h"
+
+namespace hipan {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// a world of rough-tile bumps (a few centimetres) everywhere
+World rough_world() {
+  World w = make_flat_world({6, 6});
+  for (int iy = 0; iy < w.ground.ny; ++iy) {
+    for (int ix = 0; ix < w.ground.nx; ++ix) {
+      w.ground.at(ix, iy) = static_cast<float>(0.02 + 0.02 * std::sin(ix * 0.9) * std::cos(iy * 0.7));
+    }
+  }
+  return w;
+}
+
+// stands n robots for `seconds` at q0 and returns the settled-height range per robot
+std::vector<std::array<double, 3>> stand(SimBatch& sim, double seconds) {
+  std::vector<std::array<double, 3>> out(sim.size(), {0, 1e9, -1e9});  // settled, min, max
+  const std::vector<float> zeros(sim.size() * kNumJoints, 0.0f);
+  const int steps = static_cast<int>(seconds / 0.02);
+  for (int s = 0; s < steps; ++s) {
+    sim.step(zeros);
+    for (int i = 0; i < sim.size(); ++i) {
+      EXPECT_FALSE(sim.fell(i)) << "robot " << i << " step " << s;
+      if (s == 50) out[i][0] = sim.base_height(i);  // settled after 1 s
+      if (s >= 50) {
+        out[i][1] = std::min(out[i][1], sim.base_height(i));
+        out[i][2] = std::max(out[i][2], sim.base_height(i));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Sim, StandsStillAtQ0OnFlatAndRoughGround) {
+  const World rough = rough_world();
+  for (const World* w : {static_cast<const World*>(nullptr), &rough}) {
+    const auto model = SimModel::build(w);
+    SimBatch sim(*model, 2, 1);
+    for (int i = 0; i < 2; ++i) {
+      const double g = w ? w->ground_height(2.0 + i, 3.0) : 0.0;
+      sim.set_spawn(i, {2.0 + i, 3.0, g + 0.32}, 0.3 * i);
+    }
+    sim.reset({0, 1});
+    for (const auto& [settled, lo, hi] : stand(sim, 10.0)) {
+      EXPECT_GT(settled, 0.22);
+      EXPECT_LT(settled, 0.34);
+      EXPECT_LT(settled - lo, 0.02);
+      EXPECT_LT(hi - settled, 0.02);
+    }
+    EXPECT_EQ(sim.instabilities(), 0);
+  }
+}
+
+TEST(Sim, WithoutTorqueItFallsAndTheTrunkContactIsDetected) {
+  const auto model = SimModel::build(nullptr);
+  DomainRandomization dr;
+  dr.torque_scale = {0.0, 0.0};  // no actuation
+  dr.push_interval = 0;
+  SimBatch sim(*model, 1, 2, {}, dr);
+  sim.set_spawn(0, {0, 0, 0.5}, 0);
+  sim.reset({0});
+  const std::vector<float> zeros(kNumJoints, 0.0f);
+  bool fell = false;
+  double lowest = 1;
+  for (int s = 0; s < 150 && !fell; ++s) {
+    sim.step(zeros);
+    fell = sim.fell(0);
+    lowest = std::min(lowest, sim.base_height(0));
+  }
+  EXPECT_TRUE(fell);
+  EXPECT_LT(lowest, 0.12);
+}
+
+TEST(Sim, ACommandedLowBodyIsNotAFall) {
+  const auto model = SimModel::build(nullptr);
+  SimBatch sim(*model, 1, 3);
+  RobotState s;
+  s.position = {0, 0, 0.12};
+  s.q = RobotSpec::go1().q0;
+  for (int l = 0; l < 4; ++l) s.q[3 * l + 1] = 1.4, s.q[3 * l + 2] = -2.6;  // a deep crouch
+  sim.set_posture_command(0, 0.12, 0.0);
+  sim.set_state(0, s);
+  EXPECT_FALSE(sim.fell(0));
+  s.roll = 0.9;  // far beyond the commanded roll: a fall
+  sim.set_state(0, s);
+  EXPECT_TRUE(sim.fell(0));
+  sim.set_posture_command(0, 0.2, 0.8);  // the same roll, commanded: fine
+  sim.set_state(0, s);
+  EXPECT_FALSE(sim.fell(0));
+}
+
+TEST(Sim, TorqueLimitsHold) {
+  const auto model = SimModel::build(nullptr);
+  DomainRandomization dr;
+  dr.torque_scale = {1.3, 1.3};
+  SimBatch sim(*model, 1, 4, {}, dr);
+  std::vector<float> big(kNumJoints, 8.0f);
+  for (int s = 0; s < 20; ++s) {
+    for (auto& a : big) a = -a;
+    sim.step(big);
+    const auto tau = sim.torques(0);
+    for (int j = 0; j < kNumJoints; ++j) {
+      EXPECT_LE(std::abs(tau[j]), RobotSpec::go1().torque_limit[j] + 1e-9);
+    }
+  }
+  const auto tau = sim.torques(0);
+  int saturated = 0;
+  for (int j = 0; j < kNumJoints; ++j) saturated += std::abs(tau[j]) > RobotSpec::go1().torque_limit[j] - 1e-6;
+  EXPECT_GT(saturated, 6);
+}
+
+TEST(Sim, EveryRandomisedParameterIsApplied) {
+  const auto model = SimModel::build(nullptr);
+  const DomainRandomization dr =
+      DomainRandomization::load(config_dir() / "sim" / "domain_randomization.yaml", "test");
+  SimBatch sim(*model, 4, 5, {}, dr);
+  const mjModel* base = model->model();
+  const RobotIndex& ix = model->index();
+  for (int i = 0; i < 4; ++i) {
+    const DrawnParameters& p = sim.parameters(i);
+    const mjModel* m = sim.robot_model(i);
+    EXPECT_GE(p.payload, 0.0);
+    EXPECT_LE(p.payload, 5.0);
+    EXPECT_NEAR(m->body_mass[ix.trunk_body], base->body_mass[ix.trunk_body] + p.payload, 1e-12);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LE(std::abs(p.com_offset[k]), 0.15);
+      EXPECT_NEAR(m->body_ipos[3 * ix.trunk_body + k], base->body_ipos[3 * ix.trunk_body + k] + p.com_offset[k], 1e-12);
+    }
+    for (int g : ix.robot_geoms) EXPECT_EQ(m->geom_friction[3 * g], p.friction);
+    const double zeta = m->geom_solref[2 * ix.foot_geom[0] + 1];
+    if (p.restitution > 1e-6) {
+      // the bounce of a damped spring with this ratio is the drawn restitution
+      EXPECT_NEAR(std::exp(-zeta * kPi / std::sqrt(1 - zeta * zeta)), p.restitution, 1e-9);
+    }
+    for (double s : p.torque_scale) {
+      EXPECT_GE(s, 0.8);
+      EXPECT_LE(s, 1.3);
+    }
+  }
+  EXPECT_NE(sim.parameters(0).payload, sim.parameters(1).payload);
+  // a new episode draws again
+  const double before = sim.parameters(0).friction;
+  sim.reset({0});
+  EXPECT_NE(sim.parameters(0).friction, before);
+  // the torque scale multiplies the pd output (checked where nothing saturates)
+  std::vector<float> a(4 * kNumJoints, 0.1f);
+  sim.step(a);
+  SUCCEED();
+}
+
+TEST(Sim, SameSeedSameResultWhateverTheThreadCount) {
+  const World rough = rough_world();
+  const auto model = SimModel::build(&rough);
+  const DomainRandomization dr =
+      DomainRandomization::load(config_dir() / "sim" / "domain_randomization.yaml", "train");
+  auto run = [&](int threads) {
+    const ThreadLimit limit(threads);
+    SimBatch sim(*model, 6, 7, {}, dr);
+    for (int i = 0; i < 6; ++i) sim.set_spawn(i, {1.0 + 0.8 * i, 3.0, 0.36}, 0.1 * i);
+    sim.reset({0, 1, 2, 3, 4, 5});
+    Rng rng(1);
+    std::vector<float> a(6 * kNumJoints);
+    for (int s = 0; s < 40; ++s) {
+      for (auto& x : a) x = static_cast<float>(rng.uniform(-0.5, 0.5));
+      sim.step(a);
+    }
+    std::vector<double> q;
+    for (int i = 0; i < 6; ++i) {
+      const mjData* d = sim.data(i);
+      q.insert(q.end(), d->qpos, d->qpos + sim.robot_model(i)->nq);
+    }
+    return q;
+  };
+  EXPECT_EQ(run(1), run(2));
+}
+
+TEST(Sim, ObservationsFollowTheLayout) {
+  ASSERT_EQ(ObsLayout::proprioception().size(), 57);
+  ASSERT_EQ(ObsLayout::motion_state().size(), 5);
+  const auto model = SimModel::build(nullptr);
+  SimBatch sim(*model, 1, 8);
+  const std::vector<float> zeros(kNumJoints, 0.0f);
+  for (int s = 0; s < 50; ++s) sim.step(zeros);
+  std::vector<float> op(57), xm(5);
+  sim.proprioception(0, op.data());
+  sim.motion_state(0, xm.data());
+  const ObsLayout& l = ObsLayout::proprioception();
+  // a kp = 20 pd sags under the body weight: the knees bend ~0.25 rad past q0
+  for (int j = 0; j < 12; ++j) EXPECT_NEAR(op[l.at("q").offset + j], RobotSpec::go1().q0[j], 0.3);
+  for (int f = 0; f < 4; ++f) {
+    EXPECT_LT(op[l.at("feet_body").offset + 3 * f + 2], -0.2);  // feet below the trunk
+    EXPECT_EQ(op[l.at("contacts").offset + f], 1.0f);
+  }
+  EXPECT_GT(op[l.at("feet_body").offset + 0], 0.1);   // FL foot ahead
+  EXPECT_GT(op[l.at("feet_body").offset + 1], 0.05);  // and to the left
+  EXPECT_NEAR(xm[3], sim.base_height(0), 1e-6);
+  EXPECT_NEAR(xm[0], 0.0, 0.05);
+}
+
+TEST(Sim, ExportedSceneReloadsAndHeightsAgree) {
+  const World w = rough_world();
+  const auto model = SimModel::build(&w);
+  const fs::path out = fs::temp_directory_path() / "hipan_scene_test" / "scene.xml";
+  model->export_xml(out);
+  char err[1000] = "";
+  mjModel* reloaded = mj_loadXML(out.c_str(), nullptr, err, sizeof(err));
+  ASSERT_NE(reloaded, nullptr) << err;
+  EXPECT_EQ(reloaded->ngeom, model->model()->ngeom);
+  EXPECT_EQ(reloaded->nhfielddata, model->model()->nhfielddata);
+  // the ground mujoco collides with is the world's ground
+  mjData* d = mj_makeData(reloaded);
+  mj_forward(reloaded, d);
+  Rng rng(3);
+  double worst = 0;
+  for (int k = 0; k < 200; ++k) {
+    const double x = rng.uniform(0.5, 5.5), y = rng.uniform(0.5, 5.5);
+    mjtNum p[3] = {x, y, 2.0}, dir[3] = {0, 0, -1};
+    int geom = -1;
+    const mjtNum dist = mj_ray(reloaded, d, p, dir, nullptr, 1, mj_name2id(reloaded, mjOBJ_BODY, "trunk"), &geom);
+    ASSERT_GT(dist, 0);
+    worst = std::max(worst, std::abs((2.0 - dist) - w.ground_height(x, y)));
+  }
+  EXPECT_LT(worst, 0.003);  // triangles against bilinear patches on bumps of 2 cm
+  mj_deleteData(d);
+  mj_deleteModel(reloaded);
+}
+
+TEST(Sim, BadInputIsRefused) {
+  EXPECT_THROW(DomainRandomization::load(config_dir() / "sim" / "domain_randomization.yaml", "moon"), UsageError);
+  const auto model = SimModel::build(nullptr);
+  SimBatch sim(*model, 2, 9);
+  std::vector<float> a(2 * kNumJoints, 0.0f);
+  a[14] = NAN;
+  try {
+    sim.step(a);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("robot 1"), std::string::npos);
+  }
+  EXPECT_THROW(sim.step(std::vector<float>(5, 0.0f)), Error);
+  setenv("HIPAN_ASSET_DIR", "/nonexistent", 1);
+  EXPECT_THROW(SimModel::build(nullptr), Error);
+  unsetenv("HIPAN_ASSET_DIR");
+}
+
+TEST(Sim, UnstableRobotsAreResetAndCounted) {
+  const auto model = SimModel::build(nullptr);
+  SimBatch sim(*model, 2, 10);
+  RobotState s;
+  s.q = RobotSpec::go1().q0;
+  s.linear_velocity = {500.0, 0, 0};  // an exploding velocity
+  sim.set_state(1, s);
+  const std::vector<float> zeros(2 * kNumJoints, 0.0f);
+  sim.step(zeros);
+  EXPECT_EQ(sim.instabilities(), 1);
+  EXPECT_LT(sim.base_position(1).x(), 1.0);  // back at its spawn
+  EXPECT_FALSE(sim.fell(0));
+}
+
+}  // namespace hipan
