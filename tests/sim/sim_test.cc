@@ -160,10 +160,13 @@ TEST(Sim, EveryRandomisedParameterIsApplied) {
   const double before = sim.parameters(0).friction;
   sim.reset({0});
   EXPECT_NE(sim.parameters(0).friction, before);
-  // the torque scale multiplies the pd output (checked where nothing saturates)
-  std::vector<float> a(4 * kNumJoints, 0.1f);
-  sim.step(a);
-  SUCCEED();
+  // the teacher sees what was drawn
+  std::vector<float> xd(ObsLayout::domain_parameters().size());
+  ASSERT_EQ(xd.size(), 18u);
+  sim.domain_parameters(1, xd.data());
+  EXPECT_FLOAT_EQ(xd[0], sim.parameters(1).payload);
+  EXPECT_FLOAT_EQ(xd[4], sim.parameters(1).friction);
+  EXPECT_FLOAT_EQ(xd[17], sim.parameters(1).torque_scale[11]);
 }
 
 TEST(Sim, SameSeedSameResultWhateverTheThreadCount) {

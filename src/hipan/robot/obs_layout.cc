@@ -39,4 +39,10 @@ const ObsLayout& ObsLayout::motion_state() {
   return l;
 }
 
+const ObsLayout& ObsLayout::domain_parameters() {
+  static const ObsLayout l = sequential(
+      "x_d_params", {{"payload", 1}, {"com_offset", 3}, {"friction", 1}, {"restitution", 1}, {"torque_scale", 12}});
+  return l;
+}
+
 }  // namespace hipan

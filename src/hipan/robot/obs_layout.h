@@ -28,6 +28,8 @@ struct ObsLayout {
   static const ObsLayout& proprioception();
   /// x_m (5): body linear velocity (body frame), body height above the ground, world roll.
   static const ObsLayout& motion_state();
+  /// The randomised parameters in x_d (18): payload, com offset, friction, restitution, torque scale.
+  static const ObsLayout& domain_parameters();
 };
 
 }  // namespace hipan

@@ -65,6 +65,7 @@ SimBatch::SimBatch(const SimModel& model, int n, uint64_t seed, const SimConfig&
     : model_(model), config_(config), dr_(dr) {
   require(n > 0, "SimBatch", "the number of robots must be positive");
   robots_.resize(n);
+  unstable_.assign(n, 0);
   for (int i = 0; i < n; ++i) {
     models_.push_back(mj_copyModel(nullptr, model.model()));
     data_.push_back(mj_makeData(models_.back()));
@@ -187,7 +188,8 @@ void SimBatch::step(const std::vector<float>& actions) {
     }
   }
   const double policy_dt = config_.decimation * config_.solver.timestep;
-  std::vector<uint8_t> reset_me(n, 0);
+  std::vector<uint8_t>& reset_me = unstable_;
+  std::fill(reset_me.begin(), reset_me.end(), 0);
   parallel_for(static_cast<int64_t>(n), [&](int64_t id) {
     Robot& r = robots_[id];
     const RobotSpec& spec = RobotSpec::go1();
@@ -306,6 +308,16 @@ void SimBatch::proprioception(int id, float* out) const {
   // the free joint's angular velocity is already in the body frame
   for (int a = 0; a < 3; ++a) out[k++] = static_cast<float>(d->qvel[ix.root_dof + 3 + a]);
   for (int j = 0; j < kNumJoints; ++j) out[k++] = static_cast<float>(robots_[id].last_action[j]);
+}
+
+void SimBatch::domain_parameters(int id, float* out) const {
+  const DrawnParameters& p = robots_[id].params;
+  int k = 0;
+  out[k++] = static_cast<float>(p.payload);
+  for (int a = 0; a < 3; ++a) out[k++] = static_cast<float>(p.com_offset[a]);
+  out[k++] = static_cast<float>(p.friction);
+  out[k++] = static_cast<float>(p.restitution);
+  for (double s : p.torque_scale) out[k++] = static_cast<float>(s);
 }
 
 void SimBatch::motion_state(int id, float* out) const {

@@ -87,6 +87,9 @@ class SimBatch {
   void proprioception(int id, float* out) const;
   /// x_m (5): body linear velocity in the body frame, height above the ground, world roll.
   void motion_state(int id, float* out) const;
+  /// The randomised parameters as the teacher's x_d sees them (18): payload, com offset (3),
+  /// friction, restitution, torque scale (12). The height scan, the rest of x_d, comes from sense/.
+  void domain_parameters(int id, float* out) const;
   double base_height(int id) const;
   Vec3 base_position(int id) const;
   Vec3 euler(int id) const;  // roll, pitch, yaw
@@ -123,6 +126,7 @@ class SimBatch {
   std::vector<mjModel*> models_;  // a copy per robot for its randomised parameters
   std::vector<mjData*> data_;
   std::vector<Robot> robots_;
+  std::vector<uint8_t> unstable_;  // (num_robots) scratch of step(), allocated once
   int64_t instabilities_{0};
 };
 
