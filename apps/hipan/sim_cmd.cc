@@ -35,8 +35,9 @@ Vec2 central_standing_place(const World& w) {
 }
 
 struct StandArgs {
-  SolverConfig solver;
-  std::string world{"flat"}, dr{"none"}, trajectory;
+  std::string world{"flat"}, dr{"none"}, trajectory, config, cone;
+  double impratio{0};
+  int iterations{0};
   double seconds{10};
   int robots{1};
   int64_t seed{0};
@@ -53,9 +54,11 @@ void run_stand(const StandArgs& a) {
     world = load_world(a.world);
     spawn = central_standing_place(world);
   }
-  const auto model = SimModel::build(flat ? nullptr : &world, a.solver);
-  SimConfig config;
-  config.solver = a.solver;
+  SimConfig config = SimConfig::load(a.config.empty() ? config_dir() / "sim" / "sim.yaml" : std::filesystem::path(a.config));
+  if (!a.cone.empty()) config.solver.cone = a.cone;
+  if (a.impratio > 0) config.solver.impratio = a.impratio;
+  if (a.iterations > 0) config.solver.iterations = a.iterations;
+  const auto model = SimModel::build(flat ? nullptr : &world, config.solver);
   SimBatch sim(*model, a.robots, static_cast<uint64_t>(a.seed), config, dr);
   const double ground = flat ? 0.0 : world.ground_height(spawn.x(), spawn.y());
   std::vector<int> all;
@@ -133,10 +136,11 @@ void add_sim_commands(CLI::App& app, Action& action) {
   stand->add_option("--seed", a->seed, "seed")->check(CLI::NonNegativeNumber);
   stand->add_option("--trajectory", a->trajectory, "write base pose and joints per policy step (csv)");
   stand->add_flag("--json", a->json, "print one json object");
-  stand->add_option("--cone", a->solver.cone, "friction cone: elliptic (default) or pyramidal")
+  stand->add_option("--config", a->config, "sim yaml (default configs/sim/sim.yaml)");
+  stand->add_option("--cone", a->cone, "override the friction cone: elliptic or pyramidal")
       ->check(CLI::IsMember({"pyramidal", "elliptic"}));
-  stand->add_option("--impratio", a->solver.impratio, "mujoco impratio (default 100)")->check(CLI::PositiveNumber);
-  stand->add_option("--iterations", a->solver.iterations, "solver iterations (default 20)")->check(CLI::PositiveNumber);
+  stand->add_option("--impratio", a->impratio, "override mujoco's impratio")->check(CLI::PositiveNumber);
+  stand->add_option("--iterations", a->iterations, "override the solver iterations")->check(CLI::PositiveNumber);
   stand->callback([&action, a] { action = [a] { run_stand(*a); }; });
 }
 

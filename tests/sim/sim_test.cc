@@ -264,6 +264,34 @@ TEST(Sim, BadInputIsRefused) {
   unsetenv("HIPAN_ASSET_DIR");
 }
 
+TEST(Sim, PushesKickTheTrunkOnSchedule) {
+  const auto model = SimModel::build(nullptr);
+  DomainRandomization dr;
+  dr.push_interval = 0.1;  // every 5 policy steps
+  dr.push_velocity = 1.0;
+  SimBatch pushed(*model, 1, 11, {}, dr), calm(*model, 1, 11);
+  const std::vector<float> zeros(kNumJoints, 0.0f);
+  double pushed_speed = 0, calm_speed = 0;
+  for (int s = 0; s < 5; ++s) {
+    pushed.step(zeros);
+    calm.step(zeros);
+  }
+  pushed_speed = std::hypot(pushed.data(0)->qvel[0], pushed.data(0)->qvel[1]);
+  calm_speed = std::hypot(calm.data(0)->qvel[0], calm.data(0)->qvel[1]);
+  EXPECT_GT(pushed_speed, 5 * calm_speed + 0.05);
+}
+
+TEST(Sim, ConfigFileSetsTheSolverAndFallLimits) {
+  const SimConfig c = SimConfig::load(config_dir() / "sim" / "sim.yaml");
+  EXPECT_EQ(c.solver.cone, "elliptic");
+  EXPECT_DOUBLE_EQ(c.solver.timestep, 0.005);
+  EXPECT_EQ(c.decimation, 4);
+  EXPECT_DOUBLE_EQ(c.falls.max_pitch, 1.0);
+  const auto model = SimModel::build(nullptr, c.solver);
+  EXPECT_EQ(model->model()->opt.cone, mjCONE_ELLIPTIC);
+  EXPECT_DOUBLE_EQ(model->model()->opt.impratio, 100.0);
+}
+
 TEST(Sim, UnstableRobotsAreResetAndCounted) {
   const auto model = SimModel::build(nullptr);
   SimBatch sim(*model, 2, 10);

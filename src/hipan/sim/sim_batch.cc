@@ -31,6 +31,22 @@ DomainRandomization DomainRandomization::load(const std::filesystem::path& file,
   return d;
 }
 
+SimConfig SimConfig::from_config(const ConfigReader& c) {
+  SimConfig s;
+  s.solver = SolverConfig::from_config(c.child("solver"));
+  s.decimation = static_cast<int>(c.get_int("decimation", s.decimation));
+  if (s.decimation < 1) c.fail("decimation", "a positive integer");
+  s.max_joint_velocity = c.get_positive("max_joint_velocity", s.max_joint_velocity);
+  const ConfigReader f = c.child("falls");
+  s.falls.min_height = f.get_double("min_height", s.falls.min_height);
+  s.falls.roll_margin = f.get_positive("roll_margin", s.falls.roll_margin);
+  s.falls.max_pitch = f.get_positive("max_pitch", s.falls.max_pitch);
+  s.falls.trunk_contact = f.get_bool("trunk_contact", s.falls.trunk_contact);
+  return s;
+}
+
+SimConfig SimConfig::load(const std::filesystem::path& file) { return from_config(ConfigReader::load(file)); }
+
 namespace {
 
 // the contact damping ratio whose bounce has this restitution (a linear spring-damper)

@@ -51,6 +51,10 @@ struct SimConfig {
   int decimation{4};  // physics steps per policy step: 50 hz policy at dt = 0.005
   FallLimits falls;
   double max_joint_velocity{100.0};  // rad/s: beyond this the state is unstable
+
+  static SimConfig from_config(const ConfigReader& c);
+  /// Loads configs/sim/sim.yaml (or the given file).
+  static SimConfig load(const std::filesystem::path& file);
 };
 
 /// A robot state to set directly (curricula, tests).
