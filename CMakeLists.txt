@@ -28,6 +28,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# libtorch (debian 1.13): found here so its imported targets are visible everywhere
+find_package(Torch REQUIRED)
 
 # the source tree root, so configs/ and assets/ can be found from any build directory
 add_compile_definitions(HIPAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

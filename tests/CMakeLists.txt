@@ -19,6 +19,8 @@ hipan_test(test_plan SOURCES plan/search_test.cc plan/traversability_test.cc pla
 hipan_test(test_sense SOURCES sense/depth_renderer_test.cc sense/local_maps_test.cc
   sense/augment_test.cc sense/preprocess_test.cc LIBS hipan_sense hipan_bench_workloads)
 hipan_test(test_sim SOURCES sim/sim_test.cc LIBS hipan_sim)
+hipan_test(test_rl SOURCES rl/rl_test.cc LIBS hipan_rl hipan_tasks)
+target_precompile_headers(test_rl REUSE_FROM hipan_rl)
 hipan_test(test_viz SOURCES viz/world_render_test.cc LIBS hipan_viz)
 hipan_test(test_cli SOURCES apps/cli_test.cc LIBS hipan_core)
 add_dependencies(test_cli hipan)

@@ -23,6 +23,7 @@ void add_sense_commands(CLI::App& app, Action& action);
 void add_sim_commands(CLI::App& app, Action& action);
 /// `hipan world export-mjcf`, registered under the world group.
 void add_export_mjcf_command(CLI::App& world_app, Action& action);
+void add_train_commands(CLI::App& app, Action& action);
 void add_bench_commands(CLI::App& app, Action& action);
 
 /// Parses "x,y" (throws UsageError naming the option).

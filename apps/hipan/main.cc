@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   cli::add_plan_commands(app, action);
   cli::add_sense_commands(app, action);
   cli::add_sim_commands(app, action);
+  cli::add_train_commands(app, action);
   cli::add_bench_commands(app, action);
   try {
     app.parse(argc, argv);

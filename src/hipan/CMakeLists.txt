@@ -1,6 +1,6 @@
 # one static library per layer; a layer links only the layers above it (docs: DESIGN.md)
 add_library(hipan_core STATIC
-  core/error.cc core/rng.cc core/config.cc core/files.cc core/progress.cc core/log.cc)
+  core/error.cc core/rng.cc core/config.cc core/files.cc core/progress.cc core/log.cc core/obs_layout.cc)
 target_include_directories(hipan_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(hipan_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
   spdlog::spdlog fmt::fmt TBB::tbb)
@@ -30,6 +30,17 @@ find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 add_library(hipan_sim STATIC sim/scene.cc sim/sim_batch.cc)
 target_include_directories(hipan_sim PUBLIC ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(hipan_sim PUBLIC hipan_world hipan_robot ${MUJOCO_LIBRARY})
+
+# learning: libtorch only here (and in policy-running files), behind a precompiled header
+
+add_library(hipan_rl_io STATIC rl/safetensors.cc rl/policy_file.cc rl/blas_check.cc)
+target_link_libraries(hipan_rl_io PUBLIC hipan_core)
+add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/trainer.cc)
+target_link_libraries(hipan_rl PUBLIC hipan_rl_io ${TORCH_LIBRARIES})
+target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
+
+add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc)
+target_link_libraries(hipan_tasks PUBLIC hipan_core)
 
 add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc)
 target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan hipan_sense PkgConfig::CAIRO)

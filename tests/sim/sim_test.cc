@@ -161,7 +161,7 @@ TEST(Sim, EveryRandomisedParameterIsApplied) {
   sim.reset({0});
   EXPECT_NE(sim.parameters(0).friction, before);
   // the teacher sees what was drawn
-  std::vector<float> xd(ObsLayout::domain_parameters().size());
+  std::vector<float> xd(domain_parameters_layout().size());
   ASSERT_EQ(xd.size(), 18u);
   sim.domain_parameters(1, xd.data());
   EXPECT_FLOAT_EQ(xd[0], sim.parameters(1).payload);
@@ -196,8 +196,8 @@ TEST(Sim, SameSeedSameResultWhateverTheThreadCount) {
 }
 
 TEST(Sim, ObservationsFollowTheLayout) {
-  ASSERT_EQ(ObsLayout::proprioception().size(), 57);
-  ASSERT_EQ(ObsLayout::motion_state().size(), 5);
+  ASSERT_EQ(proprioception_layout().size(), 57);
+  ASSERT_EQ(motion_state_layout().size(), 5);
   const auto model = SimModel::build(nullptr);
   SimBatch sim(*model, 1, 8);
   const std::vector<float> zeros(kNumJoints, 0.0f);
@@ -205,7 +205,7 @@ TEST(Sim, ObservationsFollowTheLayout) {
   std::vector<float> op(57), xm(5);
   sim.proprioception(0, op.data());
   sim.motion_state(0, xm.data());
-  const ObsLayout& l = ObsLayout::proprioception();
+  const ObsLayout& l = proprioception_layout();
   // a kp = 20 pd sags under the body weight: the knees bend ~0.25 rad past q0
   for (int j = 0; j < 12; ++j) EXPECT_NEAR(op[l.at("q").offset + j], RobotSpec::go1().q0[j], 0.3);
   for (int f = 0; f < 4; ++f) {

@@ -1,0 +1,96 @@
+// hipan train | hipan policy info
+#include <fmt/format.h>
+
+#include <csignal>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+#include "hipan/rl/policy_file.h"
+#include "hipan/rl/trainer.h"
+#include "hipan/tasks/registry.h"
+#include "hipan/world/family.h"
+
+namespace hipan::cli {
+
+namespace {
+
+struct TrainArgs {
+  std::string task, config, out;
+  bool resume{false};
+  int iterations{-1};
+  int64_t seed{-1};
+};
+
+void on_signal(int) { PpoTrainer::stop_requested() = true; }
+
+void run_train(const TrainArgs& a) {
+  std::filesystem::path config_path = a.config;
+  if (config_path.empty()) {
+    if (a.task.empty()) throw UsageError("train: give --task NAME or --config FILE");
+    config_path = config_dir() / "train" / (a.task + ".yaml");
+    if (!std::filesystem::exists(config_path)) {
+      throw UsageError(fmt::format("train: no config for task '{}' in {} (known tasks: {})", a.task,
+                                   (config_dir() / "train").string(), fmt::join(task_names(), ", ")));
+    }
+  }
+  require_writable_output(std::filesystem::path(a.out) / "metrics.csv");
+  const ConfigReader reader = ConfigReader::load(config_path);
+  TrainConfig config = TrainConfig::from_config(reader);
+  if (!a.task.empty()) config.task = a.task;
+  if (a.iterations >= 0) config.iterations = a.iterations;
+  if (a.seed >= 0) config.seed = static_cast<uint64_t>(a.seed);
+  auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed);
+  PpoTrainer trainer(*env, config, a.out);
+  if (a.resume) {
+    trainer.resume();
+    std::cerr << fmt::format("resumed {} at iteration {}\n", a.out, trainer.iteration());
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  trainer.train();
+  std::cout << fmt::format("{}: {} iterations, {} samples, mean return {:.2f}; policy in {}/policy.safetensors\n",
+                           a.out, trainer.iteration(), trainer.last().samples, trainer.last().mean_return, a.out);
+  if (PpoTrainer::stop_requested()) throw Error("stopped by a signal; checkpoint saved, continue with --resume");
+}
+
+void run_policy_info(const std::string& path) {
+  const PolicyFile p = PolicyFile::load(path);
+  std::cout << fmt::format("{}: {} policy, obs {} -> action {}\n", path, p.file().metadata.at("task"), p.obs_dim(),
+                           p.action_dim());
+  std::cout << "observation layout '" << p.layout().name << "':\n";
+  for (const auto& s : p.layout().slices) std::cout << fmt::format("  {:24s} [{}, {})\n", s.name, s.offset, s.offset + s.size);
+  std::cout << "tensors:\n";
+  for (const auto& t : p.file().tensors) std::cout << fmt::format("  {:24s} {}\n", t.name, fmt::join(t.shape, " x "));
+  std::cout << "metadata:\n";
+  for (const auto& [k, v] : p.file().metadata) {
+    if (k == "config") continue;
+    std::cout << fmt::format("  {}: {}\n", k, v);
+  }
+}
+
+}  // namespace
+
+void add_train_commands(CLI::App& app, Action& action) {
+  auto* train = app.add_subcommand("train", "train a registered task with ppo");
+  auto a = std::make_shared<TrainArgs>();
+  train->add_option("--task", a->task, fmt::format("task: {}", fmt::join(task_names(), ", ")));
+  train->add_option("--config", a->config, "experiment yaml (default configs/train/TASK.yaml)")->check(CLI::ExistingFile);
+  train->add_option("--out", a->out, "run directory: metrics.csv, config.yaml, checkpoint.pt, policy.safetensors")
+      ->required();
+  train->add_flag("--resume", a->resume, "continue from DIR/checkpoint.pt exactly where it stopped");
+  train->add_option("--iterations", a->iterations, "override the total iterations")->check(CLI::NonNegativeNumber);
+  train->add_option("--seed", a->seed, "override the seed")->check(CLI::NonNegativeNumber);
+  train->callback([&action, a] { action = [a] { run_train(*a); }; });
+
+  CLI::App* policy = app.add_subcommand("policy", "inspect exported policies");
+  policy->require_subcommand(1);
+  auto* info = policy->add_subcommand("info", "print what a policy file holds");
+  auto path = std::make_shared<std::string>();
+  info->add_option("file", *path, "policy .safetensors")->required();
+  info->callback([&action, path] { action = [path] { run_policy_info(*path); }; });
+}
+
+}  // namespace hipan::cli

@@ -1,0 +1,36 @@
+#include "hipan/rl/blas_check.h"
+
+#include <fstream>
+
+#include "hipan/core/log.h"
+
+namespace hipan {
+
+std::string loaded_blas() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    const size_t at = line.find('/');
+    if (at == std::string::npos) continue;
+    const std::string path = line.substr(at);
+    if (path.find("libblas") != std::string::npos || path.find("libopenblas") != std::string::npos) return path;
+  }
+  return "";
+}
+
+bool reference_blas_loaded() {
+  const std::string p = loaded_blas();
+  return !p.empty() && p.find("openblas") == std::string::npos && p.find("blis") == std::string::npos &&
+         p.find("mkl") == std::string::npos;
+}
+
+void warn_if_reference_blas() {
+  static bool warned = false;
+  if (warned || !reference_blas_loaded()) return;
+  warned = true;
+  spdlog::warn("libtorch runs on the reference BLAS ({}), about 10x slower: install libopenblas0-pthread "
+               "(scripts/setup does)",
+               loaded_blas());
+}
+
+}  // namespace hipan

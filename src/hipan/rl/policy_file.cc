@@ -1,0 +1,95 @@
+#include "hipan/rl/policy_file.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "hipan/core/error.h"
+
+namespace hipan {
+
+using nlohmann::json;
+
+PolicyFile PolicyFile::load(const std::filesystem::path& path) {
+  PolicyFile p;
+  p.origin_ = path.string();
+  p.file_ = load_safetensors(path);
+  auto fail = [&](const std::string& what) { throw Error(p.origin_ + ": not a hipan policy: " + what); };
+  const auto& md = p.file_.metadata;
+  if (!md.count("format") || md.at("format") != "hipan-policy/1") fail("metadata 'format' is not \"hipan-policy/1\"");
+  json arch, layout, norm;
+  try {
+    arch = json::parse(md.at("architecture"));
+    layout = json::parse(md.at("obs_layout"));
+    norm = json::parse(md.at("normalizer"));
+  } catch (const std::exception&) {
+    fail("metadata 'architecture', 'obs_layout' and 'normalizer' must be json");
+  }
+  if (arch.value("type", "") != "mlp_gaussian" || arch.value("activation", "") != "elu") {
+    fail("architecture must be an elu mlp_gaussian");
+  }
+  p.obs_dim_ = arch.value("obs_dim", 0);
+  p.action_dim_ = arch.value("action_dim", 0);
+  const int layers = arch.value("layers", 0);
+  p.layout_.name = layout.value("name", "");
+  for (const auto& s : layout.value("slices", json::array())) {
+    p.layout_.slices.push_back({s.value("name", ""), s.value("offset", 0), s.value("size", 0)});
+  }
+  if (p.layout_.size() != p.obs_dim_) fail("the observation layout does not add up to obs_dim");
+  int in = p.obs_dim_;
+  for (int k = 0; k < layers; ++k) {
+    const std::string w = "actor." + std::to_string(k) + ".weight", b = "actor." + std::to_string(k) + ".bias";
+    if (!p.file_.has(w) || !p.file_.has(b)) fail("missing tensor " + w + " or " + b);
+    const NamedTensor& W = p.file_.at(w);
+    const NamedTensor& B = p.file_.at(b);
+    if (W.shape.size() != 2 || W.shape[1] != in || B.shape.size() != 1 || B.shape[0] != W.shape[0]) {
+      fail("tensor " + w + " has shape mismatching the layer before it");
+    }
+    p.weights_.push_back(&W);
+    p.biases_.push_back(&B);
+    in = static_cast<int>(W.shape[0]);
+  }
+  if (layers == 0 || in != p.action_dim_) fail("the last layer does not produce action_dim outputs");
+  p.normalize_ = norm.value("enabled", true);
+  p.eps_ = norm.value("eps", 1e-2);
+  for (const char* n : {"obs_norm.mean", "obs_norm.var"}) {
+    if (!p.file_.has(n) || p.file_.at(n).numel() != p.obs_dim_) fail(std::string("tensor ") + n + " must have obs_dim values");
+  }
+  p.mean_ = &p.file_.at("obs_norm.mean");
+  p.var_ = &p.file_.at("obs_norm.var");
+  return p;
+}
+
+void PolicyFile::require_layout(const ObsLayout& expected) const {
+  if (!(layout_ == expected)) {
+    throw Error(origin_ + ": the policy expects observation layout '" + layout_.name + "' (" +
+                std::to_string(layout_.size()) + " values), not '" + expected.name + "' (" +
+                std::to_string(expected.size()) + ")");
+  }
+}
+
+std::vector<float> PolicyFile::act(const std::vector<float>& obs) const {
+  if (static_cast<int>(obs.size()) != obs_dim_) {
+    throw Error(origin_ + ": expected " + std::to_string(obs_dim_) + " observation values, got " +
+                std::to_string(obs.size()));
+  }
+  std::vector<float> x(obs);
+  for (int i = 0; i < obs_dim_; ++i) {
+    if (!std::isfinite(x[i])) throw Error(origin_ + ": observation " + std::to_string(i) + " is not finite");
+    if (normalize_) x[i] = static_cast<float>((x[i] - mean_->data[i]) / (std::sqrt(var_->data[i]) + eps_));
+  }
+  for (size_t k = 0; k < weights_.size(); ++k) {
+    const NamedTensor& W = *weights_[k];
+    const int out = static_cast<int>(W.shape[0]), in = static_cast<int>(W.shape[1]);
+    std::vector<float> y(out);
+    for (int o = 0; o < out; ++o) {
+      double acc = biases_[k]->data[o];
+      for (int i = 0; i < in; ++i) acc += static_cast<double>(W.data[static_cast<size_t>(o) * in + i]) * x[i];
+      // elu between layers, none after the last
+      y[o] = static_cast<float>(k + 1 < weights_.size() ? (acc > 0 ? acc : std::expm1(acc)) : acc);
+    }
+    x = std::move(y);
+  }
+  return x;
+}
+
+}  // namespace hipan

@@ -1,0 +1,63 @@
+#include "hipan/rl/ppo.h"
+
+#include <algorithm>
+
+namespace hipan {
+
+PpoConfig PpoConfig::from_config(const ConfigReader& c) {
+  PpoConfig p;
+  p.steps_per_env = static_cast<int>(c.get_int("steps_per_env", p.steps_per_env));
+  p.epochs = static_cast<int>(c.get_int("epochs", p.epochs));
+  p.minibatches = static_cast<int>(c.get_int("minibatches", p.minibatches));
+  if (p.steps_per_env < 1 || p.epochs < 1 || p.minibatches < 1) c.fail("steps_per_env", "positive counts");
+  p.clip = c.get_positive("clip", p.clip);
+  p.clipped_value_loss = c.get_bool("clipped_value_loss", p.clipped_value_loss);
+  p.value_coef = c.get_nonnegative("value_coef", p.value_coef);
+  p.gamma = c.get_positive("gamma", p.gamma);
+  p.lambda = c.get_nonnegative("lambda", p.lambda);
+  p.entropy_coef = c.get_nonnegative("entropy_coef", p.entropy_coef);
+  p.learning_rate = c.get_positive("learning_rate", p.learning_rate);
+  p.adaptive_lr = c.get_string("schedule", "adaptive") == "adaptive";
+  p.desired_kl = c.get_positive("desired_kl", p.desired_kl);
+  p.max_grad_norm = c.get_positive("max_grad_norm", p.max_grad_norm);
+  p.normalize_obs = c.get_bool("normalize_obs", p.normalize_obs);
+  const ConfigReader n = c.child("network");
+  auto ints = [&](const std::string& key, const std::vector<int>& fallback) {
+    std::vector<int> out;
+    for (double v : n.get_doubles(key, std::vector<double>(fallback.begin(), fallback.end()))) {
+      if (v < 1 || v != static_cast<int>(v)) n.fail(key, "a list of positive layer sizes");
+      out.push_back(static_cast<int>(v));
+    }
+    return out;
+  };
+  p.network.actor_hidden = ints("actor_hidden", p.network.actor_hidden);
+  p.network.critic_hidden = ints("critic_hidden", p.network.critic_hidden);
+  p.network.init_std = n.get_positive("init_std", p.network.init_std);
+  return p;
+}
+
+torch::Tensor surrogate_loss(const torch::Tensor& ratio, const torch::Tensor& adv, double clip) {
+  const auto a = -adv * ratio;
+  const auto b = -adv * torch::clamp(ratio, 1.0 - clip, 1.0 + clip);
+  return torch::max(a, b).mean();
+}
+
+torch::Tensor value_loss(const torch::Tensor& v, const torch::Tensor& v_old, const torch::Tensor& ret, double clip,
+                         bool clipped) {
+  if (!clipped) return (ret - v).pow(2).mean();
+  const auto v_clipped = v_old + torch::clamp(v - v_old, -clip, clip);
+  return torch::max((v - ret).pow(2), (v_clipped - ret).pow(2)).mean();
+}
+
+torch::Tensor gaussian_kl(const torch::Tensor& m0, const torch::Tensor& s0, const torch::Tensor& m1,
+                          const torch::Tensor& s1) {
+  return (torch::log(s1 / s0) + (s0.pow(2) + (m0 - m1).pow(2)) / (2.0 * s1.pow(2)) - 0.5).sum(-1).mean();
+}
+
+double adapt_learning_rate(double lr, double kl, double desired_kl) {
+  if (kl > 2.0 * desired_kl) lr = std::max(1e-5, lr / 1.5);
+  else if (kl < 0.5 * desired_kl && kl > 0.0) lr = std::min(1e-2, lr * 1.5);
+  return lr;
+}
+
+}  // namespace hipan

@@ -1,0 +1,43 @@
+// proximal policy optimisation (schulman et al. 2017) with rsl_rl's defaults,
+// every one settable in yaml.
+#pragma once
+
+#include <torch/torch.h>
+
+#include "hipan/core/config.h"
+#include "hipan/rl/modules.h"
+
+namespace hipan {
+
+struct PpoConfig {
+  int steps_per_env{24};      // rsl_rl num_steps_per_env
+  int epochs{5};              // num_learning_epochs
+  int minibatches{4};         // num_mini_batches
+  double clip{0.2};           // clip_param
+  bool clipped_value_loss{true};
+  double value_coef{1.0};     // value_loss_coef
+  double gamma{0.99};
+  double lambda{0.95};
+  double entropy_coef{0.01};
+  double learning_rate{1e-3};
+  bool adaptive_lr{true};     // schedule "adaptive" on a kl target
+  double desired_kl{0.01};
+  double max_grad_norm{1.0};
+  ActorCriticConfig network;
+  bool normalize_obs{true};   // empirical normalisation, saved with the policy
+
+  static PpoConfig from_config(const ConfigReader& c);
+};
+
+/// The clipped surrogate loss, averaged: mean(max(-A r, -A clip(r, 1-e, 1+e))).
+torch::Tensor surrogate_loss(const torch::Tensor& ratio, const torch::Tensor& advantages, double clip);
+/// The (clipped) value loss: mean(max((v - R)^2, (v_old + clip(v - v_old) - R)^2)).
+torch::Tensor value_loss(const torch::Tensor& values, const torch::Tensor& old_values, const torch::Tensor& returns,
+                         double clip, bool clipped);
+/// KL(old || new) of diagonal gaussians, averaged over the batch.
+torch::Tensor gaussian_kl(const torch::Tensor& old_mean, const torch::Tensor& old_std, const torch::Tensor& mean,
+                          const torch::Tensor& std);
+/// rsl_rl's adaptive step: /1.5 above 2x the target, *1.5 below half of it, in [1e-5, 1e-2].
+double adapt_learning_rate(double lr, double kl, double desired_kl);
+
+}  // namespace hipan

@@ -1,0 +1,370 @@
+#include "hipan/rl/trainer.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+#include "hipan/core/progress.h"
+#include "hipan/rl/blas_check.h"
+#include "hipan/rl/gae.h"
+#include "hipan/rl/safetensors.h"
+
+namespace hipan {
+
+namespace fs = std::filesystem;
+
+TrainConfig TrainConfig::from_config(const ConfigReader& c) {
+  TrainConfig t;
+  t.task = c.require_string("task");
+  t.num_envs = static_cast<int>(c.get_int("num_envs", t.num_envs));
+  t.iterations = static_cast<int>(c.get_int("iterations", t.iterations));
+  t.seed = static_cast<uint64_t>(c.get_int("seed", 0));
+  t.save_interval = static_cast<int>(c.get_int("save_interval", t.save_interval));
+  t.torch_threads = static_cast<int>(c.get_int("torch_threads", t.torch_threads));
+  if (t.num_envs < 1 || t.iterations < 0 || t.save_interval < 1 || t.torch_threads < 1) {
+    c.fail("num_envs", "positive num_envs, save_interval and torch_threads, and iterations >= 0");
+  }
+  t.ppo = PpoConfig::from_config(c.child("ppo"));
+  if (c.has("env")) t.env_yaml = YAML::Dump(c.node()["env"]);
+  t.source_yaml = YAML::Dump(c.node());
+  return t;
+}
+
+std::atomic<bool>& PpoTrainer::stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+namespace {
+
+torch::Tensor from_floats(const std::vector<float>& v, int64_t rows, int64_t cols) {
+  return torch::from_blob(const_cast<float*>(v.data()), {rows, cols}, torch::kFloat32).clone();
+}
+
+std::string slice_of(const ObsLayout& layout, int index) {
+  for (const auto& sl : layout.slices) {
+    if (index >= sl.offset && index < sl.offset + sl.size) return sl.name;
+  }
+  return "?";
+}
+
+}  // namespace
+
+PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir)
+    : env_(env), config_(config), out_(std::move(out_dir)), gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)) {
+  warn_if_reference_blas();
+  torch::set_num_threads(config.torch_threads);
+  const int od = env.obs_layout().size(), cd = env.critic_layout().size(), ad = env.action_dim();
+  policy_ = ActorCritic(od, cd, ad, config.ppo.network);
+  init_linear_layers(*policy_, gen_);
+  obs_norm_ = Normalizer(od);
+  critic_norm_ = Normalizer(cd);
+  lr_ = config.ppo.learning_rate;
+  optimizer_ = std::make_unique<torch::optim::Adam>(policy_->parameters(), torch::optim::AdamOptions(lr_));
+  cur_return_.assign(env.num_envs(), 0);
+  cur_length_.assign(env.num_envs(), 0);
+}
+
+double PpoTrainer::recent_return() const {
+  if (finished_.empty()) return 0;
+  double s = 0;
+  for (const auto& [r, l] : finished_) s += r;
+  return s / finished_.size();
+}
+
+void PpoTrainer::collect_and_update() {
+  const PpoConfig& p = config_.ppo;
+  const int N = env_.num_envs(), T = p.steps_per_env, A = env_.action_dim();
+  const int od = env_.obs_layout().size(), cd = env_.critic_layout().size();
+  std::vector<float> obs(static_cast<size_t>(N) * od), crit(static_cast<size_t>(N) * cd);
+  auto s_obs = torch::zeros({T, N, od}), s_crit = torch::zeros({T, N, cd}), s_act = torch::zeros({T, N, A});
+  auto s_rew = torch::zeros({T, N}), s_done = torch::zeros({T, N}), s_val = torch::zeros({T, N});
+  auto s_logp = torch::zeros({T, N}), s_mu = torch::zeros({T, N, A});
+  StepResult res;
+  std::map<std::string, double> extras;
+  {
+    torch::NoGradGuard guard;
+    for (int t = 0; t < T; ++t) {
+      env_.observe(obs.data(), crit.data());
+      for (size_t i = 0; i < obs.size(); ++i) {
+        if (!std::isfinite(obs[i])) {
+          throw Error(fmt::format("task {}: env {} returned a non-finite observation (value {}, slice '{}')",
+                                  config_.task, i / od, i % od, slice_of(env_.obs_layout(), static_cast<int>(i % od))));
+        }
+      }
+      auto o = from_floats(obs, N, od), c = from_floats(crit, N, cd);
+      if (p.normalize_obs) {
+        obs_norm_->update(o);
+        critic_norm_->update(c);
+        o = obs_norm_->forward(o);
+        c = critic_norm_->forward(c);
+      }
+      const auto mu = policy_->action_mean(o);
+      const auto sigma = policy_->action_std();
+      const auto a = mu + sigma * torch::randn({N, A}, gen_);
+      const auto act = a.contiguous();
+      env_.step(act.data_ptr<float>(), res);
+      auto r = torch::from_blob(res.rewards.data(), {N}, torch::kFloat32).clone();
+      std::vector<float> term(res.terminated.begin(), res.terminated.end());
+      std::vector<float> trunc(res.truncated.begin(), res.truncated.end());
+      auto tr = torch::from_blob(trunc.data(), {N}, torch::kFloat32).clone();
+      auto te = torch::from_blob(term.data(), {N}, torch::kFloat32).clone();
+      if (tr.sum().item<float>() > 0) {
+        // a time-out is not terminal: bootstrap from the state the episode ended in
+        auto fc = from_floats(res.final_critic_obs, N, cd);
+        if (p.normalize_obs) fc = critic_norm_->forward(fc);
+        r = bootstrap_truncated(r, tr, policy_->value(fc), p.gamma);
+      }
+      s_obs[t] = o, s_crit[t] = c, s_act[t] = a, s_rew[t] = r, s_done[t] = torch::max(te, tr);
+      s_val[t] = policy_->value(c);
+      s_logp[t] = gaussian_log_prob(a, mu, sigma);
+      s_mu[t] = mu;
+      // episode bookkeeping
+      for (int i = 0; i < N; ++i) {
+        cur_return_[i] += res.rewards[i];
+        cur_length_[i] += 1;
+        if (res.terminated[i] || res.truncated[i]) {
+          finished_.emplace_back(cur_return_[i], cur_length_[i]);
+          if (finished_.size() > 100) finished_.pop_front();
+          cur_return_[i] = cur_length_[i] = 0;
+        }
+      }
+      for (const auto& [k, v] : res.extras) extras[k] = v;
+    }
+  }
+  env_.observe(obs.data(), crit.data());
+  torch::Tensor last_values;
+  {
+    torch::NoGradGuard guard;
+    auto c = from_floats(crit, N, cd);
+    if (p.normalize_obs) c = critic_norm_->forward(c);
+    last_values = policy_->value(c);
+  }
+  const auto adv_raw = compute_gae(s_rew, s_val, s_done, last_values, p.gamma, p.lambda);
+  const auto returns = (adv_raw + s_val).reshape({-1});
+  auto adv = adv_raw.reshape({-1});
+  adv = (adv - adv.mean()) / (adv.std() + 1e-8);
+  const int64_t B = static_cast<int64_t>(T) * N;
+  const auto b_obs = s_obs.reshape({B, od}), b_crit = s_crit.reshape({B, cd}), b_act = s_act.reshape({B, A});
+  const auto b_val = s_val.reshape({B}), b_logp = s_logp.reshape({B}), b_mu = s_mu.reshape({B, A});
+  const auto old_std = policy_->action_std().detach();
+  double sum_s = 0, sum_v = 0, sum_e = 0, sum_kl = 0;
+  int updates = 0;
+  const int64_t mb = B / p.minibatches;
+  for (int e = 0; e < p.epochs; ++e) {
+    const auto perm = torch::randperm(B, gen_);
+    for (int m = 0; m < p.minibatches; ++m) {
+      const auto idx = perm.slice(0, m * mb, (m + 1) * mb);
+      const auto o = b_obs.index_select(0, idx), c = b_crit.index_select(0, idx), a = b_act.index_select(0, idx);
+      const auto mu = policy_->action_mean(o);
+      const auto sigma = policy_->action_std();
+      const auto logp = gaussian_log_prob(a, mu, sigma);
+      const auto value = policy_->value(c);
+      const auto entropy = gaussian_entropy(sigma, mu.size(0));
+      const double kl = gaussian_kl(b_mu.index_select(0, idx), old_std, mu.detach(), sigma.detach()).item<double>();
+      if (p.adaptive_lr) {
+        lr_ = adapt_learning_rate(lr_, kl, p.desired_kl);
+        for (auto& group : optimizer_->param_groups()) {
+          static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
+        }
+      }
+      const auto ratio = torch::exp(logp - b_logp.index_select(0, idx));
+      const auto ls = surrogate_loss(ratio, adv.index_select(0, idx), p.clip);
+      const auto lv = value_loss(value, b_val.index_select(0, idx), returns.index_select(0, idx), p.clip,
+                                 p.clipped_value_loss);
+      const auto loss = ls + p.value_coef * lv - p.entropy_coef * entropy.mean();
+      optimizer_->zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(policy_->parameters(), p.max_grad_norm);
+      optimizer_->step();
+      sum_s += ls.item<double>(), sum_v += lv.item<double>(), sum_e += entropy.mean().item<double>(), sum_kl += kl;
+      ++updates;
+    }
+  }
+  samples_ += B;
+  last_.surrogate = sum_s / updates;
+  last_.value = sum_v / updates;
+  last_.entropy = sum_e / updates;
+  last_.kl = sum_kl / updates;
+  last_.learning_rate = lr_;
+  last_.action_std = policy_->action_std().mean().item<double>();
+  last_.extras = extras;
+}
+
+void PpoTrainer::write_logs() const {
+  std::string csv =
+      "iteration,samples,wall_s,mean_return,mean_episode_length,surrogate_loss,value_loss,entropy,kl,"
+      "learning_rate,action_std,samples_per_s,curriculum\n";
+  for (const auto& row : metric_rows_) csv += row + "\n";
+  write_file_atomic(out_ / "metrics.csv", csv);
+}
+
+void PpoTrainer::train(bool progress) {
+  write_file_atomic(out_ / "config.yaml", config_.source_yaml);
+  Progress line("train " + config_.task, config_.iterations, "it");
+  if (!progress) Progress::set_quiet(true);
+  line.advance(iteration_);
+  while (iteration_ < config_.iterations && !stop_requested()) {
+    const auto start = std::chrono::steady_clock::now();
+    collect_and_update();
+    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    wall_s_ += dt;
+    ++iteration_;
+    last_.iteration = iteration_;
+    last_.samples = samples_;
+    last_.wall_s = wall_s_;
+    last_.mean_return = recent_return();
+    double len = 0;
+    for (const auto& [r, l] : finished_) len += l;
+    last_.mean_length = finished_.empty() ? 0 : len / finished_.size();
+    last_.samples_per_s = static_cast<double>(config_.ppo.steps_per_env) * env_.num_envs() / dt;
+    double level = 0;
+    if (last_.extras.count("curriculum")) level = last_.extras.at("curriculum");
+    metric_rows_.push_back(fmt::format("{},{},{:.3f},{:.4f},{:.2f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.5g},{:.1f},{:.4g}",
+                                       iteration_, samples_, wall_s_, last_.mean_return, last_.mean_length,
+                                       last_.surrogate, last_.value, last_.entropy, last_.kl, last_.learning_rate,
+                                       last_.action_std, last_.samples_per_s, level));
+    write_logs();
+    line.advance(1, fmt::format("return {:.1f}, length {:.0f}, {:.0f} samples/s", last_.mean_return,
+                                last_.mean_length, last_.samples_per_s));
+    if (iteration_ % config_.save_interval == 0) save_checkpoint(out_ / "checkpoint.pt");
+  }
+  line.finish(fmt::format("return {:.1f}", last_.mean_return));
+  save_checkpoint(out_ / "checkpoint.pt");
+  export_policy(out_ / "policy.safetensors");
+}
+
+void PpoTrainer::save_checkpoint(const fs::path& path) const {
+  torch::serialize::OutputArchive ar, model, on, cn, opt;
+  policy_->save(model);
+  obs_norm_->save(on);
+  critic_norm_->save(cn);
+  optimizer_->save(opt);
+  ar.write("model", model);
+  ar.write("obs_norm", on);
+  ar.write("critic_norm", cn);
+  ar.write("optimizer", opt);
+  ar.write("generator", gen_.get_state());
+  ar.write("counters", torch::tensor({static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_, lr_},
+                                     torch::kFloat64));
+  auto bytes = [](const std::string& s) {
+    auto t = torch::empty({static_cast<int64_t>(s.size())}, torch::kUInt8);
+    if (!s.empty()) std::memcpy(t.data_ptr<uint8_t>(), s.data(), s.size());
+    return t;
+  };
+  ar.write("env_state", bytes(env_.save_state()));
+  std::string rows;
+  for (const auto& r : metric_rows_) rows += r + "\n";
+  ar.write("metrics", bytes(rows));
+  std::vector<float> ep;
+  for (const auto& [r, l] : finished_) ep.push_back(r), ep.push_back(l);
+  ar.write("finished", torch::tensor(ep, torch::kFloat32));
+  ar.write("current", torch::cat({torch::tensor(cur_return_), torch::tensor(cur_length_)}));
+  const fs::path tmp = temp_path_for(path);
+  ar.save_to(tmp.string());
+  commit_temp_file(tmp, path);
+}
+
+void PpoTrainer::load_checkpoint(const fs::path& path) {
+  if (!fs::exists(path)) throw Error(path.string() + ": no such checkpoint");
+  torch::serialize::InputArchive ar, model, on, cn, opt;
+  try {
+    ar.load_from(path.string());
+    ar.read("model", model);
+    ar.read("obs_norm", on);
+    ar.read("critic_norm", cn);
+    ar.read("optimizer", opt);
+    policy_->load(model);
+    obs_norm_->load(on);
+    critic_norm_->load(cn);
+    optimizer_->load(opt);
+    torch::Tensor g, counters, env_state, metrics, finished, current;
+    ar.read("generator", g);
+    ar.read("counters", counters);
+    ar.read("env_state", env_state);
+    ar.read("metrics", metrics);
+    ar.read("finished", finished);
+    ar.read("current", current);
+    gen_.set_state(g);
+    iteration_ = static_cast<int>(counters[0].item<double>());
+    samples_ = static_cast<int64_t>(counters[1].item<double>());
+    wall_s_ = counters[2].item<double>();
+    lr_ = counters[3].item<double>();
+    for (auto& group : optimizer_->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
+    env_.load_state(std::string(reinterpret_cast<const char*>(env_state.data_ptr<uint8_t>()), env_state.numel()));
+    const std::string rows(reinterpret_cast<const char*>(metrics.data_ptr<uint8_t>()), metrics.numel());
+    metric_rows_.clear();
+    size_t at = 0;
+    while (at < rows.size()) {
+      const size_t nl = rows.find('\n', at);
+      metric_rows_.push_back(rows.substr(at, nl - at));
+      at = nl + 1;
+    }
+    finished_.clear();
+    for (int64_t i = 0; i + 1 < finished.numel(); i += 2) {
+      finished_.emplace_back(finished[i].item<float>(), finished[i + 1].item<float>());
+    }
+    const int N = env_.num_envs();
+    if (current.numel() != 2 * N) throw Error("the checkpoint was written for another number of envs");
+    for (int i = 0; i < N; ++i) cur_return_[i] = current[i].item<float>(), cur_length_[i] = current[N + i].item<float>();
+  } catch (const c10::Error& e) {
+    throw Error(path.string() + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) +
+                ")");
+  }
+}
+
+void PpoTrainer::resume() { load_checkpoint(out_ / "checkpoint.pt"); }
+
+void PpoTrainer::export_policy(const fs::path& path) const {
+  SafetensorsFile f;
+  auto add = [&](const std::string& name, const torch::Tensor& t) {
+    NamedTensor nt;
+    nt.name = name;
+    const auto c = t.detach().to(torch::kFloat32).contiguous();
+    for (int64_t d : c.sizes()) nt.shape.push_back(d);
+    nt.data.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+    f.tensors.push_back(std::move(nt));
+  };
+  std::vector<int> linear_sizes;
+  int k = 0;
+  for (auto& m : policy_->actor->layers->children()) {
+    if (auto* lin = m->as<torch::nn::Linear>()) {
+      add(fmt::format("actor.{}.weight", k), lin->weight);
+      add(fmt::format("actor.{}.bias", k), lin->bias);
+      linear_sizes.push_back(static_cast<int>(lin->weight.size(0)));
+      ++k;
+    }
+  }
+  add("actor.log_std", policy_->log_std);
+  add("obs_norm.mean", obs_norm_->mean);
+  add("obs_norm.var", obs_norm_->var);
+  nlohmann::json layout = nlohmann::json::array();
+  for (const auto& s : env_.obs_layout().slices) layout.push_back({{"name", s.name}, {"offset", s.offset}, {"size", s.size}});
+  f.metadata["format"] = "hipan-policy/1";
+  f.metadata["task"] = config_.task;
+  f.metadata["architecture"] = nlohmann::json({{"type", "mlp_gaussian"},
+                                               {"activation", "elu"},
+                                               {"obs_dim", env_.obs_layout().size()},
+                                               {"action_dim", env_.action_dim()},
+                                               {"hidden", config_.ppo.network.actor_hidden},
+                                               {"layers", k}})
+                                   .dump();
+  f.metadata["obs_layout"] = nlohmann::json({{"name", env_.obs_layout().name}, {"slices", layout}}).dump();
+  f.metadata["normalizer"] = nlohmann::json({{"enabled", config_.ppo.normalize_obs},
+                                             {"eps", obs_norm_->eps},
+                                             {"count", obs_norm_->count.item<double>()}})
+                                 .dump();
+  f.metadata["command_ranges"] = "{}";
+  f.metadata["config"] = config_.source_yaml;
+  f.metadata["iteration"] = std::to_string(iteration_);
+  f.metadata["samples"] = std::to_string(samples_);
+  save_safetensors(f, path);
+}
+
+}  // namespace hipan

@@ -1,0 +1,86 @@
+// the on-policy runner (rsl_rl's OnPolicyRunner): roll out a VecEnv, update
+// with PPO, log, checkpoint atomically, resume bit for bit, export the policy.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <atomic>
+#include <deque>
+#include <filesystem>
+#include <string>
+
+#include "hipan/core/config.h"
+#include "hipan/rl/ppo.h"
+#include "hipan/rl/vec_env.h"
+
+namespace hipan {
+
+struct TrainConfig {
+  std::string task;
+  int num_envs{16};
+  int iterations{100};
+  uint64_t seed{0};
+  int save_interval{50};   // iterations between checkpoints
+  int torch_threads{1};    // libtorch's intra-op threads (the env pool takes the rest)
+  PpoConfig ppo;
+  std::string env_yaml;     // the task's own section, passed to its factory
+  std::string source_yaml;  // the fully resolved config, written to DIR/config.yaml
+
+  static TrainConfig from_config(const ConfigReader& c);
+};
+
+struct IterationStats {
+  int iteration{0};
+  int64_t samples{0};
+  double wall_s{0};
+  double mean_return{0}, mean_length{0};
+  double surrogate{0}, value{0}, entropy{0}, kl{0}, learning_rate{0}, action_std{0};
+  double samples_per_s{0};
+  std::map<std::string, double> extras;
+};
+
+class PpoTrainer {
+ public:
+  PpoTrainer(VecEnv& env, const TrainConfig& config, std::filesystem::path out_dir);
+
+  /// Trains until `config.iterations` (or a stop request); checkpoints every save_interval,
+  /// at the end and on stop. progress: print the live line.
+  void train(bool progress = true);
+  /// Continues from DIR/checkpoint.pt: weights, optimiser, normalisers, rng, env, logs.
+  void resume();
+  void save_checkpoint(const std::filesystem::path& path) const;
+  void load_checkpoint(const std::filesystem::path& path);
+  /// The deployment file (safetensors): actor, log-std, normaliser, layout and config metadata.
+  void export_policy(const std::filesystem::path& path) const;
+
+  int iteration() const { return iteration_; }
+  const IterationStats& last() const { return last_; }
+  /// Mean return of the most recent finished episodes (up to 100).
+  double recent_return() const;
+  ActorCritic& policy() { return policy_; }
+
+  /// Set from a signal handler: the trainer checkpoints and returns.
+  static std::atomic<bool>& stop_requested();
+
+ private:
+  void collect_and_update();
+  void write_logs() const;
+
+  VecEnv& env_;
+  TrainConfig config_;
+  std::filesystem::path out_;
+  torch::Generator gen_;
+  ActorCritic policy_{nullptr};
+  Normalizer obs_norm_{nullptr}, critic_norm_{nullptr};
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  double lr_{0};
+  int iteration_{0};
+  int64_t samples_{0};
+  double wall_s_{0};
+  std::vector<float> cur_return_, cur_length_;
+  std::deque<std::pair<float, float>> finished_;  // recent (return, length)
+  std::vector<std::string> metric_rows_;
+  IterationStats last_;
+};
+
+}  // namespace hipan

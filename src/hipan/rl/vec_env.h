@@ -1,0 +1,45 @@
+// the batched environment interface (envpool, rsl_rl's VecEnv): fixed-shape
+// arrays over n environments, auto-reset on episode end. torch-free, so
+// environments build without libtorch.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hipan/core/obs_layout.h"
+
+namespace hipan {
+
+struct StepResult {
+  std::vector<float> rewards;       // (num_envs)
+  std::vector<uint8_t> terminated;  // (num_envs) the episode ended in a terminal state
+  std::vector<uint8_t> truncated;   // (num_envs) the episode hit its time limit (not terminal)
+  // for truncated envs, the critic observation of the state the episode ended in
+  // (before the auto-reset), so returns can bootstrap from it; (num_envs x critic_dim)
+  std::vector<float> final_critic_obs;
+  std::map<std::string, double> extras;  // logged means, e.g. curriculum levels
+};
+
+class VecEnv {
+ public:
+  virtual ~VecEnv() = default;
+  virtual int num_envs() const = 0;
+  virtual int action_dim() const = 0;
+  /// What the actor sees.
+  virtual const ObsLayout& obs_layout() const = 0;
+  /// What the critic sees (may hold privileged slices); the actor's by default.
+  virtual const ObsLayout& critic_layout() const { return obs_layout(); }
+  /// Resets the given envs.
+  virtual void reset(const std::vector<int>& ids) = 0;
+  /// Writes the current observations: obs (num_envs x obs_dim), critic (num_envs x critic_dim).
+  virtual void observe(float* obs, float* critic) const = 0;
+  /// Advances every env by one step; actions (num_envs x action_dim). Ended episodes reset.
+  virtual void step(const float* actions, StepResult& out) = 0;
+  /// Everything needed to continue bit for bit after a resume (states, rngs, counters).
+  virtual std::string save_state() const = 0;
+  virtual void load_state(const std::string& state) = 0;
+};
+
+}  // namespace hipan

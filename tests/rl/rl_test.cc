@@ -1,0 +1,230 @@
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+#include "hipan/rl/gae.h"
+#include "hipan/rl/modules.h"
+#include "hipan/rl/policy_file.h"
+#include "hipan/rl/ppo.h"
+#include "hipan/rl/safetensors.h"
+#include "hipan/rl/trainer.h"
+#include "hipan/tasks/classic.h"
+#include "hipan/tasks/registry.h"
+
+namespace hipan {
+
+namespace fs = std::filesystem;
+
+TEST(Gae, MatchesAHandComputedReferenceWithTimeouts) {
+  // two envs, three steps; env 0 terminates at t = 1, env 1 times out at t = 0
+  const double g = 0.9, l = 0.8;
+  auto rewards = torch::tensor({{1.0, 2.0}, {0.5, 1.0}, {2.0, 0.0}});
+  const auto values = torch::tensor({{0.3, 0.4}, {0.2, 0.6}, {0.1, 0.5}});
+  const auto dones = torch::tensor({{0.0, 1.0}, {1.0, 0.0}, {0.0, 0.0}});
+  const auto truncated = torch::tensor({{0.0, 1.0}, {0.0, 0.0}, {0.0, 0.0}});
+  const auto final_values = torch::tensor({{0.0, 0.7}, {0.0, 0.0}, {0.0, 0.0}});
+  rewards = bootstrap_truncated(rewards, truncated, final_values, g);
+  EXPECT_NEAR(rewards[0][1].item<double>(), 2.0 + 0.9 * 0.7, 1e-6);
+  const auto last = torch::tensor({0.25, 0.35});
+  const auto adv = compute_gae(rewards, values, dones, last, g, l);
+  // env 0: t2: d = 2 + .9*.25 - .1 = 2.125; t1 (terminal): d = .5 - .2 = .3; t0: d = 1 + .9*.2 - .3 = .88,
+  //        A0 = .88 + .72 * .3 = 1.096
+  EXPECT_NEAR(adv[2][0].item<double>(), 2.125, 1e-6);
+  EXPECT_NEAR(adv[1][0].item<double>(), 0.3, 1e-6);
+  EXPECT_NEAR(adv[0][0].item<double>(), 1.096, 1e-6);
+  // env 1: t2: d = 0 + .9*.35 - .5 = -.185; t1: d = 1 + .9*.5 - .6 = .85, A1 = .85 + .72*(-.185) = .7168;
+  //        t0 (timed out, bootstrapped): d = 2.63 - .4 = 2.23, no recursion past the boundary
+  EXPECT_NEAR(adv[2][1].item<double>(), -0.185, 1e-6);
+  EXPECT_NEAR(adv[1][1].item<double>(), 0.7168, 1e-6);
+  EXPECT_NEAR(adv[0][1].item<double>(), 2.23, 1e-6);
+}
+
+TEST(Ppo, LossTermsAgainstReferenceValues) {
+  const auto ratio = torch::tensor({0.5, 1.0, 1.5}), adv = torch::tensor({1.0, -2.0, 3.0});
+  // terms: max(-.5, -.8) = -.5; max(2, 2) = 2; max(-4.5, -3.6) = -3.6 -> mean -0.7
+  EXPECT_NEAR(surrogate_loss(ratio, adv, 0.2).item<double>(), -0.7, 1e-6);
+  const auto v = torch::tensor({1.0, 2.0}), v_old = torch::tensor({0.5, 2.1}), ret = torch::tensor({1.5, 1.0});
+  // clipped: v_c = (.7, 2.0); max((1-1.5)^2, (.7-1.5)^2) = .64; max(1, 1) = 1 -> .82
+  EXPECT_NEAR(value_loss(v, v_old, ret, 0.2, true).item<double>(), 0.82, 1e-6);
+  EXPECT_NEAR(value_loss(v, v_old, ret, 0.2, false).item<double>(), 0.625, 1e-6);
+  // kl of identical gaussians is 0; of shifted means (d^2 / 2 s^2)
+  const auto m0 = torch::zeros({4, 2}), s = torch::ones({2});
+  EXPECT_NEAR(gaussian_kl(m0, s, m0, s).item<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(gaussian_kl(m0, s, m0 + 0.5, s).item<double>(), 0.25, 1e-6);
+  EXPECT_DOUBLE_EQ(adapt_learning_rate(1e-3, 0.05, 0.01), 1e-3 / 1.5);
+  EXPECT_DOUBLE_EQ(adapt_learning_rate(1e-3, 0.001, 0.01), 1.5e-3);
+  EXPECT_DOUBLE_EQ(adapt_learning_rate(1e-3, 0.01, 0.01), 1e-3);
+  EXPECT_DOUBLE_EQ(adapt_learning_rate(1e-5, 1.0, 0.01), 1e-5);
+  // log-density of a standard normal at 0, two dims
+  EXPECT_NEAR(gaussian_log_prob(torch::zeros({1, 2}), torch::zeros({1, 2}), torch::ones({2})).item<double>(),
+              -std::log(2 * M_PI), 1e-6);
+}
+
+TEST(Normalizer, RunningStatisticsEqualTheWholeBatchs) {
+  torch::manual_seed(0);
+  const auto x = torch::randn({1000, 3}) * torch::tensor({1.0, 2.0, 0.5}) + torch::tensor({3.0, -1.0, 0.0});
+  Normalizer n(3);
+  for (int k = 0; k < 10; ++k) n->update(x.slice(0, 100 * k, 100 * (k + 1)));
+  EXPECT_TRUE(torch::allclose(n->mean, x.mean(0), 1e-4, 1e-4));
+  EXPECT_TRUE(torch::allclose(n->var, x.var(0, false), 1e-3, 1e-3));
+  EXPECT_EQ(n->count.item<double>(), 1000);
+}
+
+TEST(Safetensors, RoundTripAndHeaderConformance) {
+  SafetensorsFile f;
+  f.tensors.push_back({"b.weight", {2, 3}, {1, 2, 3, 4, 5, 6}});
+  f.tensors.push_back({"a.bias", {2}, {7, 8}});
+  f.metadata["note"] = "x";
+  const std::string bytes = safetensors_bytes(f);
+  uint64_t n = 0;
+  for (int i = 0; i < 8; ++i) n |= static_cast<uint64_t>(static_cast<unsigned char>(bytes[i])) << (8 * i);
+  EXPECT_EQ((8 + n) % 8, 0u);
+  EXPECT_EQ(bytes.size(), 8 + n + 8 * sizeof(float));
+  const auto header = nlohmann::json::parse(bytes.substr(8, n));
+  EXPECT_EQ(header["b.weight"]["dtype"], "F32");
+  EXPECT_EQ(header["b.weight"]["data_offsets"][1], 24);
+  EXPECT_EQ(header["__metadata__"]["note"], "x");
+  const SafetensorsFile r = parse_safetensors(bytes, "mem");
+  ASSERT_EQ(r.tensors.size(), 2u);
+  EXPECT_EQ(r.at("b.weight").data, f.tensors[0].data);
+  EXPECT_EQ(r.at("a.bias").shape, std::vector<int64_t>{2});
+  EXPECT_EQ(r.metadata.at("note"), "x");
+  // truncated and corrupted files are refused
+  EXPECT_THROW(parse_safetensors(bytes.substr(0, bytes.size() - 4), "mem"), Error);
+  EXPECT_THROW(parse_safetensors(bytes.substr(0, 5), "mem"), Error);
+  std::string bad = bytes;
+  bad[9] = '#';
+  EXPECT_THROW(parse_safetensors(bad, "mem"), Error);
+}
+
+namespace {
+
+TrainConfig small_config(const std::string& task, int iterations) {
+  TrainConfig c;
+  c.task = task;
+  c.num_envs = 8;
+  c.iterations = iterations;
+  c.seed = 3;
+  c.save_interval = 1000;
+  c.ppo.network.actor_hidden = {32, 32};
+  c.ppo.network.critic_hidden = {32, 32};
+  c.source_yaml = "task: " + task + "\n";
+  return c;
+}
+
+std::vector<torch::Tensor> parameters_of(PpoTrainer& t) {
+  std::vector<torch::Tensor> p;
+  for (const auto& x : t.policy()->parameters()) p.push_back(x.detach().clone());
+  return p;
+}
+
+}  // namespace
+
+TEST(Trainer, ResumeContinuesBitForBit) {
+  const fs::path a = fs::temp_directory_path() / "hipan_rl_a", b = fs::temp_directory_path() / "hipan_rl_b";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  ClassicConfig ec;
+  ec.num_envs = 8;
+  ec.seed = 3;
+  // 2N iterations in one go
+  auto env_a = make_cartpole(ec);
+  PpoTrainer ta(*env_a, small_config("cartpole", 6), a);
+  ta.train(false);
+  // N, then a fresh process-like start that resumes, then N more
+  {
+    auto env = make_cartpole(ec);
+    PpoTrainer t(*env, small_config("cartpole", 3), b);
+    t.train(false);
+  }
+  auto env_b = make_cartpole(ec);
+  PpoTrainer tb(*env_b, small_config("cartpole", 6), b);
+  tb.resume();
+  EXPECT_EQ(tb.iteration(), 3);
+  tb.train(false);
+  const auto pa = parameters_of(ta), pb = parameters_of(tb);
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(torch::equal(pa[i], pb[i])) << "parameter " << i;
+  EXPECT_EQ(ta.last().mean_return, tb.last().mean_return);
+  // the metrics file has one row per iteration, the resumed run's too
+  const std::string csv = read_file(b / "metrics.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+  // a corrupted checkpoint is refused with a clear error
+  write_file_atomic(b / "checkpoint.pt", "not a checkpoint");
+  try {
+    tb.resume();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint"), std::string::npos);
+  }
+}
+
+TEST(Trainer, ExportedPolicyRunsWithoutTorchAndChecksItsLayout) {
+  const fs::path dir = fs::temp_directory_path() / "hipan_rl_export";
+  fs::remove_all(dir);
+  ClassicConfig ec;
+  ec.num_envs = 8;
+  auto env = make_cartpole(ec);
+  PpoTrainer t(*env, small_config("cartpole", 2), dir);
+  t.train(false);
+  const PolicyFile p = PolicyFile::load(dir / "policy.safetensors");
+  EXPECT_EQ(p.obs_dim(), 4);
+  EXPECT_EQ(p.action_dim(), 1);
+  p.require_layout(env->obs_layout());
+  EXPECT_THROW(p.require_layout(make_cartpole({8, 0, true})->obs_layout()), Error);
+  // the torch-free forward pass equals libtorch's on the normalised observation
+  const std::vector<float> obs = {0.1f, -0.2f, 0.03f, 0.4f};
+  const auto mine = p.act(obs);
+  const auto& sf = p.file();
+  const auto mean = torch::tensor(sf.at("obs_norm.mean").data), var = torch::tensor(sf.at("obs_norm.var").data);
+  auto x = (torch::tensor(obs) - mean) / (var.sqrt() + 1e-2);
+  const auto ref = t.policy()->action_mean(x.unsqueeze(0));
+  EXPECT_NEAR(mine[0], ref[0][0].item<float>(), 1e-4);
+  EXPECT_THROW(p.act({1.0f, NAN, 0.0f, 0.0f}), Error);
+  EXPECT_THROW(p.act({1.0f}), Error);
+  // a tensor of the wrong shape is refused
+  SafetensorsFile broken = sf;
+  broken.tensors[0].shape = {4, 32};  // transposed: the values fit, the layer does not
+  save_safetensors(broken, dir / "broken.safetensors");
+  EXPECT_THROW(PolicyFile::load(dir / "broken.safetensors"), Error);
+}
+
+TEST(Trainer, NonFiniteObservationsAreReported) {
+  struct BadEnv : VecEnv {
+    ObsLayout l = ObsLayout::sequential("bad", {{"x", 2}});
+    int num_envs() const override { return 2; }
+    int action_dim() const override { return 1; }
+    const ObsLayout& obs_layout() const override { return l; }
+    void reset(const std::vector<int>&) override {}
+    void observe(float* o, float* c) const override {
+      o[0] = 0, o[1] = 0, o[2] = NAN, o[3] = 0;
+      std::copy(o, o + 4, c);
+    }
+    void step(const float*, StepResult& r) override {
+      r.rewards.assign(2, 0);
+      r.terminated.assign(2, 0);
+      r.truncated.assign(2, 0);
+    }
+    std::string save_state() const override { return ""; }
+    void load_state(const std::string&) override {}
+  } env;
+  PpoTrainer t(env, small_config("bad", 1), fs::temp_directory_path() / "hipan_rl_bad");
+  try {
+    t.train(false);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("env 1"), std::string::npos);
+  }
+}
+
+TEST(Tasks, UnknownTaskIsAUsageError) {
+  EXPECT_THROW(make_task("walker", ConfigReader::parse("a: 1\n", "x"), 2, 0), UsageError);
+  EXPECT_EQ(make_task("pendulum-partial", ConfigReader::parse("a: 1\n", "x"), 2, 0)->obs_layout().size(), 2);
+}
+
+}  // namespace hipan
