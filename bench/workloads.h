@@ -32,6 +32,9 @@ nlohmann::json bench_depth(int repeats);
 /// The `physics` benchmark: our batched env against bare mj_step, and thread scaling.
 nlohmann::json bench_physics(int repeats);
 
+/// The `rl` benchmark: a ppo update against bare libtorch on the same networks and batch.
+nlohmann::json bench_rl(int repeats);
+
 /// Names of the benchmarks `hipan bench` runs.
 std::vector<std::string> bench_names();
 nlohmann::json run_bench(const std::string& name, int repeats);

@@ -11,6 +11,7 @@
 #include "hipan/rl/policy_file.h"
 #include "hipan/rl/trainer.h"
 #include "hipan/tasks/registry.h"
+#include "hipan/viz/plot.h"
 #include "hipan/world/family.h"
 
 namespace hipan::cli {
@@ -84,6 +85,18 @@ void add_train_commands(CLI::App& app, Action& action) {
   train->add_option("--iterations", a->iterations, "override the total iterations")->check(CLI::NonNegativeNumber);
   train->add_option("--seed", a->seed, "override the seed")->check(CLI::NonNegativeNumber);
   train->callback([&action, a] { action = [a] { run_train(*a); }; });
+
+  auto* plot = app.add_subcommand("plot", "draw a training run's learning curves");
+  auto dir = std::make_shared<std::string>(), out = std::make_shared<std::string>();
+  plot->add_option("dir", *dir, "run directory (holds metrics.csv)")->required();
+  plot->add_option("--out", *out, "png")->required();
+  plot->callback([&action, dir, out] {
+    action = [dir, out] {
+      require_writable_output(*out);
+      plot_training_run(*dir, *out);
+      std::cout << *out << "\n";
+    };
+  });
 
   CLI::App* policy = app.add_subcommand("policy", "inspect exported policies");
   policy->require_subcommand(1);

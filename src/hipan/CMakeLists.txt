@@ -35,12 +35,12 @@ target_link_libraries(hipan_sim PUBLIC hipan_world hipan_robot ${MUJOCO_LIBRARY}
 
 add_library(hipan_rl_io STATIC rl/safetensors.cc rl/policy_file.cc rl/blas_check.cc)
 target_link_libraries(hipan_rl_io PUBLIC hipan_core)
-add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/trainer.cc)
+add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/trainer.cc rl/dagger.cc)
 target_link_libraries(hipan_rl PUBLIC hipan_rl_io ${TORCH_LIBRARIES})
 target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 
 add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc)
 target_link_libraries(hipan_tasks PUBLIC hipan_core)
 
-add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc)
+add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc viz/plot.cc)
 target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan hipan_sense PkgConfig::CAIRO)

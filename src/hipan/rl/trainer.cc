@@ -78,7 +78,7 @@ double PpoTrainer::recent_return() const {
   return s / finished_.size();
 }
 
-void PpoTrainer::collect_and_update() {
+void PpoTrainer::rollout() {
   const PpoConfig& p = config_.ppo;
   const int N = env_.num_envs(), T = p.steps_per_env, A = env_.action_dim();
   const int od = env_.obs_layout().size(), cd = env_.critic_layout().size();
@@ -147,12 +147,31 @@ void PpoTrainer::collect_and_update() {
     last_values = policy_->value(c);
   }
   const auto adv_raw = compute_gae(s_rew, s_val, s_done, last_values, p.gamma, p.lambda);
-  const auto returns = (adv_raw + s_val).reshape({-1});
+  batch_.returns = (adv_raw + s_val).reshape({-1});
   auto adv = adv_raw.reshape({-1});
-  adv = (adv - adv.mean()) / (adv.std() + 1e-8);
+  batch_.advantages = (adv - adv.mean()) / (adv.std() + 1e-8);
   const int64_t B = static_cast<int64_t>(T) * N;
-  const auto b_obs = s_obs.reshape({B, od}), b_crit = s_crit.reshape({B, cd}), b_act = s_act.reshape({B, A});
-  const auto b_val = s_val.reshape({B}), b_logp = s_logp.reshape({B}), b_mu = s_mu.reshape({B, A});
+  batch_.obs = s_obs.reshape({B, od});
+  batch_.critic = s_crit.reshape({B, cd});
+  batch_.actions = s_act.reshape({B, A});
+  batch_.values = s_val.reshape({B});
+  batch_.log_probs = s_logp.reshape({B});
+  batch_.means = s_mu.reshape({B, A});
+  samples_ += B;
+  last_.extras = extras;
+}
+
+void PpoTrainer::update() {
+  const PpoConfig& p = config_.ppo;
+  const auto& b_obs = batch_.obs;
+  const auto& b_crit = batch_.critic;
+  const auto& b_act = batch_.actions;
+  const auto& b_val = batch_.values;
+  const auto& b_logp = batch_.log_probs;
+  const auto& b_mu = batch_.means;
+  const auto& adv = batch_.advantages;
+  const auto& returns = batch_.returns;
+  const int64_t B = b_obs.size(0);
   const auto old_std = policy_->action_std().detach();
   double sum_s = 0, sum_v = 0, sum_e = 0, sum_kl = 0;
   int updates = 0;
@@ -187,14 +206,12 @@ void PpoTrainer::collect_and_update() {
       ++updates;
     }
   }
-  samples_ += B;
   last_.surrogate = sum_s / updates;
   last_.value = sum_v / updates;
   last_.entropy = sum_e / updates;
   last_.kl = sum_kl / updates;
   last_.learning_rate = lr_;
   last_.action_std = policy_->action_std().mean().item<double>();
-  last_.extras = extras;
 }
 
 void PpoTrainer::write_logs() const {
@@ -212,7 +229,8 @@ void PpoTrainer::train(bool progress) {
   line.advance(iteration_);
   while (iteration_ < config_.iterations && !stop_requested()) {
     const auto start = std::chrono::steady_clock::now();
-    collect_and_update();
+    rollout();
+    update();
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     wall_s_ += dt;
     ++iteration_;
@@ -317,6 +335,11 @@ void PpoTrainer::load_checkpoint(const fs::path& path) {
     throw Error(path.string() + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) +
                 ")");
   }
+}
+
+torch::Tensor PpoTrainer::act_deterministic(const torch::Tensor& obs) {
+  torch::NoGradGuard guard;
+  return policy_->action_mean(config_.ppo.normalize_obs ? obs_norm_->forward(obs) : obs);
 }
 
 void PpoTrainer::resume() { load_checkpoint(out_ / "checkpoint.pt"); }

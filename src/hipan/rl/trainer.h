@@ -58,12 +58,21 @@ class PpoTrainer {
   /// Mean return of the most recent finished episodes (up to 100).
   double recent_return() const;
   ActorCritic& policy() { return policy_; }
+  /// The mean action for raw (unnormalised) observations (N x obs_dim): the deployed behaviour.
+  torch::Tensor act_deterministic(const torch::Tensor& obs);
+
+  /// One rollout of steps_per_env steps into the batch (returns and advantages included).
+  void rollout();
+  /// The ppo update on the last rollout's batch.
+  void update();
 
   /// Set from a signal handler: the trainer checkpoints and returns.
   static std::atomic<bool>& stop_requested();
 
  private:
-  void collect_and_update();
+  struct Batch {
+    torch::Tensor obs, critic, actions, values, log_probs, means, advantages, returns;  // (B x ...)
+  };
   void write_logs() const;
 
   VecEnv& env_;
@@ -81,6 +90,7 @@ class PpoTrainer {
   std::deque<std::pair<float, float>> finished_;  // recent (return, length)
   std::vector<std::string> metric_rows_;
   IterationStats last_;
+  Batch batch_;
 };
 
 }  // namespace hipan

@@ -1,0 +1,131 @@
+#include "hipan/rl/dagger.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+
+#include <cmath>
+
+namespace hipan {
+
+RecurrentStudentImpl::RecurrentStudentImpl(int obs_dim, int action_dim, int mem, const std::vector<int>& head_sizes)
+    : memory(mem) {
+  gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(obs_dim, mem)));
+  head = register_module("head", Mlp(mem, head_sizes, action_dim));
+}
+
+torch::Tensor RecurrentStudentImpl::forward(const torch::Tensor& obs, torch::Tensor& h, const torch::Tensor& dones) {
+  const int64_t T = obs.size(0);
+  std::vector<torch::Tensor> outs;
+  for (int64_t t = 0; t < T; ++t) {
+    auto [y, h_new] = gru->forward(obs[t].unsqueeze(0), h);
+    outs.push_back(head->forward(y[0]));
+    // an episode boundary wipes the memory for the next step
+    h = h_new * (1.0 - dones[t]).view({1, -1, 1});
+  }
+  return torch::stack(outs);
+}
+
+DaggerTrainer::DaggerTrainer(VecEnv& env, Teacher teacher, const DaggerConfig& c, uint64_t seed)
+    : env_(env), teacher_(std::move(teacher)), config_(c), gen_(at::make_generator<at::CPUGeneratorImpl>(seed)) {
+  student_ = RecurrentStudent(env.obs_layout().size(), env.action_dim(), c.memory, c.head);
+  init_linear_layers(*student_, gen_);
+  optimizer_ = std::make_unique<torch::optim::Adam>(student_->parameters(), torch::optim::AdamOptions(c.learning_rate));
+  hidden_ = torch::zeros({1, env.num_envs(), c.memory});
+}
+
+DaggerTrainer::Chunk DaggerTrainer::collect(double beta) {
+  const int N = env_.num_envs(), T = config_.steps_per_env, A = env_.action_dim();
+  const int od = env_.obs_layout().size(), cd = env_.critic_layout().size();
+  std::vector<float> obs(static_cast<size_t>(N) * od), crit(static_cast<size_t>(N) * cd);
+  Chunk chunk;
+  chunk.h0 = hidden_.detach().clone();
+  chunk.obs = torch::zeros({T, N, od});
+  chunk.labels = torch::zeros({T, N, A});
+  chunk.dones = torch::zeros({T, N});
+  StepResult res;
+  torch::NoGradGuard guard;
+  for (int t = 0; t < T; ++t) {
+    env_.observe(obs.data(), crit.data());
+    const auto o = torch::from_blob(obs.data(), {N, od}).clone();
+    const auto c = torch::from_blob(crit.data(), {N, cd}).clone();
+    const auto label = teacher_(c);
+    auto h = hidden_;
+    const auto zero = torch::zeros({1, N});
+    const auto mine = student_->forward(o.unsqueeze(0), h, zero)[0];
+    hidden_ = h;
+    // the teacher acts instead with probability beta, per env
+    const auto use_teacher = (torch::rand({N, 1}, gen_) < beta).to(torch::kFloat32);
+    const auto act = (use_teacher * label + (1 - use_teacher) * mine).contiguous();
+    env_.step(act.data_ptr<float>(), res);
+    std::vector<float> done(N);
+    for (int i = 0; i < N; ++i) done[i] = res.terminated[i] || res.truncated[i];
+    const auto d = torch::from_blob(done.data(), {N}).clone();
+    hidden_ = hidden_ * (1.0 - d).view({1, -1, 1});
+    chunk.obs[t] = o;
+    chunk.labels[t] = label;
+    chunk.dones[t] = d;
+  }
+  return chunk;
+}
+
+void DaggerTrainer::fit() {
+  double total = 0;
+  int n = 0;
+  for (int e = 0; e < config_.epochs; ++e) {
+    const auto order = torch::randperm(static_cast<int64_t>(dataset_.size()), gen_);
+    for (int64_t k = 0; k < order.size(0); ++k) {
+      const Chunk& c = dataset_[order[k].item<int64_t>()];
+      auto h = c.h0;
+      const auto pred = student_->forward(c.obs, h, c.dones);
+      const auto loss = (pred - c.labels).pow(2).sum(-1).mean();
+      optimizer_->zero_grad();
+      loss.backward();
+      torch::nn::utils::clip_grad_norm_(student_->parameters(), config_.max_grad_norm);
+      optimizer_->step();
+      total += loss.item<double>();
+      ++n;
+    }
+  }
+  last_loss_ = n ? total / n : 0;
+}
+
+void DaggerTrainer::train() {
+  for (int it = 0; it < config_.iterations; ++it) {
+    const double beta = config_.beta_start * std::pow(config_.beta_decay, it);
+    dataset_.push_back(collect(beta));
+    if (static_cast<int>(dataset_.size()) > config_.dataset_chunks) dataset_.pop_front();
+    fit();
+  }
+}
+
+double DaggerTrainer::evaluate(int steps) {
+  const int N = env_.num_envs(), A = env_.action_dim(), od = env_.obs_layout().size(), cd = env_.critic_layout().size();
+  std::vector<float> obs(static_cast<size_t>(N) * od), crit(static_cast<size_t>(N) * cd);
+  std::vector<int> all(N);
+  for (int i = 0; i < N; ++i) all[i] = i;
+  env_.reset(all);
+  auto h = torch::zeros({1, N, config_.memory});
+  std::vector<double> ret(N, 0);
+  double sum = 0;
+  int episodes = 0;
+  StepResult res;
+  torch::NoGradGuard guard;
+  for (int s = 0; s < steps; ++s) {
+    env_.observe(obs.data(), crit.data());
+    const auto o = torch::from_blob(obs.data(), {1, N, od}).clone();
+    const auto act = student_->forward(o, h, torch::zeros({1, N}))[0].contiguous();
+    (void)A;
+    env_.step(act.data_ptr<float>(), res);
+    for (int i = 0; i < N; ++i) {
+      ret[i] += res.rewards[i];
+      if (res.terminated[i] || res.truncated[i]) {
+        sum += ret[i];
+        ret[i] = 0;
+        ++episodes;
+        h.index_put_({0, i}, 0.0);
+      }
+    }
+  }
+  return episodes ? sum / episodes : 0;
+}
+
+}  // namespace hipan

@@ -1,0 +1,76 @@
+// dataset aggregation (ross et al. 2011) for students that see less than
+// their teacher: the student acts (the teacher's action is mixed in with
+// probability beta, on a decaying schedule), the teacher labels every student
+// observation, the labels go into a bounded dataset, and the student regresses
+// onto them (the sum of mses over the action and, where given, a latent; SPEC
+// §4, §5). recurrent students train with truncated back-propagation through
+// time over the stored chunks.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <deque>
+#include <functional>
+
+#include "hipan/rl/modules.h"
+#include "hipan/rl/vec_env.h"
+
+namespace hipan {
+
+/// A recurrent student: a gru memory over its observations, then an mlp head.
+struct RecurrentStudentImpl : torch::nn::Module {
+  RecurrentStudentImpl(int obs_dim, int action_dim, int memory, const std::vector<int>& head);
+  /// obs (T x N x obs_dim), h0 (1 x N x memory), dones (T x N) reset the memory after a step;
+  /// returns actions (T x N x action_dim) and the final memory in h.
+  torch::Tensor forward(const torch::Tensor& obs, torch::Tensor& h, const torch::Tensor& dones);
+  torch::nn::GRU gru{nullptr};
+  Mlp head{nullptr};
+  int memory{0};
+};
+TORCH_MODULE(RecurrentStudent);
+
+struct DaggerConfig {
+  int iterations{40};
+  int steps_per_env{32};      // one chunk: also the truncated-bptt length
+  double beta_start{1.0};     // teacher-action probability at iteration 0
+  double beta_decay{0.9};     // beta_k = beta_start * decay^k
+  int dataset_chunks{24};     // the aggregated dataset keeps the newest chunks
+  int epochs{2};
+  double learning_rate{1e-3};
+  double max_grad_norm{1.0};
+  int memory{64};
+  std::vector<int> head{64, 64};
+};
+
+/// The teacher: labels (N x action_dim) from the critic (privileged) observations (N x critic_dim).
+using Teacher = std::function<torch::Tensor(const torch::Tensor& privileged)>;
+
+class DaggerTrainer {
+ public:
+  DaggerTrainer(VecEnv& env, Teacher teacher, const DaggerConfig& config, uint64_t seed);
+  /// Runs the configured iterations; returns the student-only mean return of the last iterations.
+  void train();
+  /// Mean episode return of the student acting alone (beta = 0) over `steps` env steps.
+  double evaluate(int steps);
+  double last_loss() const { return last_loss_; }
+  RecurrentStudent& student() { return student_; }
+
+ private:
+  struct Chunk {
+    torch::Tensor obs, labels, dones, h0;
+  };
+  Chunk collect(double beta);
+  void fit();
+
+  VecEnv& env_;
+  Teacher teacher_;
+  DaggerConfig config_;
+  torch::Generator gen_;
+  RecurrentStudent student_{nullptr};
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  torch::Tensor hidden_;  // (1 x N x memory) the acting student's memory
+  std::deque<Chunk> dataset_;
+  double last_loss_{0};
+};
+
+}  // namespace hipan

@@ -1,0 +1,194 @@
+#include "hipan/viz/plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <sstream>
+
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+#include "hipan/viz/canvas.h"
+
+namespace hipan {
+
+namespace {
+
+constexpr Rgb kLineColors[4] = {{0.10, 0.40, 0.85}, {0.85, 0.30, 0.10}, {0.10, 0.60, 0.30}, {0.55, 0.25, 0.70}};
+
+// about five round tick values covering [lo, hi]
+std::vector<double> ticks(double lo, double hi) {
+  const double span = hi - lo;
+  const double raw = span / 5;
+  const double mag = std::pow(10, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (raw <= m * mag) {
+      step = m * mag;
+      break;
+    }
+  }
+  std::vector<double> t;
+  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step) t.push_back(std::abs(v) < 1e-12 * step ? 0 : v);
+  return t;
+}
+
+std::string tick_label(double v) {
+  const double a = std::abs(v);
+  if (a >= 1e6) return fmt::format("{:.3g}M", v / 1e6);
+  if (a >= 1e3) return fmt::format("{:.3g}k", v / 1e3);
+  if (a != 0 && a < 1e-3) return fmt::format("{:.0e}", v);
+  return fmt::format("{:.4g}", v);
+}
+
+}  // namespace
+
+void draw_panel(Canvas& c, const Panel& p, double left, double top, double width, double height) {
+  cairo_t* cr = c.cr();
+  const double ml = 64, mr = 12, mt = 26, mb = 42;
+  const double x0 = left + ml, x1 = left + width - mr, y0 = top + mt, y1 = top + height - mb;
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  auto ty = [&](double v) { return p.log_y ? std::log10(std::max(v, 1e-12)) : v; };
+  for (const auto& s : p.series) {
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.y[i])) continue;
+      xmin = std::min(xmin, s.x[i]), xmax = std::max(xmax, s.x[i]);
+      ymin = std::min(ymin, ty(s.y[i])), ymax = std::max(ymax, ty(s.y[i]));
+    }
+  }
+  c.set_color({0, 0, 0});
+  c.text(x0, top + 17, p.title, 13, true);
+  if (xmin > xmax) {
+    c.text(x0, (y0 + y1) / 2, "no data", 12);
+    return;
+  }
+  if (xmax - xmin < 1e-12) xmax = xmin + 1;
+  if (ymax - ymin < 1e-12) ymin -= 0.5, ymax += 0.5;
+  const double pad = 0.05 * (ymax - ymin);
+  ymin -= pad, ymax += pad;
+  auto px = [&](double x) { return x0 + (x - xmin) / (xmax - xmin) * (x1 - x0); };
+  auto py = [&](double y) { return y1 - (ty(y) - ymin) / (ymax - ymin) * (y1 - y0); };
+  // frame, grid and ticks
+  cairo_set_line_width(cr, 1);
+  for (double t : ticks(xmin, xmax)) {
+    c.set_color({0.88, 0.88, 0.88});
+    cairo_move_to(cr, px(t), y0);
+    cairo_line_to(cr, px(t), y1);
+    cairo_stroke(cr);
+    c.set_color({0.2, 0.2, 0.2});
+    c.text(px(t) - 10, y1 + 14, tick_label(t), 10);
+  }
+  for (double t : ticks(ymin, ymax)) {
+    const double yy = y1 - (t - ymin) / (ymax - ymin) * (y1 - y0);
+    c.set_color({0.88, 0.88, 0.88});
+    cairo_move_to(cr, x0, yy);
+    cairo_line_to(cr, x1, yy);
+    cairo_stroke(cr);
+    c.set_color({0.2, 0.2, 0.2});
+    // right-aligned against the frame
+    const std::string label = p.log_y ? tick_label(std::pow(10, t)) : tick_label(t);
+    cairo_text_extents_t ext;
+    cairo_set_font_size(cr, 10);
+    cairo_text_extents(cr, label.c_str(), &ext);
+    c.text(x0 - 5 - ext.x_advance, yy + 4, label, 10);
+  }
+  c.set_color({0, 0, 0});
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_stroke(cr);
+  c.text((x0 + x1) / 2 - 3.0 * p.x_label.size(), y1 + 32, p.x_label, 11);
+  cairo_save(cr);
+  cairo_move_to(cr, left + 10, (y0 + y1) / 2 + 3.0 * p.y_label.size());
+  cairo_rotate(cr, -kPi / 2);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 11);
+  cairo_show_text(cr, p.y_label.c_str());
+  cairo_restore(cr);
+  // the lines, clipped to the frame
+  cairo_save(cr);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  cairo_clip(cr);
+  for (size_t k = 0; k < p.series.size(); ++k) {
+    const Series& s = p.series[k];
+    c.set_color(kLineColors[k % 4]);
+    cairo_set_line_width(cr, 1.6);
+    bool started = false;
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.y[i])) continue;
+      if (!started) cairo_move_to(cr, px(s.x[i]), py(s.y[i]));
+      else cairo_line_to(cr, px(s.x[i]), py(s.y[i]));
+      started = true;
+    }
+    cairo_stroke(cr);
+    if (p.series.size() > 1) c.text(x1 - 110, y0 + 14 + 13 * k, s.label, 10);
+  }
+  cairo_restore(cr);
+}
+
+void write_panels_png(const std::vector<Panel>& panels, int columns, const std::string& title,
+                      const std::filesystem::path& out) {
+  const int w = 420, h = 280;
+  const int rows = (static_cast<int>(panels.size()) + columns - 1) / columns;
+  Canvas c(columns * w + 20, rows * h + 50);
+  c.set_color({0, 0, 0});
+  c.text(14, 28, title, 17, true);
+  for (size_t i = 0; i < panels.size(); ++i) {
+    draw_panel(c, panels[i], 10 + (i % columns) * w, 40 + (i / columns) * h, w, h);
+  }
+  c.save_png(out);
+}
+
+void plot_training_run(const std::filesystem::path& dir, const std::filesystem::path& out) {
+  const std::string text = read_file(dir / "metrics.csv");
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> columns;
+  {
+    std::stringstream ss(line);
+    std::string col;
+    while (std::getline(ss, col, ',')) columns.push_back(col);
+  }
+  std::map<std::string, std::vector<double>> data;
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    std::stringstream ss(line);
+    std::string cell;
+    for (size_t k = 0; k < columns.size(); ++k) {
+      if (!std::getline(ss, cell, ',')) {
+        throw Error(fmt::format("{}: row {} has fewer than {} columns", (dir / "metrics.csv").string(), row,
+                                columns.size()));
+      }
+      try {
+        data[columns[k]].push_back(std::stod(cell));
+      } catch (const std::exception&) {
+        data[columns[k]].push_back(NAN);
+      }
+    }
+  }
+  for (const char* needed : {"samples", "mean_return"}) {
+    if (!data.count(needed)) throw Error((dir / "metrics.csv").string() + ": no '" + needed + "' column");
+  }
+  const auto& x = data["samples"];
+  auto panel = [&](const std::string& col, const std::string& title, const std::string& unit, bool log_y = false) {
+    Panel p;
+    p.title = title;
+    p.x_label = "environment steps";
+    p.y_label = unit;
+    p.log_y = log_y;
+    if (data.count(col)) p.series.push_back({col, x, data[col]});
+    return p;
+  };
+  const std::vector<Panel> panels = {panel("mean_return", "mean episode return", "return"),
+                                     panel("mean_episode_length", "mean episode length", "steps"),
+                                     panel("value_loss", "value loss", "loss", true),
+                                     panel("surrogate_loss", "surrogate loss", "loss"),
+                                     panel("entropy", "policy entropy", "nats"),
+                                     panel("kl", "kl(old || new)", "nats", true),
+                                     panel("learning_rate", "learning rate", "lr", true),
+                                     panel("action_std", "action std", "action units"),
+                                     panel("samples_per_s", "throughput", "samples / s")};
+  write_panels_png(panels, 3, "learning curves: " + dir.string(), out);
+}
+
+}  // namespace hipan
