@@ -1,22 +1,22 @@
-# ppo on gymnasium's Pendulum-v1.
+# ppo on gymnasium's Pendulum-v1. not yet at the target (docs/TRAINING.md): this is the best
+# of the settings tried so far; it peaks near -175 and then oscillates.
 task: pendulum
-num_envs: 32
-iterations: 1300         # 1300 x 24 x 32 = 1.0M env steps
+num_envs: 8
+iterations: 976          # 976 x 128 x 8 = 1.0M env steps
 seed: 0
 save_interval: 100
 torch_threads: 1
 ppo:
-  steps_per_env: 24
-  epochs: 5
-  minibatches: 4
+  steps_per_env: 128     # longer rollouts than rsl_rl's 24 (pendulum baselines use 1024+)
+  epochs: 10
+  minibatches: 16
   clip: 0.2
   value_coef: 1.0
-  gamma: 0.95            # pendulum baselines use a shorter horizon than 0.99
+  gamma: 0.9             # pendulum baselines use a short horizon
   lambda: 0.95
   entropy_coef: 0.0
-  learning_rate: 1.0e-3
-  schedule: adaptive
-  desired_kl: 0.01
+  learning_rate: 3.0e-4
+  schedule: fixed
   max_grad_norm: 1.0
   network:
     actor_hidden: [64, 64]

@@ -7,6 +7,7 @@
 
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "hipan/rl/blas_check.h"
 #include "hipan/rl/gae.h"
 #include "hipan/rl/modules.h"
 #include "hipan/rl/policy_file.h"
@@ -220,6 +221,14 @@ TEST(Trainer, NonFiniteObservationsAreReported) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("env 1"), std::string::npos);
   }
+}
+
+TEST(Blas, LibtorchRunsOnOpenblas) {
+  // a matrix product makes sure the blas is loaded; scripts/setup installs openblas
+  const auto m = torch::ones({64, 64}).mm(torch::ones({64, 64}));
+  EXPECT_EQ(m[0][0].item<float>(), 64.0f);
+  EXPECT_NE(loaded_blas(), "");
+  EXPECT_FALSE(reference_blas_loaded()) << "loaded: " << loaded_blas();
 }
 
 TEST(Tasks, UnknownTaskIsAUsageError) {
