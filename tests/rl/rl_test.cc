@@ -231,6 +231,42 @@ TEST(Blas, LibtorchRunsOnOpenblas) {
   EXPECT_FALSE(reference_blas_loaded()) << "loaded: " << loaded_blas();
 }
 
+TEST(Modules, EncodersAndBackbonesHaveThePapersShapes) {
+  // the depth image (1 x 180 x 320), M_2.5D (1 x 31 x 21) and M_3D (1 x 14 x 11 x 11) to z in R^32
+  ConvEncoderConfig depth;
+  depth.channels = {8, 16, 16};
+  ConvEncoder2d image(1, 180, 320, depth);
+  EXPECT_EQ(image->forward(torch::zeros({2, 1, 180, 320})).sizes(), (std::vector<int64_t>{2, 32}));
+  ConvEncoderConfig small;
+  small.kernels = {3, 3};
+  small.strides = {1, 2};
+  small.channels = {8, 16};
+  ConvEncoder2d map25(1, 31, 21, small);
+  EXPECT_EQ(map25->forward(torch::zeros({3, 1, 31, 21})).sizes(), (std::vector<int64_t>{3, 32}));
+  ConvEncoder3d map3(1, 14, 11, 11, small);
+  EXPECT_EQ(map3->forward(torch::zeros({3, 1, 14, 11, 11})).sizes(), (std::vector<int64_t>{3, 32}));
+  EXPECT_THROW(ConvEncoder2d(1, 4, 4, depth), std::invalid_argument);
+  // an encoder of slice [57, 57 + 20) composed with a backbone, and gradients reach both
+  LatentPolicy pol(90, 57, 20, std::vector<int>{64}, 32, std::vector<int>{128, 64}, 12);
+  const auto obs = torch::randn({5, 90});
+  const auto out = pol->forward(obs);
+  EXPECT_EQ(out.sizes(), (std::vector<int64_t>{5, 12}));
+  out.sum().backward();
+  EXPECT_GT(pol->encoder->layers->parameters()[0].grad().abs().sum().item<float>(), 0.0f);
+  EXPECT_GT(pol->backbone->layers->parameters()[0].grad().abs().sum().item<float>(), 0.0f);
+  // the encoded slice alone drives the latent
+  auto other = obs.clone();
+  other.narrow(1, 0, 57).fill_(3.0);
+  EXPECT_TRUE(torch::allclose(pol->encode(obs), pol->encode(other)));
+}
+
+TEST(Dagger, TheLossSumsTheActionAndLatentErrors) {
+  const auto a = torch::tensor({{1.0, 2.0}}), al = torch::tensor({{0.0, 0.0}});
+  const auto z = torch::tensor({{1.0, 1.0, 1.0}}), zl = torch::tensor({{0.0, 0.0, 2.0}});
+  EXPECT_NEAR(distillation_loss(a, al).item<double>(), 5.0, 1e-9);
+  EXPECT_NEAR(distillation_loss(a, al, z, zl).item<double>(), 8.0, 1e-9);
+}
+
 TEST(Tasks, UnknownTaskIsAUsageError) {
   EXPECT_THROW(make_task("walker", ConfigReader::parse("a: 1\n", "x"), 2, 0), UsageError);
   EXPECT_EQ(make_task("pendulum-partial", ConfigReader::parse("a: 1\n", "x"), 2, 0)->obs_layout().size(), 2);

@@ -76,7 +76,7 @@ void DaggerTrainer::fit() {
       const Chunk& c = dataset_[order[k].item<int64_t>()];
       auto h = c.h0;
       const auto pred = student_->forward(c.obs, h, c.dones);
-      const auto loss = (pred - c.labels).pow(2).sum(-1).mean();
+      const auto loss = distillation_loss(pred, c.labels);
       optimizer_->zero_grad();
       loss.backward();
       torch::nn::utils::clip_grad_norm_(student_->parameters(), config_.max_grad_norm);

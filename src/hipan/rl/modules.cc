@@ -48,6 +48,75 @@ ActorCriticImpl::ActorCriticImpl(int obs_dim, int critic_dim, int action_dim, co
   log_std = register_parameter("log_std", torch::full({action_dim}, std::log(c.init_std)));
 }
 
+namespace {
+
+int conv_out(int n, int k, int s) { return (n - k) / s + 1; }
+
+}  // namespace
+
+ConvEncoder2dImpl::ConvEncoder2dImpl(int in, int h, int w, const ConvEncoderConfig& c) {
+  convs = torch::nn::Sequential();
+  int ch = in;
+  for (size_t i = 0; i < c.channels.size(); ++i) {
+    convs->push_back(torch::nn::Conv2d(torch::nn::Conv2dOptions(ch, c.channels[i], c.kernels[i]).stride(c.strides[i])));
+    convs->push_back(torch::nn::ELU());
+    ch = c.channels[i];
+    h = conv_out(h, c.kernels[i], c.strides[i]);
+    w = conv_out(w, c.kernels[i], c.strides[i]);
+  }
+  if (h < 1 || w < 1) throw std::invalid_argument("ConvEncoder2d: the input is too small for the conv stack");
+  register_module("convs", convs);
+  project = register_module("project", torch::nn::Linear(ch * h * w, c.latent));
+}
+
+torch::Tensor ConvEncoder2dImpl::forward(const torch::Tensor& x) {
+  return project->forward(convs->forward(x).flatten(1));
+}
+
+ConvEncoder3dImpl::ConvEncoder3dImpl(int in, int d, int h, int w, const ConvEncoderConfig& c) {
+  convs = torch::nn::Sequential();
+  int ch = in;
+  for (size_t i = 0; i < c.channels.size(); ++i) {
+    convs->push_back(torch::nn::Conv3d(torch::nn::Conv3dOptions(ch, c.channels[i], c.kernels[i]).stride(c.strides[i])));
+    convs->push_back(torch::nn::ELU());
+    ch = c.channels[i];
+    d = conv_out(d, c.kernels[i], c.strides[i]);
+    h = conv_out(h, c.kernels[i], c.strides[i]);
+    w = conv_out(w, c.kernels[i], c.strides[i]);
+  }
+  if (d < 1 || h < 1 || w < 1) throw std::invalid_argument("ConvEncoder3d: the input is too small for the conv stack");
+  register_module("convs", convs);
+  project = register_module("project", torch::nn::Linear(ch * d * h * w, c.latent));
+}
+
+torch::Tensor ConvEncoder3dImpl::forward(const torch::Tensor& x) {
+  return project->forward(convs->forward(x).flatten(1));
+}
+
+LatentPolicyImpl::LatentPolicyImpl(int obs_dim, int off, int sz, const std::vector<int>& enc_hidden, int latent,
+                                   const std::vector<int>& bb_hidden, int out_dim)
+    : offset(off), size(sz) {
+  encoder = register_module("encoder", Mlp(sz, enc_hidden, latent));
+  backbone = register_module("backbone", Mlp(obs_dim - sz + latent, bb_hidden, out_dim));
+}
+
+torch::Tensor LatentPolicyImpl::encode(const torch::Tensor& obs) { return encoder->forward(obs.narrow(1, offset, size)); }
+
+torch::Tensor LatentPolicyImpl::forward_with_latent(const torch::Tensor& obs, const torch::Tensor& z) {
+  const int64_t d = obs.size(1);
+  const auto before = obs.narrow(1, 0, offset), after = obs.narrow(1, offset + size, d - offset - size);
+  return backbone->forward(torch::cat({before, after, z}, 1));
+}
+
+torch::Tensor LatentPolicyImpl::forward(const torch::Tensor& obs) { return forward_with_latent(obs, encode(obs)); }
+
+torch::Tensor distillation_loss(const torch::Tensor& a, const torch::Tensor& a_label, const torch::Tensor& z,
+                                const torch::Tensor& z_label) {
+  auto loss = (a - a_label).pow(2).sum(-1).mean();
+  if (z.defined() && z_label.defined()) loss = loss + (z - z_label).pow(2).sum(-1).mean();
+  return loss;
+}
+
 torch::Tensor gaussian_log_prob(const torch::Tensor& x, const torch::Tensor& mean, const torch::Tensor& std) {
   const double half_log_2pi = 0.5 * std::log(2 * M_PI);
   return (-(x - mean).pow(2) / (2 * std.pow(2)) - std.log() - half_log_2pi).sum(-1);

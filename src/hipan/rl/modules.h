@@ -45,6 +45,51 @@ struct ActorCriticImpl : torch::nn::Module {
 };
 TORCH_MODULE(ActorCritic);
 
+struct ConvEncoderConfig {
+  std::vector<int> channels{16, 32, 32};  // per conv layer
+  std::vector<int> kernels{5, 3, 3};
+  std::vector<int> strides{2, 2, 2};
+  int latent{32};                          // z_d, z_s in R^32 (paper Fig. 3)
+};
+
+/// A convolutional encoder of 2d inputs (C x H x W: the 2.5d map, depth images) to a latent.
+struct ConvEncoder2dImpl : torch::nn::Module {
+  ConvEncoder2dImpl(int in_channels, int height, int width, const ConvEncoderConfig& config);
+  torch::Tensor forward(const torch::Tensor& x);  // (B x C x H x W) -> (B x latent)
+  torch::nn::Sequential convs{nullptr};
+  torch::nn::Linear project{nullptr};
+};
+TORCH_MODULE(ConvEncoder2d);
+
+/// A convolutional encoder of 3d inputs (C x D x H x W: the 3d occupancy map) to a latent.
+struct ConvEncoder3dImpl : torch::nn::Module {
+  ConvEncoder3dImpl(int in_channels, int depth, int height, int width, const ConvEncoderConfig& config);
+  torch::Tensor forward(const torch::Tensor& x);  // (B x C x D x H x W) -> (B x latent)
+  torch::nn::Sequential convs{nullptr};
+  torch::nn::Linear project{nullptr};
+};
+TORCH_MODULE(ConvEncoder3d);
+
+/// An encoder composed with a backbone (paper Fig. 3): the encoder maps one slice of the
+/// observation to a latent z, the backbone maps [the other slices, z] to the output.
+struct LatentPolicyImpl : torch::nn::Module {
+  /// encoded: [offset, offset + size) of the observation goes through `encoder` (an mlp here;
+  /// conv encoders plug in through encode()).
+  LatentPolicyImpl(int obs_dim, int encoded_offset, int encoded_size, const std::vector<int>& encoder_hidden,
+                   int latent, const std::vector<int>& backbone_hidden, int out_dim);
+  torch::Tensor encode(const torch::Tensor& obs);                       // (B x latent)
+  torch::Tensor forward(const torch::Tensor& obs);                      // (B x out)
+  torch::Tensor forward_with_latent(const torch::Tensor& obs, const torch::Tensor& z);
+  Mlp encoder{nullptr}, backbone{nullptr};
+  int offset{0}, size{0};
+};
+TORCH_MODULE(LatentPolicy);
+
+/// The distillation loss (SPEC §4, §5): ||a - a_hat||^2 + ||z - z_hat||^2, each summed over its
+/// dimension and averaged over the batch; an undefined latent pair is left out.
+torch::Tensor distillation_loss(const torch::Tensor& action, const torch::Tensor& action_label,
+                                const torch::Tensor& latent = {}, const torch::Tensor& latent_label = {});
+
 /// Log-density of a diagonal gaussian, summed over the last dimension.
 torch::Tensor gaussian_log_prob(const torch::Tensor& x, const torch::Tensor& mean, const torch::Tensor& std);
 /// Entropy of a diagonal gaussian per sample, summed over the action dimension.
