@@ -46,12 +46,23 @@ void write_floats(const std::string& path, const std::vector<float>& v) {
   write_file_atomic(path, bytes);
 }
 
-void run_depth(const SenseArgs& a) {
-  parse_base_pose(a.base, "--base");
+// what both commands start from: a checked pose in a loaded world, and the sense config
+struct SenseInputs {
+  SenseConfig cfg;
+  World world;
+  BasePose base;
+};
+
+SenseInputs load_inputs(const SenseArgs& a) {
+  parse_base_pose(a.base, "--base");  // a malformed pose is refused before any file is read
   require_writable_output(a.out);
-  const SenseConfig cfg = sense_config(a.config);
-  const World w = load_world(a.world);
-  const BasePose base = checked_pose(a, w);
+  SenseInputs in{sense_config(a.config), load_world(a.world), {}};
+  in.base = checked_pose(a, in.world);
+  return in;
+}
+
+void run_depth(const SenseArgs& a) {
+  const auto [cfg, w, base] = load_inputs(a);
   Rng rng(static_cast<uint64_t>(std::max<int64_t>(a.augment, 0)), 11);
   CameraJitter jitter;
   if (a.augment >= 0) jitter = draw_camera_jitter(cfg.augment, rng);
@@ -70,11 +81,7 @@ void run_depth(const SenseArgs& a) {
 }
 
 void run_maps(const SenseArgs& a) {
-  parse_base_pose(a.base, "--base");
-  require_writable_output(a.out);
-  const SenseConfig cfg = sense_config(a.config);
-  const World w = load_world(a.world);
-  const BasePose base = checked_pose(a, w);
+  const auto [cfg, w, base] = load_inputs(a);
   const WorldMaps maps = WorldMaps::build(w);
   std::vector<float> m3(cfg.maps.map3d_size()), m25(cfg.maps.map25d_size());
   crop_local_maps(maps, cfg.maps, {base.position.x(), base.position.y(), base.yaw}, m3.data(), m25.data());
