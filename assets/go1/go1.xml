@@ -9,8 +9,8 @@
   <default>
     <joint armature="0.01" frictionloss="0.2"/>
     <!-- robot geoms take priority in contacts, so their (randomised) friction and solref apply -->
-    <geom contype="1" conaffinity="2" condim="3" priority="1" friction="0.8 0.02 0.01"/>
-    <default class="world"><geom contype="2" conaffinity="1" rgba="0.6 0.6 0.6 1"/></default>
+    <geom contype="1" conaffinity="2" condim="3" priority="1" group="1" friction="0.8 0.02 0.01"/>
+    <default class="world"><geom contype="2" conaffinity="1" group="0" rgba="0.6 0.6 0.6 1"/></default>
   </default>
   <asset>
     <!-- hipan:assets -->

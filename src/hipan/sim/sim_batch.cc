@@ -279,8 +279,9 @@ double SimBatch::base_height(int id) const {
   const Vec3 p = base_position(id);
   mjtNum pnt[3] = {p.x(), p.y(), p.z()}, dir[3] = {0, 0, -1};
   int geom = -1;
-  // group filter: the world's geoms only (robot geoms are excluded by body)
-  const mjtNum dist = mj_ray(m, d, pnt, dir, nullptr, 1, model_.index().trunk_body, &geom);
+  // the world's geoms are group 0, the robot's group 1 (assets/go1/go1.xml): only the world counts
+  const mjtByte world_only[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+  const mjtNum dist = mj_ray(m, d, pnt, dir, world_only, 1, model_.index().trunk_body, &geom);
   return dist < 0 ? p.z() : dist;
 }
 
