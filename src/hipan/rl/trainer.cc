@@ -26,6 +26,7 @@ TrainConfig TrainConfig::from_config(const ConfigReader& c) {
   t.iterations = static_cast<int>(c.get_int("iterations", t.iterations));
   t.seed = static_cast<uint64_t>(c.get_int("seed", 0));
   t.save_interval = static_cast<int>(c.get_int("save_interval", t.save_interval));
+  t.save_minutes = c.get_positive("save_minutes", t.save_minutes);
   t.torch_threads = static_cast<int>(c.get_int("torch_threads", t.torch_threads));
   if (t.num_envs < 1 || t.iterations < 0 || t.save_interval < 1 || t.torch_threads < 1) {
     c.fail("num_envs", "positive num_envs, save_interval and torch_threads, and iterations >= 0");
@@ -227,6 +228,7 @@ void PpoTrainer::train(bool progress) {
   Progress line("train " + config_.task, config_.iterations, "it");
   if (!progress) Progress::set_quiet(true);
   line.advance(iteration_);
+  auto last_save = std::chrono::steady_clock::now();
   while (iteration_ < config_.iterations && !stop_requested()) {
     const auto start = std::chrono::steady_clock::now();
     rollout();
@@ -251,7 +253,12 @@ void PpoTrainer::train(bool progress) {
     write_logs();
     line.advance(1, fmt::format("return {:.1f}, length {:.0f}, {:.0f} samples/s", last_.mean_return,
                                 last_.mean_length, last_.samples_per_s));
-    if (iteration_ % config_.save_interval == 0) save_checkpoint(out_ / "checkpoint.pt");
+    const double since_save =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save).count() / 60.0;
+    if (iteration_ % config_.save_interval == 0 || since_save >= config_.save_minutes) {
+      save_checkpoint(out_ / "checkpoint.pt");
+      last_save = std::chrono::steady_clock::now();
+    }
   }
   line.finish(fmt::format("return {:.1f}", last_.mean_return));
   save_checkpoint(out_ / "checkpoint.pt");

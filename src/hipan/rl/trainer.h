@@ -21,6 +21,7 @@ struct TrainConfig {
   int iterations{100};
   uint64_t seed{0};
   int save_interval{50};   // iterations between checkpoints
+  double save_minutes{10};  // and at least this often in wall time
   int torch_threads{1};    // libtorch's intra-op threads (the env pool takes the rest)
   PpoConfig ppo;
   std::string env_yaml;     // the task's own section, passed to its factory
