@@ -1,5 +1,4 @@
-# ppo on gymnasium's Pendulum-v1. not yet at the target (docs/TRAINING.md): this is the best
-# of the settings tried so far; it peaks near -175 and then oscillates.
+# ppo on gymnasium's Pendulum-v1 (docs/TRAINING.md: run I of the tuning table).
 task: pendulum
 num_envs: 8
 iterations: 976          # 976 x 128 x 8 = 1.0M env steps
@@ -13,12 +12,13 @@ ppo:
   clip: 0.2
   value_coef: 1.0
   gamma: 0.9             # pendulum baselines use a short horizon
-  lambda: 0.95
+  lambda: 0.9
   entropy_coef: 0.0
   learning_rate: 3.0e-4
-  schedule: fixed
+  schedule: adaptive     # rsl_rl's kl-adaptive learning rate: fixed rates collapsed (docs/TRAINING.md)
+  desired_kl: 0.01
   max_grad_norm: 1.0
   network:
     actor_hidden: [64, 64]
     critic_hidden: [64, 64]
-    init_std: 1.0
+    init_std: 0.5

@@ -38,10 +38,7 @@ TEST(Learning, CartpoleReaches475Within200kSteps) {
   }
 }
 
-// disabled: our ppo peaks near -175 on pendulum within 1M steps but does not hold it (the final
-// return of the shipped config was -283 on seed 0); the rl issue stays open on this target.
-// run it with --gtest_also_run_disabled_tests.
-TEST(Learning, DISABLED_PendulumReachesMinus250Within1MSteps) {
+TEST(Learning, PendulumReachesMinus250Within1MSteps) {
   for (uint64_t seed : {0, 1, 2}) {
     EXPECT_GE(train_within("pendulum", seed, 1000000), -250.0) << "seed " << seed;
   }
