@@ -55,7 +55,12 @@ TEST(Learning, DaggerDistilsAnMlpTeacherIntoARecurrentStudentOfAPomdp) {
   // the teacher's own return, acting deterministically
   ClassicConfig ec{16, 6, true};
   auto partial = make_cartpole(ec);
-  Teacher label = [&](const torch::Tensor& privileged) { return teacher.act_deterministic(privileged); };
+  // the teacher's labels: its action (and the hidden velocities as a latent, which this
+  // action-only student ignores)
+  Teacher label = [&](const torch::Tensor& privileged) {
+    return TeacherLabels{teacher.act_deterministic(privileged),
+                         torch::stack({privileged.select(1, 1), privileged.select(1, 3)}, 1)};
+  };
   double teacher_return = 0;
   {
     auto env = make_cartpole({16, 6, false});
@@ -66,7 +71,7 @@ TEST(Learning, DaggerDistilsAnMlpTeacherIntoARecurrentStudentOfAPomdp) {
     StepResult res;
     for (int s = 0; s < 2000; ++s) {
       env->observe(obs.data(), crit.data());
-      const auto a = label(torch::from_blob(crit.data(), {16, 4}).clone()).contiguous();
+      const auto a = label(torch::from_blob(crit.data(), {16, 4}).clone()).action.contiguous();
       env->step(a.data_ptr<float>(), res);
       for (int i = 0; i < 16; ++i) {
         ret[i] += res.rewards[i];

@@ -6,10 +6,11 @@
 
 namespace hipan {
 
-RecurrentStudentImpl::RecurrentStudentImpl(int obs_dim, int action_dim, int mem, const std::vector<int>& head_sizes)
-    : memory(mem) {
+RecurrentStudentImpl::RecurrentStudentImpl(int obs_dim, int actions, int mem, const std::vector<int>& head_sizes,
+                                           int latent)
+    : memory(mem), action_dim(actions), latent_dim(latent) {
   gru = register_module("gru", torch::nn::GRU(torch::nn::GRUOptions(obs_dim, mem)));
-  head = register_module("head", Mlp(mem, head_sizes, action_dim));
+  head = register_module("head", Mlp(mem, head_sizes, actions + latent));
 }
 
 torch::Tensor RecurrentStudentImpl::forward(const torch::Tensor& obs, torch::Tensor& h, const torch::Tensor& dones) {
@@ -26,7 +27,7 @@ torch::Tensor RecurrentStudentImpl::forward(const torch::Tensor& obs, torch::Ten
 
 DaggerTrainer::DaggerTrainer(VecEnv& env, Teacher teacher, const DaggerConfig& c, uint64_t seed)
     : env_(env), teacher_(std::move(teacher)), config_(c), gen_(at::make_generator<at::CPUGeneratorImpl>(seed)) {
-  student_ = RecurrentStudent(env.obs_layout().size(), env.action_dim(), c.memory, c.head);
+  student_ = RecurrentStudent(env.obs_layout().size(), env.action_dim(), c.memory, c.head, c.latent_dim);
   init_linear_layers(*student_, gen_);
   optimizer_ = std::make_unique<torch::optim::Adam>(student_->parameters(), torch::optim::AdamOptions(c.learning_rate));
   hidden_ = torch::zeros({1, env.num_envs(), c.memory});
@@ -40,6 +41,7 @@ DaggerTrainer::Chunk DaggerTrainer::collect(double beta) {
   chunk.h0 = hidden_.detach().clone();
   chunk.obs = torch::zeros({T, N, od});
   chunk.labels = torch::zeros({T, N, A});
+  if (config_.latent_dim > 0) chunk.latents = torch::zeros({T, N, config_.latent_dim});
   chunk.dones = torch::zeros({T, N});
   StepResult res;
   torch::NoGradGuard guard;
@@ -47,10 +49,11 @@ DaggerTrainer::Chunk DaggerTrainer::collect(double beta) {
     env_.observe(obs.data(), crit.data());
     const auto o = torch::from_blob(obs.data(), {N, od}).clone();
     const auto c = torch::from_blob(crit.data(), {N, cd}).clone();
-    const auto label = teacher_(c);
+    const TeacherLabels labels = teacher_(c);
+    const auto& label = labels.action;
     auto h = hidden_;
     const auto zero = torch::zeros({1, N});
-    const auto mine = student_->forward(o.unsqueeze(0), h, zero)[0];
+    const auto mine = student_->forward(o.unsqueeze(0), h, zero)[0].narrow(1, 0, A);
     hidden_ = h;
     // the teacher acts instead with probability beta, per env
     const auto use_teacher = (torch::rand({N, 1}, gen_) < beta).to(torch::kFloat32);
@@ -62,6 +65,7 @@ DaggerTrainer::Chunk DaggerTrainer::collect(double beta) {
     hidden_ = hidden_ * (1.0 - d).view({1, -1, 1});
     chunk.obs[t] = o;
     chunk.labels[t] = label;
+    if (config_.latent_dim > 0) chunk.latents[t] = labels.latent;
     chunk.dones[t] = d;
   }
   return chunk;
@@ -75,8 +79,19 @@ void DaggerTrainer::fit() {
     for (int64_t k = 0; k < order.size(0); ++k) {
       const Chunk& c = dataset_[order[k].item<int64_t>()];
       auto h = c.h0;
-      const auto pred = student_->forward(c.obs, h, c.dones);
-      const auto loss = distillation_loss(pred, c.labels);
+      const auto out = student_->forward(c.obs, h, c.dones);
+      const int A = env_.action_dim();
+      torch::Tensor loss;
+      if (config_.latent_dim > 0) {
+        const auto z = out.narrow(2, A, config_.latent_dim);
+        loss = distillation_loss(out.narrow(2, 0, A), c.labels, z, c.latents);
+        if (&c == &dataset_.back()) {
+          // the share of the latent's variance the estimate leaves unexplained
+          latent_error_ = ((z - c.latents).pow(2).mean() / (c.latents.var() + 1e-12)).item<double>();
+        }
+      } else {
+        loss = distillation_loss(out, c.labels);
+      }
       optimizer_->zero_grad();
       loss.backward();
       torch::nn::utils::clip_grad_norm_(student_->parameters(), config_.max_grad_norm);
@@ -112,8 +127,7 @@ double DaggerTrainer::evaluate(int steps) {
   for (int s = 0; s < steps; ++s) {
     env_.observe(obs.data(), crit.data());
     const auto o = torch::from_blob(obs.data(), {1, N, od}).clone();
-    const auto act = student_->forward(o, h, torch::zeros({1, N}))[0].contiguous();
-    (void)A;
+    const auto act = student_->forward(o, h, torch::zeros({1, N}))[0].narrow(1, 0, A).contiguous();
     env_.step(act.data_ptr<float>(), res);
     for (int i = 0; i < N; ++i) {
       ret[i] += res.rewards[i];

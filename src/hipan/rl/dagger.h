@@ -18,14 +18,15 @@
 namespace hipan {
 
 /// A recurrent student: a gru memory over its observations, then an mlp head.
+/// With latent_dim > 0 the head also estimates the teacher's latent (the last latent_dim outputs).
 struct RecurrentStudentImpl : torch::nn::Module {
-  RecurrentStudentImpl(int obs_dim, int action_dim, int memory, const std::vector<int>& head);
+  RecurrentStudentImpl(int obs_dim, int action_dim, int memory, const std::vector<int>& head, int latent_dim = 0);
   /// obs (T x N x obs_dim), h0 (1 x N x memory), dones (T x N) reset the memory after a step;
-  /// returns actions (T x N x action_dim) and the final memory in h.
+  /// returns (T x N x (action_dim + latent_dim)) and the final memory in h.
   torch::Tensor forward(const torch::Tensor& obs, torch::Tensor& h, const torch::Tensor& dones);
   torch::nn::GRU gru{nullptr};
   Mlp head{nullptr};
-  int memory{0};
+  int memory{0}, action_dim{0}, latent_dim{0};
 };
 TORCH_MODULE(RecurrentStudent);
 
@@ -40,10 +41,17 @@ struct DaggerConfig {
   double max_grad_norm{1.0};
   int memory{64};
   std::vector<int> head{64, 64};
+  int latent_dim{0};  // > 0: the student also regresses the teacher's latent (SPEC §4, §5)
 };
 
-/// The teacher: labels (N x action_dim) from the critic (privileged) observations (N x critic_dim).
-using Teacher = std::function<torch::Tensor(const torch::Tensor& privileged)>;
+/// What the teacher says about a batch of privileged observations: the action (N x action_dim)
+/// and, for students that estimate it, the teacher's latent (N x latent_dim; undefined if none).
+struct TeacherLabels {
+  torch::Tensor action, latent;
+};
+
+/// The teacher: labels from the critic (privileged) observations (N x critic_dim).
+using Teacher = std::function<TeacherLabels(const torch::Tensor& privileged)>;
 
 class DaggerTrainer {
  public:
@@ -53,11 +61,14 @@ class DaggerTrainer {
   /// Mean episode return of the student acting alone (beta = 0) over `steps` env steps.
   double evaluate(int steps);
   double last_loss() const { return last_loss_; }
+  /// The latent estimate's squared error over the variance of the latent, on the dataset's
+  /// newest chunk (1 = no better than the mean; 0 without latents).
+  double latent_error() const { return latent_error_; }
   RecurrentStudent& student() { return student_; }
 
  private:
   struct Chunk {
-    torch::Tensor obs, labels, dones, h0;
+    torch::Tensor obs, labels, latents, dones, h0;
   };
   Chunk collect(double beta);
   void fit();
@@ -70,7 +81,7 @@ class DaggerTrainer {
   std::unique_ptr<torch::optim::Adam> optimizer_;
   torch::Tensor hidden_;  // (1 x N x memory) the acting student's memory
   std::deque<Chunk> dataset_;
-  double last_loss_{0};
+  double last_loss_{0}, latent_error_{0};
 };
 
 }  // namespace hipan
