@@ -102,9 +102,7 @@ json bench_world(int repeats) {
 }
 
 std::vector<BasePose> standing_poses(const Planner& planner, int n, uint64_t seed) {
-  const auto& st = planner.traversability().standing;
-  std::vector<int> cells;
-  for (size_t c = 0; c < st.size(); ++c) if (st[c]) cells.push_back(static_cast<int>(c));
+  const std::vector<int> cells = planner.standing_cells();
   Rng rng(seed);
   std::vector<BasePose> poses;
   for (int i = 0; i < n; ++i) {

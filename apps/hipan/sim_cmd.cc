@@ -21,13 +21,11 @@ namespace {
 // a standing place near the world's centre (the planner's standing cells)
 Vec2 central_standing_place(const World& w) {
   const Planner planner(w);
-  const auto& st = planner.traversability().standing;
   const Vec2 mid = 0.5 * w.size;
   double best = 1e18;
   Vec2 at = mid;
-  for (size_t c = 0; c < st.size(); ++c) {
-    if (!st[c]) continue;
-    const Vec2 p = planner.cell_center(static_cast<int>(c));
+  for (int c : planner.standing_cells()) {
+    const Vec2 p = planner.cell_center(c);
     if ((p - mid).norm() < best) best = (p - mid).norm(), at = p;
   }
   if (best > 1e17) throw Error("the world has no free standing place for the robot");

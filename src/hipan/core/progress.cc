@@ -19,9 +19,9 @@ std::string format_duration(double s) {
   return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
 }
 
-Progress::Progress(std::string label, int64_t total, std::string unit)
+Progress::Progress(std::string label, int64_t total, std::string unit, bool quiet)
     : label_(std::move(label)), unit_(std::move(unit)), total_(total),
-      tty_(isatty(fileno(stderr)) != 0),
+      tty_(isatty(fileno(stderr)) != 0), quiet_(quiet),
       start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
 
 Progress::~Progress() {
@@ -47,7 +47,7 @@ void Progress::finish(const std::string& extra) {
 }
 
 void Progress::draw(bool final_line, const std::string& extra) {
-  if (g_quiet) return;
+  if (g_quiet || quiet_) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;

@@ -10,7 +10,8 @@ namespace hipan {
 
 class Progress {
  public:
-  Progress(std::string label, int64_t total, std::string unit = "items");
+  /// quiet: this line prints nothing (the global set_quiet silences every line).
+  Progress(std::string label, int64_t total, std::string unit = "items", bool quiet = false);
   ~Progress();
   /// Adds n finished items (thread-safe); `extra` is appended to the line.
   void advance(int64_t n = 1, const std::string& extra = "");
@@ -22,7 +23,7 @@ class Progress {
   void draw(bool final_line, const std::string& extra);
   std::string label_, unit_;
   int64_t total_{0}, done_{0};
-  bool finished_{false}, tty_{false};
+  bool finished_{false}, tty_{false}, quiet_{false};
   std::chrono::steady_clock::time_point start_, last_draw_;
   std::mutex mutex_;
 };

@@ -35,6 +35,14 @@ Planner::Planner(const World& world, const PlannerConfig& config)
   }
 }
 
+std::vector<int> Planner::standing_cells() const {
+  std::vector<int> cells;
+  for (size_t c = 0; c < trav_.standing.size(); ++c) {
+    if (trav_.standing[c] && components_[c] >= 0) cells.push_back(static_cast<int>(c));
+  }
+  return cells;
+}
+
 int Planner::cell_of(Vec2 p) const {
   const int ix = maps_.cell_x(p.x()), iy = maps_.cell_y(p.y());
   if (!maps_.in_grid(ix, iy)) return -1;

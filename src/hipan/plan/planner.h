@@ -34,6 +34,9 @@ class Planner {
   const Gvd& gvd() const { return gvd_; }
   const std::vector<int>& components() const { return components_; }
 
+  /// Cells where the robot stands in its nominal posture at every heading, inside a
+  /// connected region (task starts and goals, spawns).
+  std::vector<int> standing_cells() const;
   /// Cell index of a point, or -1 outside the grid.
   int cell_of(Vec2 p) const;
   Vec2 cell_center(int cell) const;

@@ -12,11 +12,7 @@ namespace hipan {
 TaskSet sample_tasks(const Planner& planner, const TaskSamplerConfig& config, uint64_t seed) {
   const Traversability& trav = planner.traversability();
   const std::vector<int>& comp = planner.components();
-  // standing cells, grouped by connected component
-  std::vector<int> standing;
-  for (size_t c = 0; c < trav.standing.size(); ++c) {
-    if (trav.standing[c] && comp[c] >= 0) standing.push_back(static_cast<int>(c));
-  }
+  const std::vector<int> standing = planner.standing_cells();
   if (standing.empty()) throw Error("task sampling: the world has no free standing place");
   const double res = trav.resolution;
 

@@ -225,8 +225,8 @@ void PpoTrainer::write_logs() const {
 
 void PpoTrainer::train(bool progress) {
   write_file_atomic(out_ / "config.yaml", config_.source_yaml);
-  Progress line("train " + config_.task, config_.iterations, "it");
-  if (!progress) Progress::set_quiet(true);
+  // a quiet run silences its own line only, not every later one in the process
+  Progress line("train " + config_.task, config_.iterations, "it", !progress);
   line.advance(iteration_);
   auto last_save = std::chrono::steady_clock::now();
   while (iteration_ < config_.iterations && !stop_requested()) {
