@@ -15,13 +15,15 @@ endfunction()
 
 hipan_test(test_core SOURCES core/rng_test.cc core/config_test.cc core/files_test.cc LIBS hipan_core)
 hipan_test(test_world SOURCES world/world_io_test.cc world/maps_test.cc world/wfc_test.cc
-  world/family_test.cc LIBS hipan_world)
+  world/family_test.cc world/terrain_test.cc LIBS hipan_world)
 hipan_test(test_robot SOURCES robot/robot_shape_test.cc LIBS hipan_robot)
 hipan_test(test_plan SOURCES plan/search_test.cc plan/traversability_test.cc plan/planner_test.cc
   plan/path_test.cc LIBS hipan_plan)
 hipan_test(test_sense SOURCES sense/depth_renderer_test.cc sense/local_maps_test.cc
   sense/augment_test.cc sense/preprocess_test.cc LIBS hipan_sense hipan_bench_workloads)
 hipan_test(test_sim SOURCES sim/sim_test.cc LIBS hipan_sim)
+hipan_test(test_tasks SOURCES tasks/locomotion_rewards_test.cc tasks/command_curriculum_test.cc
+  tasks/locomotion_env_test.cc LIBS hipan_tasks)
 hipan_test(test_rl SOURCES rl/rl_test.cc LIBS hipan_rl hipan_tasks)
 target_precompile_headers(test_rl REUSE_FROM hipan_rl)
 hipan_test(test_learning SOURCES rl/learning_test.cc LIBS hipan_rl hipan_tasks hipan_world LABEL slow)

@@ -7,7 +7,7 @@ target_link_libraries(hipan_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nl
 
 add_library(hipan_world STATIC
   world/world.cc world/world_io.cc world/maps.cc world/wfc.cc world/placement.cc
-  world/family.cc world/tasks.cc)
+  world/family.cc world/tasks.cc world/terrain.cc)
 target_link_libraries(hipan_world PUBLIC hipan_core)
 
 add_library(hipan_robot STATIC robot/robot_shape.cc robot/robot_spec.cc robot/obs_layout.cc)
@@ -39,8 +39,9 @@ add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/trainer.cc rl/d
 target_link_libraries(hipan_rl PUBLIC hipan_rl_io ${TORCH_LIBRARIES})
 target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 
-add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc)
-target_link_libraries(hipan_tasks PUBLIC hipan_core)
+add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc tasks/locomotion_rewards.cc
+  tasks/command_curriculum.cc tasks/locomotion.cc)
+target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense)
 
 add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc viz/plot.cc)
 target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan hipan_sense PkgConfig::CAIRO)

@@ -3,6 +3,7 @@
 // distributions, whose output differs between standard libraries).
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 namespace hipan {
@@ -32,6 +33,11 @@ class Rng {
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
   /// True with probability p.
   bool bernoulli(double p) { return uniform() < p; }
+  /// The generator's state, to checkpoint and restore a stream exactly.
+  std::array<uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  void set_state(const std::array<uint64_t, 4>& s) {
+    for (int i = 0; i < 4; ++i) s_[i] = s[i];
+  }
 
  private:
   uint64_t s_[4]{};

@@ -1,5 +1,7 @@
 #include "hipan/rl/blas_check.h"
 
+#include <dlfcn.h>
+
 #include <fstream>
 
 #include "hipan/core/log.h"
@@ -31,6 +33,16 @@ void warn_if_reference_blas() {
   spdlog::warn("libtorch runs on the reference BLAS ({}), about 10x slower: install libopenblas0-pthread "
                "(scripts/setup does)",
                loaded_blas());
+}
+
+bool limit_blas_threads(int n) {
+  // openblas keeps its own pool besides libtorch's; its idle workers spin (sched_yield) and take
+  // cores from the simulation's threads
+  using SetThreads = void (*)(int);
+  auto* set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (set == nullptr) return false;
+  set(n);
+  return true;
 }
 
 }  // namespace hipan

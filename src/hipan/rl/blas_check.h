@@ -13,5 +13,7 @@ std::string loaded_blas();
 bool reference_blas_loaded();
 /// Logs a warning (once) when the reference blas is loaded.
 void warn_if_reference_blas();
+/// Caps openblas's own thread pool at n (returns false when openblas is not loaded).
+bool limit_blas_threads(int n);
 
 }  // namespace hipan

@@ -42,10 +42,37 @@ void NormalizerImpl::update(const torch::Tensor& x) {
 
 torch::Tensor NormalizerImpl::forward(const torch::Tensor& x) const { return (x - mean) / (var.sqrt() + eps); }
 
-ActorCriticImpl::ActorCriticImpl(int obs_dim, int critic_dim, int action_dim, const ActorCriticConfig& c) {
-  actor = register_module("actor", Mlp(obs_dim, c.actor_hidden, action_dim));
+ActorCriticImpl::ActorCriticImpl(int obs_dim, int critic_dim, int action_dim, const ActorCriticConfig& c,
+                                 EncodedSpan span)
+    : encoded(span) {
+  if (span.size > 0) {
+    if (span.offset < 0 || span.offset + span.size > obs_dim) {
+      throw std::invalid_argument("ActorCritic: the encoded span lies outside the observation");
+    }
+    encoder = register_module("encoder", Mlp(span.size, c.encoder_hidden, c.latent));
+    actor = register_module("actor", Mlp(obs_dim - span.size + c.latent, c.actor_hidden, action_dim));
+  } else {
+    actor = register_module("actor", Mlp(obs_dim, c.actor_hidden, action_dim));
+  }
   critic = register_module("critic", Mlp(critic_dim, c.critic_hidden, 1));
   log_std = register_parameter("log_std", torch::full({action_dim}, std::log(c.init_std)));
+}
+
+torch::Tensor ActorCriticImpl::latent(const torch::Tensor& obs) {
+  if (!has_encoder()) return {};
+  return encoder->forward(obs.narrow(1, encoded.offset, encoded.size));
+}
+
+torch::Tensor ActorCriticImpl::action_mean_with_latent(const torch::Tensor& obs, const torch::Tensor& z) {
+  const int64_t d = obs.size(1);
+  const auto before = obs.narrow(1, 0, encoded.offset);
+  const auto after = obs.narrow(1, encoded.offset + encoded.size, d - encoded.offset - encoded.size);
+  return actor->forward(torch::cat({before, after, z}, 1));
+}
+
+torch::Tensor ActorCriticImpl::action_mean(const torch::Tensor& obs) {
+  if (!has_encoder()) return actor->forward(obs);
+  return action_mean_with_latent(obs, latent(obs));
 }
 
 namespace {

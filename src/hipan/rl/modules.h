@@ -5,6 +5,7 @@
 
 #include <torch/torch.h>
 
+#include <string>
 #include <vector>
 
 namespace hipan {
@@ -33,14 +34,31 @@ struct ActorCriticConfig {
   std::vector<int> actor_hidden{256, 128, 64};
   std::vector<int> critic_hidden{256, 128, 64};
   double init_std{1.0};
+  // an optional encoder (paper Fig. 3): these contiguous slices of the actor's observation go
+  // through an mlp to a latent z, and the actor (the backbone) reads [the other slices, z]
+  std::vector<std::string> encoder_slices;
+  std::vector<int> encoder_hidden{128, 64};
+  int latent{32};  // z_d in R^32 (paper §IV-A)
+};
+
+/// Where the encoded part of the observation lies: [offset, offset + size); size 0 = no encoder.
+struct EncodedSpan {
+  int offset{0}, size{0};
 };
 
 struct ActorCriticImpl : torch::nn::Module {
-  ActorCriticImpl(int obs_dim, int critic_dim, int action_dim, const ActorCriticConfig& config);
-  torch::Tensor action_mean(const torch::Tensor& obs) { return actor->forward(obs); }
+  ActorCriticImpl(int obs_dim, int critic_dim, int action_dim, const ActorCriticConfig& config,
+                  EncodedSpan encoded = {});
+  torch::Tensor action_mean(const torch::Tensor& obs);
+  /// z of the encoder; undefined when there is none.
+  torch::Tensor latent(const torch::Tensor& obs);
+  /// The backbone on the unencoded slices and a given latent.
+  torch::Tensor action_mean_with_latent(const torch::Tensor& obs, const torch::Tensor& z);
   torch::Tensor action_std() const { return log_std.exp(); }
   torch::Tensor value(const torch::Tensor& critic_obs) { return critic->forward(critic_obs).squeeze(-1); }
-  Mlp actor{nullptr}, critic{nullptr};
+  bool has_encoder() const { return !encoder.is_empty(); }
+  Mlp actor{nullptr}, critic{nullptr}, encoder{nullptr};
+  EncodedSpan encoded;
   torch::Tensor log_std;
 };
 TORCH_MODULE(ActorCritic);

@@ -35,19 +35,35 @@ PolicyFile PolicyFile::load(const std::filesystem::path& path) {
     p.layout_.slices.push_back({s.value("name", ""), s.value("offset", 0), s.value("size", 0)});
   }
   if (p.layout_.size() != p.obs_dim_) fail("the observation layout does not add up to obs_dim");
-  int in = p.obs_dim_;
-  for (int k = 0; k < layers; ++k) {
-    const std::string w = "actor." + std::to_string(k) + ".weight", b = "actor." + std::to_string(k) + ".bias";
-    if (!p.file_.has(w) || !p.file_.has(b)) fail("missing tensor " + w + " or " + b);
-    const NamedTensor& W = p.file_.at(w);
-    const NamedTensor& B = p.file_.at(b);
-    if (W.shape.size() != 2 || W.shape[1] != in || B.shape.size() != 1 || B.shape[0] != W.shape[0]) {
-      fail("tensor " + w + " has shape mismatching the layer before it");
+  // a chain of linear layers named prefix.k.weight / prefix.k.bias, from `in` inputs
+  auto chain = [&](const std::string& prefix, int n, int in, std::vector<const NamedTensor*>& ws,
+                   std::vector<const NamedTensor*>& bs) {
+    for (int k = 0; k < n; ++k) {
+      const std::string w = prefix + "." + std::to_string(k) + ".weight", b = prefix + "." + std::to_string(k) + ".bias";
+      if (!p.file_.has(w) || !p.file_.has(b)) fail("missing tensor " + w + " or " + b);
+      const NamedTensor& W = p.file_.at(w);
+      const NamedTensor& B = p.file_.at(b);
+      if (W.shape.size() != 2 || W.shape[1] != in || B.shape.size() != 1 || B.shape[0] != W.shape[0]) {
+        fail("tensor " + w + " has shape mismatching the layer before it");
+      }
+      ws.push_back(&W);
+      bs.push_back(&B);
+      in = static_cast<int>(W.shape[0]);
     }
-    p.weights_.push_back(&W);
-    p.biases_.push_back(&B);
-    in = static_cast<int>(W.shape[0]);
+    return in;
+  };
+  int in = p.obs_dim_;
+  const json enc = arch.value("encoder", json::object());
+  if (enc.value("size", 0) > 0) {
+    p.enc_offset_ = enc.value("offset", 0);
+    p.enc_size_ = enc.value("size", 0);
+    p.latent_dim_ = enc.value("latent", 0);
+    if (p.enc_offset_ < 0 || p.enc_offset_ + p.enc_size_ > p.obs_dim_) fail("the encoder's span lies outside obs_dim");
+    const int out = chain("encoder", enc.value("layers", 0), p.enc_size_, p.enc_weights_, p.enc_biases_);
+    if (p.enc_weights_.empty() || out != p.latent_dim_) fail("the encoder does not produce its latent size");
+    in = p.obs_dim_ - p.enc_size_ + p.latent_dim_;
   }
+  in = chain("actor", layers, in, p.weights_, p.biases_);
   if (layers == 0 || in != p.action_dim_) fail("the last layer does not produce action_dim outputs");
   p.normalize_ = norm.value("enabled", true);
   p.eps_ = norm.value("eps", 1e-2);
@@ -67,7 +83,29 @@ void PolicyFile::require_layout(const ObsLayout& expected) const {
   }
 }
 
-std::vector<float> PolicyFile::act(const std::vector<float>& obs) const {
+namespace {
+
+// linear layers with elu between them and none after the last
+std::vector<float> run_mlp(const std::vector<const NamedTensor*>& ws, const std::vector<const NamedTensor*>& bs,
+                           std::vector<float> x) {
+  for (size_t k = 0; k < ws.size(); ++k) {
+    const NamedTensor& W = *ws[k];
+    const int out = static_cast<int>(W.shape[0]), in = static_cast<int>(W.shape[1]);
+    std::vector<float> y(out);
+    for (int o = 0; o < out; ++o) {
+      double acc = bs[k]->data[o];
+      const float* row = W.data.data() + static_cast<size_t>(o) * in;
+      for (int i = 0; i < in; ++i) acc += static_cast<double>(row[i]) * x[i];
+      y[o] = static_cast<float>(k + 1 < ws.size() ? (acc > 0 ? acc : std::expm1(acc)) : acc);
+    }
+    x = std::move(y);
+  }
+  return x;
+}
+
+}  // namespace
+
+std::vector<float> PolicyFile::normalized(const std::vector<float>& obs) const {
   if (static_cast<int>(obs.size()) != obs_dim_) {
     throw Error(origin_ + ": expected " + std::to_string(obs_dim_) + " observation values, got " +
                 std::to_string(obs.size()));
@@ -77,19 +115,29 @@ std::vector<float> PolicyFile::act(const std::vector<float>& obs) const {
     if (!std::isfinite(x[i])) throw Error(origin_ + ": observation " + std::to_string(i) + " is not finite");
     if (normalize_) x[i] = static_cast<float>((x[i] - mean_->data[i]) / (std::sqrt(var_->data[i]) + eps_));
   }
-  for (size_t k = 0; k < weights_.size(); ++k) {
-    const NamedTensor& W = *weights_[k];
-    const int out = static_cast<int>(W.shape[0]), in = static_cast<int>(W.shape[1]);
-    std::vector<float> y(out);
-    for (int o = 0; o < out; ++o) {
-      double acc = biases_[k]->data[o];
-      for (int i = 0; i < in; ++i) acc += static_cast<double>(W.data[static_cast<size_t>(o) * in + i]) * x[i];
-      // elu between layers, none after the last
-      y[o] = static_cast<float>(k + 1 < weights_.size() ? (acc > 0 ? acc : std::expm1(acc)) : acc);
-    }
-    x = std::move(y);
-  }
   return x;
+}
+
+std::vector<float> PolicyFile::latent(const std::vector<float>& obs) const {
+  if (!has_encoder()) return {};
+  const std::vector<float> x = normalized(obs);
+  return run_mlp(enc_weights_, enc_biases_, std::vector<float>(x.begin() + enc_offset_, x.begin() + enc_offset_ + enc_size_));
+}
+
+std::vector<float> PolicyFile::act(const std::vector<float>& obs) const {
+  std::vector<float> x = normalized(obs);
+  if (has_encoder()) {
+    const std::vector<float> z =
+        run_mlp(enc_weights_, enc_biases_, std::vector<float>(x.begin() + enc_offset_, x.begin() + enc_offset_ + enc_size_));
+    x.erase(x.begin() + enc_offset_, x.begin() + enc_offset_ + enc_size_);
+    x.insert(x.end(), z.begin(), z.end());
+  }
+  return run_mlp(weights_, biases_, std::move(x));
+}
+
+std::string PolicyFile::metadata(const std::string& key, const std::string& fallback) const {
+  const auto it = file_.metadata.find(key);
+  return it == file_.metadata.end() ? fallback : it->second;
 }
 
 }  // namespace hipan

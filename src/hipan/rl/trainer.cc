@@ -28,6 +28,7 @@ TrainConfig TrainConfig::from_config(const ConfigReader& c) {
   t.save_interval = static_cast<int>(c.get_int("save_interval", t.save_interval));
   t.save_minutes = c.get_positive("save_minutes", t.save_minutes);
   t.torch_threads = static_cast<int>(c.get_int("torch_threads", t.torch_threads));
+  t.max_wall_hours = c.get_positive("max_wall_hours", t.max_wall_hours);
   if (t.num_envs < 1 || t.iterations < 0 || t.save_interval < 1 || t.torch_threads < 1) {
     c.fail("num_envs", "positive num_envs, save_interval and torch_threads, and iterations >= 0");
   }
@@ -57,12 +58,32 @@ std::string slice_of(const ObsLayout& layout, int index) {
 
 }  // namespace
 
+EncodedSpan encoded_span(const ObsLayout& layout, const ActorCriticConfig& network) {
+  EncodedSpan span;
+  if (network.encoder_slices.empty()) return span;
+  int end = -1;
+  for (const std::string& name : network.encoder_slices) {
+    const ObsSlice& sl = layout.at(name);
+    if (end < 0) {
+      span.offset = sl.offset;
+    } else if (sl.offset != end) {
+      throw Error(fmt::format("ppo.network.encoder_slices: slice '{}' does not follow the one before it in layout '{}'"
+                              " (the encoded slices must be contiguous and in layout order)",
+                              name, layout.name));
+    }
+    end = sl.offset + sl.size;
+  }
+  span.size = end - span.offset;
+  return span;
+}
+
 PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir)
     : env_(env), config_(config), out_(std::move(out_dir)), gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)) {
   warn_if_reference_blas();
   torch::set_num_threads(config.torch_threads);
+  limit_blas_threads(config.torch_threads);
   const int od = env.obs_layout().size(), cd = env.critic_layout().size(), ad = env.action_dim();
-  policy_ = ActorCritic(od, cd, ad, config.ppo.network);
+  policy_ = ActorCritic(od, cd, ad, config.ppo.network, encoded_span(env.obs_layout(), config.ppo.network));
   init_linear_layers(*policy_, gen_);
   obs_norm_ = Normalizer(od);
   critic_norm_ = Normalizer(cd);
@@ -218,7 +239,9 @@ void PpoTrainer::update() {
 void PpoTrainer::write_logs() const {
   std::string csv =
       "iteration,samples,wall_s,mean_return,mean_episode_length,surrogate_loss,value_loss,entropy,kl,"
-      "learning_rate,action_std,samples_per_s,curriculum\n";
+      "learning_rate,action_std,samples_per_s,curriculum,rollout_s,update_s";
+  for (const auto& k : extra_keys_) csv += "," + k;
+  csv += "\n";
   for (const auto& row : metric_rows_) csv += row + "\n";
   write_file_atomic(out_ / "metrics.csv", csv);
 }
@@ -229,10 +252,13 @@ void PpoTrainer::train(bool progress) {
   Progress line("train " + config_.task, config_.iterations, "it", !progress);
   line.advance(iteration_);
   auto last_save = std::chrono::steady_clock::now();
-  while (iteration_ < config_.iterations && !stop_requested()) {
+  while (iteration_ < config_.iterations && !stop_requested() && wall_s_ < 3600.0 * config_.max_wall_hours) {
     const auto start = std::chrono::steady_clock::now();
     rollout();
+    const auto mid = std::chrono::steady_clock::now();
     update();
+    last_.rollout_s = std::chrono::duration<double>(mid - start).count();
+    last_.update_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - mid).count();
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     wall_s_ += dt;
     ++iteration_;
@@ -246,10 +272,21 @@ void PpoTrainer::train(bool progress) {
     last_.samples_per_s = static_cast<double>(config_.ppo.steps_per_env) * env_.num_envs() / dt;
     double level = 0;
     if (last_.extras.count("curriculum")) level = last_.extras.at("curriculum");
-    metric_rows_.push_back(fmt::format("{},{},{:.3f},{:.4f},{:.2f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.5g},{:.1f},{:.4g}",
-                                       iteration_, samples_, wall_s_, last_.mean_return, last_.mean_length,
-                                       last_.surrogate, last_.value, last_.entropy, last_.kl, last_.learning_rate,
-                                       last_.action_std, last_.samples_per_s, level));
+    // the env's logged means follow as columns, in the key order of the first iteration
+    if (extra_keys_.empty()) {
+      for (const auto& [k, v] : last_.extras) {
+        if (k != "curriculum") extra_keys_.push_back(k);
+      }
+    }
+    std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.2f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.5g},{:.1f},{:.4g},{:.3f},{:.3f}",
+                                  iteration_, samples_, wall_s_, last_.mean_return, last_.mean_length, last_.surrogate,
+                                  last_.value, last_.entropy, last_.kl, last_.learning_rate, last_.action_std,
+                                  last_.samples_per_s, level, last_.rollout_s, last_.update_s);
+    for (const auto& k : extra_keys_) {
+      const auto it = last_.extras.find(k);
+      row += it == last_.extras.end() ? std::string(",") : fmt::format(",{:.6g}", it->second);
+    }
+    metric_rows_.push_back(row);
     write_logs();
     line.advance(1, fmt::format("return {:.1f}, length {:.0f}, {:.0f} samples/s", last_.mean_return,
                                 last_.mean_length, last_.samples_per_s));
@@ -371,6 +408,16 @@ void PpoTrainer::export_policy(const fs::path& path) const {
       ++k;
     }
   }
+  int ke = 0;
+  if (policy_->has_encoder()) {
+    for (auto& m : policy_->encoder->layers->children()) {
+      if (auto* lin = m->as<torch::nn::Linear>()) {
+        add(fmt::format("encoder.{}.weight", ke), lin->weight);
+        add(fmt::format("encoder.{}.bias", ke), lin->bias);
+        ++ke;
+      }
+    }
+  }
   add("actor.log_std", policy_->log_std);
   add("obs_norm.mean", obs_norm_->mean);
   add("obs_norm.var", obs_norm_->var);
@@ -383,7 +430,13 @@ void PpoTrainer::export_policy(const fs::path& path) const {
                                                {"obs_dim", env_.obs_layout().size()},
                                                {"action_dim", env_.action_dim()},
                                                {"hidden", config_.ppo.network.actor_hidden},
-                                               {"layers", k}})
+                                               {"layers", k},
+                                               {"encoder", {{"offset", policy_->encoded.offset},
+                                                            {"size", policy_->encoded.size},
+                                                            {"layers", ke},
+                                                            {"latent", policy_->has_encoder()
+                                                                           ? config_.ppo.network.latent
+                                                                           : 0}}}})
                                    .dump();
   f.metadata["obs_layout"] = nlohmann::json({{"name", env_.obs_layout().name}, {"slices", layout}}).dump();
   f.metadata["normalizer"] = nlohmann::json({{"enabled", config_.ppo.normalize_obs},
@@ -391,6 +444,7 @@ void PpoTrainer::export_policy(const fs::path& path) const {
                                              {"count", obs_norm_->count.item<double>()}})
                                  .dump();
   f.metadata["command_ranges"] = "{}";
+  for (const auto& [k, v] : env_.metadata()) f.metadata[k] = v;
   f.metadata["config"] = config_.source_yaml;
   f.metadata["iteration"] = std::to_string(iteration_);
   f.metadata["samples"] = std::to_string(samples_);

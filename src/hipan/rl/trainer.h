@@ -23,6 +23,7 @@ struct TrainConfig {
   int save_interval{50};   // iterations between checkpoints
   double save_minutes{10};  // and at least this often in wall time
   int torch_threads{1};    // libtorch's intra-op threads (the env pool takes the rest)
+  double max_wall_hours{1e9};  // the run stops (checkpointed and exported) after this much training wall time
   PpoConfig ppo;
   std::string env_yaml;     // the task's own section, passed to its factory
   std::string source_yaml;  // the fully resolved config, written to DIR/config.yaml
@@ -37,8 +38,12 @@ struct IterationStats {
   double mean_return{0}, mean_length{0};
   double surrogate{0}, value{0}, entropy{0}, kl{0}, learning_rate{0}, action_std{0};
   double samples_per_s{0};
+  double rollout_s{0}, update_s{0};  // wall time of this iteration's two halves
   std::map<std::string, double> extras;
 };
+
+/// The span of the encoder's slices in `layout` (contiguous, in order); empty without an encoder.
+EncodedSpan encoded_span(const ObsLayout& layout, const ActorCriticConfig& network);
 
 class PpoTrainer {
  public:
@@ -90,6 +95,7 @@ class PpoTrainer {
   std::vector<float> cur_return_, cur_length_;
   std::deque<std::pair<float, float>> finished_;  // recent (return, length)
   std::vector<std::string> metric_rows_;
+  std::vector<std::string> extra_keys_;  // metrics.csv columns after the fixed ones
   IterationStats last_;
   Batch batch_;
 };

@@ -4,12 +4,14 @@
 
 #include "hipan/core/error.h"
 #include "hipan/tasks/classic.h"
+#include "hipan/tasks/locomotion.h"
 
 namespace hipan {
 
-std::vector<std::string> task_names() { return {"cartpole", "cartpole-partial", "pendulum", "pendulum-partial"}; }
+std::vector<std::string> task_names() { return {"cartpole", "cartpole-partial", "pendulum", "pendulum-partial", "locomotion"}; }
 
 std::unique_ptr<VecEnv> make_task(const std::string& name, const ConfigReader& env, int num_envs, uint64_t seed) {
+  if (name == "locomotion") return make_locomotion(env, num_envs, seed);
   ClassicConfig c;
   c.num_envs = num_envs;
   c.seed = seed;

@@ -1,0 +1,72 @@
+// the grid-adaptive command curriculum (Margolis et al. 2024, "walk these
+// ways"): the command space c = [vx, vy, wz, h, roll] is cut into a grid of
+// cells, each with a sampling weight. commands are drawn cell by weight, then
+// uniformly inside the cell. a cell the policy tracks well gains weight and
+// opens its neighbours. neighbours at higher planar speed open only once the
+// postural commands (h, roll) are tracked reliably (SPEC §4).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hipan/core/config.h"
+#include "hipan/core/rng.h"
+
+namespace hipan {
+
+inline constexpr int kCommandDim = 5;  // vx, vy, wz, h, roll
+enum CommandChannel { kCmdVx = 0, kCmdVy, kCmdWz, kCmdHeight, kCmdRoll };
+const std::array<const char*, kCommandDim>& command_channel_names();  // "vx", "vy", "wz", "h", "roll"
+
+struct CurriculumConfig {
+  // the paper's full ranges (SPEC §3)
+  std::array<std::array<double, 2>, kCommandDim> range{{{-1.5, 1.5}, {-1.0, 1.0}, {-1.5, 1.5}, {0.1, 0.4}, {-1.0, 1.0}}};
+  std::array<int, kCommandDim> bins{7, 5, 7, 6, 9};
+  std::array<double, kCommandDim> start{0.0, 0.0, 0.0, 0.28, 0.0};  // the first open cell holds this command
+  // a command period counts as tracked when every channel's mean |error| is at most this
+  std::array<double, kCommandDim> tolerance{0.2, 0.2, 0.3, 0.03, 0.1};
+  double weight_step{0.2};       // weight gained by a tracked cell and each of its neighbours
+  double posture_gate{0.3};      // share of the posture cells (at the start's planar cell) that must be
+                                 // mastered before planar neighbours open
+  double mastered_weight{1.0};   // a cell with this weight counts as mastered
+
+  static CurriculumConfig from_config(const ConfigReader& c);
+};
+
+class CommandCurriculum {
+ public:
+  explicit CommandCurriculum(const CurriculumConfig& config = {});
+
+  int num_cells() const { return static_cast<int>(weights_.size()); }
+  /// Draws a cell by weight, then a command uniformly inside it.
+  int sample(Rng& rng, std::array<double, kCommandDim>& command) const;
+  /// Folds tracking results in: for each (cell, mean |error| per channel) of finished command periods.
+  void update(const std::vector<int>& cells, const std::vector<std::array<double, kCommandDim>>& errors);
+
+  double weight(int cell) const { return weights_[cell]; }
+  void set_weight(int cell, double w) { weights_[cell] = w; }
+  int cell_of(const std::array<double, kCommandDim>& command) const;
+  std::array<int, kCommandDim> coords(int cell) const;
+  int cell_at(const std::array<int, kCommandDim>& coords) const;
+  /// The share of posture cells at the start's planar cell that are mastered.
+  double posture_mastery() const;
+  /// Per channel, the [lo, hi] spanned by cells with positive weight.
+  std::array<std::array<double, 2>, kCommandDim> reached_ranges() const;
+  /// Share of cells with positive weight.
+  double open_share() const;
+  const CurriculumConfig& config() const { return config_; }
+
+  std::string save_state() const;
+  void load_state(const std::string& state);
+
+ private:
+  double bin_lo(int channel, int bin) const;
+  double bin_width(int channel) const;
+  CurriculumConfig config_;
+  std::array<int, kCommandDim> stride_{};
+  std::vector<double> weights_;
+};
+
+}  // namespace hipan

@@ -1,0 +1,343 @@
+#include "hipan/tasks/locomotion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "hipan/core/error.h"
+#include "hipan/core/parallel.h"
+#include "hipan/robot/obs_layout.h"
+#include "hipan/world/family.h"
+
+namespace hipan {
+
+LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
+  LocomotionConfig l;
+  l.terrain = TerrainConfig::from_config(c.child("terrain"));
+  l.flat = c.child("terrain").get_bool("flat", l.flat);
+  l.terrain_seed = static_cast<uint64_t>(c.child("terrain").get_int("seed", 1));
+  l.commands = CurriculumConfig::from_config(c.child("commands"));
+  l.command_curriculum = c.child("commands").get_bool("curriculum", l.command_curriculum);
+  l.rewards = LocoRewardConfig::from_config(c.child("rewards"));
+  l.dr_preset = c.get_string("domain_randomization", l.dr_preset);
+  l.episode_s = c.get_positive("episode_s", l.episode_s);
+  l.resample_s = c.get_positive("resample_s", l.resample_s);
+  l.min_period_s = c.get_nonnegative("min_period_s", l.min_period_s);
+  l.terrain_curriculum = c.child("terrain").get_bool("curriculum", l.terrain_curriculum);
+  l.max_init_level = static_cast<int>(c.child("terrain").get_int("max_init_level", l.max_init_level));
+  l.spawn_jitter = c.get_nonnegative("spawn_jitter", l.spawn_jitter);
+  l.action_clip = c.get_positive("action_clip", l.action_clip);
+  return l;
+}
+
+ObsLayout locomotion_teacher_layout(const LocalMapsConfig& maps) {
+  return ObsLayout::sequential("locomotion_teacher", {{"proprioception", proprioception_layout().size()},
+                                                      {"command", kCommandDim},
+                                                      {"motion", motion_state_layout().size()},
+                                                      {"domain", domain_parameters_layout().size()},
+                                                      {"height_scan", maps.scan_size()}});
+}
+
+LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t seed)
+    : config_(config), curriculum_(config.commands) {
+  require(n > 0, "locomotion", "num_envs must be positive");
+  if (config_.flat) {
+    terrain_.config = config_.terrain;
+    terrain_.config.levels = 1;
+    terrain_.config.types = {TerrainType::kFlat};
+    terrain_.config.tile_size = 24.0;
+    terrain_.world = make_flat_world({terrain_.config.tile_size + 2 * terrain_.config.border,
+                                      terrain_.config.tile_size + 2 * terrain_.config.border});
+  } else {
+    terrain_ = make_terrain(config_.terrain, config_.terrain_seed);
+  }
+  const SimConfig sim_config = SimConfig::load(config_dir() / "sim" / "sim.yaml");
+  const DomainRandomization dr =
+      DomainRandomization::load(config_dir() / "sim" / "domain_randomization.yaml", config_.dr_preset);
+  model_ = SimModel::build(&terrain_.world, sim_config.solver);
+  sim_ = std::make_unique<SimBatch>(*model_, n, seed, sim_config, dr);
+  maps_ = WorldMaps::build(terrain_.world, MapsConfig{terrain_.world.ground.resolution, 2.0});
+  layout_ = locomotion_teacher_layout(scan_);
+  config_.rewards.dt = sim_config.decimation * sim_config.solver.timestep;
+  const double dt = config_.rewards.dt;
+  episode_steps_ = static_cast<int>(std::lround(config_.episode_s / dt));
+  resample_steps_ = std::max(1, static_cast<int>(std::lround(config_.resample_s / dt)));
+  min_period_steps_ = static_cast<int>(std::lround(config_.min_period_s / dt));
+  robots_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    Robot& r = robots_[i];
+    r.rng = Rng(seed, 0x10c0 + static_cast<uint64_t>(i));
+    r.column = i % terrain_.columns();
+    r.level = static_cast<int>(r.rng.uniform_int(0, std::min(config_.max_init_level, terrain_.config.levels - 1)));
+  }
+  std::vector<int> all(n);
+  for (int i = 0; i < n; ++i) all[i] = i;
+  reset(all);
+}
+
+LocomotionEnv::~LocomotionEnv() = default;
+
+void LocomotionEnv::place(int id, int level, int column) {
+  Robot& r = robots_[id];
+  r.level = std::clamp(level, 0, terrain_.config.levels - 1);
+  r.column = std::clamp(column, 0, terrain_.columns() - 1);
+  reset({id});
+}
+
+void LocomotionEnv::reset(const std::vector<int>& ids) {
+  for (int id : ids) {
+    Robot& r = robots_[id];
+    const Vec2 c = terrain_.tile_center(r.level, r.column);
+    const double j = config_.spawn_jitter;
+    r.spawn = {c.x() + r.rng.uniform(-j, j), c.y() + r.rng.uniform(-j, j)};
+    const double yaw = r.rng.uniform(-kPi, kPi);
+    const double ground = terrain_.world.ground_height(r.spawn.x(), r.spawn.y());
+    sim_->set_spawn(id, Vec3(r.spawn.x(), r.spawn.y(), ground + RobotSpec::go1().nominal_height + 0.04), yaw);
+    sim_->reset({id});
+    r.steps = 0;
+    r.speed_sum = 0;
+    r.a1.fill(0);
+    r.a2.fill(0);
+    r.qd_prev.fill(0);
+    new_command(id);
+  }
+}
+
+void LocomotionEnv::new_command(int id) {
+  Robot& r = robots_[id];
+  r.period_steps = 0;
+  r.err_sum.fill(0);
+  if (!r.held) {
+    if (config_.command_curriculum) {
+      r.cell = curriculum_.sample(r.rng, r.cmd);
+    } else {
+      for (int k = 0; k < kCommandDim; ++k) r.cmd[k] = r.rng.uniform(config_.commands.range[k][0], config_.commands.range[k][1]);
+      r.cell = curriculum_.cell_of(r.cmd);
+    }
+  }
+  sim_->set_posture_command(id, r.cmd[kCmdHeight], r.cmd[kCmdRoll]);
+}
+
+void LocomotionEnv::hold_command(int id, const std::optional<std::array<double, kCommandDim>>& command) {
+  Robot& r = robots_[id];
+  r.held = command.has_value();
+  if (command) r.cmd = *command;
+  r.cell = curriculum_.cell_of(r.cmd);
+  r.period_steps = 0;
+  r.err_sum.fill(0);
+  sim_->set_posture_command(id, r.cmd[kCmdHeight], r.cmd[kCmdRoll]);
+}
+
+std::array<double, kCommandDim> LocomotionEnv::achieved(int id) const {
+  float m[5];
+  sim_->motion_state(id, m);
+  const mjData* d = sim_->data(id);
+  const double wz = d->qvel[model_->index().root_dof + 5];
+  return {m[0], m[1], wz, m[3], m[4]};
+}
+
+void LocomotionEnv::close_period(int id, bool failed) {
+  Robot& r = robots_[id];
+  if (config_.command_curriculum && !r.held && (failed || r.period_steps >= min_period_steps_)) {
+    std::array<double, kCommandDim> e{};
+    for (int k = 0; k < kCommandDim; ++k) e[k] = failed ? 1e9 : r.err_sum[k] / std::max(1, r.period_steps);
+    scored_cells_.push_back(r.cell);
+    scored_errors_.push_back(e);
+  }
+  r.period_steps = 0;
+  r.err_sum.fill(0);
+}
+
+void LocomotionEnv::end_episode(int id, bool fell) {
+  Robot& r = robots_[id];
+  close_period(id, fell);
+  ++episodes_;
+  falls_ += fell;
+  if (config_.terrain_curriculum && !config_.flat) {
+    const Vec3 p = sim_->base_position(id);
+    const double dist = std::hypot(p.x() - r.spawn.x(), p.y() - r.spawn.y());
+    const double expected = 0.5 * r.speed_sum * config_.rewards.dt;  // half the commanded distance
+    if (dist > terrain_.config.tile_size / 2) {
+      ++r.level;
+      if (r.level >= terrain_.config.levels) {
+        r.level = static_cast<int>(r.rng.uniform_int(0, terrain_.config.levels - 1));
+      }
+    } else if (dist < expected) {
+      r.level = std::max(0, r.level - 1);
+    }
+  }
+  reset({id});
+}
+
+void LocomotionEnv::write_obs(int id, float* out) const {
+  const Robot& r = robots_[id];
+  int k = 0;
+  sim_->proprioception(id, out + k);
+  k += proprioception_layout().size();
+  for (int c = 0; c < kCommandDim; ++c) out[k++] = static_cast<float>(r.cmd[c]);
+  sim_->motion_state(id, out + k);
+  k += motion_state_layout().size();
+  sim_->domain_parameters(id, out + k);
+  k += domain_parameters_layout().size();
+  const Vec3 p = sim_->base_position(id);
+  const Vec3 e = sim_->euler(id);
+  height_scan(maps_, scan_, PlanarPose{p.x(), p.y(), e.z()}, p.z(), out + k);
+}
+
+void LocomotionEnv::observe(float* obs, float* critic) const {
+  const int d = layout_.size();
+  parallel_for(num_envs(), [&](int64_t i) { write_obs(static_cast<int>(i), obs + i * d); });
+  if (critic != nullptr && critic != obs) std::memcpy(critic, obs, sizeof(float) * d * num_envs());
+}
+
+void LocomotionEnv::step(const float* actions, StepResult& out) {
+  const int n = num_envs(), d = layout_.size();
+  std::vector<float> act(static_cast<size_t>(n) * kNumJoints);
+  for (size_t i = 0; i < act.size(); ++i) {
+    act[i] = std::clamp(actions[i], static_cast<float>(-config_.action_clip), static_cast<float>(config_.action_clip));
+  }
+  sim_->step(act);
+  out.rewards.assign(n, 0);
+  out.terminated.assign(n, 0);
+  out.truncated.assign(n, 0);
+  out.final_critic_obs.assign(static_cast<size_t>(n) * d, 0);
+  std::vector<std::array<double, kNumLocoTerms>> terms(n);
+  std::vector<uint8_t> collided(n);
+  const double penalty = penalty_scale(config_.rewards, step_count_);
+  ++step_count_;
+  const RobotIndex& ix = model_->index();
+  parallel_for(n, [&](int64_t i64) {
+    const int i = static_cast<int>(i64);
+    Robot& r = robots_[i];
+    const mjData* md = sim_->data(i);
+    LocoStep s;
+    s.cmd = r.cmd;
+    float m[5];
+    sim_->motion_state(i, m);  // one ground ray per step
+    const std::array<double, kCommandDim> a{m[0], m[1], md->qvel[ix.root_dof + 5], m[3], m[4]};
+    for (int k = 0; k < 3; ++k) s.v_body[k] = m[k], s.w_body[k] = md->qvel[ix.root_dof + 3 + k];
+    s.height = a[kCmdHeight];
+    const Vec3 e = sim_->euler(i);
+    s.roll = e.x(), s.pitch = e.y();
+    for (int j = 0; j < kNumJoints; ++j) {
+      s.action[j] = act[static_cast<size_t>(i) * kNumJoints + j];
+      s.qd[j] = md->qvel[ix.dof[j]];
+    }
+    s.action_prev = r.a1, s.action_prev2 = r.a2, s.qd_prev = r.qd_prev;
+    s.torque = sim_->torques(i);
+    s.joint_limit = sim_->joint_limit(i);
+    s.collision = sim_->collided(i);
+    collided[i] = s.collision;
+    const LocoReward rw = locomotion_reward(s, config_.rewards, penalty);
+    out.rewards[i] = static_cast<float>(rw.total);
+    terms[i] = rw.terms;
+    r.a2 = r.a1, r.a1 = s.action, r.qd_prev = s.qd;
+    for (int k = 0; k < kCommandDim; ++k) r.err_sum[k] += std::abs(r.cmd[k] - a[k]);
+    ++r.period_steps;
+    ++r.steps;
+    r.speed_sum += std::hypot(r.cmd[kCmdVx], r.cmd[kCmdVy]);
+  });
+  // episode ends and command periods, in robot order (the curriculum's updates are deterministic)
+  scored_cells_.clear();
+  scored_errors_.clear();
+  int fell_now = 0;
+  for (int i = 0; i < n; ++i) {
+    Robot& r = robots_[i];
+    const Vec3 p = sim_->base_position(i);
+    const double margin = 0.5;
+    const bool outside = p.x() < margin || p.y() < margin || p.x() > terrain_.world.size.x() - margin ||
+                         p.y() > terrain_.world.size.y() - margin;
+    if (sim_->fell(i)) {
+      out.terminated[i] = 1;
+      ++fell_now;
+      end_episode(i, true);
+    } else if (r.steps >= episode_steps_ || outside) {
+      out.truncated[i] = 1;
+      write_obs(i, out.final_critic_obs.data() + static_cast<size_t>(i) * d);
+      end_episode(i, false);
+    } else if (r.period_steps >= resample_steps_) {
+      close_period(i, false);
+      new_command(i);
+    }
+  }
+  if (config_.command_curriculum) curriculum_.update(scored_cells_, scored_errors_);
+  // logged means
+  const auto& names = locomotion_term_names();
+  for (int k = 0; k < kNumLocoTerms; ++k) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += terms[i][k];
+    out.extras[std::string("reward/") + names[k]] = sum / n;
+  }
+  double level = 0, coll = 0;
+  for (int i = 0; i < n; ++i) level += robots_[i].level, coll += collided[i];
+  out.extras["terrain_level"] = level / n;
+  out.extras["collision_rate"] = coll / n;
+  out.extras["fall_rate"] = static_cast<double>(fell_now) / n;
+  out.extras["curriculum"] = curriculum_.open_share();
+  out.extras["posture_mastery"] = curriculum_.posture_mastery();
+  const auto rr = curriculum_.reached_ranges();
+  out.extras["range/vx_max"] = rr[kCmdVx][1];
+  out.extras["range/wz_max"] = rr[kCmdWz][1];
+  out.extras["range/h_min"] = rr[kCmdHeight][0];
+  out.extras["range/roll_max"] = rr[kCmdRoll][1];
+  out.extras["penalty_scale"] = penalty;
+  out.extras["instabilities"] = static_cast<double>(sim_->instabilities());
+}
+
+std::string LocomotionEnv::save_state() const {
+  nlohmann::json j;
+  const std::string w = curriculum_.save_state();
+  j["curriculum"] = std::vector<uint8_t>(w.begin(), w.end());
+  nlohmann::json robots = nlohmann::json::array();
+  for (const Robot& r : robots_) {
+    robots.push_back({{"rng", r.rng.state()}, {"level", r.level}, {"column", r.column}});
+  }
+  j["robots"] = robots;
+  j["episodes"] = episodes_;
+  j["falls"] = falls_;
+  j["steps"] = step_count_;
+  return j.dump();
+}
+
+void LocomotionEnv::load_state(const std::string& state) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(state);
+    const std::vector<uint8_t> w = j.at("curriculum").get<std::vector<uint8_t>>();
+    curriculum_.load_state(std::string(w.begin(), w.end()));
+    const auto& robots = j.at("robots");
+    if (robots.size() != robots_.size()) {
+      throw Error(fmt::format("locomotion: the saved state has {} robots, this env {}", robots.size(), robots_.size()));
+    }
+    for (size_t i = 0; i < robots_.size(); ++i) {
+      robots_[i].rng.set_state(robots[i].at("rng").get<std::array<uint64_t, 4>>());
+      robots_[i].level = robots[i].at("level").get<int>();
+      robots_[i].column = robots[i].at("column").get<int>();
+    }
+    episodes_ = j.at("episodes").get<int64_t>();
+    falls_ = j.at("falls").get<int64_t>();
+    step_count_ = j.at("steps").get<int64_t>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("locomotion: unreadable saved env state (") + e.what() + ")");
+  }
+  // episodes in flight restart from their spawns (mujoco's state is not checkpointed)
+  std::vector<int> all(robots_.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  reset(all);
+}
+
+std::map<std::string, std::string> LocomotionEnv::metadata() const {
+  nlohmann::json ranges;
+  const auto rr = curriculum_.reached_ranges();
+  const auto& names = command_channel_names();
+  for (int k = 0; k < kCommandDim; ++k) ranges[names[k]] = {rr[k][0], rr[k][1]};
+  return {{"command_ranges", ranges.dump()}};
+}
+
+std::unique_ptr<VecEnv> make_locomotion(const ConfigReader& env, int num_envs, uint64_t seed) {
+  return std::make_unique<LocomotionEnv>(LocomotionConfig::from_config(env), num_envs, seed);
+}
+
+}  // namespace hipan

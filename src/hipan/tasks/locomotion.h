@@ -1,0 +1,114 @@
+// the low-level locomotion task (SPEC §4): go1s on the terrain curriculum
+// track commands c = [vx, vy, wz, h, roll] from the grid-adaptive curriculum,
+// under domain randomisation and pushes. the teacher's state is
+// s = (o_p, c, x_m, x_d) with x_d = (randomised parameters, height scan).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hipan/core/config.h"
+#include "hipan/rl/vec_env.h"
+#include "hipan/sense/local_maps.h"
+#include "hipan/sim/sim_batch.h"
+#include "hipan/tasks/command_curriculum.h"
+#include "hipan/tasks/locomotion_rewards.h"
+#include "hipan/world/maps.h"
+#include "hipan/world/terrain.h"
+
+namespace hipan {
+
+struct LocomotionConfig {
+  TerrainConfig terrain;
+  bool flat{false};                 // a flat 30 x 30 m ground instead of the terrain grid
+  CurriculumConfig commands;
+  bool command_curriculum{true};    // false: commands uniform over the full ranges (commands.range)
+  LocoRewardConfig rewards;
+  std::string dr_preset{"train"};   // configs/sim/domain_randomization.yaml
+  double episode_s{20.0};           // legged_gym's episode length
+  double resample_s{10.0};          // commands are redrawn this often
+  double min_period_s{2.0};         // shorter command periods are not scored by the curriculum
+  bool terrain_curriculum{true};
+  int max_init_level{1};
+  double spawn_jitter{0.5};         // m, uniform around the tile centre
+  double action_clip{10.0};         // |a| bound before the pd targets (legged_gym clips at 100)
+  uint64_t terrain_seed{1};
+
+  static LocomotionConfig from_config(const ConfigReader& env);
+};
+
+/// The teacher's state layout: proprioception (57), command (5), motion (5), domain (18), height_scan (187).
+ObsLayout locomotion_teacher_layout(const LocalMapsConfig& maps = {});
+
+class LocomotionEnv : public VecEnv {
+ public:
+  LocomotionEnv(const LocomotionConfig& config, int num_envs, uint64_t seed);
+  ~LocomotionEnv() override;
+
+  int num_envs() const override { return sim_->size(); }
+  int action_dim() const override { return kNumJoints; }
+  const ObsLayout& obs_layout() const override { return layout_; }
+  void reset(const std::vector<int>& ids) override;
+  void observe(float* obs, float* critic) const override;
+  void step(const float* actions, StepResult& out) override;
+  std::string save_state() const override;
+  void load_state(const std::string& state) override;
+  std::map<std::string, std::string> metadata() const override;
+
+  // --- for evaluation and tools ---
+  /// Holds this command until released (no resampling); nullopt returns the robot to the curriculum.
+  void hold_command(int id, const std::optional<std::array<double, kCommandDim>>& command);
+  const std::array<double, kCommandDim>& command(int id) const { return robots_[id].cmd; }
+  /// The five tracked quantities now: body vx, vy, wz, height above ground, world roll.
+  std::array<double, kCommandDim> achieved(int id) const;
+  SimBatch& sim() { return *sim_; }
+  const SimBatch& sim() const { return *sim_; }
+  const CommandCurriculum& curriculum() const { return curriculum_; }
+  const Terrain& terrain() const { return terrain_; }
+  int level(int id) const { return robots_[id].level; }
+  /// Per-episode counts since construction.
+  int64_t episodes() const { return episodes_; }
+  int64_t falls() const { return falls_; }
+  /// Moves robot `id` to a spawn on tile (level, column) and resets it.
+  void place(int id, int level, int column);
+
+ private:
+  struct Robot {
+    Rng rng;
+    std::array<double, kCommandDim> cmd{};
+    bool held{false};
+    int cell{0};
+    int steps{0}, period_steps{0};
+    std::array<double, kCommandDim> err_sum{};
+    double speed_sum{0};  // commanded planar speed, summed over the episode's steps
+    int level{0}, column{0};
+    Vec2 spawn{0, 0};
+    JointVec a1{}, a2{}, qd_prev{};
+  };
+  void new_command(int id);
+  void close_period(int id, bool failed);
+  void end_episode(int id, bool fell);
+  void write_obs(int id, float* out) const;
+
+  LocomotionConfig config_;
+  Terrain terrain_;
+  std::unique_ptr<SimModel> model_;
+  std::unique_ptr<SimBatch> sim_;
+  WorldMaps maps_;
+  LocalMapsConfig scan_;
+  ObsLayout layout_;
+  CommandCurriculum curriculum_;
+  std::vector<Robot> robots_;
+  std::vector<int> scored_cells_;
+  std::vector<std::array<double, kCommandDim>> scored_errors_;
+  int episode_steps_{1000}, resample_steps_{500}, min_period_steps_{100};
+  int64_t episodes_{0}, falls_{0};
+  int64_t step_count_{0};  // policy steps since the start of training (the penalty curriculum's clock)
+};
+
+std::unique_ptr<VecEnv> make_locomotion(const ConfigReader& env, int num_envs, uint64_t seed);
+
+}  // namespace hipan

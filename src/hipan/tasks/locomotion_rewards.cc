@@ -1,0 +1,113 @@
+#include "hipan/tasks/locomotion_rewards.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hipan {
+
+double reward_velocity_tracking(double cvx, double cvy, double vx, double vy, double sigma) {
+  return std::exp(-std::hypot(cvx - vx, cvy - vy) / sigma);
+}
+double reward_yaw_rate_tracking(double cwz, double wz, double sigma) { return std::exp(-std::abs(cwz - wz) / sigma); }
+namespace {
+double kernel(double err, double sigma, bool squared) {
+  return std::exp(-(squared ? err * err : std::abs(err)) / sigma);
+}
+}  // namespace
+
+double reward_height_tracking(double ch, double h, double sigma, bool squared) { return kernel(ch - h, sigma, squared); }
+double reward_roll_tracking(double cr, double r, double sigma, bool squared) { return kernel(cr - r, sigma, squared); }
+
+double reward_action_rate(const JointVec& a, const JointVec& a1) {
+  double s = 0;
+  for (int j = 0; j < kNumJoints; ++j) s += (a[j] - a1[j]) * (a[j] - a1[j]);
+  return s;
+}
+
+double reward_smooth_action(const JointVec& a, const JointVec& a1, const JointVec& a2) {
+  double s = 0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const double d = a[j] - 2 * a1[j] + a2[j];
+    s += d * d;
+  }
+  return s;
+}
+
+double reward_body_orientation(double pitch) { return std::abs(pitch); }
+
+double reward_body_velocity(double vz, double wx, double wy, double w8, double w9) {
+  return w8 * vz * vz + w9 * (wx * wx + wy * wy);
+}
+
+double reward_smooth_joint(const JointVec& qd, const JointVec& qd_prev, double dt, double w10, double w11) {
+  double v = 0, acc = 0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    v += qd[j] * qd[j];
+    const double a = (qd[j] - qd_prev[j]) / dt;
+    acc += a * a;
+  }
+  return w10 * v + w11 * acc;
+}
+
+double reward_torque(const JointVec& tau) {
+  double s = 0;
+  for (double t : tau) s += t * t;
+  return s;
+}
+
+const std::array<const char*, kNumLocoTerms>& locomotion_term_names() {
+  static const std::array<const char*, kNumLocoTerms> names{
+      "r1_velocity", "r2_yaw_rate", "r3_height", "r4_roll", "r5_action_rate", "r6_smooth_action",
+      "r7_orientation", "r8_body_velocity", "r9_smooth_joint", "r10_torque", "r11_joint_limit", "r12_collision"};
+  return names;
+}
+
+LocoRewardConfig LocoRewardConfig::from_config(const ConfigReader& c) {
+  LocoRewardConfig r;
+  const auto& names = locomotion_term_names();
+  for (int k = 0; k < kNumLocoTerms; ++k) r.weights[k] = c.get_double(names[k], r.weights[k]);
+  r.w8 = c.get_double("w8", r.w8);
+  r.w9 = c.get_double("w9", r.w9);
+  r.w10 = c.get_double("w10", r.w10);
+  r.w11 = c.get_double("w11", r.w11);
+  const std::vector<double> sg = c.get_doubles("sigma", {r.sigma.begin(), r.sigma.end()});
+  if (sg.size() != 4 || *std::min_element(sg.begin(), sg.end()) <= 0) c.fail("sigma", "four positive kernel widths");
+  std::copy(sg.begin(), sg.end(), r.sigma.begin());
+  r.squared_posture_kernels = c.get_bool("squared_posture_kernels", r.squared_posture_kernels);
+  r.scale_by_dt = c.get_bool("scale_by_dt", r.scale_by_dt);
+  r.only_positive = c.get_bool("only_positive", r.only_positive);
+  r.penalty_start = c.get_positive("penalty_start", r.penalty_start);
+  r.penalty_decay = c.get_positive("penalty_decay", r.penalty_decay);
+  if (r.penalty_start > 1 || r.penalty_decay > 1) c.fail("penalty_start", "penalty_start and penalty_decay in (0, 1]");
+  return r;
+}
+
+double penalty_scale(const LocoRewardConfig& c, int64_t steps) {
+  return std::pow(c.penalty_start, std::pow(c.penalty_decay, static_cast<double>(steps) / 24.0));
+}
+
+LocoReward locomotion_reward(const LocoStep& s, const LocoRewardConfig& c, double penalty) {
+  std::array<double, kNumLocoTerms> raw{
+      reward_velocity_tracking(s.cmd[0], s.cmd[1], s.v_body[0], s.v_body[1], c.sigma[0]),
+      reward_yaw_rate_tracking(s.cmd[2], s.w_body[2], c.sigma[1]),
+      reward_height_tracking(s.cmd[3], s.height, c.sigma[2], c.squared_posture_kernels),
+      reward_roll_tracking(s.cmd[4], s.roll, c.sigma[3], c.squared_posture_kernels),
+      reward_action_rate(s.action, s.action_prev),
+      reward_smooth_action(s.action, s.action_prev, s.action_prev2),
+      reward_body_orientation(s.pitch),
+      reward_body_velocity(s.v_body[2], s.w_body[0], s.w_body[1], c.w8, c.w9),
+      reward_smooth_joint(s.qd, s.qd_prev, c.dt, c.w10, c.w11),
+      reward_torque(s.torque),
+      reward_indicator(s.joint_limit),
+      reward_indicator(s.collision)};
+  LocoReward out;
+  const double scale = c.scale_by_dt ? c.dt : 1.0;
+  for (int k = 0; k < kNumLocoTerms; ++k) {
+    out.terms[k] = c.weights[k] * raw[k] * scale * (k >= 4 ? penalty : 1.0)  /* r5.. are the penalties */;
+    out.total += out.terms[k];
+  }
+  if (c.only_positive) out.total = std::max(0.0, out.total);
+  return out;
+}
+
+}  // namespace hipan

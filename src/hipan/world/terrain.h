@@ -1,0 +1,52 @@
+// the low-level policy's training terrain (legged_gym's terrain curriculum):
+// a grid of square tiles, one column per terrain type and one row per
+// difficulty level, built as a world (a heightfield) so every other layer
+// (maps, mujoco scene, height scans) reads it like any other world.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hipan/core/config.h"
+#include "hipan/world/world.h"
+
+namespace hipan {
+
+enum class TerrainType { kFlat, kSlope, kStairsUp, kStairsDown, kHoles };
+
+/// "flat", "slope", "stairs_up", "stairs_down", "holes".
+const char* terrain_type_name(TerrainType type);
+
+struct TerrainConfig {
+  int levels{6};  // rows: difficulty d = level / (levels - 1) in [0, 1]
+  std::vector<TerrainType> types{TerrainType::kFlat, TerrainType::kSlope, TerrainType::kStairsUp,
+                                 TerrainType::kStairsDown, TerrainType::kHoles};  // columns
+  double tile_size{5.0};    // m, square
+  double border{3.0};       // m of flat ground around the grid
+  double resolution{0.05};  // m per heightfield cell (stair edges need it finer than the maps' 0.1)
+  double platform{1.6};     // m: flat square in each tile's centre, where robots spawn
+  // each type at difficulty d (legged_gym's terrain.py, scaled to our tile)
+  double roughness_max{0.04};          // m: uniform noise amplitude on flat and slope tiles at d = 1
+  double slope_max{0.35};              // rise per metre of the pyramid slope at d = 1
+  std::array<double, 2> step_height{0.04, 0.16};  // m at d = 0 and d = 1
+  double step_width{0.30};             // m
+  std::array<double, 2> hole_fraction{0.05, 0.35};  // share of the tile (outside the platform) that is hole
+  double hole_size{0.30};              // m, square holes on a grid of this pitch
+  double hole_depth{0.30};             // m
+
+  static TerrainConfig from_config(const ConfigReader& c);
+  double difficulty(int level) const { return levels > 1 ? static_cast<double>(level) / (levels - 1) : 0.0; }
+};
+
+struct Terrain {
+  TerrainConfig config;
+  World world;
+  /// The centre of tile (level, column) in world coordinates (on its platform).
+  Vec2 tile_center(int level, int column) const;
+  int columns() const { return static_cast<int>(config.types.size()); }
+};
+
+/// Builds the terrain; the noise and the holes are drawn from `seed`.
+Terrain make_terrain(const TerrainConfig& config, uint64_t seed);
+
+}  // namespace hipan

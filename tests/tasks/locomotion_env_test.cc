@@ -1,0 +1,80 @@
+#include "hipan/tasks/locomotion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hipan/robot/obs_layout.h"
+
+namespace hipan {
+namespace {
+
+LocomotionConfig flat_config() {
+  LocomotionConfig c;
+  c.flat = true;
+  c.dr_preset = "none";
+  return c;
+}
+
+TEST(LocomotionEnv, TeacherLayoutIsTheStateOfSpec4) {
+  const ObsLayout l = locomotion_teacher_layout();
+  EXPECT_EQ(l.size(), 57 + 5 + 5 + 18 + 17 * 11);
+  EXPECT_EQ(l.at("command").offset, 57);
+  EXPECT_EQ(l.at("motion").offset, 62);
+  EXPECT_EQ(l.at("domain").offset, 67);
+  EXPECT_EQ(l.at("height_scan").offset, 85);
+}
+
+TEST(LocomotionEnv, ObservationsCarryTheHeldCommandAndTheState) {
+  LocomotionEnv env(flat_config(), 2, 7);
+  const std::array<double, kCommandDim> cmd{0.5, -0.2, 0.3, 0.22, 0.1};
+  env.hold_command(1, cmd);
+  const int d = env.obs_layout().size();
+  std::vector<float> obs(2 * d), critic(2 * d);
+  env.observe(obs.data(), critic.data());
+  EXPECT_EQ(obs, critic);
+  const int c0 = env.obs_layout().at("command").offset;
+  for (int k = 0; k < kCommandDim; ++k) EXPECT_FLOAT_EQ(obs[d + c0 + k], static_cast<float>(cmd[k]));
+  // x_m's height slot matches the sim's ground ray; the scan reads base height on flat ground
+  const int m0 = env.obs_layout().at("motion").offset, s0 = env.obs_layout().at("height_scan").offset;
+  EXPECT_NEAR(obs[m0 + 3], env.sim().base_height(0), 1e-5);
+  EXPECT_NEAR(obs[s0], env.sim().base_position(0).z(), 1e-4);
+}
+
+TEST(LocomotionEnv, StandingStillEarnsTrackingRewardAndNoFalls) {
+  LocomotionEnv env(flat_config(), 2, 7);
+  for (int i = 0; i < 2; ++i) env.hold_command(i, std::array<double, kCommandDim>{0, 0, 0, 0.28, 0});
+  std::vector<float> zeros(2 * kNumJoints, 0.0f);
+  StepResult res;
+  double total = 0;
+  for (int t = 0; t < 100; ++t) {
+    env.step(zeros.data(), res);
+    for (int i = 0; i < 2; ++i) {
+      ASSERT_TRUE(std::isfinite(res.rewards[i]));
+      ASSERT_FALSE(res.terminated[i]) << "step " << t;
+      total += res.rewards[i];
+    }
+  }
+  EXPECT_GT(total / 200, 0.3 * 0.02);  // velocity and yaw terms alone give 0.6 dt
+  EXPECT_EQ(env.falls(), 0);
+  EXPECT_NEAR(env.achieved(0)[kCmdHeight], 0.28, 0.03);
+}
+
+TEST(LocomotionEnv, StateRoundTripsCurriculumAndLevels) {
+  LocomotionConfig c;
+  c.terrain.levels = 2;
+  c.terrain.tile_size = 3.0;
+  c.terrain.platform = 1.0;
+  c.terrain.border = 1.0;
+  c.dr_preset = "none";
+  LocomotionEnv a(c, 3, 1), b(c, 3, 2);
+  a.place(2, 1, 4);
+  EXPECT_EQ(a.level(2), 1);
+  b.load_state(a.save_state());
+  EXPECT_EQ(b.level(2), 1);
+  EXPECT_EQ(b.curriculum().save_state(), a.curriculum().save_state());
+  EXPECT_THROW(b.load_state("{not json"), std::exception);
+}
+
+}  // namespace
+}  // namespace hipan
