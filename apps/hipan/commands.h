@@ -25,6 +25,8 @@ void add_sim_commands(CLI::App& app, Action& action);
 void add_export_mjcf_command(CLI::App& world_app, Action& action);
 void add_train_commands(CLI::App& app, Action& action);
 void add_bench_commands(CLI::App& app, Action& action);
+void add_eval_commands(CLI::App& app, Action& action);
+void add_figure_commands(CLI::App& app, Action& action);
 
 /// Parses "x,y" (throws UsageError naming the option).
 Vec2 parse_xy(const std::string& text, const std::string& option);

@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
   cli::add_sim_commands(app, action);
   cli::add_train_commands(app, action);
   cli::add_bench_commands(app, action);
+  cli::add_eval_commands(app, action);
+  cli::add_figure_commands(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

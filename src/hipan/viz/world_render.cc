@@ -67,6 +67,8 @@ void hatch(Canvas& c, const Box& b, double spacing_px, bool cross) {
   cairo_restore(cr);
 }
 
+}  // namespace
+
 void star(cairo_t* cr, Vec2 c, double r) {
   for (int i = 0; i < 10; ++i) {
     const double a = -kPi / 2 + i * kPi / 5;
@@ -89,8 +91,6 @@ void arrow(cairo_t* cr, Vec2 p, double yaw, double size) {
   cairo_line_to(cr, back.x() - n.x() * 0.55 * size, back.y() - n.y() * 0.55 * size);
   cairo_close_path(cr);
 }
-
-}  // namespace
 
 void draw_world(Canvas& c, const World& w) {
   cairo_t* cr = c.cr();

@@ -3,6 +3,8 @@
 // and a legend.
 #pragma once
 
+#include <cairo.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -24,6 +26,10 @@ struct RenderOptions {
   std::string title;
 };
 
+/// A five-pointed star path centred at c (pixels), outer radius r.
+void star(cairo_t* cr, Vec2 c, double r);
+/// An arrow path at p (pixels) pointing along the world yaw, size in pixels.
+void arrow(cairo_t* cr, Vec2 p, double yaw, double size);
 /// Draws the map (ground, boxes) into canvas at its current view.
 void draw_world(Canvas& canvas, const World& world);
 

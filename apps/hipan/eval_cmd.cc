@@ -1,0 +1,157 @@
+// hipan eval nav | hipan eval compare
+#include <fmt/format.h>
+
+#include <atomic>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+#include "hipan/core/parallel.h"
+#include "hipan/core/progress.h"
+#include "hipan/nav/evaluation.h"
+#include "hipan/world/family.h"
+#include "hipan/world/tasks.h"
+#include "hipan/world/world_io.h"
+
+namespace hipan::cli {
+
+namespace {
+
+struct NavArgs {
+  std::string method, family{"all"}, tier{"body"}, out, world_file, tasks_file;
+  int seeds{1}, tasks_per_band{100}, worlds{1};
+  int64_t seed{0};
+  bool json{false};
+};
+
+const std::vector<std::string>& benchmark_families() {
+  static const std::vector<std::string> f{"corridor", "room", "complex-1", "complex-2"};
+  return f;
+}
+
+void run_eval_nav(const NavArgs& a) {
+  const auto names = navigator_names();
+  if (std::find(names.begin(), names.end(), a.method) == names.end()) {
+    throw UsageError(fmt::format("--method: unknown method '{}' (known: {})", a.method, fmt::join(names, ", ")));
+  }
+  if (a.tier != "body") throw UsageError("--tier: only the body tier exists yet (the physics tier comes with HiPAN)");
+  std::vector<std::string> families;
+  if (a.family == "all") {
+    families = benchmark_families();
+  } else {
+    const auto known = list_families();
+    if (std::find(known.begin(), known.end(), a.family) == known.end()) {
+      throw UsageError(fmt::format("--family: unknown family '{}' (known: all, {})", a.family, fmt::join(known, ", ")));
+    }
+    families = {a.family};
+  }
+  require_writable_output(std::filesystem::path(a.out) / "episodes.csv");
+  const EvalConfig config = EvalConfig::load_default();
+  // the worlds: the family's benchmark world, then further instances by seed
+  std::vector<std::unique_ptr<NavWorld>> worlds;
+  if (!a.world_file.empty() || !a.tasks_file.empty()) {
+    if (a.world_file.empty() || a.tasks_file.empty()) throw UsageError("--world and --tasks go together");
+    worlds.push_back(NavWorld::from(load_world(a.world_file), load_tasks(a.tasks_file)));
+  } else {
+    for (const auto& f : families) {
+      const FamilyConfig fc = load_family(f);
+      for (int w = 0; w < a.worlds; ++w) {
+        worlds.push_back(NavWorld::build(f, fc.benchmark_seed + static_cast<uint64_t>(w), a.tasks_per_band));
+      }
+    }
+  }
+  struct Job {
+    const NavWorld* world;
+    const NavTask* task;
+    uint64_t run_seed;
+  };
+  std::vector<Job> jobs;
+  for (auto& w : worlds) {
+    NavContext probe;
+    probe.planner = w->planner.get();
+    if (make_navigator(a.method, probe)->needs().depth) w->ensure_renderer(config.camera);
+    for (int s = 0; s < a.seeds; ++s) {
+      for (const NavTask& t : w->tasks.tasks) jobs.push_back({w.get(), &t, static_cast<uint64_t>(a.seed + s)});
+    }
+  }
+  std::vector<EpisodeRecord> records(jobs.size());
+  Progress line(fmt::format("eval {} ({})", a.method, a.family), static_cast<int64_t>(jobs.size()), "episodes", a.json);
+  std::atomic<int> done{0}, ok{0};
+  parallel_for(static_cast<int64_t>(jobs.size()), [&](int64_t i) {
+    const Job& j = jobs[i];
+    NavContext ctx;
+    ctx.planner = j.world->planner.get();
+    ctx.nominal = j.world->planner->shape().nominal();
+    ctx.camera = config.camera;
+    auto nav = make_navigator(a.method, ctx);
+    records[i] = run_episode(*j.world, *nav, *j.task, j.run_seed, config);
+    const int d = ++done, s = ok += records[i].success;
+    line.advance(1, fmt::format("SR {:.1f} %", 100.0 * s / d));
+  });
+  line.finish();
+  write_evaluation(records, a.out);
+  const auto sums = summarize(records);
+  if (a.json) {
+    std::cout << read_json(std::filesystem::path(a.out) / "summary.json").dump() << "\n";
+  } else {
+    std::cout << summary_table(sums);
+    std::cout << fmt::format("{} episodes in {}\n", records.size(), a.out);
+  }
+}
+
+void run_compare(const std::vector<std::string>& dirs, const std::string& out) {
+  if (dirs.size() < 1) throw UsageError("eval compare: give one or more run directories");
+  require_writable_output(std::filesystem::path(out) / "table.md");
+  std::vector<EpisodeRecord> all;
+  for (const auto& d : dirs) {
+    auto e = read_episodes(d);
+    all.insert(all.end(), e.begin(), e.end());
+  }
+  const auto sums = summarize(all);
+  const std::string table = summary_table(sums);
+  std::filesystem::create_directories(out);
+  write_file_atomic(std::filesystem::path(out) / "table.md", table);
+  std::string csv = "method,family,episodes,seeds,sr_mean,sr_std,spl_mean,spl_std,collisions_mean\n";
+  for (const auto& s : sums) {
+    csv += fmt::format("{},{},{},{},{:.2f},{:.2f},{:.2f},{:.2f},{:.3f}\n", s.method, s.family, s.episodes, s.seeds,
+                       s.sr_mean, s.sr_std, s.spl_mean, s.spl_std, s.collisions_mean);
+  }
+  write_file_atomic(std::filesystem::path(out) / "table.csv", csv);
+  std::cout << table;
+}
+
+}  // namespace
+
+void add_eval_commands(CLI::App& app, Action& action) {
+  CLI::App* eval = app.add_subcommand("eval", "evaluate navigators (and, later, policies)");
+  eval->require_subcommand(1);
+  auto na = std::make_shared<NavArgs>();
+  CLI::App* nav = eval->add_subcommand("nav", "the navigation benchmark: SR, SPL and collisions (SPEC §7)");
+  nav->add_option("--method", na->method, "navigator: " + fmt::format("{}", fmt::join(navigator_names(), ", ")))
+      ->required();
+  nav->add_option("--family", na->family, "corridor, room, complex-1, complex-2 or all (default all)");
+  nav->add_option("--seeds", na->seeds, "run seeds (mean and std over them, SPEC §7)")->check(CLI::PositiveNumber);
+  nav->add_option("--seed", na->seed, "the first run seed")->check(CLI::NonNegativeNumber);
+  nav->add_option("--tasks-per-band", na->tasks_per_band, "tasks per distance band (default 100, SPEC §2)")
+      ->check(CLI::PositiveNumber);
+  nav->add_option("--worlds", na->worlds, "world instances per family (the benchmark seed, then the next ones)")
+      ->check(CLI::PositiveNumber);
+  nav->add_option("--tier", na->tier, "dynamics tier (body)");
+  nav->add_option("--world", na->world_file, "evaluate on this world file instead (with --tasks)");
+  nav->add_option("--tasks", na->tasks_file, "the tasks file of --world");
+  nav->add_option("--out", na->out, "output directory")->required();
+  nav->add_flag("--json", na->json, "print summary.json");
+  nav->callback([na, &action] { action = [na] { run_eval_nav(*na); }; });
+
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* cmp = eval->add_subcommand("compare", "merge evaluation runs into one table (table.md, table.csv)");
+  cmp->add_option("dirs", *dirs, "run directories of hipan eval nav")->required();
+  cmp->add_option("--out", *out, "output directory")->required();
+  cmp->callback([dirs, out, &action] { action = [dirs, out] { run_compare(*dirs, *out); }; });
+}
+
+}  // namespace hipan::cli

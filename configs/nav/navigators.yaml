@@ -1,0 +1,48 @@
+# the navigators of `hipan eval nav --method NAME` (docs/navigation.md). the classical
+# baselines run in the nominal posture (paper group G1); their perception is a virtual range
+# scan from the depth image (SPEC §5 camera) plus the relative goal and odometry.
+oracle:                 # privileged path + pure pursuit (our upper reference, not a paper method)
+  speed: 0.8            # m/s
+  lookahead: 0.5        # m
+  heading_gain: 2.5
+  turn_rate: 1.5        # rad/s
+  posture_preview: 0.8  # m ahead a needed posture is taken
+  slow_radius: 0.8      # m
+bug:                    # Bug2 (McGuire et al. 2019; Zohaib et al. 2014; Abafogi 2018)
+  speed: 0.6
+  turn_rate: 1.0
+  heading_gain: 2.0
+  stop_distance: 0.55   # m: boundary following starts
+  wall_distance: 0.5    # m kept to the wall
+  wall_gain: 1.5
+  mline_tolerance: 0.15 # m
+  leave_margin: 0.3     # m closer to the goal than the hit point
+  open_distance: 1.2    # m of free range towards the goal to leave
+  stuck_time: 3.0       # s: moved less than stuck_distance in this time -> back off (recovery)
+  stuck_distance: 0.15  # m
+  recover_time: 1.0     # s
+  scan:
+    beams: 40
+    min_height: 0.12    # m above the feet: lower is walkable (the body's max step is 0.10)
+    max_height: 0.42    # m: higher passes over the nominal body (top 0.36 + margin)
+    max_range: 3.0
+    memory_s: 4.0
+wall-following:         # goal-directed wall following (Alamri et al. 2023), the same controller
+  speed: 0.6
+  turn_rate: 1.0
+  heading_gain: 2.0
+  stop_distance: 0.55   # m: boundary following starts
+  wall_distance: 0.5    # m kept to the wall
+  wall_gain: 1.5
+  mline_tolerance: 0.15 # m
+  leave_margin: 0.3     # m closer to the goal than the hit point
+  open_distance: 1.2    # m of free range towards the goal to leave
+  stuck_time: 3.0       # s: moved less than stuck_distance in this time -> back off (recovery)
+  stuck_distance: 0.15  # m
+  recover_time: 1.0     # s
+  scan:
+    beams: 40
+    min_height: 0.12    # m above the feet: lower is walkable (the body's max step is 0.10)
+    max_height: 0.42    # m: higher passes over the nominal body (top 0.36 + margin)
+    max_range: 3.0
+    memory_s: 4.0

@@ -1,0 +1,64 @@
+// the fast body tier (SPEC Departures 2): a planar body that tracks the high
+// level's commands through the low level's measured response (delay, lag,
+// gain, acceleration limit, noise), follows the ground, and carries the
+// posture-dependent body volume of RobotShape. motion into an obstacle is
+// blocked (the body slides along it where it can) and raises the collision
+// flag. one step is one high-level step (10 hz), in low-level sub-steps.
+#pragma once
+
+#include <array>
+#include <deque>
+
+#include "hipan/body/response.h"
+#include "hipan/core/config.h"
+#include "hipan/core/rng.h"
+#include "hipan/robot/robot_shape.h"
+#include "hipan/world/maps.h"
+
+namespace hipan {
+
+using Command = std::array<double, kNumChannels>;  // vx, vy, wz, h, roll (SPEC §3)
+
+struct BodyConfig {
+  double dt{0.1};      // s, one high-level step (SPEC §5: 10 hz)
+  int substeps{5};     // the low level's 50 hz
+  bool noise{true};    // tracking noise from the response model
+  double margin{0.0};  // m added around the body volume in the collision check
+  static BodyConfig from_config(const ConfigReader& c);
+};
+
+struct BodyState {
+  double x{0}, y{0}, yaw{0};
+  double vx{0}, vy{0}, wz{0};  // achieved, body frame (what actually moved the body)
+  double height{0.30}, roll{0};  // achieved posture
+  double z{0.30};                // base height in the world: ground + height
+};
+
+class BodyModel {
+ public:
+  BodyModel(const WorldMaps& maps, const RobotShape& shape, const ResponseModel& response, const BodyConfig& config = {});
+
+  /// Starts at rest in a posture; the response's memory (delays, lags, noise) is cleared.
+  void reset(double x, double y, double yaw, const Posture& posture);
+  /// One high-level step under command c; true if the body met an obstacle during it.
+  bool step(const Command& command, Rng& rng);
+  const BodyState& state() const { return state_; }
+  /// True if the body volume at this pose and posture meets the world (or leaves the map).
+  bool collides(double x, double y, double yaw, double height, double roll) const;
+  const BodyConfig& config() const { return config_; }
+  const WorldMaps& maps() const { return maps_; }
+  double ground_at(double x, double y) const;
+
+ private:
+  const WorldMaps& maps_;
+  const RobotShape& shape_;
+  ResponseModel response_;
+  BodyConfig config_;
+  BodyState state_;
+  std::array<double, kNumChannels> mean_{};   // the lagged, noise-free response
+  std::array<double, kNumChannels> noise_{};  // ar(1) tracking noise per channel
+  std::deque<Command> history_;               // commands per sub-step, newest last (the delays)
+  int max_delay_steps_{0};
+};
+
+}  // namespace hipan

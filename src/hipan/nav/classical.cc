@@ -1,0 +1,133 @@
+#include "hipan/nav/classical.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hipan {
+
+ClassicalConfig ClassicalConfig::from_config(const ConfigReader& c) {
+  ClassicalConfig k;
+  const ConfigReader s = c.child("scan");
+  k.scan.beams = static_cast<int>(s.get_int("beams", k.scan.beams));
+  k.scan.min_height = s.get_double("min_height", k.scan.min_height);
+  k.scan.max_height = s.get_double("max_height", k.scan.max_height);
+  k.scan.max_range = s.get_positive("max_range", k.scan.max_range);
+  k.scan.memory_s = s.get_nonnegative("memory_s", k.scan.memory_s);
+  k.speed = c.get_positive("speed", k.speed);
+  k.turn_rate = c.get_positive("turn_rate", k.turn_rate);
+  k.heading_gain = c.get_positive("heading_gain", k.heading_gain);
+  k.stop_distance = c.get_positive("stop_distance", k.stop_distance);
+  k.wall_distance = c.get_positive("wall_distance", k.wall_distance);
+  k.wall_gain = c.get_positive("wall_gain", k.wall_gain);
+  k.mline_tolerance = c.get_positive("mline_tolerance", k.mline_tolerance);
+  k.leave_margin = c.get_nonnegative("leave_margin", k.leave_margin);
+  k.open_distance = c.get_positive("open_distance", k.open_distance);
+  k.stuck_time = c.get_positive("stuck_time", k.stuck_time);
+  k.stuck_distance = c.get_nonnegative("stuck_distance", k.stuck_distance);
+  k.recover_time = c.get_positive("recover_time", k.recover_time);
+  return k;
+}
+
+ClassicalNavigator::ClassicalNavigator(Kind kind, const ClassicalConfig& config, const NavContext& context)
+    : kind_(kind), config_(config), context_(context), scan_(config.scan) {}
+
+void ClassicalNavigator::reset(const EpisodeStart& start) {
+  scan_.clear();
+  following_ = false;
+  side_ = 1;
+  hit_distance_ = 0;
+  follow_time_ = 0;
+  recover_until_ = -1, anchor_time_ = 0, anchor_x_ = 0, anchor_y_ = 0;
+  // the goal in the start frame (the odometry's origin is the start pose)
+  const double dx = start.goal.x() - start.start.x(), dy = start.goal.y() - start.start.y();
+  const double c = std::cos(start.start.z()), s = std::sin(start.start.z());
+  goal_odom_ = {c * dx + s * dy, -s * dx + c * dy};
+}
+
+Command ClassicalNavigator::go_to_goal(double bearing) const {
+  const double wz = std::clamp(config_.heading_gain * bearing, -config_.turn_rate, config_.turn_rate);
+  // turn on the spot when the goal is well off the nose
+  const double vx = config_.speed * std::max(0.0, std::cos(bearing)) * (std::abs(bearing) > 0.8 ? 0.0 : 1.0);
+  return {vx, 0, wz, context_.nominal.height, context_.nominal.roll};
+}
+
+Command ClassicalNavigator::follow_wall(double x, double y, double yaw) const {
+  // side_ = +1 keeps the wall on the left: the sectors are mirrored for the right
+  const double front = scan_.nearest(x, y, yaw, -0.35, 0.35);
+  const double side = side_ > 0 ? scan_.nearest(x, y, yaw, 0.35, 2.0) : scan_.nearest(x, y, yaw, -2.0, -0.35);
+  const double diag = side_ > 0 ? scan_.nearest(x, y, yaw, 0.2, 1.0) : scan_.nearest(x, y, yaw, -1.0, -0.2);
+  Command c{0, 0, 0, context_.nominal.height, context_.nominal.roll};
+  if (front < config_.stop_distance || diag < 0.7 * config_.wall_distance) {
+    c[0] = 0.0;
+    c[2] = -side_ * config_.turn_rate;  // turn away from the wall
+  } else if (side > config_.wall_distance + 0.4) {
+    c[0] = 0.5 * config_.speed;  // the wall fell away: arc around its end
+    c[2] = side_ * 0.8 * config_.turn_rate;
+  } else {
+    c[0] = config_.speed;
+    c[2] = std::clamp(side_ * config_.wall_gain * (side - config_.wall_distance), -config_.turn_rate, config_.turn_rate);
+  }
+  return c;
+}
+
+Command ClassicalNavigator::act(const NavObservation& obs) {
+  const double x = obs.odom_x, y = obs.odom_y, yaw = obs.odom_yaw;
+  if (obs.depth != nullptr && obs.camera != nullptr) {
+    const double feet_to_camera = context_.nominal.height + obs.camera->position.z();
+    scan_.add(obs.depth, *obs.camera, feet_to_camera, x, y, yaw, obs.time);
+  }
+  // stuck (pinned between obstacles, a turn blocked): back off for a moment, turning away
+  if (obs.time < recover_until_) return {-0.3, 0, -side_ * 0.6, context_.nominal.height, context_.nominal.roll};
+  if (obs.time - anchor_time_ > config_.stuck_time) {
+    if (std::hypot(x - anchor_x_, y - anchor_y_) < config_.stuck_distance) {
+      recover_until_ = obs.time + config_.recover_time;
+      anchor_time_ = recover_until_, anchor_x_ = x, anchor_y_ = y;
+      return {-0.3, 0, -side_ * 0.6, context_.nominal.height, context_.nominal.roll};
+    }
+    anchor_time_ = obs.time, anchor_x_ = x, anchor_y_ = y;
+  }
+  const double gx = goal_odom_.x() - x, gy = goal_odom_.y() - y;
+  const double goal_distance = std::hypot(gx, gy);
+  const double bearing = std::remainder(std::atan2(gy, gx) - yaw, 2 * kPi);
+  const double toward_goal = scan_.nearest(x, y, yaw, bearing - 0.3, bearing + 0.3);
+  if (!following_) {
+    const double front = scan_.nearest(x, y, yaw, -0.35, 0.35);
+    if (front < config_.stop_distance && front < goal_distance) {
+      following_ = true;
+      hit_distance_ = goal_distance;
+      follow_time_ = obs.time;
+      // go round by the more open side (the wall then lies on the other); when both look alike,
+      // by the goal's side
+      const double left_open = scan_.nearest(x, y, yaw, 0.3, 1.3), right_open = scan_.nearest(x, y, yaw, -1.3, -0.3);
+      if (std::abs(left_open - right_open) > 0.2) {
+        side_ = left_open > right_open ? -1 : 1;
+      } else {
+        side_ = bearing >= 0 ? -1 : 1;
+      }
+      last_cross_ = 0;
+    } else {
+      return go_to_goal(bearing);
+    }
+  }
+  // leave the boundary?
+  bool leave = false;
+  const bool settled = obs.time - follow_time_ > 1.0;
+  if (kind_ == Kind::kBug) {
+    // the m-line runs from the start (the odometry origin) to the goal
+    const double len = std::max(1e-9, goal_odom_.norm());
+    const double cross = (goal_odom_.x() * y - goal_odom_.y() * x) / len;  // signed distance to the m-line
+    const bool on_line = std::abs(cross) < config_.mline_tolerance || (last_cross_ != 0 && cross * last_cross_ < 0);
+    last_cross_ = cross;
+    leave = settled && on_line && goal_distance < hit_distance_ - config_.leave_margin &&
+            toward_goal > std::min(goal_distance, config_.open_distance);
+  } else {
+    leave = settled && std::abs(bearing) < kPi / 2 && toward_goal > std::min(goal_distance, config_.open_distance);
+  }
+  if (leave) {
+    following_ = false;
+    return go_to_goal(bearing);
+  }
+  return follow_wall(x, y, yaw);
+}
+
+}  // namespace hipan

@@ -1,0 +1,62 @@
+// the classical baselines of the paper's group G1, in the nominal posture (no
+// h or roll adaptation), perceiving only a virtual range scan from the depth
+// image plus the relative goal and odometry:
+//  - Bug (Bug2-style, McGuire et al. 2019; Zohaib et al. 2014; Abafogi 2018):
+//    head along the m-line; on an obstacle follow its boundary; leave at the
+//    m-line when closer to the goal than where the boundary was met;
+//  - Wall-Following (goal-directed, after Alamri et al. 2023): head for the
+//    goal; on an obstacle follow the wall; leave as soon as the way towards
+//    the goal is open and the goal lies ahead of the wall.
+#pragma once
+
+#include "hipan/core/config.h"
+#include "hipan/nav/navigator.h"
+#include "hipan/nav/range_scan.h"
+
+namespace hipan {
+
+struct ClassicalConfig {
+  RangeScanConfig scan;
+  double speed{0.6};          // m/s cruising (forward only)
+  double turn_rate{1.0};      // rad/s at most
+  double heading_gain{2.0};   // rad/s per rad of heading error
+  double stop_distance{0.55}; // m ahead: an obstacle closer than this starts boundary following
+  double wall_distance{0.50}; // m kept to the followed wall
+  double wall_gain{1.5};      // rad/s per m of wall-distance error
+  double mline_tolerance{0.15};  // m: on the m-line
+  double leave_margin{0.3};      // m closer to the goal than the hit point, to leave (bug)
+  double open_distance{1.2};     // m of free range towards the goal, to leave (wall-following)
+  // recovery, shared by both: moved less than stuck_distance in stuck_time -> back off for recover_time
+  double stuck_time{3.0};        // s
+  double stuck_distance{0.15};   // m
+  double recover_time{1.0};      // s
+  static ClassicalConfig from_config(const ConfigReader& c);
+};
+
+class ClassicalNavigator : public Navigator {
+ public:
+  enum class Kind { kBug, kWallFollowing };
+  ClassicalNavigator(Kind kind, const ClassicalConfig& config, const NavContext& context);
+  std::string name() const override { return kind_ == Kind::kBug ? "bug" : "wall-following"; }
+  NavNeeds needs() const override { return {true, false, false}; }
+  void reset(const EpisodeStart& start) override;
+  Command act(const NavObservation& obs) override;
+  bool following() const { return following_; }
+
+ private:
+  Command go_to_goal(double goal_bearing) const;
+  Command follow_wall(double x, double y, double yaw) const;
+  Kind kind_;
+  ClassicalConfig config_;
+  NavContext context_;
+  RangeScan scan_;
+  bool following_{false};
+  int side_{1};  // +1: the wall on the left (turning right around it), -1: on the right
+  double hit_distance_{0};
+  Vec2 goal_odom_{0, 0};  // the goal in the odometry (start) frame
+  double follow_time_{0};
+  double last_cross_{0};
+  double recover_until_{-1}, anchor_time_{0}, anchor_x_{0}, anchor_y_{0};  // stuck detection  // signed m-line distance at the last step (bug: crossings count)
+};
+
+}  // namespace hipan

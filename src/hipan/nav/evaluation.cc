@@ -1,0 +1,350 @@
+#include "hipan/nav/evaluation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+#include "hipan/core/rng.h"
+#include "hipan/plan/task_sampler.h"
+#include "hipan/sense/sense_config.h"
+#include "hipan/world/family.h"
+
+namespace hipan {
+
+namespace fs = std::filesystem;
+
+EvalConfig EvalConfig::from_config(const ConfigReader& c) {
+  EvalConfig e;
+  e.time_base = c.get_positive("time_base", e.time_base);
+  e.time_per_m = c.get_nonnegative("time_per_m", e.time_per_m);
+  e.success_radius = c.get_positive("success_radius", e.success_radius);
+  e.body = BodyConfig::from_config(c.child("body"));
+  e.trajectory_hz = c.get_positive("trajectory_hz", e.trajectory_hz);
+  return e;
+}
+
+EvalConfig EvalConfig::load_default() {
+  const ConfigReader c = ConfigReader::load(config_dir() / "nav" / "eval.yaml");
+  EvalConfig e = from_config(c);
+  const SenseConfig sense = SenseConfig::load(config_dir() / "sense.yaml");
+  e.camera = sense.camera;
+  e.maps = sense.maps;
+  e.response = default_response();
+  // the scan camera: the d435i's optics at a lower resolution (the range scan needs no more)
+  const ConfigReader cam = c.child("camera");
+  e.camera.width = static_cast<int>(cam.get_int("width", e.camera.width));
+  e.camera.height = static_cast<int>(cam.get_int("height", e.camera.height));
+  if (e.camera.width < 8 || e.camera.height < 8) cam.fail("width", "a camera of at least 8 x 8 pixels");
+  return e;
+}
+
+std::unique_ptr<NavWorld> NavWorld::build(const std::string& family, uint64_t world_seed, int per_band) {
+  const FamilyConfig f = load_family(family);
+  auto w = std::make_unique<NavWorld>();
+  w->family = family;
+  w->world_seed = world_seed;
+  w->world = generate_world(f, world_seed);
+  w->planner = std::make_unique<Planner>(w->world);
+  TaskSamplerConfig tc;
+  tc.per_band = per_band;
+  w->tasks = sample_tasks(*w->planner, tc, world_seed);
+  return w;
+}
+
+std::unique_ptr<NavWorld> NavWorld::from(World world, TaskSet tasks) {
+  if (tasks.world_family != world.family || tasks.world_seed != world.seed) {
+    throw UsageError(fmt::format("the tasks belong to world '{}' seed {}, not to this world ('{}' seed {})",
+                                 tasks.world_family, tasks.world_seed, world.family, world.seed));
+  }
+  auto w = std::make_unique<NavWorld>();
+  w->family = world.family;
+  w->world_seed = world.seed;
+  w->world = std::move(world);
+  w->planner = std::make_unique<Planner>(w->world);
+  w->tasks = std::move(tasks);
+  return w;
+}
+
+void NavWorld::ensure_renderer(const CameraConfig& camera) {
+  if (!renderer) renderer = std::make_unique<DepthRenderer>(world, camera);
+}
+
+double episode_spl(bool success, double shortest, double travelled) {
+  if (!success || shortest <= 0) return 0.0;
+  return shortest / std::max(travelled, shortest);
+}
+
+int count_collisions(const std::vector<uint8_t>& flags) {
+  int n = 0;
+  bool prev = false;
+  for (uint8_t f : flags) {
+    if (f && !prev) ++n;
+    prev = f != 0;
+  }
+  return n;
+}
+
+std::vector<FamilySummary> summarize(const std::vector<EpisodeRecord>& episodes) {
+  // (method, family) -> (run seed, world seed) -> episodes
+  std::map<std::pair<std::string, std::string>, std::map<std::pair<uint64_t, uint64_t>, std::vector<const EpisodeRecord*>>>
+      groups;
+  for (const auto& e : episodes) groups[{e.method, e.family}][{e.run_seed, e.world_seed}].push_back(&e);
+  std::vector<FamilySummary> out;
+  for (const auto& [key, runs] : groups) {
+    FamilySummary s;
+    s.method = key.first, s.family = key.second;
+    std::vector<double> sr, spl;
+    double coll = 0;
+    for (const auto& [seed, eps] : runs) {
+      double ok = 0, sp = 0;
+      for (const EpisodeRecord* e : eps) ok += e->success, sp += e->spl, coll += e->collisions;
+      sr.push_back(100.0 * ok / eps.size());
+      spl.push_back(100.0 * sp / eps.size());
+      s.episodes += static_cast<int>(eps.size());
+    }
+    s.seeds = static_cast<int>(runs.size());
+    auto mean_std = [](const std::vector<double>& v, double* m, double* sd) {
+      double a = 0;
+      for (double x : v) a += x;
+      *m = a / v.size();
+      double q = 0;
+      for (double x : v) q += (x - *m) * (x - *m);
+      *sd = v.size() > 1 ? std::sqrt(q / (v.size() - 1)) : 0.0;
+    };
+    mean_std(sr, &s.sr_mean, &s.sr_std);
+    mean_std(spl, &s.spl_mean, &s.spl_std);
+    s.collisions_mean = coll / std::max(1, s.episodes);
+    out.push_back(s);
+  }
+  return out;
+}
+
+EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, const NavTask& task, uint64_t run_seed,
+                          const EvalConfig& config) {
+  const Planner& planner = *w.planner;
+  const NavNeeds needs = nav.needs();
+  require(!needs.depth || w.renderer != nullptr, "run_episode", "the navigator needs depth: call ensure_renderer");
+  EpisodeRecord r;
+  r.method = nav.name();
+  r.family = w.family;
+  r.world_seed = w.world_seed;
+  r.run_seed = run_seed;
+  r.task_id = task.id;
+  r.band_lo = task.band[0], r.band_hi = task.band[1];
+  r.shortest_path_m = task.shortest_path_m;
+  Rng rng(derive_seed(run_seed, static_cast<uint64_t>(task.id)), 0xb0d7);
+  BodyModel body(planner.maps(), planner.shape(), config.response, config.body);
+  const Posture nominal = planner.shape().nominal();
+  body.reset(task.start.x(), task.start.y(), task.start.z(), nominal);
+  EpisodeStart start{task.start, {task.goal.x(), task.goal.y()}, derive_seed(run_seed, 1000003ull + task.id)};
+  nav.reset(start);
+  const double limit = config.time_base + config.time_per_m * task.shortest_path_m;
+  const int steps = static_cast<int>(std::ceil(limit / config.body.dt));
+  const int keep_every = std::max(1, static_cast<int>(std::lround(1.0 / (config.trajectory_hz * config.body.dt))));
+  std::vector<float> depth, map3d, map25d;
+  if (needs.depth) depth.resize(static_cast<size_t>(config.camera.width) * config.camera.height);
+  if (needs.local_maps) map3d.resize(config.maps.map3d_size()), map25d.resize(config.maps.map25d_size());
+  std::vector<uint8_t> flags;
+  Command last{0, 0, 0, nominal.height, nominal.roll};
+  const double c0 = std::cos(task.start.z()), s0 = std::sin(task.start.z());
+  auto sample = [&](double t, bool hit) {
+    const BodyState& s = body.state();
+    r.trajectory.push_back({static_cast<float>(t), static_cast<float>(s.x), static_cast<float>(s.y),
+                            static_cast<float>(s.yaw), static_cast<float>(s.height), static_cast<float>(s.roll),
+                            static_cast<uint8_t>(hit)});
+  };
+  sample(0, false);
+  int step = 0;
+  bool success = false;
+  for (; step < steps; ++step) {
+    const BodyState& s = body.state();
+    NavObservation obs;
+    obs.time = step * config.body.dt;
+    if (needs.depth) {
+      BasePose base;
+      base.position = {s.x, s.y, s.z};
+      base.roll = s.roll, base.yaw = s.yaw;
+      w.renderer->render(camera_pose(config.camera, base), depth.data());
+      obs.depth = depth.data();
+      obs.camera = &config.camera;
+    }
+    if (needs.local_maps) {
+      crop_local_maps(planner.maps(), config.maps, PlanarPose{s.x, s.y, s.yaw}, map3d.data(), map25d.data());
+      obs.map3d = map3d.data(), obs.map25d = map25d.data();
+    }
+    if (needs.privileged) obs.true_state = &s;
+    obs.proprioception = {static_cast<float>(s.vx), static_cast<float>(s.vy), static_cast<float>(s.wz),
+                          static_cast<float>(s.height), static_cast<float>(s.roll), 0.0f};
+    for (double c : last) obs.proprioception.push_back(static_cast<float>(c));
+    const double gx = task.goal.x() - s.x, gy = task.goal.y() - s.y;
+    const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+    obs.goal_body = {c * gx + sn * gy, -sn * gx + c * gy, task.goal.z() - s.z};
+    const double ox = s.x - task.start.x(), oy = s.y - task.start.y();
+    obs.odom_x = c0 * ox + s0 * oy, obs.odom_y = -s0 * ox + c0 * oy;
+    obs.odom_yaw = std::remainder(s.yaw - task.start.z(), 2 * kPi);
+    last = nav.act(obs);
+    const double px = s.x, py = s.y;
+    const bool hit = body.step(last, rng);
+    flags.push_back(hit);
+    r.path_length_m += std::hypot(body.state().x - px, body.state().y - py);
+    const double t = (step + 1) * config.body.dt;
+    if ((step + 1) % keep_every == 0) sample(t, hit);
+    if (std::hypot(task.goal.x() - body.state().x, task.goal.y() - body.state().y) < config.success_radius) {
+      success = true;
+      ++step;
+      if ((step) % keep_every != 0) sample(t, hit);
+      break;
+    }
+  }
+  r.success = success;
+  r.timeout = !success;
+  r.time_s = step * config.body.dt;
+  r.collisions = count_collisions(flags);
+  r.spl = episode_spl(success, task.shortest_path_m, r.path_length_m);
+  return r;
+}
+
+namespace {
+
+const std::vector<std::string>& family_order() {
+  static const std::vector<std::string> order{"corridor", "room", "complex-1", "complex-2"};
+  return order;
+}
+
+std::vector<std::string> ordered_families(const std::vector<FamilySummary>& s) {
+  std::vector<std::string> fams;
+  for (const auto& f : family_order()) {
+    for (const auto& x : s) {
+      if (x.family == f && std::find(fams.begin(), fams.end(), f) == fams.end()) fams.push_back(f);
+    }
+  }
+  for (const auto& x : s) {
+    if (std::find(fams.begin(), fams.end(), x.family) == fams.end()) fams.push_back(x.family);
+  }
+  return fams;
+}
+
+}  // namespace
+
+std::string summary_table(const std::vector<FamilySummary>& summaries) {
+  const auto fams = ordered_families(summaries);
+  std::vector<std::string> methods;
+  for (const auto& s : summaries) {
+    if (std::find(methods.begin(), methods.end(), s.method) == methods.end()) methods.push_back(s.method);
+  }
+  std::string md = "| method |";
+  for (const auto& f : fams) md += " " + f + " |";
+  md += "\n|---|";
+  for (size_t i = 0; i < fams.size(); ++i) md += "---|";
+  md += "\n";
+  for (const auto& m : methods) {
+    md += "| " + m + " |";
+    for (const auto& f : fams) {
+      const FamilySummary* hit = nullptr;
+      for (const auto& s : summaries) {
+        if (s.method == m && s.family == f) hit = &s;
+      }
+      md += hit ? fmt::format(" {:.1f} ± {:.1f} / {:.1f} ± {:.1f} |", hit->sr_mean, hit->sr_std, hit->spl_mean, hit->spl_std)
+                : std::string(" – |");
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path& dir) {
+  fs::create_directories(dir / "trajectories");
+  std::string csv =
+      "method,family,world_seed,run_seed,task_id,band_lo,band_hi,success,timeout,fell,time_s,path_length_m,"
+      "shortest_path_m,spl,collisions\n";
+  std::map<std::string, std::string> traj;  // family -> csv
+  for (const auto& e : episodes) {
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.3f},{:.3f},{:.4f},{}\n", e.method, e.family, e.world_seed,
+                       e.run_seed, e.task_id, e.band_lo, e.band_hi, int(e.success), int(e.timeout), int(e.fell),
+                       e.time_s, e.path_length_m, e.shortest_path_m, e.spl, e.collisions);
+    std::string& t = traj[e.family];
+    if (t.empty()) t = "method,world_seed,run_seed,task_id,t,x,y,yaw,h,roll,collision\n";
+    for (const auto& s : e.trajectory) {
+      t += fmt::format("{},{},{},{},{:.1f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{}\n", e.method, e.world_seed, e.run_seed,
+                       e.task_id, s.t, s.x, s.y, s.yaw, s.height, s.roll, int(s.collision));
+    }
+  }
+  write_file_atomic(dir / "episodes.csv", csv);
+  for (const auto& [family, text] : traj) write_file_atomic(dir / "trajectories" / (family + ".csv"), text);
+  const auto sums = summarize(episodes);
+  nlohmann::json j;
+  j["tier"] = "body";
+  for (const auto& s : sums) {
+    nlohmann::json f{{"sr_mean", s.sr_mean}, {"sr_std", s.sr_std},       {"spl_mean", s.spl_mean},
+                     {"spl_std", s.spl_std}, {"collisions_mean", s.collisions_mean}, {"episodes", s.episodes},
+                     {"seeds", s.seeds}};
+    j["methods"][s.method][s.family] = f;
+  }
+  if (j.contains("methods") && j["methods"].size() == 1) j["families"] = j["methods"].begin().value();
+  write_json_atomic(dir / "summary.json", j);
+  write_file_atomic(dir / "table.md", summary_table(sums));
+}
+
+std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
+  const fs::path file = dir / "episodes.csv";
+  std::ifstream in(file);
+  if (!in) throw Error(file.string() + ": cannot open (is this an `hipan eval nav` output directory?)");
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("method,family,world_seed", 0) != 0) throw Error(file.string() + ": not an episodes.csv (header)");
+  std::vector<EpisodeRecord> out;
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    if (f.size() != 15) throw Error(fmt::format("{}: row {} has {} fields, expected 15", file.string(), row, f.size()));
+    try {
+      EpisodeRecord e;
+      e.method = f[0], e.family = f[1];
+      e.world_seed = std::stoull(f[2]), e.run_seed = std::stoull(f[3]);
+      e.task_id = std::stoi(f[4]);
+      e.band_lo = std::stod(f[5]), e.band_hi = std::stod(f[6]);
+      e.success = f[7] == "1", e.timeout = f[8] == "1", e.fell = f[9] == "1";
+      e.time_s = std::stod(f[10]), e.path_length_m = std::stod(f[11]), e.shortest_path_m = std::stod(f[12]);
+      e.spl = std::stod(f[13]);
+      e.collisions = std::stoi(f[14]);
+      out.push_back(e);
+    } catch (const std::exception&) {
+      throw Error(fmt::format("{}: row {} has a malformed number", file.string(), row));
+    }
+  }
+  return out;
+}
+
+std::vector<TrajectorySample> read_trajectory(const fs::path& dir, const std::string& family, int task_id,
+                                              uint64_t run_seed) {
+  const fs::path file = dir / "trajectories" / (family + ".csv");
+  std::ifstream in(file);
+  if (!in) throw Error(file.string() + ": cannot open");
+  std::string line;
+  std::getline(in, line);
+  std::vector<TrajectorySample> out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    if (f.size() != 11) continue;
+    if (std::stoi(f[3]) != task_id || std::stoull(f[2]) != run_seed) continue;
+    out.push_back({std::stof(f[4]), std::stof(f[5]), std::stof(f[6]), std::stof(f[7]), std::stof(f[8]), std::stof(f[9]),
+                   static_cast<uint8_t>(f[10] == "1")});
+  }
+  return out;
+}
+
+}  // namespace hipan

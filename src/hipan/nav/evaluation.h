@@ -1,0 +1,102 @@
+// the navigation benchmark harness (SPEC §7, the paper's Table I): episodes
+// of a navigator on a family's fixed benchmark world, in the body tier, with
+// SR, SPL and collisions, written as episodes.csv, summary.json, table.md and
+// compact trajectories. episodes run in parallel; every episode draws from its
+// own stream, so results do not depend on the thread count.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hipan/body/body_model.h"
+#include "hipan/core/config.h"
+#include "hipan/nav/navigator.h"
+#include "hipan/plan/planner.h"
+#include "hipan/sense/camera.h"
+#include "hipan/sense/depth_renderer.h"
+#include "hipan/sense/local_maps.h"
+#include "hipan/world/tasks.h"
+#include "hipan/world/world.h"
+
+namespace hipan {
+
+struct EvalConfig {
+  double time_base{30.0};     // s (SPEC Departures 4: 30 s + 4 s per metre of l)
+  double time_per_m{4.0};
+  double success_radius{0.2};  // m, xy (SPEC §7)
+  BodyConfig body;
+  CameraConfig camera;         // the depth camera the navigators see
+  LocalMapsConfig maps;
+  double trajectory_hz{5.0};   // samples kept per second in trajectories/
+  ResponseModel response{ResponseModel::provisional()};  // the body tier's dynamics
+  static EvalConfig from_config(const ConfigReader& c);
+  /// configs/nav/eval.yaml, with the camera's optics from configs/sense.yaml.
+  static EvalConfig load_default();
+};
+
+/// One benchmark world with everything episodes share read-only.
+struct NavWorld {
+  std::string family;
+  uint64_t world_seed{0};
+  World world;
+  std::unique_ptr<Planner> planner;
+  TaskSet tasks;
+  std::unique_ptr<DepthRenderer> renderer;  // built when a navigator needs depth
+
+  /// The family's world for `world_seed` and its benchmark tasks (per_band per distance band).
+  static std::unique_ptr<NavWorld> build(const std::string& family, uint64_t world_seed, int per_band);
+  /// A given world and task set; refuses tasks made for another world.
+  static std::unique_ptr<NavWorld> from(World world, TaskSet tasks);
+  void ensure_renderer(const CameraConfig& camera);
+};
+
+struct TrajectorySample {
+  float t{0}, x{0}, y{0}, yaw{0}, height{0}, roll{0};
+  uint8_t collision{0};
+};
+
+struct EpisodeRecord {
+  std::string method, family;
+  uint64_t world_seed{0}, run_seed{0};
+  int task_id{0};
+  double band_lo{0}, band_hi{0};
+  bool success{false}, timeout{false}, fell{false};
+  double time_s{0}, path_length_m{0}, shortest_path_m{0}, spl{0};
+  int collisions{0};
+  std::vector<TrajectorySample> trajectory;
+};
+
+// --- the metrics, as pure functions ---
+/// SPL of one episode: S * l / max(p, l) (Anderson et al. 2018), in [0, 1].
+double episode_spl(bool success, double shortest, double travelled);
+/// Collisions as rising edges of the per-step flag.
+int count_collisions(const std::vector<uint8_t>& flags);
+
+struct FamilySummary {
+  std::string method, family;
+  int episodes{0}, seeds{0};
+  double sr_mean{0}, sr_std{0};    // %, over run seeds (and worlds)
+  double spl_mean{0}, spl_std{0};  // x 100
+  double collisions_mean{0};       // per episode
+};
+/// Per (method, family): SR and SPL per run seed and world, then their mean and std.
+std::vector<FamilySummary> summarize(const std::vector<EpisodeRecord>& episodes);
+
+/// One episode of `navigator` on task `task`; run_seed varies the noise.
+EpisodeRecord run_episode(const NavWorld& world, Navigator& navigator, const NavTask& task, uint64_t run_seed,
+                          const EvalConfig& config);
+
+/// Writes episodes.csv, summary.json, table.md and trajectories/ into dir (atomically per file).
+void write_evaluation(const std::vector<EpisodeRecord>& episodes, const std::filesystem::path& dir);
+/// Reads a directory's episodes.csv back (trajectories are not read).
+std::vector<EpisodeRecord> read_episodes(const std::filesystem::path& dir);
+/// Table I's layout: methods x families, "SR / SPL" as mean ± std.
+std::string summary_table(const std::vector<FamilySummary>& summaries);
+/// Reads trajectories/<family>.csv of a run for one task (and run seed).
+std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& dir, const std::string& family,
+                                              int task_id, uint64_t run_seed);
+
+}  // namespace hipan

@@ -1,0 +1,68 @@
+// the navigator interface: the evaluation harness hands every navigator the
+// same observation and asks for a command; it never knows which one it runs.
+// HiPAN's students, its ablations and the classical baselines all sit behind it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hipan/body/body_model.h"
+#include "hipan/core/math.h"
+#include "hipan/sense/camera.h"
+
+namespace hipan {
+
+class Planner;
+
+/// What a navigator needs rendered or handed to it each step (the harness skips the rest).
+struct NavNeeds {
+  bool depth{false};       // the depth image
+  bool local_maps{false};  // the privileged M_3D and M_2.5D (teachers)
+  bool privileged{false};  // the planner and the true pose (the oracle)
+};
+
+struct NavObservation {
+  double time{0};  // s since the episode's start
+  // the depth image (H x W, row-major, metres, clipped at camera->clip); null when not needed
+  const float* depth{nullptr};
+  const CameraConfig* camera{nullptr};
+  // proprioception of the tier: the body tier gives [vx, vy, wz, h, roll, pitch, last command (5)]
+  std::vector<float> proprioception;
+  Vec3 goal_body{Vec3::Zero()};  // the goal relative to the base, in the body frame
+  // odometry: the pose in the episode's start frame (dead reckoning; exact in the body tier)
+  double odom_x{0}, odom_y{0}, odom_yaw{0};
+  // privileged, for teachers and the oracle only
+  const float* map3d{nullptr};
+  const float* map25d{nullptr};
+  const BodyState* true_state{nullptr};
+};
+
+struct EpisodeStart {
+  Vec3 start{Vec3::Zero()};  // x, y, yaw in the world
+  Vec2 goal{0, 0};
+  uint64_t seed{0};          // the episode's own stream (navigators with noise draw from it)
+};
+
+class Navigator {
+ public:
+  virtual ~Navigator() = default;
+  virtual std::string name() const = 0;
+  virtual NavNeeds needs() const = 0;
+  virtual void reset(const EpisodeStart& start) = 0;
+  virtual Command act(const NavObservation& obs) = 0;
+};
+
+/// Everything a navigator factory may use: the world's planner (privileged navigators only).
+struct NavContext {
+  const Planner* planner{nullptr};
+  Posture nominal{0.30, 0.0};
+  CameraConfig camera;
+};
+
+/// The registered methods: "oracle", "bug", "wall-following".
+std::vector<std::string> navigator_names();
+/// Makes a fresh navigator; an unknown name is a UsageError listing the known ones.
+std::unique_ptr<Navigator> make_navigator(const std::string& name, const NavContext& context);
+
+}  // namespace hipan

@@ -1,0 +1,147 @@
+#include "hipan/body/body_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../test_worlds.h"
+#include "hipan/core/files.h"
+
+namespace hipan {
+namespace {
+
+using testing::make_box;
+
+struct Fixture {
+  explicit Fixture(World w) : world(std::move(w)), maps(WorldMaps::build(world)) {}
+  World world;
+  WorldMaps maps;
+  RobotShape shape;
+};
+
+// a response with no delay, a short lag, unit gain and no noise: ideal tracking
+ResponseModel ideal() {
+  ResponseModel m = ResponseModel::provisional();
+  for (auto& ch : m.channels) {
+    ch.accel = 1e9;
+    for (auto& p : ch.points) p.delay = 0, p.tau = 0.01, p.gain = 1.0, p.noise = 0;
+  }
+  return m;
+}
+
+TEST(BodyModel, ConstantCommandInFreeSpaceGivesTheExpectedDisplacementAndYaw) {
+  Fixture f(make_flat_world({10, 10}));
+  BodyModel body(f.maps, f.shape, ideal());
+  body.reset(3, 5, 0, f.shape.nominal());
+  Rng rng(1);
+  for (int i = 0; i < 20; ++i) EXPECT_FALSE(body.step({0.5, 0, 0, 0.3, 0}, rng));  // 2 s at 0.5 m/s
+  EXPECT_NEAR(body.state().x, 4.0, 0.02);
+  EXPECT_NEAR(body.state().y, 5.0, 1e-9);
+  // a constant yaw rate: 0.5 rad/s for 2 s
+  body.reset(5, 5, 0.2, f.shape.nominal());
+  for (int i = 0; i < 20; ++i) body.step({0, 0, 0.5, 0.3, 0}, rng);
+  EXPECT_NEAR(body.state().yaw, 1.2, 0.01);
+  EXPECT_NEAR(body.state().x, 5.0, 1e-9);
+  // a forward speed while turning traces an arc of radius v / w
+  body.reset(5, 3, 0, f.shape.nominal());
+  for (int i = 0; i < 10 * 2; ++i) body.step({0.5, 0, 0.5, 0.3, 0}, rng);
+  const double th = body.state().yaw;  // ~1.0 rad
+  EXPECT_NEAR(body.state().x, 5 + std::sin(th), 0.03);
+  EXPECT_NEAR(body.state().y, 3 + (1 - std::cos(th)), 0.03);
+}
+
+TEST(BodyModel, DelayLagAndGainShapeTheResponse) {
+  Fixture f(make_flat_world({10, 10}));
+  ResponseModel m = ideal();
+  m.channels[0].points = {{0.0, 0.2, 0.3, 0.8, 0.0}};
+  BodyModel body(f.maps, f.shape, m);
+  body.reset(2, 5, 0, f.shape.nominal());
+  Rng rng(1);
+  body.step({1.0, 0, 0, 0.3, 0}, rng);  // 0.1 s: still inside the 0.2 s delay
+  EXPECT_NEAR(body.state().vx, 0.0, 1e-9);
+  for (int i = 0; i < 40; ++i) body.step({1.0, 0, 0, 0.3, 0}, rng);
+  EXPECT_NEAR(body.state().vx, 0.8, 0.01);  // the steady state is gain x command
+}
+
+TEST(BodyModel, AWallBlocksAndTheBodySlidesAlongIt) {
+  World w = make_flat_world({10, 10});
+  w.boxes.push_back(make_box(BoxKind::kWall, 6.0, 5.0, -0.05, 1.0, 0.05, 3.0));  // x = 6, along y
+  Fixture f(std::move(w));
+  BodyModel body(f.maps, f.shape, ideal());
+  body.reset(4, 5, 0, f.shape.nominal());
+  Rng rng(1);
+  bool hit = false;
+  for (int i = 0; i < 50; ++i) hit = body.step({0.6, 0, 0, 0.3, 0}, rng) || hit;
+  EXPECT_TRUE(hit);
+  EXPECT_LT(body.state().x + f.shape.config().half_length, 5.95 + 0.06);  // stopped at the wall's face
+  EXPECT_GT(body.state().x, 5.3);
+  // heading into the wall at 45 degrees slides along it
+  body.reset(4.5, 4, kPi / 4, f.shape.nominal());
+  for (int i = 0; i < 40; ++i) body.step({0.6, 0, 0, 0.3, 0}, rng);
+  EXPECT_GT(body.state().y, 5.0);
+  EXPECT_LT(body.state().x, 5.95);
+}
+
+TEST(BodyModel, ALowTablePassesACrouchedBodyAndStopsAStandingOne) {
+  World w = make_flat_world({10, 10});
+  // a table top from 0.28 m to 0.32 m: above a body crouched at h = 0.18 (top 0.24), below the
+  // standing body's top (0.36)
+  w.boxes.push_back(make_box(BoxKind::kTable, 6.0, 5.0, 0.28, 0.32, 0.5, 1.0));
+  Fixture f(std::move(w));
+  BodyModel body(f.maps, f.shape, ideal());
+  Rng rng(1);
+  body.reset(4, 5, 0, f.shape.nominal());
+  bool hit = false;
+  for (int i = 0; i < 60; ++i) hit = body.step({0.5, 0, 0, 0.30, 0}, rng) || hit;
+  EXPECT_TRUE(hit);
+  EXPECT_LT(body.state().x, 5.5 - 0.25);
+  body.reset(4, 5, 0, {0.18, 0});
+  hit = false;
+  for (int i = 0; i < 60; ++i) hit = body.step({0.5, 0, 0, 0.18, 0}, rng) || hit;
+  EXPECT_FALSE(hit);
+  EXPECT_GT(body.state().x, 6.8);
+  // standing up under the table is blocked: the body stays down
+  body.reset(6, 5, 0, {0.18, 0});
+  EXPECT_TRUE(body.step({0, 0, 0, 0.30, 0}, rng));
+  EXPECT_LT(body.state().height, 0.25);
+}
+
+TEST(BodyModel, GroundFollowingAndNoiseAreSeeded) {
+  World w = make_flat_world({10, 10});
+  for (int iy = 0; iy < w.ground.ny; ++iy) {
+    for (int ix = 0; ix < w.ground.nx; ++ix) w.ground.at(ix, iy) = static_cast<float>(0.005 * ix);  // a 5 % slope
+  }
+  Fixture f(std::move(w));
+  BodyModel a(f.maps, f.shape, ResponseModel::provisional()), b(f.maps, f.shape, ResponseModel::provisional());
+  a.reset(2, 5, 0, f.shape.nominal());
+  b.reset(2, 5, 0, f.shape.nominal());
+  Rng ra(7), rb(7);
+  for (int i = 0; i < 30; ++i) a.step({0.5, 0, 0, 0.3, 0}, ra), b.step({0.5, 0, 0, 0.3, 0}, rb);
+  EXPECT_EQ(a.state().x, b.state().x);
+  EXPECT_EQ(a.state().y, b.state().y);
+  EXPECT_NEAR(a.state().z - a.state().height, a.ground_at(a.state().x, a.state().y), 1e-9);
+  EXPECT_GT(a.state().z, 0.3 + 0.005 * 20);  // it climbed
+}
+
+TEST(Response, InterpolatesAndRoundTripsItsFile) {
+  ChannelResponse ch;
+  ch.points = {{0.0, 0.1, 0.2, 1.0, 0.0}, {1.0, 0.3, 0.4, 0.8, 0.2}};
+  const ResponsePoint mid = ch.at(-0.5);
+  EXPECT_NEAR(mid.delay, 0.2, 1e-12);
+  EXPECT_NEAR(mid.gain, 0.9, 1e-12);
+  EXPECT_NEAR(ch.at(5).tau, 0.4, 1e-12);
+  const ResponseModel m = ResponseModel::provisional();
+  const auto file = std::filesystem::temp_directory_path() / ("hipan_response_" + std::to_string(::getpid()) + ".yaml");
+  m.save(file);
+  const ResponseModel r = ResponseModel::load(file);
+  for (int k = 0; k < kNumChannels; ++k) {
+    ASSERT_EQ(r.channels[k].points.size(), m.channels[k].points.size());
+    EXPECT_DOUBLE_EQ(r.channels[k].points[1].tau, m.channels[k].points[1].tau);
+  }
+  write_file_atomic(file, "format: other\n");
+  EXPECT_THROW(ResponseModel::load(file), std::exception);
+  std::filesystem::remove(file);
+}
+
+}  // namespace
+}  // namespace hipan

@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../test_worlds.h"
+#include "hipan/core/parallel.h"
+#include "hipan/nav/evaluation.h"
+#include "hipan/core/error.h"
+#include "hipan/plan/task_sampler.h"
+
+namespace hipan {
+namespace {
+
+TEST(NavMetrics, SplAndCollisionsOnHandMadeEpisodes) {
+  EXPECT_DOUBLE_EQ(episode_spl(true, 10, 12.5), 0.8);
+  EXPECT_DOUBLE_EQ(episode_spl(true, 10, 9.0), 1.0);  // a path shorter than l counts as l
+  EXPECT_DOUBLE_EQ(episode_spl(false, 10, 10), 0.0);
+  EXPECT_EQ(count_collisions({0, 1, 1, 0, 1, 0, 0, 1}), 3);
+  EXPECT_EQ(count_collisions({1, 1, 1}), 1);
+  EXPECT_EQ(count_collisions({}), 0);
+  // two seeds: SR 50 % and 100 %, SPL 40 and 90 (x 100)
+  std::vector<EpisodeRecord> eps(4);
+  for (int i = 0; i < 4; ++i) eps[i].method = "m", eps[i].family = "f", eps[i].run_seed = i / 2;
+  eps[0].success = true, eps[0].spl = 0.8, eps[0].collisions = 2;
+  eps[1].success = false, eps[1].spl = 0.0, eps[1].collisions = 4;
+  eps[2].success = true, eps[2].spl = 1.0;
+  eps[3].success = true, eps[3].spl = 0.8;
+  const auto s = summarize(eps);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_DOUBLE_EQ(s[0].sr_mean, 75.0);
+  EXPECT_NEAR(s[0].sr_std, std::sqrt(2 * 25.0 * 25.0), 1e-9);  // sample std of {50, 100}
+  EXPECT_DOUBLE_EQ(s[0].spl_mean, 65.0);
+  EXPECT_DOUBLE_EQ(s[0].collisions_mean, 1.5);
+  EXPECT_EQ(s[0].seeds, 2);
+}
+
+// an open 12 x 12 m world (flat, no boxes) with tasks across it
+std::unique_ptr<NavWorld> open_world() {
+  World w = make_flat_world({12, 12});
+  w.family = "open";
+  w.seed = 5;
+  TaskSet ts;
+  ts.world_family = "open";
+  ts.world_seed = 5;
+  const Planner planner(w);
+  TaskSamplerConfig tc;
+  tc.bands = {{4, 8}};
+  tc.per_band = 6;
+  ts = sample_tasks(planner, tc, 3);
+  ts.world_family = "open", ts.world_seed = 5;
+  return NavWorld::from(std::move(w), std::move(ts));
+}
+
+class EveryBaseline : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryBaseline, ReachesEveryGoalInAnOpenWorld) {
+  auto w = open_world();
+  const EvalConfig config = [] {
+    EvalConfig c = EvalConfig::load_default();
+    c.response = ResponseModel::provisional();
+    return c;
+  }();
+  w->ensure_renderer(config.camera);
+  NavContext ctx;
+  ctx.planner = w->planner.get();
+  ctx.camera = config.camera;
+  for (const NavTask& t : w->tasks.tasks) {
+    auto nav = make_navigator(GetParam(), ctx);
+    const EpisodeRecord r = run_episode(*w, *nav, t, 0, config);
+    EXPECT_TRUE(r.success) << GetParam() << " task " << t.id;
+    EXPECT_GT(r.spl, 0.8) << GetParam() << " task " << t.id;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Nav, EveryBaseline, ::testing::Values("oracle", "bug", "wall-following"));
+
+TEST(NavHarness, EpisodesAreTheSameWhateverTheThreadCount) {
+  auto w = open_world();
+  EvalConfig config = EvalConfig::load_default();
+  config.response = ResponseModel::provisional();
+  w->ensure_renderer(config.camera);
+  auto run_all = [&](int threads) {
+    ThreadLimit limit(threads);
+    std::vector<EpisodeRecord> out(w->tasks.tasks.size());
+    parallel_for(static_cast<int64_t>(out.size()), [&](int64_t i) {
+      NavContext ctx;
+      ctx.planner = w->planner.get();
+      auto nav = make_navigator("bug", ctx);
+      out[i] = run_episode(*w, *nav, w->tasks.tasks[i], 4, config);
+    });
+    return out;
+  };
+  const auto a = run_all(1), b = run_all(2);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].path_length_m, b[i].path_length_m);
+    EXPECT_EQ(a[i].time_s, b[i].time_s);
+    ASSERT_EQ(a[i].trajectory.size(), b[i].trajectory.size());
+  }
+}
+
+TEST(NavHarness, RefusesTasksOfAnotherWorldAndUnknownMethods) {
+  World w = make_flat_world({6, 6});
+  w.family = "open", w.seed = 1;
+  TaskSet ts;
+  ts.world_family = "open", ts.world_seed = 2;
+  EXPECT_THROW(NavWorld::from(w, ts), UsageError);
+  EXPECT_THROW(make_navigator("teleport", NavContext{}), UsageError);
+}
+
+}  // namespace
+}  // namespace hipan
