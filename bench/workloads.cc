@@ -264,13 +264,14 @@ json bench_physics(int repeats) {
           {"flat_target_steps_per_s", 35000.0}};
 }
 
-std::vector<std::string> bench_names() { return {"world", "depth", "physics", "rl"}; }
+std::vector<std::string> bench_names() { return {"world", "depth", "physics", "rl", "body"}; }
 
 json run_bench(const std::string& name, int repeats) {
   if (name == "world") return bench_world(repeats);
   if (name == "depth") return bench_depth(repeats);
   if (name == "physics") return bench_physics(repeats);
   if (name == "rl") return bench_rl(repeats);
+  if (name == "body") return bench_body(repeats);
   std::string known;
   for (const auto& n : bench_names()) known += (known.empty() ? "" : ", ") + n;
   throw UsageError("unknown benchmark '" + name + "' (known: " + known + ")");

@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "hipan/body/body_model.h"
 #include "hipan/core/math.h"
+#include "hipan/core/rng.h"
+#include "hipan/sense/local_maps.h"
 #include "hipan/plan/planner.h"
 #include "hipan/sense/camera.h"
 #include "hipan/world/family.h"
@@ -34,6 +37,26 @@ nlohmann::json bench_physics(int repeats);
 
 /// The `rl` benchmark: a ppo update against bare libtorch on the same networks and batch.
 nlohmann::json bench_rl(int repeats);
+
+/// The body tier on complex-2: bodies wandering, optionally with the teacher's local maps.
+struct BodyWorkload {
+  explicit BodyWorkload(int bodies);
+  void step(bool with_maps);  // one high-level step of every body
+  FamilyConfig family;
+  World world;
+  Planner planner;
+  BodyWorld body_world;
+  ResponseModel response;
+  LocalMapsConfig maps;
+  std::vector<BodyModel> bodies;
+  std::vector<float> map3d, map25d;
+  std::vector<int> backoff;  // steps left backing off, per body
+  Rng rng{3};
+  int64_t tick{0};
+};
+
+/// The `body` benchmark: one high-level step (teacher local maps included) per core.
+nlohmann::json bench_body(int repeats);
 
 /// Names of the benchmarks `hipan bench` runs.
 std::vector<std::string> bench_names();

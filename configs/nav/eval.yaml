@@ -5,7 +5,7 @@ success_radius: 0.2    # m, xy (SPEC §7)
 trajectory_hz: 5.0     # samples kept per second in trajectories/
 body:                  # the body tier (SPEC Departures 2; docs/body.md)
   dt: 0.1              # s, the high level's 10 hz (SPEC §5)
-  substeps: 5          # the low level's 50 hz
+  substeps: 2          # 0.05 s each (docs/navigation.md: speed against fidelity)
   noise: true
   margin: 0.0
 camera:                # the baselines' range-scan camera: the d435i's optics (configs/sense.yaml)

@@ -23,12 +23,6 @@ add_library(hipan_sense STATIC
   sense/preprocess.cc sense/sense_config.cc)
 target_link_libraries(hipan_sense PUBLIC hipan_world hipan_robot)
 
-add_library(hipan_body STATIC body/response.cc body/body_model.cc)
-target_link_libraries(hipan_body PUBLIC hipan_world hipan_robot)
-
-add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc nav/oracle.cc nav/evaluation.cc)
-target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense)
-
 # debian's mujoco cmake package names an include path (libqhull_r) that its -dev package
 # does not bring, so the library is found directly
 find_library(MUJOCO_LIBRARY mujoco REQUIRED)
@@ -48,6 +42,12 @@ target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc tasks/locomotion_rewards.cc
   tasks/command_curriculum.cc tasks/locomotion.cc)
 target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense)
+
+add_library(hipan_body STATIC body/response.cc body/body_model.cc)
+target_link_libraries(hipan_body PUBLIC hipan_world hipan_robot hipan_plan)
+
+add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc nav/oracle.cc nav/evaluation.cc)
+target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense)
 
 add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc viz/plot.cc viz/nav_figures.cc)
 target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan hipan_sense hipan_nav PkgConfig::CAIRO)

@@ -13,10 +13,11 @@ namespace {
 using testing::make_box;
 
 struct Fixture {
-  explicit Fixture(World w) : world(std::move(w)), maps(WorldMaps::build(world)) {}
+  explicit Fixture(World w) : world(std::move(w)), maps(WorldMaps::build(world)), body(maps, shape) {}
   World world;
   WorldMaps maps;
   RobotShape shape;
+  BodyWorld body;
 };
 
 // a response with no delay, a short lag, unit gain and no noise: ideal tracking
@@ -31,7 +32,7 @@ ResponseModel ideal() {
 
 TEST(BodyModel, ConstantCommandInFreeSpaceGivesTheExpectedDisplacementAndYaw) {
   Fixture f(make_flat_world({10, 10}));
-  BodyModel body(f.maps, f.shape, ideal());
+  BodyModel body(f.body, ideal());
   body.reset(3, 5, 0, f.shape.nominal());
   Rng rng(1);
   for (int i = 0; i < 20; ++i) EXPECT_FALSE(body.step({0.5, 0, 0, 0.3, 0}, rng));  // 2 s at 0.5 m/s
@@ -54,7 +55,7 @@ TEST(BodyModel, DelayLagAndGainShapeTheResponse) {
   Fixture f(make_flat_world({10, 10}));
   ResponseModel m = ideal();
   m.channels[0].points = {{0.0, 0.2, 0.3, 0.8, 0.0}};
-  BodyModel body(f.maps, f.shape, m);
+  BodyModel body(f.body, m);
   body.reset(2, 5, 0, f.shape.nominal());
   Rng rng(1);
   body.step({1.0, 0, 0, 0.3, 0}, rng);  // 0.1 s: still inside the 0.2 s delay
@@ -67,7 +68,7 @@ TEST(BodyModel, AWallBlocksAndTheBodySlidesAlongIt) {
   World w = make_flat_world({10, 10});
   w.boxes.push_back(make_box(BoxKind::kWall, 6.0, 5.0, -0.05, 1.0, 0.05, 3.0));  // x = 6, along y
   Fixture f(std::move(w));
-  BodyModel body(f.maps, f.shape, ideal());
+  BodyModel body(f.body, ideal());
   body.reset(4, 5, 0, f.shape.nominal());
   Rng rng(1);
   bool hit = false;
@@ -88,7 +89,7 @@ TEST(BodyModel, ALowTablePassesACrouchedBodyAndStopsAStandingOne) {
   // standing body's top (0.36)
   w.boxes.push_back(make_box(BoxKind::kTable, 6.0, 5.0, 0.28, 0.32, 0.5, 1.0));
   Fixture f(std::move(w));
-  BodyModel body(f.maps, f.shape, ideal());
+  BodyModel body(f.body, ideal());
   Rng rng(1);
   body.reset(4, 5, 0, f.shape.nominal());
   bool hit = false;
@@ -112,7 +113,7 @@ TEST(BodyModel, GroundFollowingAndNoiseAreSeeded) {
     for (int ix = 0; ix < w.ground.nx; ++ix) w.ground.at(ix, iy) = static_cast<float>(0.005 * ix);  // a 5 % slope
   }
   Fixture f(std::move(w));
-  BodyModel a(f.maps, f.shape, ResponseModel::provisional()), b(f.maps, f.shape, ResponseModel::provisional());
+  BodyModel a(f.body, ResponseModel::provisional()), b(f.body, ResponseModel::provisional());
   a.reset(2, 5, 0, f.shape.nominal());
   b.reset(2, 5, 0, f.shape.nominal());
   Rng ra(7), rb(7);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hipan/core/error.h"
+#include "hipan/plan/gvd.h"
 
 namespace hipan {
 
@@ -17,9 +18,35 @@ BodyConfig BodyConfig::from_config(const ConfigReader& c) {
   return b;
 }
 
-BodyModel::BodyModel(const WorldMaps& maps, const RobotShape& shape, const ResponseModel& response,
-                     const BodyConfig& config)
-    : maps_(maps), shape_(shape), response_(response), config_(config) {
+BodyWorld::BodyWorld(const WorldMaps& m, const RobotShape& s) : maps(m), shape(s) {
+  const RobotShapeConfig& sc = s.config();
+  // the tallest body any posture makes, and steep ground: a body farther than its circumradius
+  // from every such cell cannot meet anything (ground within max_step / 8 of each neighbour
+  // cannot rise by max_step across the footprint's radius)
+  double tallest = 0;
+  for (double roll : {0.0, 0.5 * sc.max_roll, sc.max_roll}) {
+    tallest = std::max(tallest, s.top_height({sc.height_limits[1], roll}));
+  }
+  std::vector<uint8_t> hazard(static_cast<size_t>(m.nx) * m.ny, 0);
+  for (int iy = 0; iy < m.ny; ++iy) {
+    for (int ix = 0; ix < m.nx; ++ix) {
+      const size_t c = m.index(ix, iy);
+      bool h = static_cast<double>(m.ceiling[c]) - m.ground[c] < tallest + 0.05;
+      for (int dy = -1; dy <= 1 && !h; ++dy) {
+        for (int dx = -1; dx <= 1 && !h; ++dx) {
+          if (!m.in_grid(ix + dx, iy + dy)) continue;
+          h = std::abs(m.ground[m.index(ix + dx, iy + dy)] - m.ground[c]) > sc.max_step / 8;
+        }
+      }
+      hazard[c] = h;
+    }
+  }
+  hazard_distance = euclidean_distance(hazard, m.nx, m.ny, m.resolution);
+  circumradius = std::hypot(sc.half_length, std::max(sc.half_width, sc.half_thickness + sc.half_width));
+}
+
+BodyModel::BodyModel(const BodyWorld& world, const ResponseModel& response, const BodyConfig& config)
+    : world_(world), maps_(world.maps), shape_(world.shape), response_(response), config_(config) {
   const double sub_dt = config_.dt / config_.substeps;
   max_delay_steps_ = static_cast<int>(std::ceil(response_.max_delay() / sub_dt)) + 1;
 }
@@ -44,6 +71,28 @@ void BodyModel::reset(double x, double y, double yaw, const Posture& posture) {
 bool BodyModel::collides(double x, double y, double yaw, double height, double roll) const {
   const RobotShapeConfig& sc = shape_.config();
   const double res = maps_.resolution;
+  {
+    // open space: nothing that could touch the body within its reach (plus a cell's diagonal)
+    const int cx = maps_.cell_x(x), cy = maps_.cell_y(y);
+    const double border = std::min({x, y, maps_.nx * res - x, maps_.ny * res - y});
+    if (maps_.in_grid(cx, cy) && border > world_.circumradius + res &&
+        world_.hazard_distance[maps_.index(cx, cy)] > world_.circumradius + config_.margin + 1.5 * res) {
+      return false;
+    }
+  }
+  // the section's upper envelope: from its leftmost corner up to its highest and down to its
+  // rightmost (a rolled rectangle), interpolated per column
+  const RobotShape::Section sec = shape_.section(roll);
+  std::array<double, 2> left = sec[0], right = sec[0], peak = sec[0];
+  for (const auto& p : sec) {
+    if (p[0] < left[0] || (p[0] == left[0] && p[1] > left[1])) left = p;
+    if (p[0] > right[0] || (p[0] == right[0] && p[1] > right[1])) right = p;
+    if (p[1] > peak[1]) peak = p;
+  }
+  auto top_at = [&](double v) {
+    if (v <= peak[0]) return peak[0] - left[0] < 1e-12 ? peak[1] : left[1] + (peak[1] - left[1]) * (v - left[0]) / (peak[0] - left[0]);
+    return right[0] - peak[0] < 1e-12 ? peak[1] : peak[1] + (right[1] - peak[1]) * (v - peak[0]) / (right[0] - peak[0]);
+  };
   const double L = sc.half_length + config_.margin;
   const auto lat = shape_.lateral_extent(roll);
   const double v0 = lat[0] - config_.margin, v1 = lat[1] + config_.margin;
@@ -64,7 +113,7 @@ bool BodyModel::collides(double x, double y, double yaw, double height, double r
       const size_t cell = maps_.index(ix, iy);
       if (std::abs(maps_.ground[cell] - g0) > sc.max_step) return true;  // a step too high, or a drop
       // the body's top above the ground at this lateral offset, against the free gap there
-      const double top = height + shape_.top_offset(std::clamp(v, lat[0], lat[1]), roll) + config_.margin;
+      const double top = height + top_at(std::clamp(v, lat[0], lat[1])) + config_.margin;
       if (static_cast<double>(maps_.ceiling[cell]) - g0 < top) return true;
     }
   }
@@ -79,6 +128,14 @@ bool BodyModel::step(const Command& raw, Rng& rng) {
     const auto& r = response_.channels[k].range;
     cmd[k] = std::clamp(std::isfinite(cmd[k]) ? cmd[k] : 0.0, r[0], r[1]);
   }
+  // the response to this command, constant over the step's sub-steps
+  std::array<ResponsePoint, kNumChannels> p;
+  std::array<double, kNumChannels> lag{}, rho{};
+  for (int k = 0; k < kNumChannels; ++k) {
+    p[k] = response_.channels[k].at(cmd[k]);
+    lag[k] = 1.0 - std::exp(-sub_dt / p[k].tau);
+    rho[k] = std::exp(-sub_dt / std::max(p[k].tau, sub_dt));
+  }
   bool hit = false;
   for (int sub = 0; sub < config_.substeps; ++sub) {
     history_.push_back(cmd);
@@ -86,30 +143,21 @@ bool BodyModel::step(const Command& raw, Rng& rng) {
     std::array<double, kNumChannels> achieved{};
     for (int k = 0; k < kNumChannels; ++k) {
       const ChannelResponse& ch = response_.channels[k];
-      const ResponsePoint p = ch.at(cmd[k]);
-      const int d = std::min(static_cast<int>(history_.size()) - 1, static_cast<int>(std::lround(p.delay / sub_dt)));
-      const double target = p.gain * history_[history_.size() - 1 - d][k];
-      double next = mean_[k] + (target - mean_[k]) * (1.0 - std::exp(-sub_dt / p.tau));
+      const int d = std::min(static_cast<int>(history_.size()) - 1, static_cast<int>(std::lround(p[k].delay / sub_dt)));
+      const double target = p[k].gain * history_[history_.size() - 1 - d][k];
+      double next = mean_[k] + (target - mean_[k]) * lag[k];
       const double dmax = ch.accel * sub_dt;
       next = std::clamp(next, mean_[k] - dmax, mean_[k] + dmax);
       mean_[k] = next;
-      if (config_.noise && p.noise > 0) {
-        const double rho = std::exp(-sub_dt / std::max(p.tau, sub_dt));
-        noise_[k] = rho * noise_[k] + std::sqrt(1 - rho * rho) * p.noise * rng.normal();
+      if (config_.noise && p[k].noise > 0) {
+        noise_[k] = rho[k] * noise_[k] + std::sqrt(1 - rho[k] * rho[k]) * p[k].noise * rng.normal();
       }
       achieved[k] = mean_[k] + (config_.noise ? noise_[k] : 0.0);
     }
-    // the posture first: a body standing up under a table stays down
     double h = achieved[3], roll = achieved[4];
     const auto hr = shape_.height_range(roll);
     if (hr[0] <= hr[1]) h = std::clamp(h, hr[0], hr[1]);
     BodyState& s = state_;
-    if (collides(s.x, s.y, s.yaw, h, roll)) {
-      hit = true;
-      h = s.height, roll = s.roll;
-      mean_[3] = h, mean_[4] = roll;
-    }
-    // then the planar motion, blocked or slid along the obstacle
     const double yaw1 = s.yaw + achieved[2] * sub_dt;
     const double ym = s.yaw + 0.5 * achieved[2] * sub_dt;
     const double dx = (achieved[0] * std::cos(ym) - achieved[1] * std::sin(ym)) * sub_dt;
@@ -117,10 +165,17 @@ bool BodyModel::step(const Command& raw, Rng& rng) {
     double nx = s.x + dx, ny = s.y + dy, nyaw = yaw1;
     if (collides(nx, ny, nyaw, h, roll)) {
       hit = true;
-      // slide: the larger of the two axis-aligned parts that fits, turning if the turn fits
+      // the posture first: a body standing up under a table stays down
+      if (collides(s.x, s.y, s.yaw, h, roll)) {
+        h = s.height, roll = s.roll;
+        mean_[3] = h, mean_[4] = roll;
+      }
+      // then the planar motion, blocked or slid along the obstacle: the larger of the two
+      // axis-aligned parts that fits, turning if the turn fits
       const double yaws[2] = {yaw1, s.yaw};
-      bool moved = false;
-      for (double yw : yaws) {
+      bool moved = !collides(nx, ny, nyaw, h, roll);
+      for (int k = 0; k < 2 && !moved; ++k) {
+        const double yw = yaws[k];
         const bool x_ok = !collides(s.x + dx, s.y, yw, h, roll);
         const bool y_ok = !collides(s.x, s.y + dy, yw, h, roll);
         if (x_ok && (!y_ok || std::abs(dx) >= std::abs(dy))) {
@@ -130,7 +185,6 @@ bool BodyModel::step(const Command& raw, Rng& rng) {
         } else if (!collides(s.x, s.y, yw, h, roll)) {
           nx = s.x, ny = s.y, nyaw = yw, moved = true;
         }
-        if (moved) break;
       }
       if (!moved) nx = s.x, ny = s.y, nyaw = s.yaw;
     }

@@ -21,7 +21,7 @@ using Command = std::array<double, kNumChannels>;  // vx, vy, wz, h, roll (SPEC 
 
 struct BodyConfig {
   double dt{0.1};      // s, one high-level step (SPEC §5: 10 hz)
-  int substeps{5};     // the low level's 50 hz
+  int substeps{2};     // 0.05 s each: fine enough for 0.1 m cells at 1.5 m/s
   bool noise{true};    // tracking noise from the response model
   double margin{0.0};  // m added around the body volume in the collision check
   static BodyConfig from_config(const ConfigReader& c);
@@ -34,9 +34,19 @@ struct BodyState {
   double z{0.30};                // base height in the world: ground + height
 };
 
+/// What every body in one world shares, built once: the maps, the shape, and how far each cell is
+/// from anything that could touch the body (so checks in open space cost one lookup).
+struct BodyWorld {
+  BodyWorld(const WorldMaps& maps, const RobotShape& shape);
+  const WorldMaps& maps;
+  const RobotShape& shape;
+  std::vector<float> hazard_distance;  // (ny x nx) m to the nearest cell that could meet any posture
+  double circumradius{0};              // m, of the body footprint at any roll
+};
+
 class BodyModel {
  public:
-  BodyModel(const WorldMaps& maps, const RobotShape& shape, const ResponseModel& response, const BodyConfig& config = {});
+  BodyModel(const BodyWorld& world, const ResponseModel& response, const BodyConfig& config = {});
 
   /// Starts at rest in a posture; the response's memory (delays, lags, noise) is cleared.
   void reset(double x, double y, double yaw, const Posture& posture);
@@ -50,6 +60,7 @@ class BodyModel {
   double ground_at(double x, double y) const;
 
  private:
+  const BodyWorld& world_;
   const WorldMaps& maps_;
   const RobotShape& shape_;
   ResponseModel response_;

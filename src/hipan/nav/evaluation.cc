@@ -51,6 +51,7 @@ std::unique_ptr<NavWorld> NavWorld::build(const std::string& family, uint64_t wo
   w->world_seed = world_seed;
   w->world = generate_world(f, world_seed);
   w->planner = std::make_unique<Planner>(w->world);
+  w->body = std::make_unique<BodyWorld>(w->planner->maps(), w->planner->shape());
   TaskSamplerConfig tc;
   tc.per_band = per_band;
   w->tasks = sample_tasks(*w->planner, tc, world_seed);
@@ -67,6 +68,7 @@ std::unique_ptr<NavWorld> NavWorld::from(World world, TaskSet tasks) {
   w->world_seed = world.seed;
   w->world = std::move(world);
   w->planner = std::make_unique<Planner>(w->world);
+  w->body = std::make_unique<BodyWorld>(w->planner->maps(), w->planner->shape());
   w->tasks = std::move(tasks);
   return w;
 }
@@ -139,7 +141,7 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, const NavTask& task
   r.band_lo = task.band[0], r.band_hi = task.band[1];
   r.shortest_path_m = task.shortest_path_m;
   Rng rng(derive_seed(run_seed, static_cast<uint64_t>(task.id)), 0xb0d7);
-  BodyModel body(planner.maps(), planner.shape(), config.response, config.body);
+  BodyModel body(*w.body, config.response, config.body);
   const Posture nominal = planner.shape().nominal();
   body.reset(task.start.x(), task.start.y(), task.start.z(), nominal);
   EpisodeStart start{task.start, {task.goal.x(), task.goal.y()}, derive_seed(run_seed, 1000003ull + task.id)};

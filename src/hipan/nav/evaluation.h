@@ -43,6 +43,7 @@ struct NavWorld {
   uint64_t world_seed{0};
   World world;
   std::unique_ptr<Planner> planner;
+  std::unique_ptr<BodyWorld> body;  // the body tier's shared view of the planner's maps
   TaskSet tasks;
   std::unique_ptr<DepthRenderer> renderer;  // built when a navigator needs depth
 

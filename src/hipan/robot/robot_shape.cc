@@ -55,8 +55,9 @@ std::array<double, 2> RobotShape::lateral_extent(double roll) const {
   return {lo, hi};
 }
 
-double RobotShape::top_offset(double v, double roll) const {
-  const auto sec = section(roll);
+double RobotShape::top_offset(double v, double roll) const { return top_offset(v, section(roll)); }
+
+double RobotShape::top_offset(double v, const Section& sec) {
   double best = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < 4; ++i) {
     const auto& a = sec[i];

@@ -55,9 +55,13 @@ class RobotShape {
   /// The lowest top height of any reachable posture (the deepest crouch).
   double lowest_top() const;
 
+  /// The rolled trunk section's corners (lateral, vertical offset from the body centre).
+  using Section = std::array<std::array<double, 2>, 4>;
+  Section section(double roll) const;
+  /// top_offset on a section computed once (the hot path of collision checks).
+  static double top_offset(double v, const Section& section);
+
  private:
-  // rolled section corners (lateral, vertical offset from the body centre)
-  std::array<std::array<double, 2>, 4> section(double roll) const;
   RobotShapeConfig config_;
 };
 

@@ -25,6 +25,13 @@ inline int cell_at(const WorldMaps& m, double x, double y) {
   return ix < m.nx && iy < m.ny ? iy * m.nx + ix : -1;
 }
 
+// the same in cell units (x, y already divided by the resolution): the crops' hot loop
+inline int cell_at_scaled(const WorldMaps& m, double gx, double gy) {
+  if (!(gx >= 0 && gy >= 0)) return -1;
+  const int ix = static_cast<int>(gx), iy = static_cast<int>(gy);
+  return ix < m.nx && iy < m.ny ? iy * m.nx + ix : -1;
+}
+
 }  // namespace
 
 LocalMapsConfig LocalMapsConfig::from_config(const ConfigReader& c) {
@@ -53,12 +60,23 @@ void crop_local_maps(const WorldMaps& m, const LocalMapsConfig& c, const PlanarP
   for (int iz = 0; iz < nz; ++iz) {
     layers[iz] = static_cast<int>(std::floor((g0 + c.map3d_z.at(iz) - m.z_bottom) / m.resolution));
   }
+  // with column bits (and every layer inside the voxel grid) a column is one load
+  bool bits = !m.column_bits.empty();
+  for (int iz = 0; iz < nz && bits; ++iz) bits = layers[iz] >= 0 && layers[iz] < m.nz;
+  const double inv = 1.0 / m.resolution;
   for (int ix = 0; ix < c.map3d_x.n; ++ix) {
     const double lx = c.map3d_x.at(ix);
-    for (int iy = 0; iy < c.map3d_y.n; ++iy) {
-      const double ly = c.map3d_y.at(iy);
-      const int cell = cell_at(m, pose.x + cs * lx - sn * ly, pose.y + sn * lx + cs * ly);
+    // world point of (lx, ly) in cell units, stepped along y
+    double gx = (pose.x + cs * lx - sn * c.map3d_y.start) * inv, gy = (pose.y + sn * lx + cs * c.map3d_y.start) * inv;
+    const double sx = -sn * c.map3d_y.step * inv, sy = cs * c.map3d_y.step * inv;
+    for (int iy = 0; iy < c.map3d_y.n; ++iy, gx += sx, gy += sy) {
+      const int cell = cell_at_scaled(m, gx, gy);
       float* out = map3d + (static_cast<size_t>(ix) * c.map3d_y.n + iy) * c.map3d_z.n;
+      if (bits && cell >= 0) {
+        const uint64_t col = m.column_bits[cell];
+        for (int iz = 0; iz < nz; ++iz) out[iz] = static_cast<float>((col >> layers[iz]) & 1u);
+        continue;
+      }
       for (int iz = 0; iz < nz; ++iz) {
         const int vz = layers[iz];
         if (cell < 0 || vz < 0) {
@@ -75,9 +93,10 @@ void crop_local_maps(const WorldMaps& m, const LocalMapsConfig& c, const PlanarP
   const float clip = static_cast<float>(c.elevation_clip);
   for (int ix = 0; ix < c.map25d_x.n; ++ix) {
     const double lx = c.map25d_x.at(ix);
-    for (int iy = 0; iy < c.map25d_y.n; ++iy) {
-      const double ly = c.map25d_y.at(iy);
-      const int cell = cell_at(m, pose.x + cs * lx - sn * ly, pose.y + sn * lx + cs * ly);
+    double gx = (pose.x + cs * lx - sn * c.map25d_y.start) * inv, gy = (pose.y + sn * lx + cs * c.map25d_y.start) * inv;
+    const double sx = -sn * c.map25d_y.step * inv, sy = cs * c.map25d_y.step * inv;
+    for (int iy = 0; iy < c.map25d_y.n; ++iy, gx += sx, gy += sy) {
+      const int cell = cell_at_scaled(m, gx, gy);
       map25d[ix * c.map25d_y.n + iy] =
           cell < 0 ? clip : std::clamp(static_cast<float>(m.elevation[cell] - g0), -clip, clip);
     }

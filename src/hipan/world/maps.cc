@@ -65,6 +65,16 @@ WorldMaps WorldMaps::build(const World& world, const MapsConfig& config) {
     }
   }
 
+  // the same voxels by column, as bits (nz <= 64): a column's occupancy in one load
+  if (m.nz <= 64) {
+    m.column_bits.assign(ncell, 0);
+    for (int iz = 0; iz < m.nz; ++iz) {
+      const uint8_t* layer = m.occupancy.data() + static_cast<size_t>(iz) * ncell;
+      for (size_t c = 0; c < ncell; ++c) {
+        if (layer[c]) m.column_bits[c] |= uint64_t{1} << iz;
+      }
+    }
+  }
   m.clearance.resize(ncell);
   for (size_t c = 0; c < ncell; ++c) {
     m.clearance[c] = std::isinf(m.ceiling[c]) ? kNoCeiling

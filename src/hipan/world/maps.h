@@ -31,6 +31,7 @@ struct WorldMaps {
   std::vector<float> clearance;     // (ny x nx) free gap above the ground, kNoCeiling if none
   std::vector<float> ceiling;       // (ny x nx) lowest box bottom above the ground (absolute z)
   std::vector<uint8_t> occupancy;   // (nz x ny x nx) 1 = occupied
+  std::vector<uint64_t> column_bits;  // (ny x nx) bit iz = occupancy of voxel iz; empty when nz > 64
 
   static WorldMaps build(const World& world, const MapsConfig& config = {});
 
