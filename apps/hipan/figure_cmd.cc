@@ -88,11 +88,7 @@ void run_trajectories(const FigureArgs& a) {
     }
     // the goal from the benchmark tasks (the trajectories carry only the path)
     const Planner planner(worlds[f]);
-    TaskSamplerConfig tc;
-    int per_band = 0;
-    for (const auto& e : runs[0]) per_band += e.family == families[f] && e.run_seed == run_seed && e.band_lo == ref->band_lo;
-    tc.per_band = per_band;
-    const TaskSet ts = sample_tasks(planner, tc, world_seed);
+    const TaskSet ts = sample_tasks(planner, TaskSamplerConfig{}, world_seed);
     for (const auto& t : ts.tasks) {
       if (t.id == task) p.goal = {t.goal.x(), t.goal.y()}, p.start = {t.start.x(), t.start.y()}, p.start_yaw = t.start.z();
     }

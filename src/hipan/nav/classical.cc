@@ -91,7 +91,8 @@ Command ClassicalNavigator::act(const NavObservation& obs) {
   const double bearing = std::remainder(std::atan2(gy, gx) - yaw, 2 * kPi);
   const double toward_goal = scan_.nearest(x, y, yaw, bearing - 0.3, bearing + 0.3);
   if (!following_) {
-    const double front = scan_.nearest(x, y, yaw, -0.35, 0.35);
+    // while it turns on the spot towards the goal, what is in front is not in its way
+    const double front = std::abs(bearing) < 0.8 ? scan_.nearest(x, y, yaw, -0.35, 0.35) : config_.scan.max_range;
     if (front < config_.stop_distance && front < goal_distance) {
       following_ = true;
       hit_distance_ = goal_distance;

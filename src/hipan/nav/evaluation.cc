@@ -52,9 +52,15 @@ std::unique_ptr<NavWorld> NavWorld::build(const std::string& family, uint64_t wo
   w->world = generate_world(f, world_seed);
   w->planner = std::make_unique<Planner>(w->world);
   w->body = std::make_unique<BodyWorld>(w->planner->maps(), w->planner->shape());
-  TaskSamplerConfig tc;
-  tc.per_band = per_band;
-  w->tasks = sample_tasks(*w->planner, tc, world_seed);
+  // always the full benchmark set (SPEC §2: 100 per band), then its first per_band of each band,
+  // so a smaller run is a subset with the same task ids
+  w->tasks = sample_tasks(*w->planner, TaskSamplerConfig{}, world_seed);
+  std::map<std::pair<double, double>, int> kept;
+  std::vector<NavTask> subset;
+  for (const NavTask& t : w->tasks.tasks) {
+    if (kept[{t.band[0], t.band[1]}]++ < per_band) subset.push_back(t);
+  }
+  w->tasks.tasks = std::move(subset);
   return w;
 }
 

@@ -47,7 +47,7 @@ struct NavWorld {
   TaskSet tasks;
   std::unique_ptr<DepthRenderer> renderer;  // built when a navigator needs depth
 
-  /// The family's world for `world_seed` and its benchmark tasks (per_band per distance band).
+  /// The family's world for `world_seed` and the first per_band tasks of each band of its benchmark set.
   static std::unique_ptr<NavWorld> build(const std::string& family, uint64_t world_seed, int per_band);
   /// A given world and task set; refuses tasks made for another world.
   static std::unique_ptr<NavWorld> from(World world, TaskSet tasks);
