@@ -52,7 +52,8 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "world", "world generate", "world tasks", "world render", "world info",
                           "plan", "sense", "sense depth", "sense maps", "sense preprocess", "sim",
-                          "sim stand", "world export-mjcf", "bench"}) {
+                          "sim stand", "world export-mjcf", "bench", "eval", "eval nav", "eval compare", "figure",
+                          "figure trajectories", "figure collisions"}) {
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0) << sub;
   }
 }
@@ -177,6 +178,44 @@ TEST_F(Cli, PlanAndRenderWriteTheirFiles) {
   }
   EXPECT_EQ(run("world render " + world_ + " --gvd --out " + png.string()).code, 0);
   EXPECT_GT(fs::file_size(png), 10000u);
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(Cli, EvalNavRefusesBadInputClearly) {
+  const std::string out = (kTmp / "eval").string();
+  Result r = run("eval nav --method teleport --family corridor --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown method 'teleport'"), std::string::npos) << r.err;
+  r = run("eval nav --method bug --family swamp --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown family 'swamp'"), std::string::npos) << r.err;
+  // a tasks file sampled on another world
+  const std::string other = (kTmp / "other.json").string(), tasks = (kTmp / "tasks.json").string();
+  ASSERT_EQ(run("world generate --family complex-1 --seed 5 --out " + other).code, 0);
+  ASSERT_EQ(run("world tasks " + other + " --per-band 1 --out " + tasks).code, 0);
+  r = run("eval nav --method oracle --world " + world_ + " --tasks " + tasks + " --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("the tasks belong to world"), std::string::npos) << r.err;
+  // an output directory that cannot be written
+  write(kTmp / "file", "x");
+  r = run("eval nav --method oracle --family corridor --tasks-per-band 1 --out " + (kTmp / "file" / "sub").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_FALSE(fs::exists(kTmp / "file" / "sub"));
+}
+
+TEST_F(Cli, EvalNavWritesItsOutputs) {
+  const std::string tasks = (kTmp / "own_tasks.json").string(), out = (kTmp / "eval_ok").string();
+  ASSERT_EQ(run("world tasks " + world_ + " --per-band 1 --out " + tasks).code, 0);
+  const Result r = run("eval nav --method oracle --world " + world_ + " --tasks " + tasks + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"episodes.csv", "summary.json", "table.md", "trajectories/complex-1.csv"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  }
+  EXPECT_EQ(run("figure collisions " + out + " --out " + (kTmp / "c.png").string()).code, 0);
+  EXPECT_TRUE(fs::exists(kTmp / "c.png"));
 }
 
 }  // namespace

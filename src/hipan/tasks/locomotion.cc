@@ -98,6 +98,8 @@ void LocomotionEnv::reset(const std::vector<int>& ids) {
     sim_->reset({id});
     r.steps = 0;
     r.speed_sum = 0;
+    r.travelled = 0;
+    r.last_xy = r.spawn;
     r.a1.fill(0);
     r.a2.fill(0);
     r.qd_prev.fill(0);
@@ -156,15 +158,20 @@ void LocomotionEnv::end_episode(int id, bool fell) {
   ++episodes_;
   falls_ += fell;
   if (config_.terrain_curriculum && !config_.flat) {
+    // legged_gym's rule, made fit for commands that start slow: up when the robot walked out of
+    // its tile, or walked most of what it was commanded (at least a metre) without falling;
+    // down when it fell or walked less than half of it
     const Vec3 p = sim_->base_position(id);
     const double dist = std::hypot(p.x() - r.spawn.x(), p.y() - r.spawn.y());
-    const double expected = 0.5 * r.speed_sum * config_.rewards.dt;  // half the commanded distance
-    if (dist > terrain_.config.tile_size / 2) {
+    const double commanded = r.speed_sum * config_.rewards.dt;
+    const bool up = !fell && (dist > terrain_.config.tile_size / 2 || (commanded > 1.0 && r.travelled > 0.8 * commanded));
+    const bool down = !up && (fell || r.travelled < 0.5 * commanded);
+    if (up) {
       ++r.level;
       if (r.level >= terrain_.config.levels) {
         r.level = static_cast<int>(r.rng.uniform_int(0, terrain_.config.levels - 1));
       }
-    } else if (dist < expected) {
+    } else if (down) {
       r.level = std::max(0, r.level - 1);
     }
   }
@@ -238,6 +245,9 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
     ++r.period_steps;
     ++r.steps;
     r.speed_sum += std::hypot(r.cmd[kCmdVx], r.cmd[kCmdVy]);
+    const Vec3 pos = sim_->base_position(i);
+    r.travelled += std::hypot(pos.x() - r.last_xy.x(), pos.y() - r.last_xy.y());
+    r.last_xy = {pos.x(), pos.y()};
   });
   // episode ends and command periods, in robot order (the curriculum's updates are deterministic)
   scored_cells_.clear();

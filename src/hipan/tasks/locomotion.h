@@ -84,6 +84,8 @@ class LocomotionEnv : public VecEnv {
     int steps{0}, period_steps{0};
     std::array<double, kCommandDim> err_sum{};
     double speed_sum{0};  // commanded planar speed, summed over the episode's steps
+    double travelled{0};  // m of base path this episode
+    Vec2 last_xy{0, 0};
     int level{0}, column{0};
     Vec2 spawn{0, 0};
     JointVec a1{}, a2{}, qd_prev{};
