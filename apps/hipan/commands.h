@@ -27,6 +27,8 @@ void add_train_commands(CLI::App& app, Action& action);
 void add_bench_commands(CLI::App& app, Action& action);
 void add_eval_commands(CLI::App& app, Action& action);
 void add_figure_commands(CLI::App& app, Action& action);
+/// `hipan eval locomotion` (under the eval group) and `hipan play locomotion`.
+void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action);
 
 /// Parses "x,y" (throws UsageError naming the option).
 Vec2 parse_xy(const std::string& text, const std::string& option);

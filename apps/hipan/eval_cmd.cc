@@ -22,7 +22,7 @@ namespace {
 
 struct NavArgs {
   std::string method, family{"all"}, tier{"body"}, out, world_file, tasks_file;
-  int seeds{1}, tasks_per_band{100}, worlds{1};
+  int seeds{1}, tasks_per_band{100}, worlds{1}, task{-1};
   int64_t seed{0};
   bool json{false};
 };
@@ -61,6 +61,16 @@ void run_eval_nav(const NavArgs& a) {
       for (int w = 0; w < a.worlds; ++w) {
         worlds.push_back(NavWorld::build(f, fc.benchmark_seed + static_cast<uint64_t>(w), a.tasks_per_band));
       }
+    }
+  }
+  if (a.task >= 0) {
+    for (auto& w : worlds) {
+      std::vector<NavTask> one;
+      for (const NavTask& t : w->tasks.tasks) {
+        if (t.id == a.task) one.push_back(t);
+      }
+      if (one.empty()) throw UsageError(fmt::format("--task: no task {} in {}'s tasks", a.task, w->family));
+      w->tasks.tasks = one;
     }
   }
   struct Job {
@@ -139,6 +149,7 @@ void add_eval_commands(CLI::App& app, Action& action) {
       ->check(CLI::PositiveNumber);
   nav->add_option("--worlds", na->worlds, "world instances per family (the benchmark seed, then the next ones)")
       ->check(CLI::PositiveNumber);
+  nav->add_option("--task", na->task, "only this task id (of each world's set)")->check(CLI::NonNegativeNumber);
   nav->add_option("--tier", na->tier, "dynamics tier (body)");
   nav->add_option("--world", na->world_file, "evaluate on this world file instead (with --tasks)");
   nav->add_option("--tasks", na->tasks_file, "the tasks file of --world");
@@ -152,6 +163,7 @@ void add_eval_commands(CLI::App& app, Action& action) {
   cmp->add_option("dirs", *dirs, "run directories of hipan eval nav")->required();
   cmp->add_option("--out", *out, "output directory")->required();
   cmp->callback([dirs, out, &action] { action = [dirs, out] { run_compare(*dirs, *out); }; });
+  add_locomotion_commands(app, *eval, action);
 }
 
 }  // namespace hipan::cli

@@ -40,8 +40,8 @@ target_link_libraries(hipan_rl PUBLIC hipan_rl_io ${TORCH_LIBRARIES})
 target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 
 add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc tasks/locomotion_rewards.cc
-  tasks/command_curriculum.cc tasks/locomotion.cc)
-target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense)
+  tasks/command_curriculum.cc tasks/locomotion.cc tasks/locomotion_eval.cc)
+target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense hipan_rl_io hipan_body)
 
 add_library(hipan_body STATIC body/response.cc body/body_model.cc)
 target_link_libraries(hipan_body PUBLIC hipan_world hipan_robot hipan_plan)

@@ -216,6 +216,12 @@ TEST_F(Cli, EvalNavWritesItsOutputs) {
   }
   EXPECT_EQ(run("figure collisions " + out + " --out " + (kTmp / "c.png").string()).code, 0);
   EXPECT_TRUE(fs::exists(kTmp / "c.png"));
+  const std::string merged = (kTmp / "merged").string();
+  ASSERT_EQ(run("eval compare " + out + " " + out + " --out " + merged).code, 0);
+  std::ifstream table(fs::path(merged) / "table.md");
+  std::string text((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("| oracle | 100.0 ± 0.0"), std::string::npos) << text;
+  EXPECT_EQ(run("eval compare " + (kTmp / "nowhere").string() + " --out " + merged).code, 1);
 }
 
 }  // namespace

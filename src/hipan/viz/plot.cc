@@ -112,7 +112,13 @@ void draw_panel(Canvas& c, const Panel& p, double left, double top, double width
     c.set_color(kLineColors[k % 4]);
     cairo_set_line_width(cr, 1.6);
     bool started = false;
-    for (size_t i = 0; i < s.x.size(); ++i) {
+    for (size_t i = 0; i < s.x.size() && s.points; ++i) {
+      if (!std::isfinite(s.y[i])) continue;
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, px(s.x[i]), py(s.y[i]), 2.2, 0, 2 * kPi);
+      cairo_fill(cr);
+    }
+    for (size_t i = 0; i < s.x.size() && !s.points; ++i) {
       if (!std::isfinite(s.y[i])) continue;
       if (!started) cairo_move_to(cr, px(s.x[i]), py(s.y[i]));
       else cairo_line_to(cr, px(s.x[i]), py(s.y[i]));

@@ -13,6 +13,7 @@ class Canvas;
 struct Series {
   std::string label;
   std::vector<double> x, y;
+  bool points{false};  // dots instead of a line (scatter plots)
 };
 
 struct Panel {

@@ -1,0 +1,188 @@
+// hipan eval locomotion | hipan play locomotion
+#include <fmt/format.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+#include "hipan/rl/policy_file.h"
+#include "hipan/tasks/locomotion_eval.h"
+#include "hipan/viz/plot.h"
+
+namespace hipan::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct LocoArgs {
+  std::string policy, dr{"test"}, out, cmd{"0.5,0,0,0.28,0"};
+  int episodes{32};
+  int64_t seed{12345};
+  double seconds{10};
+  bool json{false}, calibrate{false};
+};
+
+const std::array<const char*, kCommandDim> kUnits{"m/s", "m/s", "rad/s", "m", "rad"};
+
+void check_dr(const std::string& dr) {
+  if (dr != "train" && dr != "test" && dr != "none") throw UsageError("--dr: train, test or none, not '" + dr + "'");
+}
+
+void run_eval(const LocoArgs& a) {
+  check_dr(a.dr);
+  const PolicyFile policy = PolicyFile::load(a.policy);
+  LocoEvalConfig c;
+  c.dr = a.dr;
+  c.episodes = a.episodes;
+  c.seed = static_cast<uint64_t>(a.seed);
+  const auto& names = command_channel_names();
+  if (a.calibrate) {
+    if (a.out.empty()) throw UsageError("--calibrate needs --out FILE.yaml");
+    require_writable_output(a.out);
+    CalibrationCurves curves;
+    const ResponseModel m = calibrate_locomotion(policy, c, &curves);
+    m.save(a.out);
+    std::vector<Panel> panels;
+    for (int k = 0; k < kCommandDim; ++k) {
+      Panel p;
+      p.title = fmt::format("{} step responses", names[k]);
+      p.x_label = "s after the step";
+      p.y_label = fmt::format("{} ({})", names[k], kUnits[k]);
+      for (const auto& [v, ys] : curves.responses[k]) {
+        Series s;
+        s.label = fmt::format("cmd {:.2f}", v);
+        for (size_t i = 0; i < ys.size(); ++i) s.x.push_back((i + 1) * curves.dt), s.y.push_back(ys[i]);
+        p.series.push_back(s);
+      }
+      panels.push_back(p);
+    }
+    const fs::path png = fs::path(a.out).replace_extension(".png");
+    write_panels_png(panels, 3, "closed-loop step responses of " + a.policy, png);
+    std::cout << fmt::format("wrote {} and {}\n", a.out, png.string());
+    return;
+  }
+  if (!a.out.empty()) require_writable_output(fs::path(a.out) / "results.json");
+  const LocoEvalResult r = evaluate_locomotion(policy, c);
+  nlohmann::json j;
+  for (int k = 0; k < kCommandDim; ++k) j["rmse"][names[k]] = r.rmse[k];
+  j["fall_rate"] = r.fall_rate;
+  j["collision_rate"] = r.collision_rate;
+  j["power_w"] = r.power_w;
+  j["episodes"] = r.episodes;
+  j["dr"] = a.dr;
+  for (int k = 0; k < kCommandDim; ++k) j["ranges"][names[k]] = {r.ranges[k][0], r.ranges[k][1]};
+  std::string md = fmt::format("| policy | dr | vx (m/s) | vy (m/s) | wz (rad/s) | h (m) | roll (rad) | falls | collisions | power (W) |\n"
+                               "|---|---|---|---|---|---|---|---|---|---|\n"
+                               "| {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.4f} | {:.3f} | {:.1f} % | {:.2f} % | {:.0f} |\n",
+                               fs::path(a.policy).filename().string(), a.dr, r.rmse[0], r.rmse[1], r.rmse[2], r.rmse[3],
+                               r.rmse[4], 100 * r.fall_rate, 100 * r.collision_rate, r.power_w);
+  if (!a.out.empty()) {
+    fs::create_directories(a.out);
+    write_json_atomic(fs::path(a.out) / "results.json", j);
+    write_file_atomic(fs::path(a.out) / "table.md", md);
+    std::string csv = "vx_cmd,vy_cmd,wz_cmd,h_cmd,roll_cmd,vx,vy,wz,h,roll\n";
+    for (const auto& h : r.holds) {
+      csv += fmt::format("{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", h.command[0],
+                         h.command[1], h.command[2], h.command[3], h.command[4], h.achieved[0], h.achieved[1],
+                         h.achieved[2], h.achieved[3], h.achieved[4]);
+    }
+    write_file_atomic(fs::path(a.out) / "holds.csv", csv);
+    std::vector<Panel> panels;
+    for (int k = 0; k < kCommandDim; ++k) {
+      Panel p;
+      p.title = fmt::format("{}: RMSE {:.3f} {}", names[k], r.rmse[k], kUnits[k]);
+      p.x_label = fmt::format("commanded {} ({})", names[k], kUnits[k]);
+      p.y_label = "achieved (mean of the hold)";
+      Series ideal{"ideal", {r.ranges[k][0], r.ranges[k][1]}, {r.ranges[k][0], r.ranges[k][1]}};
+      Series pts{"holds", {}, {}, true};
+      for (const auto& h : r.holds) pts.x.push_back(h.command[k]), pts.y.push_back(h.achieved[k]);
+      p.series = {ideal, pts};
+      panels.push_back(p);
+    }
+    write_panels_png(panels, 3, "tracking of " + a.policy + " (" + a.dr + " preset)", fs::path(a.out) / "tracking.png");
+  }
+  if (a.json) {
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << md;
+  }
+}
+
+void run_play(const LocoArgs& a) {
+  check_dr(a.dr);
+  require_writable_output(fs::path(a.out) / "trajectory.csv");
+  std::array<double, kCommandDim> cmd{};
+  {
+    std::vector<double> v;
+    size_t at = 0;
+    while (at <= a.cmd.size()) {
+      const size_t comma = std::min(a.cmd.find(',', at), a.cmd.size());
+      try {
+        v.push_back(std::stod(a.cmd.substr(at, comma - at)));
+      } catch (const std::exception&) {
+        throw UsageError("--cmd: five numbers vx,vy,wz,h,roll, not '" + a.cmd + "'");
+      }
+      at = comma + 1;
+    }
+    if (v.size() != kCommandDim) throw UsageError("--cmd: five numbers vx,vy,wz,h,roll, not '" + a.cmd + "'");
+    std::copy(v.begin(), v.end(), cmd.begin());
+  }
+  const PolicyFile policy = PolicyFile::load(a.policy);
+  const auto rows = play_locomotion(policy, cmd, a.seconds, a.dr, static_cast<uint64_t>(a.seed));
+  fs::create_directories(a.out);
+  std::string csv = "t,x,y,z,roll,pitch,yaw,h,vx,vy,wz\n";
+  for (const auto& r : rows) {
+    csv += fmt::format("{:.2f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}\n", r[0], r[1], r[2],
+                       r[3], r[4], r[5], r[6], r[7], r[8], r[9], r[10]);
+  }
+  write_file_atomic(fs::path(a.out) / "trajectory.csv", csv);
+  Series side{"base", {}, {}}, top{"base", {}, {}}, h{"h", {}, {}}, hc{"commanded", {}, {}}, roll{"roll", {}, {}},
+      rc{"commanded", {}, {}};
+  for (const auto& r : rows) {
+    side.x.push_back(r[1]), side.y.push_back(r[3]);
+    top.x.push_back(r[1]), top.y.push_back(r[2]);
+    h.x.push_back(r[0]), h.y.push_back(r[7]), hc.x.push_back(r[0]), hc.y.push_back(cmd[kCmdHeight]);
+    roll.x.push_back(r[0]), roll.y.push_back(r[4]), rc.x.push_back(r[0]), rc.y.push_back(cmd[kCmdRoll]);
+  }
+  const std::vector<Panel> panels{{"side view", "x (m)", "z (m)", {side}},
+                                  {"top view", "x (m)", "y (m)", {top}},
+                                  {"body height", "t (s)", "h (m)", {h, hc}},
+                                  {"roll", "t (s)", "roll (rad)", {roll, rc}}};
+  write_panels_png(panels, 2, fmt::format("{} holding c = [{}]", a.policy, a.cmd), fs::path(a.out) / "play.png");
+  const bool fell = !rows.empty() && rows.back()[0] + 0.01 < a.seconds;
+  std::cout << fmt::format("{:.1f} s{}: travelled {:.2f} m; wrote {}/trajectory.csv and {}/play.png\n",
+                           rows.empty() ? 0.0 : rows.back()[0], fell ? " (fell)" : "",
+                           rows.empty() ? 0.0 : std::hypot(rows.back()[1] - rows.front()[1], rows.back()[2] - rows.front()[2]),
+                           a.out, a.out);
+}
+
+}  // namespace
+
+void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action) {
+  auto ea = std::make_shared<LocoArgs>();
+  CLI::App* ev = eval.add_subcommand("locomotion", "a low-level policy: held-command tracking, falls, collisions, power");
+  ev->add_option("--policy", ea->policy, "exported policy (policy.safetensors)")->required();
+  ev->add_option("--dr", ea->dr, "randomisation preset: train, test (default) or none");
+  ev->add_option("--episodes", ea->episodes, "20 s episodes (one robot each)")->check(CLI::PositiveNumber);
+  ev->add_option("--seed", ea->seed, "evaluation seed")->check(CLI::NonNegativeNumber);
+  ev->add_option("--out", ea->out, "output directory (with --calibrate: the response yaml)");
+  ev->add_flag("--json", ea->json, "print one json object");
+  ev->add_flag("--calibrate", ea->calibrate, "measure the step responses and write the body tier's response model");
+  ev->callback([ea, &action] { action = [ea] { run_eval(*ea); }; });
+  CLI::App* play = app.add_subcommand("play", "run a policy and draw what it did");
+  play->require_subcommand(1);
+  auto pa = std::make_shared<LocoArgs>();
+  CLI::App* pl = play->add_subcommand("locomotion", "one robot holding a command: trajectory.csv and play.png");
+  pl->add_option("--policy", pa->policy, "exported policy")->required();
+  pl->add_option("--cmd", pa->cmd, "vx,vy,wz,h,roll (default 0.5,0,0,0.28,0)");
+  pl->add_option("--seconds", pa->seconds, "how long")->check(CLI::PositiveNumber);
+  pl->add_option("--dr", pa->dr, "randomisation preset (default test)");
+  pl->add_option("--seed", pa->seed, "seed")->check(CLI::NonNegativeNumber);
+  pl->add_option("--out", pa->out, "output directory")->required();
+  pl->callback([pa, &action] { action = [pa] { run_play(*pa); }; });
+}
+
+}  // namespace hipan::cli

@@ -1,0 +1,258 @@
+#include "hipan/tasks/locomotion_eval.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "hipan/core/error.h"
+#include "hipan/core/parallel.h"
+#include "hipan/core/progress.h"
+
+namespace hipan {
+
+namespace {
+
+constexpr std::array<double, kCommandDim> kNominal{0.0, 0.0, 0.0, 0.28, 0.0};
+
+LocomotionConfig eval_env_config(const std::string& dr, double episode_s) {
+  LocomotionConfig c;
+  c.flat = true;
+  c.dr_preset = dr;
+  c.command_curriculum = false;
+  c.terrain_curriculum = false;
+  c.episode_s = episode_s + 1.0;  // our episodes end by themselves, not by the env's clock
+  c.resample_s = 1e9;
+  return c;
+}
+
+// one policy step for every robot: observe, act (in parallel), step
+void policy_step(LocomotionEnv& env, const PolicyFile& policy, std::vector<float>& obs, std::vector<float>& act,
+                 StepResult& res) {
+  const int n = env.num_envs(), d = env.obs_layout().size();
+  env.observe(obs.data(), obs.data());
+  parallel_for(n, [&](int64_t i) {
+    const std::vector<float> o(obs.begin() + i * d, obs.begin() + (i + 1) * d);
+    const std::vector<float> a = policy.act(o);
+    std::copy(a.begin(), a.end(), act.begin() + i * kNumJoints);
+  });
+  env.step(act.data(), res);
+}
+
+}  // namespace
+
+std::array<std::array<double, 2>, kCommandDim> policy_command_ranges(const PolicyFile& policy) {
+  std::array<std::array<double, 2>, kCommandDim> r = CurriculumConfig{}.range;
+  try {
+    const auto j = nlohmann::json::parse(policy.metadata("command_ranges", "{}"));
+    const auto& names = command_channel_names();
+    for (int k = 0; k < kCommandDim; ++k) {
+      if (j.contains(names[k])) r[k] = {j[names[k]][0].get<double>(), j[names[k]][1].get<double>()};
+    }
+  } catch (const std::exception&) {
+    // an unreadable entry: the full ranges
+  }
+  return r;
+}
+
+LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfig& c) {
+  LocomotionEnv env(eval_env_config(c.dr, c.episode_s), c.episodes, c.seed);
+  policy.require_layout(env.obs_layout());
+  LocoEvalResult out;
+  out.episodes = c.episodes;
+  out.ranges = policy_command_ranges(policy);
+  const double dt = 0.02;
+  const int steps = static_cast<int>(std::lround(c.episode_s / dt));
+  const int hold = static_cast<int>(std::lround(c.hold_s / dt)), settle = static_cast<int>(std::lround(c.settle_s / dt));
+  const int n = c.episodes, d = env.obs_layout().size();
+  std::vector<float> obs(static_cast<size_t>(n) * d), act(static_cast<size_t>(n) * kNumJoints);
+  std::vector<uint8_t> fell(n, 0);
+  std::vector<std::array<double, kCommandDim>> sum(n), cmd(n);
+  std::vector<int> count(n, 0);
+  std::array<double, kCommandDim> sq{};
+  int64_t sq_n = 0, coll = 0, coll_n = 0;
+  double power = 0;
+  Rng rng(c.seed, 0xe7a1);
+  StepResult res;
+  Progress line("eval locomotion", steps, "steps");
+  for (int t = 0; t < steps; ++t) {
+    if (t % hold == 0) {
+      // close the holds, then draw the next: hold number h varies channel h mod 5
+      for (int i = 0; i < n; ++i) {
+        if (t > 0 && !fell[i] && count[i] > 0) {
+          HoldRecord r;
+          r.command = cmd[i];
+          for (int k = 0; k < kCommandDim; ++k) r.achieved[k] = sum[i][k] / count[i];
+          out.holds.push_back(r);
+        }
+        const int ch = (t / hold + i) % kCommandDim;
+        cmd[i] = kNominal;
+        cmd[i][ch] = rng.uniform(out.ranges[ch][0], out.ranges[ch][1]);
+        env.hold_command(i, cmd[i]);
+        sum[i].fill(0);
+        count[i] = 0;
+      }
+    }
+    policy_step(env, policy, obs, act, res);
+    for (int i = 0; i < n; ++i) {
+      if (fell[i]) continue;
+      if (res.terminated[i]) {
+        fell[i] = 1;
+        continue;
+      }
+      const auto a = env.achieved(i);
+      if (t % hold >= settle) {
+        for (int k = 0; k < kCommandDim; ++k) {
+          sum[i][k] += a[k];
+          sq[k] += (a[k] - cmd[i][k]) * (a[k] - cmd[i][k]);
+        }
+        ++count[i];
+        ++sq_n;
+      }
+      coll += env.sim().collided(i);
+      ++coll_n;
+      const auto tau = env.sim().torques(i);
+      const mjData* md = env.sim().data(i);
+      for (int j = 0; j < kNumJoints; ++j) power += std::abs(tau[j] * md->qvel[env.sim().model().index().dof[j]]);
+    }
+    line.advance(1);
+  }
+  line.finish();
+  for (int i = 0; i < n; ++i) {
+    if (!fell[i] && count[i] > 0) {
+      HoldRecord r;
+      r.command = cmd[i];
+      for (int k = 0; k < kCommandDim; ++k) r.achieved[k] = sum[i][k] / count[i];
+      out.holds.push_back(r);
+    }
+  }
+  for (int k = 0; k < kCommandDim; ++k) out.rmse[k] = sq_n ? std::sqrt(sq[k] / sq_n) : 0.0;
+  int falls = 0;
+  for (uint8_t f : fell) falls += f;
+  out.fall_rate = static_cast<double>(falls) / n;
+  out.collision_rate = coll_n ? static_cast<double>(coll) / coll_n : 0.0;
+  out.power_w = coll_n ? power / coll_n : 0.0;
+  return out;
+}
+
+ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfig& c, CalibrationCurves* curves) {
+  const double dt = 0.02, rest_s = 2.0, step_s = 4.0;
+  const int robots = 8;
+  const auto ranges = policy_command_ranges(policy);
+  ResponseModel m = ResponseModel::provisional();
+  m.source = "measured: " + policy.metadata("task", "policy") + " (" + c.dr + " preset, flat ground)";
+  CalibrationCurves local;
+  CalibrationCurves& cv = curves != nullptr ? *curves : local;
+  cv.dt = dt;
+  for (int ch = 0; ch < kCommandDim; ++ch) {
+    m.channels[ch].range = ranges[ch];
+    // sizes: a third, two thirds and all of the reached range on each side of the nominal value
+    std::vector<double> targets;
+    for (double f : {1.0 / 3, 2.0 / 3, 1.0}) {
+      for (int side : {-1, 1}) {
+        const double edge = side > 0 ? ranges[ch][1] : ranges[ch][0];
+        const double v = kNominal[ch] + f * (edge - kNominal[ch]);
+        if (std::abs(v - kNominal[ch]) > 1e-3) targets.push_back(v);
+      }
+    }
+    std::map<double, std::vector<ResponsePoint>> by_size;
+    double accel = 0;
+    for (double v : targets) {
+      LocomotionEnv env(eval_env_config(c.dr, rest_s + step_s), robots, c.seed + ch * 101 + static_cast<uint64_t>(by_size.size()));
+      policy.require_layout(env.obs_layout());
+      const int d = env.obs_layout().size();
+      std::vector<float> obs(static_cast<size_t>(robots) * d), act(static_cast<size_t>(robots) * kNumJoints);
+      StepResult res;
+      auto command = kNominal;
+      for (int i = 0; i < robots; ++i) env.hold_command(i, command);
+      const int rest = static_cast<int>(rest_s / dt), total = static_cast<int>((rest_s + step_s) / dt);
+      std::vector<double> mean(total - rest, 0.0);
+      std::vector<std::vector<double>> per(robots, std::vector<double>(total - rest, 0.0));
+      std::vector<uint8_t> fell(robots, 0);
+      std::vector<double> y0(robots, 0);
+      for (int t = 0; t < total; ++t) {
+        if (t == rest) {
+          command[ch] = v;
+          for (int i = 0; i < robots; ++i) env.hold_command(i, command), y0[i] = env.achieved(i)[ch];
+        }
+        policy_step(env, policy, obs, act, res);
+        for (int i = 0; i < robots; ++i) {
+          fell[i] |= res.terminated[i];
+          if (t >= rest) per[i][t - rest] = env.achieved(i)[ch];
+        }
+      }
+      int ok = 0;
+      for (int i = 0; i < robots; ++i) {
+        if (fell[i]) continue;
+        ++ok;
+        for (size_t k = 0; k < mean.size(); ++k) mean[k] += per[i][k];
+      }
+      if (ok == 0) continue;
+      for (double& x : mean) x /= ok;
+      cv.responses[ch].push_back({v, mean});
+      // the fit: y = y0 + (ss - y0) (1 - exp(-(t - delay) / tau)) from the 10 % and 63 % crossings
+      double start = 0;
+      for (int i = 0; i < robots; ++i) start += fell[i] ? 0 : y0[i];
+      start /= ok;
+      const size_t tail = mean.size() / 2;
+      double ss = 0, var = 0;
+      for (size_t k = tail; k < mean.size(); ++k) ss += mean[k];
+      ss /= (mean.size() - tail);
+      for (int i = 0; i < robots; ++i) {
+        if (fell[i]) continue;
+        for (size_t k = tail; k < mean.size(); ++k) var += (per[i][k] - ss) * (per[i][k] - ss);
+      }
+      var /= ok * (mean.size() - tail);
+      const double span = ss - start;
+      double t10 = -1, t63 = -1;
+      for (size_t k = 0; k < mean.size(); ++k) {
+        const double f = std::abs(span) > 1e-6 ? (mean[k] - start) / span : 1.0;
+        if (t10 < 0 && f >= 0.1) t10 = (k + 1) * dt;
+        if (t63 < 0 && f >= 0.632) t63 = (k + 1) * dt;
+        if (k > 0) accel = std::max(accel, std::abs(mean[k] - mean[k - 1]) / dt);
+      }
+      if (t10 < 0) t10 = dt;
+      if (t63 < 0) t63 = step_s;
+      ResponsePoint p;
+      p.command = std::abs(v);
+      p.tau = std::max(dt, (t63 - t10) / (1.0 - 0.1054));
+      p.delay = std::max(0.0, t10 - 0.1054 * p.tau);
+      p.gain = std::abs(v) > 1e-6 ? ss / v : 1.0;
+      p.noise = std::sqrt(std::max(0.0, var));
+      by_size[std::round(std::abs(v) * 1000) / 1000].push_back(p);
+    }
+    // one point per size (the two signs averaged), by increasing size
+    std::vector<ResponsePoint> points;
+    for (const auto& [size, ps] : by_size) {
+      ResponsePoint a{size, 0, 0, 0, 0};
+      for (const auto& p : ps) a.delay += p.delay, a.tau += p.tau, a.gain += p.gain, a.noise += p.noise;
+      a.delay /= ps.size(), a.tau /= ps.size(), a.gain /= ps.size(), a.noise /= ps.size();
+      points.push_back(a);
+    }
+    if (!points.empty()) m.channels[ch].points = points;
+    if (accel > 0) m.channels[ch].accel = 1.5 * accel;  // the mean response's steepest slope, with room
+  }
+  return m;
+}
+
+std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, const std::array<double, kCommandDim>& command,
+                                                    double seconds, const std::string& dr, uint64_t seed) {
+  LocomotionEnv env(eval_env_config(dr, seconds), 1, seed);
+  policy.require_layout(env.obs_layout());
+  env.hold_command(0, command);
+  const int d = env.obs_layout().size();
+  std::vector<float> obs(d), act(kNumJoints);
+  StepResult res;
+  std::vector<std::array<double, 11>> rows;
+  const int steps = static_cast<int>(std::lround(seconds / 0.02));
+  for (int t = 0; t < steps; ++t) {
+    policy_step(env, policy, obs, act, res);
+    if (res.terminated[0]) break;  // a fall ends the trajectory
+    const Vec3 p = env.sim().base_position(0), e = env.sim().euler(0);
+    const auto a = env.achieved(0);
+    rows.push_back({(t + 1) * 0.02, p.x(), p.y(), p.z(), e.x(), e.y(), e.z(), a[kCmdHeight], a[kCmdVx], a[kCmdVy], a[kCmdWz]});
+  }
+  return rows;
+}
+
+}  // namespace hipan

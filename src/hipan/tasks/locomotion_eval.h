@@ -1,0 +1,63 @@
+// evaluating a low-level policy (`hipan eval locomotion`, `hipan play
+// locomotion`): held-command sweeps with tracking rmse, falls, collisions and
+// power; closed-loop step responses per command channel, fitted to the body
+// tier's response model (`--calibrate`, SPEC Departures 2). torch-free: the
+// policy runs from its exported file.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hipan/body/response.h"
+#include "hipan/rl/policy_file.h"
+#include "hipan/tasks/locomotion.h"
+
+namespace hipan {
+
+struct LocoEvalConfig {
+  std::string dr{"test"};   // the randomisation preset (pushes included)
+  int episodes{32};         // one robot per episode, run as one batch
+  uint64_t seed{12345};     // held-out: not a training seed
+  double episode_s{20.0};   // the 20 s episodes
+  double hold_s{5.0};       // each command is held this long
+  double settle_s{1.5};     // tracking is measured after this much of each hold
+};
+
+/// Per channel [lo, hi]: the ranges a policy's curriculum reached (its "command_ranges" metadata),
+/// or the paper's full ranges when the file has none.
+std::array<std::array<double, 2>, kCommandDim> policy_command_ranges(const PolicyFile& policy);
+
+struct HoldRecord {
+  std::array<double, kCommandDim> command{}, achieved{};  // achieved: the mean after settling
+};
+
+struct LocoEvalResult {
+  std::array<double, kCommandDim> rmse{};  // vx, vy (m/s), wz (rad/s), h (m), roll (rad)
+  double fall_rate{0};       // share of episodes with a fall
+  double collision_rate{0};  // share of steps with a non-foot contact
+  double power_w{0};         // mean mechanical power sum |tau qdot|
+  int episodes{0};
+  std::array<std::array<double, 2>, kCommandDim> ranges{};
+  std::vector<HoldRecord> holds;
+};
+
+/// The sweep: each hold varies one channel uniformly over its reached range, the others at the
+/// nominal command (0, 0, 0, 0.28, 0); channels take turns. Flat ground, the preset's pushes.
+LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfig& config);
+
+/// Step responses per channel at several command sizes, fitted to delay, tau, gain and noise.
+struct CalibrationCurves {
+  double dt{0.02};
+  // per channel, per size: the commanded value and the mean response over the robots
+  std::array<std::vector<std::pair<double, std::vector<double>>>, kCommandDim> responses;
+};
+ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfig& config, CalibrationCurves* curves);
+
+/// One robot holding `command` for `seconds` on flat ground (or a world file at `at`); rows of
+/// t, x, y, z, roll, pitch, yaw, h, vx, vy, wz.
+std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, const std::array<double, kCommandDim>& command,
+                                                    double seconds, const std::string& dr, uint64_t seed);
+
+}  // namespace hipan
