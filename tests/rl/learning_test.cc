@@ -89,3 +89,27 @@ TEST(Learning, DaggerDistilsAnMlpTeacherIntoARecurrentStudentOfAPomdp) {
 }
 
 }  // namespace hipan
+
+namespace hipan {
+
+TEST(Learning, LocomotionTeacherSmokeRunImprovesTheReturn) {
+  // the shipped teacher config, scaled down: 32 robots, 30 iterations (~23k steps)
+  const ConfigReader reader = ConfigReader::load(config_dir() / "train" / "locomotion-teacher.yaml");
+  TrainConfig c = TrainConfig::from_config(reader);
+  c.num_envs = 32;
+  c.iterations = 3;
+  auto env = make_task("locomotion", reader.child("env"), c.num_envs, 9);
+  const fs::path dir = fs::temp_directory_path() / "hipan_learn_locomotion";
+  fs::remove_all(dir);
+  PpoTrainer t(*env, c, dir);
+  t.train(false);
+  const double early = t.recent_return();
+  c.iterations = 30;
+  PpoTrainer more(*env, c, dir);
+  more.resume();
+  more.train(false);
+  EXPECT_GT(more.recent_return(), early + 0.05) << "early " << early;
+  EXPECT_GT(more.last().mean_length, 100.0);  // episodes last beyond the first stumbles
+}
+
+}  // namespace hipan
