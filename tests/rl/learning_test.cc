@@ -32,17 +32,18 @@ double train_within(const std::string& task, uint64_t seed, int64_t budget) {
 
 }  // namespace
 
-TEST(Learning, CartpoleReaches475Within200kSteps) {
-  for (uint64_t seed : {0, 1, 2}) {
-    EXPECT_GE(train_within("cartpole", seed, 200000), 475.0) << "seed " << seed;
-  }
+// one test per seed, so ctest runs the seeds side by side
+class LearningSeed : public ::testing::TestWithParam<uint64_t> {};
+
+TEST_P(LearningSeed, CartpoleReaches475Within200kSteps) {
+  EXPECT_GE(train_within("cartpole", GetParam(), 200000), 475.0) << "seed " << GetParam();
 }
 
-TEST(Learning, PendulumReachesMinus250Within1MSteps) {
-  for (uint64_t seed : {0, 1, 2}) {
-    EXPECT_GE(train_within("pendulum", seed, 1000000), -250.0) << "seed " << seed;
-  }
+TEST_P(LearningSeed, PendulumReachesMinus250Within1MSteps) {
+  EXPECT_GE(train_within("pendulum", GetParam(), 1000000), -250.0) << "seed " << GetParam();
 }
+
+INSTANTIATE_TEST_SUITE_P(Seeds, LearningSeed, ::testing::Values(0, 1, 2));
 
 TEST(Learning, DaggerDistilsAnMlpTeacherIntoARecurrentStudentOfAPomdp) {
   // the teacher sees the full cart-pole state; the student only the positions (x, theta)
