@@ -375,6 +375,7 @@ void PpoTrainer::load_checkpoint(const fs::path& path) {
     const int N = env_.num_envs();
     if (current.numel() != 2 * N) throw Error("the checkpoint was written for another number of envs");
     for (int i = 0; i < N; ++i) cur_return_[i] = current[i].item<float>(), cur_length_[i] = current[N + i].item<float>();
+    if (!env_.resumes_episodes()) std::fill(cur_return_.begin(), cur_return_.end(), 0.0f), std::fill(cur_length_.begin(), cur_length_.end(), 0.0f);
   } catch (const c10::Error& e) {
     throw Error(path.string() + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) +
                 ")");

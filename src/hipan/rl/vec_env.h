@@ -40,6 +40,9 @@ class VecEnv {
   /// Everything needed to continue bit for bit after a resume (states, rngs, counters).
   virtual std::string save_state() const = 0;
   virtual void load_state(const std::string& state) = 0;
+  /// True if load_state continues the episodes in flight; false if it restarts them (then the
+  /// runner restarts its per-episode return and length too).
+  virtual bool resumes_episodes() const { return true; }
   /// Extra metadata for the exported policy (e.g. "command_ranges": the ranges a curriculum reached).
   virtual std::map<std::string, std::string> metadata() const { return {}; }
 };

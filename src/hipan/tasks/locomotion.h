@@ -56,6 +56,7 @@ class LocomotionEnv : public VecEnv {
   void step(const float* actions, StepResult& out) override;
   std::string save_state() const override;
   void load_state(const std::string& state) override;
+  bool resumes_episodes() const override { return false; }  // mujoco's state is not checkpointed
   std::map<std::string, std::string> metadata() const override;
 
   // --- for evaluation and tools ---
