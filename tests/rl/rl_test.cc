@@ -195,6 +195,39 @@ TEST(Trainer, ExportedPolicyRunsWithoutTorchAndChecksItsLayout) {
   EXPECT_THROW(PolicyFile::load(dir / "broken.safetensors"), Error);
 }
 
+TEST(Trainer, AnEncodedPolicyExportsAndRunsWithoutTorch) {
+  // the teacher's form (paper Fig. 3): an encoder over some slices, a backbone over the rest and z
+  const fs::path dir = fs::temp_directory_path() / "hipan_rl_export_encoder";
+  fs::remove_all(dir);
+  ClassicConfig ec;
+  ec.num_envs = 8;
+  auto env = make_cartpole(ec);
+  TrainConfig c = small_config("cartpole", 2);
+  c.ppo.network.encoder_slices = {"theta", "theta_dot"};
+  c.ppo.network.encoder_hidden = {16};
+  c.ppo.network.latent = 3;
+  PpoTrainer t(*env, c, dir);
+  ASSERT_TRUE(t.policy()->has_encoder());
+  EXPECT_EQ(t.policy()->encoded.offset, 2);
+  EXPECT_EQ(t.policy()->encoded.size, 2);
+  t.train(false);
+  const PolicyFile p = PolicyFile::load(dir / "policy.safetensors");
+  ASSERT_TRUE(p.has_encoder());
+  EXPECT_EQ(p.latent_dim(), 3);
+  const std::vector<float> obs = {0.1f, -0.2f, 0.03f, 0.4f};
+  const auto& sf = p.file();
+  const auto mean = torch::tensor(sf.at("obs_norm.mean").data), var = torch::tensor(sf.at("obs_norm.var").data);
+  const auto x = ((torch::tensor(obs) - mean) / (var.sqrt() + 1e-2)).unsqueeze(0);
+  EXPECT_NEAR(p.act(obs)[0], t.policy()->action_mean(x)[0][0].item<float>(), 1e-4);
+  const std::vector<float> z = p.latent(obs);
+  const torch::Tensor zref = t.policy()->latent(x);
+  ASSERT_EQ(z.size(), 3u);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(z[k], zref[0][k].item<float>(), 1e-4);
+  // slices that are not contiguous are refused
+  c.ppo.network.encoder_slices = {"x", "theta"};
+  EXPECT_THROW(PpoTrainer(*env, c, dir), Error);
+}
+
 TEST(Trainer, NonFiniteObservationsAreReported) {
   struct BadEnv : VecEnv {
     ObsLayout l = ObsLayout::sequential("bad", {{"x", 2}});
