@@ -18,6 +18,7 @@ bug:                    # Bug2 (McGuire et al. 2019; Zohaib et al. 2014; Abafogi
   mline_tolerance: 0.15 # m
   leave_margin: 0.3     # m closer to the goal than the hit point
   open_distance: 1.2    # m of free range towards the goal to leave
+  side_choice: open     # open (the more open side), goal (the goal's side) or left (classic bug2)
   stuck_time: 3.0       # s: moved less than stuck_distance in this time -> back off (recovery)
   stuck_distance: 0.15  # m
   recover_time: 1.0     # s
@@ -37,6 +38,7 @@ wall-following:         # goal-directed wall following (Alamri et al. 2023), the
   mline_tolerance: 0.15 # m
   leave_margin: 0.3     # m closer to the goal than the hit point
   open_distance: 1.2    # m of free range towards the goal to leave
+  side_choice: open     # open (the more open side), goal (the goal's side) or left (classic bug2)
   stuck_time: 3.0       # s: moved less than stuck_distance in this time -> back off (recovery)
   stuck_distance: 0.15  # m
   recover_time: 1.0     # s

@@ -22,6 +22,10 @@ ClassicalConfig ClassicalConfig::from_config(const ConfigReader& c) {
   k.mline_tolerance = c.get_positive("mline_tolerance", k.mline_tolerance);
   k.leave_margin = c.get_nonnegative("leave_margin", k.leave_margin);
   k.open_distance = c.get_positive("open_distance", k.open_distance);
+  k.side_choice = c.get_string("side_choice", k.side_choice);
+  if (k.side_choice != "open" && k.side_choice != "goal" && k.side_choice != "left") {
+    c.fail("side_choice", "open, goal or left");
+  }
   k.stuck_time = c.get_positive("stuck_time", k.stuck_time);
   k.stuck_distance = c.get_nonnegative("stuck_distance", k.stuck_distance);
   k.recover_time = c.get_positive("recover_time", k.recover_time);
@@ -100,7 +104,9 @@ Command ClassicalNavigator::act(const NavObservation& obs) {
       // go round by the more open side (the wall then lies on the other); when both look alike,
       // by the goal's side
       const double left_open = scan_.nearest(x, y, yaw, 0.3, 1.3), right_open = scan_.nearest(x, y, yaw, -1.3, -0.3);
-      if (std::abs(left_open - right_open) > 0.2) {
+      if (config_.side_choice == "left") {
+        side_ = 1;  // classic bug2: always the same way round (the wall on the left)
+      } else if (config_.side_choice == "open" && std::abs(left_open - right_open) > 0.2) {
         side_ = left_open > right_open ? -1 : 1;
       } else {
         side_ = bearing >= 0 ? -1 : 1;

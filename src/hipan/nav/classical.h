@@ -9,6 +9,8 @@
 //    the goal is open and the goal lies ahead of the wall.
 #pragma once
 
+#include <string>
+
 #include "hipan/core/config.h"
 #include "hipan/nav/navigator.h"
 #include "hipan/nav/range_scan.h"
@@ -26,6 +28,9 @@ struct ClassicalConfig {
   double mline_tolerance{0.15};  // m: on the m-line
   double leave_margin{0.3};      // m closer to the goal than the hit point, to leave (bug)
   double open_distance{1.2};     // m of free range towards the goal, to leave (wall-following)
+  // which way round an obstacle: "open" (the more open side, else the goal's), "goal" (the
+  // goal's side), "left" (always with the wall on the left: classic bug2)
+  std::string side_choice{"open"};
   // recovery, shared by both: moved less than stuck_distance in stuck_time -> back off for recover_time
   double stuck_time{3.0};        // s
   double stuck_distance{0.15};   // m
