@@ -118,6 +118,13 @@ TrainConfig small_config(const std::string& task, int iterations) {
   return c;
 }
 
+// the observation as the exported file normalises it, as a 1 x D batch for libtorch
+torch::Tensor normalised_input(const PolicyFile& p, const std::vector<float>& obs) {
+  const auto& sf = p.file();
+  const auto mean = torch::tensor(sf.at("obs_norm.mean").data), var = torch::tensor(sf.at("obs_norm.var").data);
+  return ((torch::tensor(obs) - mean) / (var.sqrt() + 1e-2)).unsqueeze(0);
+}
+
 std::vector<torch::Tensor> parameters_of(PpoTrainer& t) {
   std::vector<torch::Tensor> p;
   for (const auto& x : t.policy()->parameters()) p.push_back(x.detach().clone());
@@ -182,9 +189,7 @@ TEST(Trainer, ExportedPolicyRunsWithoutTorchAndChecksItsLayout) {
   const std::vector<float> obs = {0.1f, -0.2f, 0.03f, 0.4f};
   const auto mine = p.act(obs);
   const auto& sf = p.file();
-  const auto mean = torch::tensor(sf.at("obs_norm.mean").data), var = torch::tensor(sf.at("obs_norm.var").data);
-  auto x = (torch::tensor(obs) - mean) / (var.sqrt() + 1e-2);
-  const auto ref = t.policy()->action_mean(x.unsqueeze(0));
+  const auto ref = t.policy()->action_mean(normalised_input(p, obs));
   EXPECT_NEAR(mine[0], ref[0][0].item<float>(), 1e-4);
   EXPECT_THROW(p.act({1.0f, NAN, 0.0f, 0.0f}), Error);
   EXPECT_THROW(p.act({1.0f}), Error);
@@ -215,9 +220,7 @@ TEST(Trainer, AnEncodedPolicyExportsAndRunsWithoutTorch) {
   ASSERT_TRUE(p.has_encoder());
   EXPECT_EQ(p.latent_dim(), 3);
   const std::vector<float> obs = {0.1f, -0.2f, 0.03f, 0.4f};
-  const auto& sf = p.file();
-  const auto mean = torch::tensor(sf.at("obs_norm.mean").data), var = torch::tensor(sf.at("obs_norm.var").data);
-  const auto x = ((torch::tensor(obs) - mean) / (var.sqrt() + 1e-2)).unsqueeze(0);
+  const torch::Tensor x = normalised_input(p, obs);
   EXPECT_NEAR(p.act(obs)[0], t.policy()->action_mean(x)[0][0].item<float>(), 1e-4);
   const std::vector<float> z = p.latent(obs);
   const torch::Tensor zref = t.policy()->latent(x);
