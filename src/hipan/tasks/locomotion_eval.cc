@@ -217,6 +217,11 @@ ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfi
       p.command = std::abs(v);
       p.tau = std::max(dt, (t63 - t10) / (1.0 - 0.1054));
       p.delay = std::max(0.0, t10 - 0.1054 * p.tau);
+      if (std::abs(span) < 0.2 * std::abs(v - start)) {
+        // the channel barely answers: no crossing times to trust; a slow lag, no delay
+        p.tau = step_s;
+        p.delay = 0;
+      }
       p.gain = std::abs(v) > 1e-6 ? ss / v : 1.0;
       p.noise = std::sqrt(std::max(0.0, var));
       by_size[std::round(std::abs(v) * 1000) / 1000].push_back(p);
