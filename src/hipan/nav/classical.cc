@@ -5,6 +5,11 @@
 
 namespace hipan {
 
+namespace {
+// beyond this goal bearing (rad) the robot turns on the spot instead of driving
+constexpr double kTurnInPlace = 0.8;
+}  // namespace
+
 ClassicalConfig ClassicalConfig::from_config(const ConfigReader& c) {
   ClassicalConfig k;
   const ConfigReader s = c.child("scan");
@@ -51,7 +56,7 @@ void ClassicalNavigator::reset(const EpisodeStart& start) {
 Command ClassicalNavigator::go_to_goal(double bearing) const {
   const double wz = std::clamp(config_.heading_gain * bearing, -config_.turn_rate, config_.turn_rate);
   // turn on the spot when the goal is well off the nose
-  const double vx = config_.speed * std::max(0.0, std::cos(bearing)) * (std::abs(bearing) > 0.8 ? 0.0 : 1.0);
+  const double vx = config_.speed * std::max(0.0, std::cos(bearing)) * (std::abs(bearing) > kTurnInPlace ? 0.0 : 1.0);
   return {vx, 0, wz, context_.nominal.height, context_.nominal.roll};
 }
 
@@ -96,7 +101,7 @@ Command ClassicalNavigator::act(const NavObservation& obs) {
   const double toward_goal = scan_.nearest(x, y, yaw, bearing - 0.3, bearing + 0.3);
   if (!following_) {
     // while it turns on the spot towards the goal, what is in front is not in its way
-    const double front = std::abs(bearing) < 0.8 ? scan_.nearest(x, y, yaw, -0.35, 0.35) : config_.scan.max_range;
+    const double front = std::abs(bearing) < kTurnInPlace ? scan_.nearest(x, y, yaw, -0.35, 0.35) : config_.scan.max_range;
     if (front < config_.stop_distance && front < goal_distance) {
       following_ = true;
       hit_distance_ = goal_distance;

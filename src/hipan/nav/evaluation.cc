@@ -220,6 +220,14 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, const NavTask& task
 
 namespace {
 
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) f.push_back(cell);
+  return f;
+}
+
 const std::vector<std::string>& family_order() {
   static const std::vector<std::string> order{"corridor", "room", "complex-1", "complex-2"};
   return order;
@@ -311,10 +319,7 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
   while (std::getline(in, line)) {
     ++row;
     if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    const std::vector<std::string> f = split_csv(line);
     if (f.size() != 15) throw Error(fmt::format("{}: row {} has {} fields, expected 15", file.string(), row, f.size()));
     try {
       EpisodeRecord e;
@@ -343,10 +348,7 @@ std::vector<TrajectorySample> read_trajectory(const fs::path& dir, const std::st
   std::getline(in, line);
   std::vector<TrajectorySample> out;
   while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    const std::vector<std::string> f = split_csv(line);
     if (f.size() != 11) continue;
     if (std::stoi(f[3]) != task_id || std::stoull(f[2]) != run_seed) continue;
     out.push_back({std::stof(f[4]), std::stof(f[5]), std::stof(f[6]), std::stof(f[7]), std::stof(f[8]), std::stof(f[9]),

@@ -13,7 +13,8 @@ namespace hipan {
 
 namespace {
 
-constexpr std::array<double, kCommandDim> kNominal{0.0, 0.0, 0.0, 0.28, 0.0};
+// the nominal command: the curriculum's start (standing still at the trained stance height)
+const std::array<double, kCommandDim> kNominal = CurriculumConfig{}.start;
 
 LocomotionConfig eval_env_config(const std::string& dr, double episode_s) {
   LocomotionConfig c;

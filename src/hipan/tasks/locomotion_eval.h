@@ -44,7 +44,7 @@ struct LocoEvalResult {
 };
 
 /// The sweep: each hold varies one channel uniformly over its reached range, the others at the
-/// nominal command (0, 0, 0, 0.28, 0); channels take turns. Flat ground, the preset's pushes.
+/// nominal command (the curriculum's start, 0, 0, 0, 0.28, 0); channels take turns. Flat ground, the preset's pushes.
 LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfig& config);
 
 /// Step responses per channel at several command sizes, fitted to delay, tau, gain and noise.
