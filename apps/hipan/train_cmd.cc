@@ -9,6 +9,7 @@
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/rl/policy_file.h"
+#include "hipan/rl/student.h"
 #include "hipan/rl/trainer.h"
 #include "hipan/tasks/registry.h"
 #include "hipan/viz/plot.h"
@@ -39,6 +40,29 @@ void run_train(const TrainArgs& a) {
   }
   require_writable_output(std::filesystem::path(a.out) / "metrics.csv");
   const ConfigReader reader = ConfigReader::load(config_path);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const std::string algorithm = reader.get_string("algorithm", "ppo");
+  if (algorithm == "dagger") {
+    StudentTrainConfig config = StudentTrainConfig::from_config(reader);
+    if (!a.task.empty()) config.task = a.task;
+    if (a.iterations >= 0) config.iterations = a.iterations;
+    if (a.seed >= 0) config.seed = static_cast<uint64_t>(a.seed);
+    auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed);
+    StudentTrainer trainer(*env, config, a.out);
+    if (a.resume) {
+      trainer.resume();
+      std::cerr << fmt::format("resumed {} at iteration {}\n", a.out, trainer.iteration());
+    }
+    trainer.train();
+    std::cout << fmt::format("{}: {} iterations, {} samples, losses a {:.4f} z {:.4f} m {:.4f}; student in "
+                             "{}/student.safetensors, motion estimator in {}/motion_estimator.safetensors\n",
+                             a.out, trainer.iteration(), trainer.samples(), trainer.last_losses()[0],
+                             trainer.last_losses()[1], trainer.last_losses()[2], a.out, a.out);
+    if (PpoTrainer::stop_requested()) throw Error("stopped by a signal; checkpoint saved, continue with --resume");
+    return;
+  }
+  if (algorithm != "ppo") reader.fail("algorithm", "ppo or dagger");
   TrainConfig config = TrainConfig::from_config(reader);
   if (!a.task.empty()) config.task = a.task;
   if (a.iterations >= 0) config.iterations = a.iterations;
@@ -49,8 +73,6 @@ void run_train(const TrainArgs& a) {
     trainer.resume();
     std::cerr << fmt::format("resumed {} at iteration {}\n", a.out, trainer.iteration());
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   trainer.train();
   std::cout << fmt::format("{}: {} iterations, {} samples, mean return {:.2f}; policy in {}/policy.safetensors\n",
                            a.out, trainer.iteration(), trainer.last().samples, trainer.last().mean_return, a.out);
@@ -75,7 +97,7 @@ void run_policy_info(const std::string& path) {
 }  // namespace
 
 void add_train_commands(CLI::App& app, Action& action) {
-  auto* train = app.add_subcommand("train", "train a registered task with ppo");
+  auto* train = app.add_subcommand("train", "train a registered task: ppo, or dagger for a student (algorithm: dagger)");
   auto a = std::make_shared<TrainArgs>();
   train->add_option("--task", a->task, fmt::format("task: {}", fmt::join(task_names(), ", ")));
   train->add_option("--config", a->config, "experiment yaml (default configs/train/TASK.yaml)")->check(CLI::ExistingFile);

@@ -13,8 +13,10 @@
 #include "hipan/rl/policy_file.h"
 #include "hipan/rl/ppo.h"
 #include "hipan/rl/safetensors.h"
+#include "hipan/rl/student.h"
 #include "hipan/rl/trainer.h"
 #include "hipan/tasks/classic.h"
+#include "hipan/tasks/locomotion.h"
 #include "hipan/tasks/registry.h"
 
 namespace hipan {
@@ -229,6 +231,84 @@ TEST(Trainer, AnEncodedPolicyExportsAndRunsWithoutTorch) {
   // slices that are not contiguous are refused
   c.ppo.network.encoder_slices = {"x", "theta"};
   EXPECT_THROW(PpoTrainer(*env, c, dir), Error);
+}
+
+TEST(Student, StartsAsTheTeacherAndItsExportsMatchLibtorch) {
+  const fs::path dir = fs::temp_directory_path() / "hipan_rl_student";
+  fs::remove_all(dir);
+  LocomotionConfig lc;
+  lc.flat = true;
+  lc.dr_preset = "none";
+  // a small teacher of the shipped form: encoder over the domain and the height scan
+  LocomotionEnv teacher_env(lc, 4, 1);
+  TrainConfig tc = small_config("locomotion", 1);
+  tc.num_envs = 4;
+  tc.ppo.steps_per_env = 4;
+  tc.ppo.minibatches = 1;
+  tc.ppo.network.encoder_slices = {"domain", "height_scan"};
+  tc.ppo.network.encoder_hidden = {16};
+  tc.ppo.network.latent = 6;
+  PpoTrainer pt(teacher_env, tc, dir / "teacher");
+  pt.train(false);
+  // the student's env: o = [o_p^4, c], the teacher's state in the critic slot
+  lc.student_history = 4;
+  LocomotionEnv env(lc, 4, 2);
+  StudentTrainConfig sc;
+  sc.task = "locomotion";
+  sc.teacher = dir / "teacher" / "policy.safetensors";
+  sc.num_envs = 4;
+  sc.iterations = 2;
+  sc.steps_per_env = 4;
+  sc.dataset_size = 32;
+  sc.minibatch = 8;
+  sc.updates_per_iteration = 2;
+  sc.network.motion_history = 2;
+  sc.network.domain_hidden = {16};
+  sc.network.motion_hidden = {8};
+  sc.source_yaml = "task: locomotion\n";
+  StudentTrainer st(env, sc, dir / "student");
+  const int od = env.obs_layout().size(), cd = env.critic_layout().size(), P = 57;
+  std::vector<float> obs(4 * od), crit(4 * cd);
+  env.observe(obs.data(), crit.data());
+  const auto o = st.normalize(torch::from_blob(obs.data(), {4, od}).clone());
+  const auto labels = st.teacher().label(torch::from_blob(crit.data(), {4, cd}).clone());
+  {
+    // given the teacher's x_m and z_d, the student's backbone is the teacher (same normalisation)
+    torch::NoGradGuard g;
+    const auto in = torch::cat({o.slice(1, 0, P), o.slice(1, 4 * P, 4 * P + 5), labels.motion, labels.latent}, 1);
+    EXPECT_LT((st.student()->backbone->forward(in) - labels.action).abs().max().item<float>(), 1e-5);
+    const PolicyFile tf = PolicyFile::load(sc.teacher);
+    const std::vector<float> s0(crit.begin(), crit.begin() + cd);
+    const std::vector<float> a0 = tf.act(s0);
+    for (int k = 0; k < 12; ++k) EXPECT_NEAR(a0[k], labels.action[0][k].item<float>(), 1e-4);
+  }
+  st.train(false);
+  EXPECT_EQ(st.samples(), 2 * 4 * 4);
+  const PolicyFile p = PolicyFile::load(dir / "student" / "student.safetensors");
+  p.require_layout(env.obs_layout());
+  ASSERT_TRUE(p.has_estimator("motion"));
+  EXPECT_EQ(p.latent_dim(), 6);
+  env.observe(obs.data(), crit.data());
+  const std::vector<float> o0(obs.begin(), obs.begin() + od);
+  torch::NoGradGuard g;
+  const auto ref = st.student()->forward(st.normalize(torch::tensor(o0).unsqueeze(0)));
+  const auto a = p.act(o0), z = p.latent(o0), m = p.estimate("motion", o0);
+  for (int k = 0; k < 12; ++k) EXPECT_NEAR(a[k], ref.action[0][k].item<float>(), 1e-4);
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(z[k], ref.latent[0][k].item<float>(), 1e-4);
+  // the motion estimator alone answers in x_m's units: the teacher's normalisation undone
+  const PolicyFile me = PolicyFile::load(dir / "student" / "motion_estimator.safetensors");
+  const auto mx = me.act(std::vector<float>(o0.begin(), o0.begin() + 2 * P));
+  const TorchTeacher& t = st.teacher();
+  for (int k = 0; k < 5; ++k) {
+    const int i = t.motion.offset + k;
+    const float want = m[k] * (std::sqrt(t.var[i].item<float>()) + t.eps) + t.mean[i].item<float>();
+    EXPECT_NEAR(mx[k], want, 1e-4);
+  }
+  // a student env whose teacher state is not the teacher's layout is refused
+  LocomotionConfig wrong = lc;
+  wrong.student_history = 0;
+  LocomotionEnv teacher_only(wrong, 4, 3);
+  EXPECT_THROW(StudentTrainer(teacher_only, sc, dir / "wrong"), Error);
 }
 
 TEST(Trainer, NonFiniteObservationsAreReported) {

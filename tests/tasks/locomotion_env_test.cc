@@ -76,5 +76,42 @@ TEST(LocomotionEnv, StateRoundTripsCurriculumAndLevels) {
   EXPECT_THROW(b.load_state("{not json"), std::exception);
 }
 
+TEST(LocomotionEnv, StudentHistoryIsNewestFirstAndTheCriticIsTheTeachersState) {
+  LocomotionConfig c = flat_config();
+  c.student_history = 3;
+  LocomotionEnv env(c, 1, 5);
+  const int P = proprioception_layout().size();
+  ASSERT_EQ(env.obs_layout().name, "locomotion_student");
+  ASSERT_EQ(env.obs_layout().size(), 3 * P + kCommandDim);
+  EXPECT_EQ(locomotion_student_history(env.obs_layout()), 3);
+  EXPECT_EQ(locomotion_student_history(env.critic_layout()), 0);
+  ASSERT_EQ(env.critic_layout(), locomotion_teacher_layout());
+  std::vector<float> obs(env.obs_layout().size()), critic(env.critic_layout().size()), frame(P);
+  // at an episode's start every frame is the first o_p
+  env.observe(obs.data(), critic.data());
+  env.sim().proprioception(0, frame.data());
+  for (int a = 0; a < 3; ++a) {
+    for (int k = 0; k < P; ++k) ASSERT_EQ(obs[a * P + k], frame[k]) << "age " << a;
+  }
+  for (int k = 0; k < P; ++k) ASSERT_EQ(critic[k], frame[k]);  // the teacher's o_p slot
+  // then o_p(t), o_p(t-1), o_p(t-2), with distinct frames (the actions differ per step)
+  std::vector<std::vector<float>> seen;
+  StepResult res;
+  for (int t = 0; t < 4; ++t) {
+    std::vector<float> act(kNumJoints, 0.05f * (t + 1));
+    env.step(act.data(), res);
+    env.sim().proprioception(0, frame.data());
+    seen.push_back(frame);
+  }
+  env.observe(obs.data(), critic.data());
+  for (int a = 0; a < 3; ++a) {
+    const std::vector<float>& want = seen[seen.size() - 1 - a];
+    for (int k = 0; k < P; ++k) ASSERT_EQ(obs[a * P + k], want[k]) << "age " << a << " value " << k;
+  }
+  EXPECT_NE(seen[3], seen[2]);
+  const int c0 = env.obs_layout().at("command").offset;
+  for (int k = 0; k < kCommandDim; ++k) EXPECT_FLOAT_EQ(obs[c0 + k], static_cast<float>(env.command(0)[k]));
+}
+
 }  // namespace
 }  // namespace hipan

@@ -1,6 +1,7 @@
 #include "hipan/rl/modules.h"
 
 #include <cmath>
+#include <cstring>
 
 namespace hipan {
 
@@ -163,6 +164,38 @@ void init_linear_layers(torch::nn::Module& module, torch::Generator& gen) {
       lin->bias.uniform_(-bound, bound, gen);
     }
   }
+}
+
+void append_tensor(SafetensorsFile& file, const std::string& name, const torch::Tensor& t) {
+  NamedTensor nt;
+  nt.name = name;
+  const auto c = t.detach().to(torch::kFloat32).contiguous();
+  for (int64_t d : c.sizes()) nt.shape.push_back(d);
+  nt.data.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+  file.tensors.push_back(std::move(nt));
+}
+
+int append_mlp(SafetensorsFile& file, const std::string& prefix, const Mlp& mlp) {
+  int k = 0;
+  for (auto& m : mlp->layers->children()) {
+    if (auto* lin = m->as<torch::nn::Linear>()) {
+      append_tensor(file, prefix + "." + std::to_string(k) + ".weight", lin->weight);
+      append_tensor(file, prefix + "." + std::to_string(k) + ".bias", lin->bias);
+      ++k;
+    }
+  }
+  return k;
+}
+
+torch::Tensor bytes_tensor(const std::string& s) {
+  auto t = torch::empty({static_cast<int64_t>(s.size())}, torch::kUInt8);
+  if (!s.empty()) std::memcpy(t.data_ptr<uint8_t>(), s.data(), s.size());
+  return t;
+}
+
+std::string tensor_bytes(const torch::Tensor& t) {
+  const auto c = t.contiguous();
+  return std::string(reinterpret_cast<const char*>(c.data_ptr<uint8_t>()), c.numel());
 }
 
 }  // namespace hipan

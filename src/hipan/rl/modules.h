@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "hipan/rl/safetensors.h"
+
 namespace hipan {
 
 /// Linear layers with ELU between them (and after the last one if activate_last).
@@ -116,5 +118,13 @@ torch::Tensor gaussian_entropy(const torch::Tensor& std, int64_t batch);
 /// Re-initialises every linear layer from `gen` (pytorch's default: U(+-1/sqrt(fan_in))), so that
 /// weights depend on the run's seed and no global rng.
 void init_linear_layers(torch::nn::Module& module, torch::Generator& gen);
+
+/// Appends a tensor (as float32) to a safetensors file under `name`.
+void append_tensor(SafetensorsFile& file, const std::string& name, const torch::Tensor& t);
+/// Appends an mlp's linear layers as prefix.k.weight / prefix.k.bias; returns their count.
+int append_mlp(SafetensorsFile& file, const std::string& prefix, const Mlp& mlp);
+/// The bytes of a string as a uint8 tensor (for checkpoint archives), and back.
+torch::Tensor bytes_tensor(const std::string& s);
+std::string tensor_bytes(const torch::Tensor& t);
 
 }  // namespace hipan

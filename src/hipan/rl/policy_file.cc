@@ -36,8 +36,7 @@ PolicyFile PolicyFile::load(const std::filesystem::path& path) {
   }
   if (p.layout_.size() != p.obs_dim_) fail("the observation layout does not add up to obs_dim");
   // a chain of linear layers named prefix.k.weight / prefix.k.bias, from `in` inputs
-  auto chain = [&](const std::string& prefix, int n, int in, std::vector<const NamedTensor*>& ws,
-                   std::vector<const NamedTensor*>& bs) {
+  auto chain = [&](const std::string& prefix, int n, int in, Chain& c) {
     for (int k = 0; k < n; ++k) {
       const std::string w = prefix + "." + std::to_string(k) + ".weight", b = prefix + "." + std::to_string(k) + ".bias";
       if (!p.file_.has(w) || !p.file_.has(b)) fail("missing tensor " + w + " or " + b);
@@ -46,24 +45,61 @@ PolicyFile PolicyFile::load(const std::filesystem::path& path) {
       if (W.shape.size() != 2 || W.shape[1] != in || B.shape.size() != 1 || B.shape[0] != W.shape[0]) {
         fail("tensor " + w + " has shape mismatching the layer before it");
       }
-      ws.push_back(&W);
-      bs.push_back(&B);
+      c.weights.push_back(&W);
+      c.biases.push_back(&B);
       in = static_cast<int>(W.shape[0]);
     }
     return in;
   };
-  int in = p.obs_dim_;
+  auto add_estimator = [&](const std::string& name, const std::string& prefix, const json& e) {
+    Estimator est;
+    est.name = name;
+    est.offset = e.value("offset", 0);
+    est.size = e.value("size", 0);
+    est.out = e.value("out", e.value("latent", 0));
+    if (est.size <= 0 || est.offset < 0 || est.offset + est.size > p.obs_dim_) {
+      fail("estimator '" + name + "' reads a span outside obs_dim");
+    }
+    const int out = chain(prefix, e.value("layers", 0), est.size, est.chain);
+    if (est.chain.weights.empty() || out != est.out) fail("estimator '" + name + "' does not produce its output size");
+    p.estimators_.push_back(std::move(est));
+  };
+  auto span = [&](int offset, int size) {
+    if (size > 0) p.inputs_.push_back({offset, size, -1});
+  };
   const json enc = arch.value("encoder", json::object());
-  if (enc.value("size", 0) > 0) {
-    p.enc_offset_ = enc.value("offset", 0);
-    p.enc_size_ = enc.value("size", 0);
-    p.latent_dim_ = enc.value("latent", 0);
-    if (p.enc_offset_ < 0 || p.enc_offset_ + p.enc_size_ > p.obs_dim_) fail("the encoder's span lies outside obs_dim");
-    const int out = chain("encoder", enc.value("layers", 0), p.enc_size_, p.enc_weights_, p.enc_biases_);
-    if (p.enc_weights_.empty() || out != p.latent_dim_) fail("the encoder does not produce its latent size");
-    in = p.obs_dim_ - p.enc_size_ + p.latent_dim_;
+  if (arch.contains("estimators")) {
+    for (const auto& e : arch["estimators"]) add_estimator(e.value("name", ""), "estimator." + e.value("name", ""), e);
+    for (const auto& in : arch.value("backbone_inputs", json::array())) {
+      if (in.contains("estimator")) {
+        const std::string name = in["estimator"].get<std::string>();
+        int k = 0;
+        while (k < static_cast<int>(p.estimators_.size()) && p.estimators_[k].name != name) ++k;
+        if (k == static_cast<int>(p.estimators_.size())) fail("backbone input names no estimator '" + name + "'");
+        p.inputs_.push_back({0, 0, k});
+      } else {
+        const int off = in.value("offset", -1), size = in.value("size", 0);
+        if (off < 0 || size <= 0 || off + size > p.obs_dim_) fail("a backbone input span lies outside obs_dim");
+        span(off, size);
+      }
+    }
+    const std::string latent = arch.value("latent", "");
+    for (int k = 0; k < static_cast<int>(p.estimators_.size()); ++k) {
+      if (p.estimators_[k].name == latent) p.latent_ = k;
+    }
+  } else if (enc.value("size", 0) > 0) {
+    add_estimator("encoder", "encoder", enc);
+    const Estimator& e = p.estimators_.back();
+    span(0, e.offset);
+    span(e.offset + e.size, p.obs_dim_ - e.offset - e.size);
+    p.inputs_.push_back({0, 0, 0});
+    p.latent_ = 0;
+  } else {
+    span(0, p.obs_dim_);
   }
-  in = chain("actor", layers, in, p.weights_, p.biases_);
+  int in = 0;
+  for (const Input& i : p.inputs_) in += i.estimator >= 0 ? p.estimators_[i.estimator].out : i.size;
+  in = chain("actor", layers, in, p.actor_);
   if (layers == 0 || in != p.action_dim_) fail("the last layer does not produce action_dim outputs");
   p.normalize_ = norm.value("enabled", true);
   p.eps_ = norm.value("eps", 1e-2);
@@ -118,21 +154,41 @@ std::vector<float> PolicyFile::normalized(const std::vector<float>& obs) const {
   return x;
 }
 
+std::vector<float> PolicyFile::run_estimator(const Estimator& e, const std::vector<float>& x) const {
+  return run_mlp(e.chain.weights, e.chain.biases, std::vector<float>(x.begin() + e.offset, x.begin() + e.offset + e.size));
+}
+
 std::vector<float> PolicyFile::latent(const std::vector<float>& obs) const {
-  if (!has_encoder()) return {};
-  const std::vector<float> x = normalized(obs);
-  return run_mlp(enc_weights_, enc_biases_, std::vector<float>(x.begin() + enc_offset_, x.begin() + enc_offset_ + enc_size_));
+  if (latent_ < 0) return {};
+  return run_estimator(estimators_[latent_], normalized(obs));
+}
+
+bool PolicyFile::has_estimator(const std::string& name) const {
+  for (const Estimator& e : estimators_) {
+    if (e.name == name) return true;
+  }
+  return false;
+}
+
+std::vector<float> PolicyFile::estimate(const std::string& name, const std::vector<float>& obs) const {
+  for (const Estimator& e : estimators_) {
+    if (e.name == name) return run_estimator(e, normalized(obs));
+  }
+  throw Error(origin_ + ": the policy has no estimator '" + name + "'");
 }
 
 std::vector<float> PolicyFile::act(const std::vector<float>& obs) const {
-  std::vector<float> x = normalized(obs);
-  if (has_encoder()) {
-    const std::vector<float> z =
-        run_mlp(enc_weights_, enc_biases_, std::vector<float>(x.begin() + enc_offset_, x.begin() + enc_offset_ + enc_size_));
-    x.erase(x.begin() + enc_offset_, x.begin() + enc_offset_ + enc_size_);
-    x.insert(x.end(), z.begin(), z.end());
+  const std::vector<float> x = normalized(obs);
+  std::vector<float> in;
+  for (const Input& i : inputs_) {
+    if (i.estimator >= 0) {
+      const std::vector<float> z = run_estimator(estimators_[i.estimator], x);
+      in.insert(in.end(), z.begin(), z.end());
+    } else {
+      in.insert(in.end(), x.begin() + i.offset, x.begin() + i.offset + i.size);
+    }
   }
-  return run_mlp(weights_, biases_, std::move(x));
+  return run_mlp(actor_.weights, actor_.biases, std::move(in));
 }
 
 std::string PolicyFile::metadata(const std::string& key, const std::string& fallback) const {

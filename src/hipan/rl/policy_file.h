@@ -1,6 +1,12 @@
 // a deployed policy (hipan-policy/1 in safetensors), read and run without
 // libtorch: the loader checks the architecture, the shapes and the layout, and
 // refuses a mismatched or corrupted file with a clear error.
+//
+// the architecture: estimators (elu mlps, each over one span of the normalised
+// observation: the teacher's domain encoder, the student's domain and motion
+// estimators) and a backbone (the actor mlp) over a list of inputs, each a
+// span of the normalised observation or an estimator's output. a file with
+// only an "encoder" entry reads as [the other slices, encoder(span)].
 #pragma once
 
 #include <filesystem>
@@ -24,10 +30,14 @@ class PolicyFile {
   const SafetensorsFile& file() const { return file_; }
   /// The mean action for one observation (normalised inside), deterministic.
   std::vector<float> act(const std::vector<float>& obs) const;
-  /// The encoder's latent for one observation (empty without an encoder).
+  /// The latent for one observation: the teacher's encoder z_d, the student's estimate of it
+  /// (empty without one).
   std::vector<float> latent(const std::vector<float>& obs) const;
-  bool has_encoder() const { return !enc_weights_.empty(); }
-  int latent_dim() const { return latent_dim_; }
+  bool has_encoder() const { return latent_ >= 0; }
+  int latent_dim() const { return latent_ >= 0 ? estimators_[latent_].out : 0; }
+  /// An estimator's output for one observation (in the backbone's units); throws Error if none.
+  std::vector<float> estimate(const std::string& name, const std::vector<float>& obs) const;
+  bool has_estimator(const std::string& name) const;
   /// A metadata entry, or `fallback` when absent.
   std::string metadata(const std::string& key, const std::string& fallback = "") const;
 
@@ -36,9 +46,23 @@ class PolicyFile {
   std::string origin_;
   int obs_dim_{0}, action_dim_{0};
   std::vector<float> normalized(const std::vector<float>& obs) const;
-  std::vector<const NamedTensor*> weights_, biases_;
-  std::vector<const NamedTensor*> enc_weights_, enc_biases_;
-  int enc_offset_{0}, enc_size_{0}, latent_dim_{0};
+  struct Chain {
+    std::vector<const NamedTensor*> weights, biases;
+  };
+  struct Estimator {
+    std::string name;
+    int offset{0}, size{0}, out{0};
+    Chain chain;
+  };
+  struct Input {
+    int offset{0}, size{0};
+    int estimator{-1};  // >= 0: that estimator's output, else the span [offset, offset + size)
+  };
+  std::vector<float> run_estimator(const Estimator& e, const std::vector<float>& normalized) const;
+  Chain actor_;
+  std::vector<Estimator> estimators_;
+  std::vector<Input> inputs_;
+  int latent_{-1};
   const NamedTensor* mean_{nullptr};
   const NamedTensor* var_{nullptr};
   double eps_{1e-2};

@@ -22,14 +22,7 @@ PpoConfig PpoConfig::from_config(const ConfigReader& c) {
   p.max_grad_norm = c.get_positive("max_grad_norm", p.max_grad_norm);
   p.normalize_obs = c.get_bool("normalize_obs", p.normalize_obs);
   const ConfigReader n = c.child("network");
-  auto ints = [&](const std::string& key, const std::vector<int>& fallback) {
-    std::vector<int> out;
-    for (double v : n.get_doubles(key, std::vector<double>(fallback.begin(), fallback.end()))) {
-      if (v < 1 || v != static_cast<int>(v)) n.fail(key, "a list of positive layer sizes");
-      out.push_back(static_cast<int>(v));
-    }
-    return out;
-  };
+  auto ints = [&](const std::string& key, const std::vector<int>& fallback) { return layer_sizes(n, key, fallback); };
   p.network.actor_hidden = ints("actor_hidden", p.network.actor_hidden);
   p.network.critic_hidden = ints("critic_hidden", p.network.critic_hidden);
   p.network.init_std = n.get_positive("init_std", p.network.init_std);
@@ -38,6 +31,15 @@ PpoConfig PpoConfig::from_config(const ConfigReader& c) {
   p.network.latent = static_cast<int>(n.get_int("latent", p.network.latent));
   if (p.network.latent < 1) n.fail("latent", "a positive latent size");
   return p;
+}
+
+std::vector<int> layer_sizes(const ConfigReader& c, const std::string& key, const std::vector<int>& fallback) {
+  std::vector<int> out;
+  for (double v : c.get_doubles(key, std::vector<double>(fallback.begin(), fallback.end()))) {
+    if (v < 1 || v != static_cast<int>(v)) c.fail(key, "a list of positive layer sizes");
+    out.push_back(static_cast<int>(v));
+  }
+  return out;
 }
 
 torch::Tensor surrogate_loss(const torch::Tensor& ratio, const torch::Tensor& adv, double clip) {

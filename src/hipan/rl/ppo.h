@@ -29,6 +29,9 @@ struct PpoConfig {
   static PpoConfig from_config(const ConfigReader& c);
 };
 
+/// A yaml list of hidden-layer sizes (positive integers); `fallback` when the key is absent.
+std::vector<int> layer_sizes(const ConfigReader& c, const std::string& key, const std::vector<int>& fallback);
+
 /// The clipped surrogate loss, averaged: mean(max(-A r, -A clip(r, 1-e, 1+e))).
 torch::Tensor surrogate_loss(const torch::Tensor& ratio, const torch::Tensor& advantages, double clip);
 /// The (clipped) value loss: mean(max((v - R)^2, (v_old + clip(v - v_old) - R)^2)).

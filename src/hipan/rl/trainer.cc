@@ -315,15 +315,10 @@ void PpoTrainer::save_checkpoint(const fs::path& path) const {
   ar.write("generator", gen_.get_state());
   ar.write("counters", torch::tensor({static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_, lr_},
                                      torch::kFloat64));
-  auto bytes = [](const std::string& s) {
-    auto t = torch::empty({static_cast<int64_t>(s.size())}, torch::kUInt8);
-    if (!s.empty()) std::memcpy(t.data_ptr<uint8_t>(), s.data(), s.size());
-    return t;
-  };
-  ar.write("env_state", bytes(env_.save_state()));
+  ar.write("env_state", bytes_tensor(env_.save_state()));
   std::string rows;
   for (const auto& r : metric_rows_) rows += r + "\n";
-  ar.write("metrics", bytes(rows));
+  ar.write("metrics", bytes_tensor(rows));
   std::vector<float> ep;
   for (const auto& [r, l] : finished_) ep.push_back(r), ep.push_back(l);
   ar.write("finished", torch::tensor(ep, torch::kFloat32));
@@ -359,8 +354,8 @@ void PpoTrainer::load_checkpoint(const fs::path& path) {
     wall_s_ = counters[2].item<double>();
     lr_ = counters[3].item<double>();
     for (auto& group : optimizer_->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
-    env_.load_state(std::string(reinterpret_cast<const char*>(env_state.data_ptr<uint8_t>()), env_state.numel()));
-    const std::string rows(reinterpret_cast<const char*>(metrics.data_ptr<uint8_t>()), metrics.numel());
+    env_.load_state(tensor_bytes(env_state));
+    const std::string rows = tensor_bytes(metrics);
     metric_rows_.clear();
     size_t at = 0;
     while (at < rows.size()) {
@@ -391,37 +386,11 @@ void PpoTrainer::resume() { load_checkpoint(out_ / "checkpoint.pt"); }
 
 void PpoTrainer::export_policy(const fs::path& path) const {
   SafetensorsFile f;
-  auto add = [&](const std::string& name, const torch::Tensor& t) {
-    NamedTensor nt;
-    nt.name = name;
-    const auto c = t.detach().to(torch::kFloat32).contiguous();
-    for (int64_t d : c.sizes()) nt.shape.push_back(d);
-    nt.data.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
-    f.tensors.push_back(std::move(nt));
-  };
-  std::vector<int> linear_sizes;
-  int k = 0;
-  for (auto& m : policy_->actor->layers->children()) {
-    if (auto* lin = m->as<torch::nn::Linear>()) {
-      add(fmt::format("actor.{}.weight", k), lin->weight);
-      add(fmt::format("actor.{}.bias", k), lin->bias);
-      linear_sizes.push_back(static_cast<int>(lin->weight.size(0)));
-      ++k;
-    }
-  }
-  int ke = 0;
-  if (policy_->has_encoder()) {
-    for (auto& m : policy_->encoder->layers->children()) {
-      if (auto* lin = m->as<torch::nn::Linear>()) {
-        add(fmt::format("encoder.{}.weight", ke), lin->weight);
-        add(fmt::format("encoder.{}.bias", ke), lin->bias);
-        ++ke;
-      }
-    }
-  }
-  add("actor.log_std", policy_->log_std);
-  add("obs_norm.mean", obs_norm_->mean);
-  add("obs_norm.var", obs_norm_->var);
+  const int k = append_mlp(f, "actor", policy_->actor);
+  const int ke = policy_->has_encoder() ? append_mlp(f, "encoder", policy_->encoder) : 0;
+  append_tensor(f, "actor.log_std", policy_->log_std);
+  append_tensor(f, "obs_norm.mean", obs_norm_->mean);
+  append_tensor(f, "obs_norm.var", obs_norm_->var);
   nlohmann::json layout = nlohmann::json::array();
   for (const auto& s : env_.obs_layout().slices) layout.push_back({{"name", s.name}, {"offset", s.offset}, {"size", s.size}});
   f.metadata["format"] = "hipan-policy/1";

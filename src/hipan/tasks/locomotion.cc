@@ -29,6 +29,13 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
   l.max_init_level = static_cast<int>(c.child("terrain").get_int("max_init_level", l.max_init_level));
   l.spawn_jitter = c.get_nonnegative("spawn_jitter", l.spawn_jitter);
   l.action_clip = c.get_positive("action_clip", l.action_clip);
+  l.command_ranges_from = c.child("commands").get_string("ranges_from", "");
+  if (!l.command_ranges_from.empty()) {
+    l.command_curriculum = false;
+    l.commands.range = policy_command_ranges(PolicyFile::load(l.command_ranges_from));
+  }
+  l.student_history = static_cast<int>(c.get_int("student_history", l.student_history));
+  if (l.student_history < 0) c.fail("student_history", "a frame count >= 0 (0: the teacher's layout)");
   return l;
 }
 
@@ -38,6 +45,30 @@ ObsLayout locomotion_teacher_layout(const LocalMapsConfig& maps) {
                                                       {"motion", motion_state_layout().size()},
                                                       {"domain", domain_parameters_layout().size()},
                                                       {"height_scan", maps.scan_size()}});
+}
+
+std::array<std::array<double, 2>, kCommandDim> policy_command_ranges(const PolicyFile& policy) {
+  std::array<std::array<double, 2>, kCommandDim> r = CurriculumConfig{}.range;
+  try {
+    const auto j = nlohmann::json::parse(policy.metadata("command_ranges", "{}"));
+    const auto& names = command_channel_names();
+    for (int k = 0; k < kCommandDim; ++k) {
+      if (j.contains(names[k])) r[k] = {j[names[k]][0].get<double>(), j[names[k]][1].get<double>()};
+    }
+  } catch (const std::exception&) {
+    // an unreadable entry: the full ranges
+  }
+  return r;
+}
+
+ObsLayout locomotion_student_layout(int history) {
+  return ObsLayout::sequential("locomotion_student",
+                               {{"proprioception_history", history * proprioception_layout().size()}, {"command", kCommandDim}});
+}
+
+int locomotion_student_history(const ObsLayout& layout) {
+  if (layout.name != "locomotion_student") return 0;
+  return layout.at("proprioception_history").size / proprioception_layout().size();
 }
 
 LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t seed)
@@ -60,6 +91,7 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
   sim_ = std::make_unique<SimBatch>(*model_, n, seed, sim_config, dr);
   maps_ = WorldMaps::build(terrain_.world, MapsConfig{terrain_.world.ground.resolution, 2.0});
   layout_ = locomotion_teacher_layout(scan_);
+  if (config_.student_history > 0) student_layout_ = locomotion_student_layout(config_.student_history);
   config_.rewards.dt = sim_config.decimation * sim_config.solver.timestep;
   const double dt = config_.rewards.dt;
   episode_steps_ = static_cast<int>(std::lround(config_.episode_s / dt));
@@ -71,6 +103,7 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
     r.rng = Rng(seed, 0x10c0 + static_cast<uint64_t>(i));
     r.column = i % terrain_.columns();
     r.level = static_cast<int>(r.rng.uniform_int(0, std::min(config_.max_init_level, terrain_.config.levels - 1)));
+    r.history.assign(static_cast<size_t>(config_.student_history) * proprioception_layout().size(), 0.0f);
   }
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
@@ -104,7 +137,34 @@ void LocomotionEnv::reset(const std::vector<int>& ids) {
     r.a2.fill(0);
     r.qd_prev.fill(0);
     new_command(id);
+    record_proprioception(id, true);
   }
+}
+
+void LocomotionEnv::record_proprioception(int id, bool fill) {
+  const int H = config_.student_history;
+  if (H == 0) return;
+  Robot& r = robots_[id];
+  const int P = proprioception_layout().size();
+  r.head = (r.head + 1) % H;
+  float* frame = r.history.data() + static_cast<size_t>(r.head) * P;
+  sim_->proprioception(id, frame);
+  if (fill) {
+    for (int k = 0; k < H; ++k) {
+      if (k != r.head) std::copy(frame, frame + P, r.history.data() + static_cast<size_t>(k) * P);
+    }
+  }
+}
+
+void LocomotionEnv::write_student_obs(int id, float* out) const {
+  const Robot& r = robots_[id];
+  const int H = config_.student_history, P = proprioception_layout().size();
+  for (int age = 0; age < H; ++age) {
+    const int k = ((r.head - age) % H + H) % H;
+    std::copy(r.history.begin() + static_cast<size_t>(k) * P, r.history.begin() + static_cast<size_t>(k + 1) * P,
+              out + static_cast<size_t>(age) * P);
+  }
+  for (int c = 0; c < kCommandDim; ++c) out[static_cast<size_t>(H) * P + c] = static_cast<float>(r.cmd[c]);
 }
 
 void LocomotionEnv::new_command(int id) {
@@ -195,6 +255,14 @@ void LocomotionEnv::write_obs(int id, float* out) const {
 
 void LocomotionEnv::observe(float* obs, float* critic) const {
   const int d = layout_.size();
+  if (config_.student_history > 0) {
+    const int ds = student_layout_.size();
+    parallel_for(num_envs(), [&](int64_t i) {
+      write_student_obs(static_cast<int>(i), obs + i * ds);
+      if (critic != nullptr && critic != obs) write_obs(static_cast<int>(i), critic + i * d);
+    });
+    return;
+  }
   parallel_for(num_envs(), [&](int64_t i) { write_obs(static_cast<int>(i), obs + i * d); });
   if (critic != nullptr && critic != obs) std::memcpy(critic, obs, sizeof(float) * d * num_envs());
 }
@@ -253,6 +321,7 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
   scored_cells_.clear();
   scored_errors_.clear();
   int fell_now = 0;
+  std::vector<uint8_t> restarted(n, 0);
   for (int i = 0; i < n; ++i) {
     Robot& r = robots_[i];
     const Vec3 p = sim_->base_position(i);
@@ -263,16 +332,23 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
       out.terminated[i] = 1;
       ++fell_now;
       end_episode(i, true);
+      restarted[i] = 1;
     } else if (r.steps >= episode_steps_ || outside) {
       out.truncated[i] = 1;
       write_obs(i, out.final_critic_obs.data() + static_cast<size_t>(i) * d);
       end_episode(i, false);
+      restarted[i] = 1;
     } else if (r.period_steps >= resample_steps_) {
       close_period(i, false);
       new_command(i);
     }
   }
   if (config_.command_curriculum) curriculum_.update(scored_cells_, scored_errors_);
+  if (config_.student_history > 0) {
+    parallel_for(n, [&](int64_t i) {
+      if (!restarted[i]) record_proprioception(static_cast<int>(i), false);
+    });
+  }
   // logged means
   const auto& names = locomotion_term_names();
   for (int k = 0; k < kNumLocoTerms; ++k) {

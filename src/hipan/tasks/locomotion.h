@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hipan/core/config.h"
+#include "hipan/rl/policy_file.h"
 #include "hipan/rl/vec_env.h"
 #include "hipan/sense/local_maps.h"
 #include "hipan/sim/sim_batch.h"
@@ -36,12 +37,25 @@ struct LocomotionConfig {
   double spawn_jitter{0.5};         // m, uniform around the tile centre
   double action_clip{10.0};         // |a| bound before the pd targets (legged_gym clips at 100)
   uint64_t terrain_seed{1};
+  std::string command_ranges_from;  // a policy file: commands uniform over the ranges its curriculum
+                                    // reached (the student's dagger), no command curriculum
+  int student_history{0};           // > 0: the actor sees the student's o = [o_p^H, c] (SPEC §4) and
+                                    // the critic slot carries the teacher's state s
 
   static LocomotionConfig from_config(const ConfigReader& env);
 };
 
+/// Per channel [lo, hi]: the ranges a policy's curriculum reached (its "command_ranges" metadata),
+/// or the paper's full ranges when the file has none.
+std::array<std::array<double, 2>, kCommandDim> policy_command_ranges(const PolicyFile& policy);
+
 /// The teacher's state layout: proprioception (57), command (5), motion (5), domain (18), height_scan (187).
 ObsLayout locomotion_teacher_layout(const LocalMapsConfig& maps = {});
+/// The student's observation: proprioception_history (H x 57, newest first: o_p(t), o_p(t-1), ...),
+/// command (5).
+ObsLayout locomotion_student_layout(int history);
+/// H of a student layout (the history slice's frames); 0 for any other layout.
+int locomotion_student_history(const ObsLayout& layout);
 
 class LocomotionEnv : public VecEnv {
  public:
@@ -50,7 +64,9 @@ class LocomotionEnv : public VecEnv {
 
   int num_envs() const override { return sim_->size(); }
   int action_dim() const override { return kNumJoints; }
-  const ObsLayout& obs_layout() const override { return layout_; }
+  const ObsLayout& obs_layout() const override { return config_.student_history > 0 ? student_layout_ : layout_; }
+  /// The teacher's state s: the actor's layout for the teacher, the critic's for the student.
+  const ObsLayout& critic_layout() const override { return layout_; }
   void reset(const std::vector<int>& ids) override;
   void observe(float* obs, float* critic) const override;
   void step(const float* actions, StepResult& out) override;
@@ -90,11 +106,16 @@ class LocomotionEnv : public VecEnv {
     int level{0}, column{0};
     Vec2 spawn{0, 0};
     JointVec a1{}, a2{}, qd_prev{};
+    std::vector<float> history;  // the student's o_p frames, a ring: frame k of age a at (head - a) mod H
+    int head{0};
   };
   void new_command(int id);
   void close_period(int id, bool failed);
   void end_episode(int id, bool fell);
   void write_obs(int id, float* out) const;
+  void write_student_obs(int id, float* out) const;
+  /// Pushes o_p(t) into the history (fill: every frame, as at an episode's start).
+  void record_proprioception(int id, bool fill);
 
   LocomotionConfig config_;
   Terrain terrain_;
@@ -102,7 +123,7 @@ class LocomotionEnv : public VecEnv {
   std::unique_ptr<SimBatch> sim_;
   WorldMaps maps_;
   LocalMapsConfig scan_;
-  ObsLayout layout_;
+  ObsLayout layout_, student_layout_;
   CommandCurriculum curriculum_;
   std::vector<Robot> robots_;
   std::vector<int> scored_cells_;

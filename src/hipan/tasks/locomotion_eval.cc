@@ -16,8 +16,10 @@ namespace {
 // the nominal command: the curriculum's start (standing still at the trained stance height)
 const std::array<double, kCommandDim> kNominal = CurriculumConfig{}.start;
 
-LocomotionConfig eval_env_config(const std::string& dr, double episode_s) {
+// flat ground, no curricula; the student's history when the policy is a student
+LocomotionConfig eval_env_config(const PolicyFile& policy, const std::string& dr, double episode_s) {
   LocomotionConfig c;
+  c.student_history = locomotion_student_history(policy.layout());
   c.flat = true;
   c.dr_preset = dr;
   c.command_curriculum = false;
@@ -42,22 +44,8 @@ void policy_step(LocomotionEnv& env, const PolicyFile& policy, std::vector<float
 
 }  // namespace
 
-std::array<std::array<double, 2>, kCommandDim> policy_command_ranges(const PolicyFile& policy) {
-  std::array<std::array<double, 2>, kCommandDim> r = CurriculumConfig{}.range;
-  try {
-    const auto j = nlohmann::json::parse(policy.metadata("command_ranges", "{}"));
-    const auto& names = command_channel_names();
-    for (int k = 0; k < kCommandDim; ++k) {
-      if (j.contains(names[k])) r[k] = {j[names[k]][0].get<double>(), j[names[k]][1].get<double>()};
-    }
-  } catch (const std::exception&) {
-    // an unreadable entry: the full ranges
-  }
-  return r;
-}
-
 LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfig& c) {
-  LocomotionEnv env(eval_env_config(c.dr, c.episode_s), c.episodes, c.seed);
+  LocomotionEnv env(eval_env_config(policy, c.dr, c.episode_s), c.episodes, c.seed);
   policy.require_layout(env.obs_layout());
   LocoEvalResult out;
   out.episodes = c.episodes;
@@ -159,7 +147,7 @@ ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfi
     std::map<double, std::vector<ResponsePoint>> by_size;
     double accel = 0;
     for (double v : targets) {
-      LocomotionEnv env(eval_env_config(c.dr, rest_s + step_s), robots, c.seed + ch * 101 + static_cast<uint64_t>(by_size.size()));
+      LocomotionEnv env(eval_env_config(policy, c.dr, rest_s + step_s), robots, c.seed + ch * 101 + static_cast<uint64_t>(by_size.size()));
       policy.require_layout(env.obs_layout());
       const int d = env.obs_layout().size();
       std::vector<float> obs(static_cast<size_t>(robots) * d), act(static_cast<size_t>(robots) * kNumJoints);
@@ -243,7 +231,7 @@ ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfi
 
 std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, const std::array<double, kCommandDim>& command,
                                                     double seconds, const std::string& dr, uint64_t seed) {
-  LocomotionEnv env(eval_env_config(dr, seconds), 1, seed);
+  LocomotionEnv env(eval_env_config(policy, dr, seconds), 1, seed);
   policy.require_layout(env.obs_layout());
   env.hold_command(0, command);
   const int d = env.obs_layout().size();

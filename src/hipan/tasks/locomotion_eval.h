@@ -25,10 +25,6 @@ struct LocoEvalConfig {
   double settle_s{1.5};     // tracking is measured after this much of each hold
 };
 
-/// Per channel [lo, hi]: the ranges a policy's curriculum reached (its "command_ranges" metadata),
-/// or the paper's full ranges when the file has none.
-std::array<std::array<double, 2>, kCommandDim> policy_command_ranges(const PolicyFile& policy);
-
 struct HoldRecord {
   std::array<double, kCommandDim> command{}, achieved{};  // achieved: the mean after settling
 };

@@ -1,0 +1,475 @@
+#include "hipan/rl/student.h"
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+#include "hipan/core/progress.h"
+#include "hipan/rl/blas_check.h"
+#include "hipan/rl/ppo.h"
+#include "hipan/rl/trainer.h"
+
+namespace hipan {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+torch::Tensor vector_tensor(const std::vector<float>& v) {
+  return torch::from_blob(const_cast<float*>(v.data()), {static_cast<int64_t>(v.size())}, torch::kFloat32).clone();
+}
+
+// an mlp rebuilt from a file's prefix.k.weight / prefix.k.bias chain
+Mlp mlp_from_file(const SafetensorsFile& f, const std::string& prefix, std::vector<int>* hidden_out = nullptr) {
+  std::vector<const NamedTensor*> ws, bs;
+  for (int k = 0; f.has(prefix + "." + std::to_string(k) + ".weight"); ++k) {
+    ws.push_back(&f.at(prefix + "." + std::to_string(k) + ".weight"));
+    bs.push_back(&f.at(prefix + "." + std::to_string(k) + ".bias"));
+  }
+  if (ws.empty()) throw Error("the teacher file has no '" + prefix + "' layers");
+  std::vector<int> hidden;
+  for (size_t k = 0; k + 1 < ws.size(); ++k) hidden.push_back(static_cast<int>(ws[k]->shape[0]));
+  Mlp m(static_cast<int>(ws.front()->shape[1]), hidden, static_cast<int>(ws.back()->shape[0]));
+  torch::NoGradGuard guard;
+  int k = 0;
+  for (auto& child : m->layers->children()) {
+    if (auto* lin = child->as<torch::nn::Linear>()) {
+      lin->weight.copy_(vector_tensor(ws[k]->data).reshape(lin->weight.sizes()));
+      lin->bias.copy_(vector_tensor(bs[k]->data));
+      ++k;
+    }
+  }
+  if (hidden_out) *hidden_out = hidden;
+  return m;
+}
+
+// the mean over a batch of the squared error summed over the last dimension
+torch::Tensor sum_mse(const torch::Tensor& a, const torch::Tensor& b) { return (a - b).pow(2).sum(-1).mean(); }
+
+}  // namespace
+
+TorchTeacher TorchTeacher::from_file(const PolicyFile& p) {
+  TorchTeacher t;
+  const SafetensorsFile& f = p.file();
+  const json arch = json::parse(p.metadata("architecture", "{}"));
+  const json enc = arch.value("encoder", json::object());
+  if (enc.value("size", 0) <= 0) throw Error("dagger: the teacher must have a domain encoder (architecture.encoder)");
+  t.layout = p.layout();
+  t.proprioception = t.layout.at("proprioception");
+  t.command = t.layout.at("command");
+  t.motion = t.layout.at("motion");
+  t.enc_offset = enc.value("offset", 0);
+  t.enc_size = enc.value("size", 0);
+  t.latent = enc.value("latent", 0);
+  // the backbone reads [proprioception, command, motion, z]: the student's estimators replace z and motion
+  if (t.proprioception.offset != 0 || t.command.offset != t.proprioception.size ||
+      t.motion.offset != t.command.offset + t.command.size || t.enc_offset != t.motion.offset + t.motion.size ||
+      t.enc_offset + t.enc_size != p.obs_dim()) {
+    throw Error("dagger: the teacher's layout must be [proprioception, command, motion, encoded slices...]");
+  }
+  t.mean = vector_tensor(f.at("obs_norm.mean").data);
+  t.var = vector_tensor(f.at("obs_norm.var").data);
+  t.eps = json::parse(p.metadata("normalizer", "{}")).value("eps", 1e-2);
+  if (!json::parse(p.metadata("normalizer", "{}")).value("enabled", true)) {
+    t.mean.zero_();
+    t.var.fill_(std::pow(1.0 - t.eps, 2));  // (x - 0) / (sqrt(var) + eps) = x
+  }
+  t.encoder = mlp_from_file(f, "encoder");
+  t.actor = mlp_from_file(f, "actor", &t.actor_hidden);
+  t.encoder->eval();
+  t.actor->eval();
+  return t;
+}
+
+TorchTeacher::Labels TorchTeacher::label(const torch::Tensor& state) {
+  torch::NoGradGuard guard;
+  const auto n = normalize(state);
+  Labels l;
+  l.latent = encoder->forward(n.slice(1, enc_offset, enc_offset + enc_size));
+  l.motion = n.slice(1, motion.offset, motion.offset + motion.size);
+  l.action = actor->forward(torch::cat({n.slice(1, 0, enc_offset), l.latent}, 1));
+  return l;
+}
+
+HistoryStudentImpl::HistoryStudentImpl(int frame_dim, int history_len, int command_dim, int motion_dim, int latent_dim,
+                                       const std::vector<int>& backbone_hidden, int action_dim,
+                                       const StudentNetworkConfig& c)
+    : frame(frame_dim), history(history_len), command(command_dim), motion_history(c.motion_history) {
+  if (history < 1 || motion_history < 1 || motion_history > history) {
+    throw Error(fmt::format("student: motion_history must lie in [1, {}] (the history's frames)", history));
+  }
+  domain = register_module("domain", Mlp(history * frame, c.domain_hidden, latent_dim));
+  motion = register_module("motion", Mlp(motion_history * frame, c.motion_hidden, motion_dim));
+  backbone = register_module("backbone", Mlp(frame + command + motion_dim + latent_dim, backbone_hidden, action_dim));
+}
+
+HistoryStudentImpl::Output HistoryStudentImpl::forward(const torch::Tensor& obs) {
+  Output o;
+  o.latent = domain->forward(obs.slice(1, 0, history * frame));
+  o.motion = motion->forward(obs.slice(1, 0, motion_history * frame));
+  const auto c = obs.slice(1, history * frame, history * frame + command);
+  o.action = backbone->forward(torch::cat({obs.slice(1, 0, frame), c, o.motion, o.latent}, 1));
+  return o;
+}
+
+StudentTrainConfig StudentTrainConfig::from_config(const ConfigReader& c) {
+  StudentTrainConfig t;
+  t.task = c.require_string("task");
+  t.num_envs = static_cast<int>(c.get_int("num_envs", t.num_envs));
+  t.iterations = static_cast<int>(c.get_int("iterations", t.iterations));
+  t.seed = static_cast<uint64_t>(c.get_int("seed", 0));
+  t.save_interval = static_cast<int>(c.get_int("save_interval", t.save_interval));
+  t.save_minutes = c.get_positive("save_minutes", t.save_minutes);
+  t.torch_threads = static_cast<int>(c.get_int("torch_threads", t.torch_threads));
+  t.max_wall_hours = c.get_positive("max_wall_hours", t.max_wall_hours);
+  if (t.num_envs < 1 || t.iterations < 0 || t.save_interval < 1 || t.torch_threads < 1) {
+    c.fail("num_envs", "positive num_envs, save_interval and torch_threads, and iterations >= 0");
+  }
+  const ConfigReader d = c.child("dagger");
+  t.teacher = d.require_string("teacher");
+  t.steps_per_env = static_cast<int>(d.get_int("steps_per_env", t.steps_per_env));
+  t.beta_start = d.get_nonnegative("beta_start", t.beta_start);
+  t.beta_decay = d.get_nonnegative("beta_decay", t.beta_decay);
+  if (t.beta_start > 1 || t.beta_decay > 1) d.fail("beta_start", "beta_start and beta_decay in [0, 1]");
+  t.dataset_size = d.get_int("dataset_size", t.dataset_size);
+  t.updates_per_iteration = static_cast<int>(d.get_int("updates_per_iteration", t.updates_per_iteration));
+  t.minibatch = static_cast<int>(d.get_int("minibatch", t.minibatch));
+  if (t.steps_per_env < 1 || t.dataset_size < 1 || t.updates_per_iteration < 0 || t.minibatch < 1) {
+    d.fail("steps_per_env", "positive steps_per_env, dataset_size and minibatch, and updates_per_iteration >= 0");
+  }
+  t.learning_rate = d.get_positive("learning_rate", t.learning_rate);
+  t.max_grad_norm = d.get_positive("max_grad_norm", t.max_grad_norm);
+  t.latent_weight = d.get_nonnegative("latent_weight", t.latent_weight);
+  t.motion_weight = d.get_nonnegative("motion_weight", t.motion_weight);
+  const ConfigReader n = d.child("network");
+  t.network.motion_history = static_cast<int>(n.get_int("motion_history", t.network.motion_history));
+  t.network.domain_hidden = layer_sizes(n, "domain_hidden", t.network.domain_hidden);
+  t.network.motion_hidden = layer_sizes(n, "motion_hidden", t.network.motion_hidden);
+  t.motion_channels = d.get_strings("motion_channels", {});
+  t.source_yaml = YAML::Dump(c.node());
+  return t;
+}
+
+StudentTrainer::StudentTrainer(VecEnv& env, const StudentTrainConfig& config, fs::path out_dir)
+    : env_(env),
+      config_(config),
+      out_(std::move(out_dir)),
+      gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)),
+      teacher_(TorchTeacher::from_file(PolicyFile::load(config.teacher))) {
+  warn_if_reference_blas();
+  torch::set_num_threads(config.torch_threads);
+  limit_blas_threads(config.torch_threads);
+  if (!(env.critic_layout() == teacher_.layout)) {
+    throw Error(fmt::format("dagger: the env's teacher state '{}' ({} values) is not the teacher's layout '{}' ({})",
+                            env.critic_layout().name, env.critic_layout().size(), teacher_.layout.name,
+                            teacher_.layout.size()));
+  }
+  const ObsLayout& sl = env.obs_layout();
+  const ObsSlice& hist = sl.at("proprioception_history");
+  const ObsSlice& cmd = sl.at("command");
+  const int frame = teacher_.proprioception.size;
+  if (hist.offset != 0 || hist.size % frame != 0 || cmd.offset != hist.size || cmd.size != teacher_.command.size) {
+    throw Error(fmt::format("dagger: the student layout '{}' must be [proprioception_history (H x {}), command ({})]",
+                            sl.name, frame, teacher_.command.size));
+  }
+  const int H = hist.size / frame;
+  student_ = HistoryStudent(frame, H, cmd.size, teacher_.motion.size, teacher_.latent, teacher_.actor_hidden,
+                            env.action_dim(), config.network);
+  init_linear_layers(*student_, gen_);
+  {
+    // the backbone starts as the teacher's
+    torch::NoGradGuard guard;
+    auto dst = student_->backbone->parameters(), src = teacher_.actor->parameters();
+    for (size_t k = 0; k < dst.size(); ++k) dst[k].copy_(src[k]);
+  }
+  const auto sd = teacher_.var.sqrt() + teacher_.eps;
+  auto slice = [](const torch::Tensor& t, const ObsSlice& s) { return t.slice(0, s.offset, s.offset + s.size); };
+  mean_ = torch::cat({slice(teacher_.mean, teacher_.proprioception).repeat({H}), slice(teacher_.mean, teacher_.command)});
+  std_ = torch::cat({slice(sd, teacher_.proprioception).repeat({H}), slice(sd, teacher_.command)});
+  optimizer_ = std::make_unique<torch::optim::Adam>(student_->parameters(),
+                                                    torch::optim::AdamOptions(config.learning_rate));
+  const int64_t D = config.dataset_size;
+  if (D < env.num_envs()) throw Error("dagger.dataset_size must hold at least one step of every env");
+  d_obs_ = torch::zeros({D, sl.size()});
+  d_action_ = torch::zeros({D, env.action_dim()});
+  d_latent_ = torch::zeros({D, teacher_.latent});
+  d_motion_ = torch::zeros({D, teacher_.motion.size});
+  cur_return_.assign(env.num_envs(), 0);
+}
+
+double StudentTrainer::recent_return() const {
+  if (finished_.empty()) return 0;
+  double s = 0;
+  for (float r : finished_) s += r;
+  return s / finished_.size();
+}
+
+void StudentTrainer::collect() {
+  const int N = env_.num_envs();
+  const int od = env_.obs_layout().size(), cd = env_.critic_layout().size();
+  const double beta = config_.beta_start * std::pow(config_.beta_decay, iteration_);
+  std::vector<float> obs(static_cast<size_t>(N) * od), crit(static_cast<size_t>(N) * cd);
+  StepResult res;
+  double teacher_share = 0;
+  torch::NoGradGuard guard;
+  for (int t = 0; t < config_.steps_per_env; ++t) {
+    env_.observe(obs.data(), crit.data());
+    const auto o = normalize(torch::from_blob(obs.data(), {N, od}, torch::kFloat32));
+    const auto labels = teacher_.label(torch::from_blob(crit.data(), {N, cd}, torch::kFloat32));
+    const auto mine = student_->forward(o).action;
+    const auto use_teacher = torch::bernoulli(torch::full({N, 1}, beta), gen_);
+    teacher_share += use_teacher.mean().item<double>();
+    const auto act = (use_teacher * labels.action + (1 - use_teacher) * mine).contiguous();
+    // into the ring
+    const auto rows = (torch::arange(N, torch::kLong) + d_next_) % config_.dataset_size;
+    d_obs_.index_copy_(0, rows, o);
+    d_action_.index_copy_(0, rows, labels.action);
+    d_latent_.index_copy_(0, rows, labels.latent);
+    d_motion_.index_copy_(0, rows, labels.motion);
+    d_next_ = (d_next_ + N) % config_.dataset_size;
+    d_count_ = std::min<int64_t>(config_.dataset_size, d_count_ + N);
+    env_.step(act.data_ptr<float>(), res);
+    for (int i = 0; i < N; ++i) {
+      cur_return_[i] += res.rewards[i];
+      if (res.terminated[i] || res.truncated[i]) {
+        finished_.push_back(cur_return_[i]);
+        if (finished_.size() > 100) finished_.pop_front();
+        cur_return_[i] = 0;
+      }
+    }
+    for (const auto& [k, v] : res.extras) extras_[k] = v;
+  }
+  samples_ += static_cast<int64_t>(config_.steps_per_env) * N;
+  extras_["beta"] = beta;
+  extras_["teacher_share"] = teacher_share / config_.steps_per_env;
+}
+
+void StudentTrainer::fit() {
+  if (d_count_ == 0) return;
+  std::array<double, 3> sums{};
+  torch::Tensor motion_sq;
+  for (int u = 0; u < config_.updates_per_iteration; ++u) {
+    const auto idx = torch::randint(d_count_, {std::min<int64_t>(config_.minibatch, d_count_)}, gen_);
+    const auto out = student_->forward(d_obs_.index_select(0, idx));
+    const auto la = sum_mse(out.action, d_action_.index_select(0, idx));
+    const auto lz = sum_mse(out.latent, d_latent_.index_select(0, idx));
+    const auto mot = d_motion_.index_select(0, idx);
+    const auto lm = sum_mse(out.motion, mot);
+    const auto loss = la + config_.latent_weight * lz + config_.motion_weight * lm;
+    optimizer_->zero_grad();
+    loss.backward();
+    torch::nn::utils::clip_grad_norm_(student_->parameters(), config_.max_grad_norm);
+    optimizer_->step();
+    sums[0] += la.item<double>(), sums[1] += lz.item<double>(), sums[2] += lm.item<double>();
+    motion_sq = (out.motion.detach() - mot).pow(2).mean(0);
+  }
+  for (int k = 0; k < 3; ++k) losses_[k] = sums[k] / std::max(1, config_.updates_per_iteration);
+  if (motion_sq.defined()) {
+    // the motion estimate's rmse per channel in x_m's units (the teacher's normalisation undone)
+    const ObsSlice& m = teacher_.motion;
+    const auto sd = (teacher_.var.slice(0, m.offset, m.offset + m.size).sqrt() + teacher_.eps);
+    const auto rmse = motion_sq.sqrt() * sd;
+    const auto& names = config_.motion_channels;
+    for (int k = 0; k < m.size; ++k) {
+      const std::string name = static_cast<int>(names.size()) == m.size ? names[k] : std::to_string(k);
+      extras_["motion_rmse/" + name] = rmse[k].item<double>();
+    }
+  }
+}
+
+void StudentTrainer::write_logs() const {
+  std::string csv = "iteration,samples,wall_s,mean_return,loss_action,loss_latent,loss_motion,samples_per_s,collect_s,fit_s";
+  for (const auto& k : extra_keys_) csv += "," + k;
+  csv += "\n";
+  for (const auto& row : metric_rows_) csv += row + "\n";
+  write_file_atomic(out_ / "metrics.csv", csv);
+}
+
+void StudentTrainer::train(bool progress) {
+  write_file_atomic(out_ / "config.yaml", config_.source_yaml);
+  Progress line("dagger " + config_.task, config_.iterations, "it", !progress);
+  line.advance(iteration_);
+  auto last_save = std::chrono::steady_clock::now();
+  while (iteration_ < config_.iterations && !PpoTrainer::stop_requested() &&
+         wall_s_ < 3600.0 * config_.max_wall_hours) {
+    const auto start = std::chrono::steady_clock::now();
+    collect();
+    const auto mid = std::chrono::steady_clock::now();
+    fit();
+    const auto end = std::chrono::steady_clock::now();
+    const double collect_s = std::chrono::duration<double>(mid - start).count();
+    const double fit_s = std::chrono::duration<double>(end - mid).count();
+    wall_s_ += collect_s + fit_s;
+    ++iteration_;
+    if (extra_keys_.empty()) {
+      for (const auto& [k, v] : extras_) extra_keys_.push_back(k);
+    }
+    const double rate = static_cast<double>(config_.steps_per_env) * env_.num_envs() / (collect_s + fit_s);
+    std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.6g},{:.6g},{:.6g},{:.1f},{:.3f},{:.3f}", iteration_, samples_,
+                                  wall_s_, recent_return(), losses_[0], losses_[1], losses_[2], rate, collect_s, fit_s);
+    for (const auto& k : extra_keys_) {
+      const auto it = extras_.find(k);
+      row += it == extras_.end() ? std::string(",") : fmt::format(",{:.6g}", it->second);
+    }
+    metric_rows_.push_back(row);
+    write_logs();
+    line.advance(1, fmt::format("return {:.1f}, loss a {:.3f} z {:.3f} m {:.3f}, beta {:.2f}, {:.0f} samples/s",
+                                recent_return(), losses_[0], losses_[1], losses_[2], extras_["beta"], rate));
+    const double since_save = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save).count() / 60.0;
+    if (iteration_ % config_.save_interval == 0 || since_save >= config_.save_minutes) {
+      save_checkpoint(out_ / "checkpoint.pt");
+      last_save = std::chrono::steady_clock::now();
+    }
+  }
+  line.finish(fmt::format("return {:.1f}", recent_return()));
+  save_checkpoint(out_ / "checkpoint.pt");
+  export_policy(out_ / "student.safetensors", out_ / "motion_estimator.safetensors");
+}
+
+void StudentTrainer::save_checkpoint(const fs::path& path) const {
+  torch::serialize::OutputArchive ar, model, opt;
+  student_->save(model);
+  optimizer_->save(opt);
+  ar.write("model", model);
+  ar.write("optimizer", opt);
+  ar.write("generator", gen_.get_state());
+  ar.write("counters", torch::tensor({static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_},
+                                     torch::kFloat64));
+  ar.write("env_state", bytes_tensor(env_.save_state()));
+  std::string rows;
+  for (const auto& r : metric_rows_) rows += r + "\n";
+  ar.write("metrics", bytes_tensor(rows));
+  ar.write("finished", torch::tensor(std::vector<float>(finished_.begin(), finished_.end()), torch::kFloat32));
+  const fs::path tmp = temp_path_for(path);
+  ar.save_to(tmp.string());
+  commit_temp_file(tmp, path);
+}
+
+void StudentTrainer::load_checkpoint(const fs::path& path) {
+  if (!fs::exists(path)) throw Error(path.string() + ": no such checkpoint");
+  torch::serialize::InputArchive ar, model, opt;
+  try {
+    ar.load_from(path.string());
+    ar.read("model", model);
+    ar.read("optimizer", opt);
+    student_->load(model);
+    optimizer_->load(opt);
+    torch::Tensor g, counters, env_state, metrics, finished;
+    ar.read("generator", g);
+    ar.read("counters", counters);
+    ar.read("env_state", env_state);
+    ar.read("metrics", metrics);
+    ar.read("finished", finished);
+    gen_.set_state(g);
+    iteration_ = static_cast<int>(counters[0].item<double>());
+    samples_ = static_cast<int64_t>(counters[1].item<double>());
+    wall_s_ = counters[2].item<double>();
+    env_.load_state(tensor_bytes(env_state));
+    metric_rows_.clear();
+    const std::string rows = tensor_bytes(metrics);
+    for (size_t at = 0; at < rows.size();) {
+      const size_t nl = rows.find('\n', at);
+      metric_rows_.push_back(rows.substr(at, nl - at));
+      at = nl + 1;
+    }
+    finished_.assign(finished.data_ptr<float>(), finished.data_ptr<float>() + finished.numel());
+    // the dataset is not checkpointed (a gigabyte): it refills from the resumed student's roll-outs
+  } catch (const c10::Error& e) {
+    throw Error(path.string() + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) +
+                ")");
+  }
+}
+
+void StudentTrainer::resume() { load_checkpoint(out_ / "checkpoint.pt"); }
+
+void StudentTrainer::export_policy(const fs::path& student_path, const fs::path& motion_path) const {
+  const PolicyFile teacher = PolicyFile::load(config_.teacher);
+  const ObsLayout& sl = env_.obs_layout();
+  const int F = student_->frame, H = student_->history, M = student_->motion_history;
+  const auto var = (std_ - teacher_.eps).pow(2);  // (x - mean) / (sqrt(var) + eps) = (x - mean) / std_
+  auto layout_json = [](const ObsLayout& l) {
+    json slices = json::array();
+    for (const auto& s : l.slices) slices.push_back({{"name", s.name}, {"offset", s.offset}, {"size", s.size}});
+    return json({{"name", l.name}, {"slices", slices}}).dump();
+  };
+  auto common = [&](SafetensorsFile& f, const std::string& task) {
+    f.metadata["format"] = "hipan-policy/1";
+    f.metadata["task"] = task;
+    f.metadata["normalizer"] = json({{"enabled", true}, {"eps", teacher_.eps}}).dump();
+    f.metadata["config"] = config_.source_yaml;
+    f.metadata["iteration"] = std::to_string(iteration_);
+    f.metadata["samples"] = std::to_string(samples_);
+    f.metadata["teacher"] = config_.teacher.string();
+    f.metadata["command_ranges"] = teacher.metadata("command_ranges", "{}");
+  };
+  {
+    SafetensorsFile f;
+    const int la = append_mlp(f, "actor", student_->backbone);
+    const int ld = append_mlp(f, "estimator.domain", student_->domain);
+    const int lm = append_mlp(f, "estimator.motion", student_->motion);
+    append_tensor(f, "obs_norm.mean", mean_);
+    append_tensor(f, "obs_norm.var", var);
+    common(f, config_.task);
+    const ObsSlice& cmd = sl.at("command");
+    f.metadata["architecture"] =
+        json({{"type", "mlp_gaussian"},
+              {"activation", "elu"},
+              {"obs_dim", sl.size()},
+              {"action_dim", env_.action_dim()},
+              {"hidden", teacher_.actor_hidden},
+              {"layers", la},
+              {"estimators", json::array({{{"name", "motion"}, {"offset", 0}, {"size", M * F}, {"layers", lm},
+                                           {"out", teacher_.motion.size}},
+                                          {{"name", "domain"}, {"offset", 0}, {"size", H * F}, {"layers", ld},
+                                           {"out", teacher_.latent}}})},
+              {"backbone_inputs", json::array({{{"offset", 0}, {"size", F}},
+                                               {{"offset", cmd.offset}, {"size", cmd.size}},
+                                               {{"estimator", "motion"}},
+                                               {{"estimator", "domain"}}})},
+              {"latent", "domain"}})
+            .dump();
+    f.metadata["obs_layout"] = layout_json(sl);
+    f.metadata["motion_units"] = "normalised with the teacher's x_m statistics (motion_estimator.safetensors is in m/s, m, rad)";
+    save_safetensors(f, student_path);
+  }
+  {
+    // the motion estimator alone, its last layer scaled back to x_m's units
+    SafetensorsFile f;
+    const int lm = append_mlp(f, "actor", student_->motion);
+    const ObsSlice& m = teacher_.motion;
+    const auto scale = teacher_.var.slice(0, m.offset, m.offset + m.size).sqrt() + teacher_.eps;
+    const auto shift = teacher_.mean.slice(0, m.offset, m.offset + m.size);
+    for (auto& t : f.tensors) {
+      if (t.name == fmt::format("actor.{}.weight", lm - 1)) {
+        const int in = static_cast<int>(t.shape[1]);
+        for (int o = 0; o < m.size; ++o) {
+          for (int i = 0; i < in; ++i) t.data[static_cast<size_t>(o) * in + i] *= scale[o].item<float>();
+        }
+      } else if (t.name == fmt::format("actor.{}.bias", lm - 1)) {
+        for (int o = 0; o < m.size; ++o) t.data[o] = t.data[o] * scale[o].item<float>() + shift[o].item<float>();
+      }
+    }
+    append_tensor(f, "obs_norm.mean", mean_.slice(0, 0, M * F));
+    append_tensor(f, "obs_norm.var", var.slice(0, 0, M * F));
+    common(f, "motion_estimator");
+    const ObsLayout ml = ObsLayout::sequential("proprioception_history", {{"proprioception_history", M * F}});
+    f.metadata["architecture"] = json({{"type", "mlp_gaussian"},
+                                       {"activation", "elu"},
+                                       {"obs_dim", M * F},
+                                       {"action_dim", m.size},
+                                       {"hidden", config_.network.motion_hidden},
+                                       {"layers", lm}})
+                                     .dump();
+    f.metadata["obs_layout"] = layout_json(ml);
+    f.metadata["outputs"] = "the teacher's motion slice x_m, in its units";
+    save_safetensors(f, motion_path);
+  }
+}
+
+}  // namespace hipan
