@@ -57,7 +57,9 @@ env:
   commands:                        # SPEC §3 ranges; the grid of the grid-adaptive curriculum
     curriculum: true
     weight_step: 0.2
-    posture_gate: 0.25
+    posture_gate: 0.25             # higher planar speeds open once 25 % of the posture cells are mastered
+    initial_planar_bins: 1         # the planar cells next to the start (|vx| < 0.64, |vy| < 0.6, |wz| < 0.64)
+                                   # are open from the beginning (docs/TRAINING.md: the first run never walked)
     vx:   {range: [-1.5, 1.5], bins: 7, start: 0.0,  tolerance: 0.2}
     vy:   {range: [-1.0, 1.0], bins: 5, start: 0.0,  tolerance: 0.2}
     wz:   {range: [-1.5, 1.5], bins: 7, start: 0.0,  tolerance: 0.3}

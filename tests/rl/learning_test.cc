@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 
 #include "hipan/rl/dagger.h"
 #include "hipan/rl/trainer.h"
 #include "hipan/tasks/classic.h"
+#include "hipan/tasks/locomotion_eval.h"
 #include "hipan/tasks/registry.h"
 #include "hipan/world/family.h"
 
@@ -111,6 +113,37 @@ TEST(Learning, LocomotionTeacherSmokeRunImprovesTheReturn) {
   more.train(false);
   EXPECT_GT(more.recent_return(), early + 0.05) << "early " << early;
   EXPECT_GT(more.last().mean_length, 100.0);  // episodes last beyond the first stumbles
+}
+
+}  // namespace hipan
+
+namespace hipan {
+
+// the acceptance test of the shipped low-level student (models/lowlevel/, SPEC §4)
+TEST(ShippedStudent, WalksAtHalfAMetrePerSecondAndCrouches) {
+  const fs::path file = config_dir().parent_path() / "models" / "lowlevel" / "student.safetensors";
+  const PolicyFile student = PolicyFile::load(file);
+  // flat ground, 0.5 m/s forward for 10 s: no fall, and the speed is held after the start
+  const auto walk = play_locomotion(student, {0.5, 0.0, 0.0, 0.28, 0.0}, 10.0, "none", 21);
+  ASSERT_EQ(walk.size(), 500u) << "fell after " << walk.size() * 0.02 << " s";
+  double vx = 0;
+  int n = 0;
+  for (const auto& r : walk) {
+    if (r[0] > 2.0) vx += r[8], ++n;
+  }
+  vx /= n;
+  EXPECT_NEAR(vx, 0.5, 0.15) << "mean forward speed after 2 s";
+  const double dist = std::hypot(walk.back()[1] - walk.front()[1], walk.back()[2] - walk.front()[2]);
+  EXPECT_GT(dist, 3.5) << "base path over 10 s";
+  // a crouch to h = 0.2 m, held within 3 cm (the mean over the last 2 s of 5)
+  const auto crouch = play_locomotion(student, {0.0, 0.0, 0.0, 0.2, 0.0}, 5.0, "none", 22);
+  ASSERT_EQ(crouch.size(), 250u) << "fell while crouching";
+  double h = 0;
+  n = 0;
+  for (const auto& r : crouch) {
+    if (r[0] > 3.0) h += r[7], ++n;
+  }
+  EXPECT_NEAR(h / n, 0.2, 0.03);
 }
 
 }  // namespace hipan

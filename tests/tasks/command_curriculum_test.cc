@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace hipan {
 namespace {
 
@@ -10,7 +12,9 @@ const Errors kGood{0.01, 0.01, 0.01, 0.001, 0.01};
 const Errors kBad{0.5, 0.01, 0.01, 0.001, 0.01};
 
 TEST(CommandCurriculum, StartsWithOneCellAroundTheStartCommand) {
-  CommandCurriculum c;
+  CurriculumConfig cfg;
+  cfg.initial_planar_bins = 0;
+  CommandCurriculum c(cfg);
   EXPECT_EQ(c.num_cells(), 7 * 5 * 7 * 6 * 9);
   const int start = c.cell_of({0, 0, 0, 0.28, 0});
   int open = 0;
@@ -27,17 +31,62 @@ TEST(CommandCurriculum, StartsWithOneCellAroundTheStartCommand) {
   }
 }
 
+TEST(CommandCurriculum, ThePlanarCellsAroundTheStartAreOpenAtTheStartPosture) {
+  CommandCurriculum c;  // initial_planar_bins 1: 3 x 3 x 3 planar cells
+  int open = 0;
+  for (int i = 0; i < c.num_cells(); ++i) {
+    if (c.weight(i) <= 0) continue;
+    ++open;
+    const auto k = c.coords(i);
+    EXPECT_EQ(k[kCmdHeight], c.coords(c.cell_of({0, 0, 0, 0.28, 0}))[kCmdHeight]);
+    EXPECT_LE(std::abs(k[kCmdVx] - 3), 1);
+  }
+  EXPECT_EQ(open, 27);
+}
+
+TEST(CommandCurriculum, MasteredPostureCellsDoNotDrownTheMovingCommands) {
+  // the start's planar cell with every posture cell mastered, its planar neighbours barely open:
+  // moving commands still come up about as often as the neighbours' share of the planar draw
+  CurriculumConfig cfg;
+  cfg.initial_planar_bins = 0;
+  CommandCurriculum c(cfg);
+  auto coords = c.coords(c.cell_of({0, 0, 0, 0.28, 0}));
+  for (int h = 0; h < cfg.bins[kCmdHeight]; ++h) {
+    for (int r = 0; r < cfg.bins[kCmdRoll]; ++r) {
+      auto p = coords;
+      p[kCmdHeight] = h, p[kCmdRoll] = r;
+      c.set_weight(c.cell_at(p), 1.0);
+    }
+  }
+  for (int d : {-1, 1}) {
+    auto n = coords;
+    n[kCmdVx] += d;
+    c.set_weight(c.cell_at(n), 0.5);
+  }
+  Rng rng(3);
+  int moving = 0;
+  const int draws = 4000;
+  for (int k = 0; k < draws; ++k) {
+    std::array<double, kCommandDim> cmd{};
+    moving += c.coords(c.sample(rng, cmd))[kCmdVx] != coords[kCmdVx];
+  }
+  EXPECT_NEAR(static_cast<double>(moving) / draws, 0.5, 0.04);  // (0.5 + 0.5) / (1 + 0.5 + 0.5); a 5-d draw gives 2 %
+}
+
 TEST(CommandCurriculum, TrackedCellsGainWeightAndOpenPostureNeighboursFirst) {
   CurriculumConfig cfg;
   cfg.posture_gate = 0.5;
   CommandCurriculum c(cfg);
   const int start = c.cell_of({0, 0, 0, 0.28, 0});
-  c.update({start}, {kBad});
-  EXPECT_DOUBLE_EQ(c.weight(start), cfg.weight_step);  // a failed period changes nothing
-  c.update({start}, {kGood});
-  EXPECT_DOUBLE_EQ(c.weight(start), 2 * cfg.weight_step);
   auto coords = c.coords(start);
-  auto up_h = coords, up_vx = coords;
+  auto edge = coords;  // a planar cell of the initial box: its outer neighbour is gated
+  edge[kCmdVx] += 1;
+  const int cell = c.cell_at(edge);
+  c.update({cell}, {kBad});
+  EXPECT_DOUBLE_EQ(c.weight(cell), cfg.weight_step);  // a failed period changes nothing
+  c.update({cell}, {kGood});
+  EXPECT_DOUBLE_EQ(c.weight(cell), 2 * cfg.weight_step);
+  auto up_h = edge, up_vx = edge;
   up_h[kCmdHeight] += 1;
   up_vx[kCmdVx] += 1;
   EXPECT_DOUBLE_EQ(c.weight(c.cell_at(up_h)), cfg.weight_step);  // posture neighbour opened
@@ -47,6 +96,7 @@ TEST(CommandCurriculum, TrackedCellsGainWeightAndOpenPostureNeighboursFirst) {
 TEST(CommandCurriculum, PlanarSpeedsOpenOnceThePostureIsMastered) {
   CurriculumConfig cfg;
   cfg.posture_gate = 0.1;
+  cfg.initial_planar_bins = 0;
   CommandCurriculum c(cfg);
   const int start = c.cell_of({0, 0, 0, 0.28, 0});
   auto coords = c.coords(start);

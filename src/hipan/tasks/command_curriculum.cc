@@ -29,6 +29,8 @@ CurriculumConfig CurriculumConfig::from_config(const ConfigReader& c) {
   k.weight_step = c.get_positive("weight_step", k.weight_step);
   k.posture_gate = c.get_nonnegative("posture_gate", k.posture_gate);
   k.mastered_weight = c.get_positive("mastered_weight", k.mastered_weight);
+  k.initial_planar_bins = static_cast<int>(c.get_int("initial_planar_bins", k.initial_planar_bins));
+  if (k.initial_planar_bins < 0) c.fail("initial_planar_bins", "a bin count >= 0");
   return k;
 }
 
@@ -39,7 +41,20 @@ CommandCurriculum::CommandCurriculum(const CurriculumConfig& config) : config_(c
     n *= config_.bins[i];
   }
   weights_.assign(n, 0.0);
-  weights_[cell_of(config_.start)] = config_.weight_step;
+  // the start cell and the planar cells around it (at the start's posture)
+  const auto s = coords(cell_of(config_.start));
+  const int b = config_.initial_planar_bins;
+  for (int dx = -b; dx <= b; ++dx) {
+    for (int dy = -b; dy <= b; ++dy) {
+      for (int dw = -b; dw <= b; ++dw) {
+        auto c = s;
+        c[kCmdVx] += dx, c[kCmdVy] += dy, c[kCmdWz] += dw;
+        bool inside = true;
+        for (int i : {kCmdVx, kCmdVy, kCmdWz}) inside = inside && c[i] >= 0 && c[i] < config_.bins[i];
+        if (inside) weights_[cell_at(c)] = config_.weight_step;
+      }
+    }
+  }
 }
 
 double CommandCurriculum::bin_width(int ch) const {
@@ -68,16 +83,33 @@ int CommandCurriculum::cell_of(const std::array<double, kCommandDim>& cmd) const
 }
 
 int CommandCurriculum::sample(Rng& rng, std::array<double, kCommandDim>& cmd) const {
-  double total = 0;
-  for (double w : weights_) total += w;
-  double u = rng.uniform() * total;
-  int cell = 0;
-  for (int i = 0; i < num_cells(); ++i) {
-    if (weights_[i] <= 0) continue;
-    cell = i;
-    if (u < weights_[i]) break;
-    u -= weights_[i];
-  }
+  // cells are laid out planar-major: the posture cells of one planar cell are contiguous
+  const int posture = config_.bins[kCmdHeight] * config_.bins[kCmdRoll];
+  const int planar = num_cells() / posture;
+  // draws an index in [0, n) by the weights w(i) (the last positive one when rounding runs out)
+  auto draw = [&](int n, auto&& w) {
+    double total = 0;
+    for (int i = 0; i < n; ++i) total += w(i);
+    double u = rng.uniform() * total;
+    int pick = 0;
+    for (int i = 0; i < n; ++i) {
+      if (w(i) <= 0) continue;
+      pick = i;
+      if (u < w(i)) break;
+      u -= w(i);
+    }
+    return pick;
+  };
+  const auto best = [&](int p) {
+    double m = 0;
+    for (int q = 0; q < posture; ++q) m = std::max(m, weights_[p * posture + q]);
+    return m;
+  };
+  std::vector<double> planar_weight(planar);
+  for (int p = 0; p < planar; ++p) planar_weight[p] = best(p);
+  const int p = draw(planar, [&](int i) { return planar_weight[i]; });
+  const int q = draw(posture, [&](int i) { return weights_[p * posture + i]; });
+  const int cell = p * posture + q;
   const auto c = coords(cell);
   for (int i = 0; i < kCommandDim; ++i) cmd[i] = bin_lo(i, c[i]) + rng.uniform() * bin_width(i);
   return cell;

@@ -1,9 +1,13 @@
 // the grid-adaptive command curriculum (Margolis et al. 2024, "walk these
 // ways"): the command space c = [vx, vy, wz, h, roll] is cut into a grid of
-// cells, each with a sampling weight. commands are drawn cell by weight, then
-// uniformly inside the cell. a cell the policy tracks well gains weight and
-// opens its neighbours. neighbours at higher planar speed open only once the
-// postural commands (h, roll) are tracked reliably (SPEC §4).
+// cells, each with a sampling weight. a command is drawn in two stages: the
+// planar cell (vx, vy, wz) by the largest weight among its posture cells, then
+// the posture cell (h, roll) within it by weight, then uniformly inside the
+// cell (drawing the 5-d cell by weight alone lets the many posture cells drown
+// the few moving ones). a cell the policy tracks well gains weight and opens
+// its neighbours. the planar cells next to the start are open from the
+// beginning; higher planar speeds open only once the postural commands (h,
+// roll) are tracked reliably (SPEC §4).
 #pragma once
 
 #include <array>
@@ -31,6 +35,7 @@ struct CurriculumConfig {
   double posture_gate{0.3};      // share of the posture cells (at the start's planar cell) that must be
                                  // mastered before planar neighbours open
   double mastered_weight{1.0};   // a cell with this weight counts as mastered
+  int initial_planar_bins{1};    // planar cells within this many bins of the start are open at the start
 
   static CurriculumConfig from_config(const ConfigReader& c);
 };

@@ -176,24 +176,60 @@ void plot_training_run(const std::filesystem::path& dir, const std::filesystem::
     if (!data.count(needed)) throw Error((dir / "metrics.csv").string() + ": no '" + needed + "' column");
   }
   const auto& x = data["samples"];
-  auto panel = [&](const std::string& col, const std::string& title, const std::string& unit, bool log_y = false) {
-    Panel p;
-    p.title = title;
-    p.x_label = "environment steps";
-    p.y_label = unit;
-    p.log_y = log_y;
-    if (data.count(col)) p.series.push_back({col, x, data[col]});
-    return p;
+  // a trailing mean over about 1 % of the run, for the per-step rates that are noisy
+  auto smoothed = [&](const std::vector<double>& v) {
+    const size_t w = std::max<size_t>(1, v.size() / 100);
+    std::vector<double> out(v.size());
+    double sum = 0;
+    for (size_t i = 0; i < v.size(); ++i) {
+      sum += v[i];
+      if (i >= w) sum -= v[i - w];
+      out[i] = sum / static_cast<double>(std::min(i + 1, w));
+    }
+    return out;
   };
-  const std::vector<Panel> panels = {panel("mean_return", "mean episode return", "return"),
-                                     panel("mean_episode_length", "mean episode length", "steps"),
-                                     panel("value_loss", "value loss", "loss", true),
-                                     panel("surrogate_loss", "surrogate loss", "loss"),
-                                     panel("entropy", "policy entropy", "nats"),
-                                     panel("kl", "kl(old || new)", "nats", true),
-                                     panel("learning_rate", "learning rate", "lr", true),
-                                     panel("action_std", "action std", "action units"),
-                                     panel("samples_per_s", "throughput", "samples / s")};
+  struct Candidate {
+    std::string title, unit;
+    std::vector<std::string> columns;  // a column ending in '*' takes every column with that prefix
+    bool log_y{false}, smooth{false};
+  };
+  // every panel whose columns the run has: ppo's, dagger's, and the locomotion task's extras
+  const std::vector<Candidate> candidates = {
+      {"mean episode return", "return", {"mean_return"}},
+      {"mean episode length", "steps", {"mean_episode_length"}},
+      {"value loss", "loss", {"value_loss"}, true},
+      {"surrogate loss", "loss", {"surrogate_loss"}},
+      {"policy entropy", "nats", {"entropy"}},
+      {"kl(old || new)", "nats", {"kl"}, true},
+      {"learning rate", "lr", {"learning_rate"}, true},
+      {"action std", "action units", {"action_std"}},
+      {"distillation loss (per term)", "loss", {"loss_action", "loss_latent", "loss_motion"}, true},
+      {"motion estimate rmse", "m/s, m, rad", {"motion_rmse/*"}, true},
+      {"dagger mixing", "probability", {"beta", "teacher_share"}},
+      {"falls per robot-step (smoothed)", "share", {"fall_rate"}, false, true},
+      {"terrain level (mean)", "level", {"terrain_level"}},
+      {"command curriculum", "share", {"curriculum", "posture_mastery"}},
+      {"reached command ranges", "m/s, rad/s, m, rad", {"range/*"}},
+      {"throughput", "samples / s", {"samples_per_s"}},
+  };
+  std::vector<Panel> panels;
+  for (const Candidate& c : candidates) {
+    Panel p;
+    p.title = c.title;
+    p.x_label = "environment steps";
+    p.y_label = c.unit;
+    p.log_y = c.log_y;
+    for (const std::string& col : c.columns) {
+      const bool prefix = col.ends_with('*');
+      const std::string stem = prefix ? col.substr(0, col.size() - 1) : col;
+      for (const std::string& name : columns) {
+        if (prefix ? name.starts_with(stem) : name == stem) {
+          p.series.push_back({prefix ? name.substr(stem.size()) : name, x, c.smooth ? smoothed(data[name]) : data[name]});
+        }
+      }
+    }
+    if (!p.series.empty()) panels.push_back(std::move(p));
+  }
   write_panels_png(panels, 3, "learning curves: " + dir.string(), out);
 }
 

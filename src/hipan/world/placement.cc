@@ -42,6 +42,7 @@ PlacementConfig PlacementConfig::from_config(const ConfigReader& c) {
   p.overhang_region = {region[0], region[1], region[2], region[3]};
   p.border_margin = c.get_nonnegative("border_margin", p.border_margin);
   p.overhang_spacing = c.get_nonnegative("overhang_spacing", p.overhang_spacing);
+  p.wall_spacing = c.get_nonnegative("wall_spacing", p.wall_spacing);
   for (int n : {p.segments, p.dead_ends, p.rooms, p.tables, p.floating}) {
     if (n < 0) c.fail("count", "non-negative obstacle counts");
   }
@@ -163,11 +164,14 @@ bool place_clear(const World& w, const PlacementConfig& p, Rng& rng, Box& b) {
   return inside_margin(w, b, p.border_margin) && !overlaps_any(w.boxes, b, p.overhang_spacing);
 }
 
-void add_walls_if_inside(World& w, const std::vector<Box>& walls, double margin) {
+// adds the structure if every wall lies inside the margin and, with spacing > 0, clear of every box
+bool add_walls_if_clear(World& w, const std::vector<Box>& walls, double margin, double spacing) {
   for (const Box& b : walls) {
-    if (!inside_margin(w, b, margin)) return;
+    if (!inside_margin(w, b, margin)) return false;
+    if (spacing > 0 && overlaps_any(w.boxes, b, spacing)) return false;
   }
   w.boxes.insert(w.boxes.end(), walls.begin(), walls.end());
+  return true;
 }
 
 }  // namespace
@@ -187,9 +191,7 @@ void place_obstacles(World& w, const PlacementConfig& p, Rng& rng) {
           make_wall(w, at(0, -0.5 * width), at(depth, -0.5 * width), t, height),
           make_wall(w, at(0, 0.5 * width), at(depth, 0.5 * width), t, height),
           make_wall(w, at(depth, -0.5 * width), at(depth, 0.5 * width), t, height)};
-      const size_t before = w.boxes.size();
-      add_walls_if_inside(w, walls, p.border_margin);
-      if (w.boxes.size() != before) break;
+      if (add_walls_if_clear(w, walls, p.border_margin, p.wall_spacing)) break;
     }
   }
   // rooms: four walls with door gaps cut into some of them
@@ -222,9 +224,7 @@ void place_obstacles(World& w, const PlacementConfig& p, Rng& rng) {
           walls.push_back(make_wall(w, a, b, t, height));
         }
       }
-      const size_t before = w.boxes.size();
-      add_walls_if_inside(w, walls, p.border_margin);
-      if (w.boxes.size() != before) break;
+      if (add_walls_if_clear(w, walls, p.border_margin, p.wall_spacing)) break;
     }
   }
   // straight segments
@@ -234,10 +234,7 @@ void place_obstacles(World& w, const PlacementConfig& p, Rng& rng) {
       const double yaw = random_yaw(rng, p);
       const double len = draw(rng, p.segment_length);
       const Box wall = make_wall(w, a, a + rotate({len, 0}, yaw), t, draw(rng, p.wall_height));
-      if (inside_margin(w, wall, p.border_margin)) {
-        w.boxes.push_back(wall);
-        break;
-      }
+      if (add_walls_if_clear(w, {wall}, p.border_margin, p.wall_spacing)) break;
     }
   }
   // tables: a slab at a crouch-only height on four legs, clear of other boxes

@@ -46,6 +46,8 @@ struct PlacementConfig {
   std::array<double, 4> overhang_region{0.0, 0.0, 1.0, 1.0};
   double border_margin{0.5};   // nothing closer to the world's edge, m
   double overhang_spacing{0.5};  // free gap around tables and floating boxes, m
+  double wall_spacing{0.0};      // > 0: a wall structure (dead end, room, segment) is placed only this
+                                 // far from every box already there, m (no crossings, no nesting)
   int max_tries{60};
 
   static PlacementConfig from_config(const ConfigReader& c);
