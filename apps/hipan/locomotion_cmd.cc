@@ -68,6 +68,7 @@ void run_eval(const LocoArgs& a) {
   const LocoEvalResult r = evaluate_locomotion(policy, c);
   nlohmann::json j;
   for (int k = 0; k < kCommandDim; ++k) j["rmse"][names[k]] = r.rmse[k];
+  for (int k = 0; k < kCommandDim; ++k) j["gain"][names[k]] = r.gain[k];
   j["fall_rate"] = r.fall_rate;
   j["collision_rate"] = r.collision_rate;
   j["power_w"] = r.power_w;
@@ -79,6 +80,10 @@ void run_eval(const LocoArgs& a) {
                                "| {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.4f} | {:.3f} | {:.1f} % | {:.2f} % | {:.0f} |\n",
                                fs::path(a.policy).filename().string(), a.dr, r.rmse[0], r.rmse[1], r.rmse[2], r.rmse[3],
                                r.rmse[4], 100 * r.fall_rate, 100 * r.collision_rate, r.power_w);
+  // the gain shows what the rmse hides: a policy that ignores a channel has the commands' rms as its rmse
+  md += fmt::format("\nGain (slope of achieved on commanded; 1 tracks, 0 ignores): vx {:.2f}, vy {:.2f}, wz {:.2f}, "
+                    "h {:.2f}, roll {:.2f}\n",
+                    r.gain[0], r.gain[1], r.gain[2], r.gain[3], r.gain[4]);
   if (!a.out.empty()) {
     fs::create_directories(a.out);
     write_json_atomic(fs::path(a.out) / "results.json", j);
@@ -93,12 +98,14 @@ void run_eval(const LocoArgs& a) {
     std::vector<Panel> panels;
     for (int k = 0; k < kCommandDim; ++k) {
       Panel p;
-      p.title = fmt::format("{}: RMSE {:.3f} {}", names[k], r.rmse[k], kUnits[k]);
+      p.title = fmt::format("{}: RMSE {:.3f} {}, gain {:.2f}", names[k], r.rmse[k], kUnits[k], r.gain[k]);
       p.x_label = fmt::format("commanded {} ({})", names[k], kUnits[k]);
       p.y_label = "achieved (mean of the hold)";
       Series ideal{"ideal", {r.ranges[k][0], r.ranges[k][1]}, {r.ranges[k][0], r.ranges[k][1]}};
       Series pts{"holds", {}, {}, true};
-      for (const auto& h : r.holds) pts.x.push_back(h.command[k]), pts.y.push_back(h.achieved[k]);
+      for (const auto& h : r.holds) {
+        if (h.channel == k) pts.x.push_back(h.command[k]), pts.y.push_back(h.achieved[k]);
+      }
       p.series = {ideal, pts};
       panels.push_back(p);
     }

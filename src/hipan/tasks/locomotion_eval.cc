@@ -63,17 +63,19 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   double power = 0;
   Rng rng(c.seed, 0xe7a1);
   StepResult res;
+  auto close_hold = [&](int i, int channel) {
+    HoldRecord r;
+    r.command = cmd[i];
+    r.channel = channel;
+    for (int k = 0; k < kCommandDim; ++k) r.achieved[k] = sum[i][k] / count[i];
+    out.holds.push_back(r);
+  };
   Progress line("eval locomotion", steps, "steps");
   for (int t = 0; t < steps; ++t) {
     if (t % hold == 0) {
       // close the holds, then draw the next: hold number h varies channel h mod 5
       for (int i = 0; i < n; ++i) {
-        if (t > 0 && !fell[i] && count[i] > 0) {
-          HoldRecord r;
-          r.command = cmd[i];
-          for (int k = 0; k < kCommandDim; ++k) r.achieved[k] = sum[i][k] / count[i];
-          out.holds.push_back(r);
-        }
+        if (t > 0 && !fell[i] && count[i] > 0) close_hold(i, (t / hold - 1 + i) % kCommandDim);
         const int ch = (t / hold + i) % kCommandDim;
         cmd[i] = kNominal;
         cmd[i][ch] = rng.uniform(out.ranges[ch][0], out.ranges[ch][1]);
@@ -108,14 +110,25 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   }
   line.finish();
   for (int i = 0; i < n; ++i) {
-    if (!fell[i] && count[i] > 0) {
-      HoldRecord r;
-      r.command = cmd[i];
-      for (int k = 0; k < kCommandDim; ++k) r.achieved[k] = sum[i][k] / count[i];
-      out.holds.push_back(r);
-    }
+    if (!fell[i] && count[i] > 0) close_hold(i, ((steps - 1) / hold + i) % kCommandDim);
   }
   for (int k = 0; k < kCommandDim; ++k) out.rmse[k] = sq_n ? std::sqrt(sq[k] / sq_n) : 0.0;
+  for (int k = 0; k < kCommandDim; ++k) {
+    double mc = 0, ma = 0;
+    int m = 0;
+    for (const auto& h : out.holds) {
+      if (h.channel == k) mc += h.command[k], ma += h.achieved[k], ++m;
+    }
+    if (m < 2) continue;
+    mc /= m, ma /= m;
+    double cov = 0, var = 0;
+    for (const auto& h : out.holds) {
+      if (h.channel != k) continue;
+      cov += (h.command[k] - mc) * (h.achieved[k] - ma);
+      var += (h.command[k] - mc) * (h.command[k] - mc);
+    }
+    out.gain[k] = var > 0 ? cov / var : 0.0;
+  }
   int falls = 0;
   for (uint8_t f : fell) falls += f;
   out.fall_rate = static_cast<double>(falls) / n;

@@ -27,10 +27,14 @@ struct LocoEvalConfig {
 
 struct HoldRecord {
   std::array<double, kCommandDim> command{}, achieved{};  // achieved: the mean after settling
+  int channel{0};  // the channel this hold varied (the others at the nominal command)
 };
 
 struct LocoEvalResult {
   std::array<double, kCommandDim> rmse{};  // vx, vy (m/s), wz (rad/s), h (m), roll (rad)
+  // per channel, the least-squares slope of achieved on commanded over the holds that varied it:
+  // 1 tracks, 0 ignores the command (a standing policy's rmse is just the commands' rms)
+  std::array<double, kCommandDim> gain{};
   double fall_rate{0};       // share of episodes with a fall
   double collision_rate{0};  // share of steps with a non-foot contact
   double power_w{0};         // mean mechanical power sum |tau qdot|

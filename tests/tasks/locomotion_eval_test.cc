@@ -1,0 +1,75 @@
+#include "hipan/tasks/locomotion_eval.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "hipan/rl/safetensors.h"
+
+namespace hipan {
+namespace {
+
+namespace fs = std::filesystem;
+
+// a teacher-layout policy whose action is always 0: the pd targets stay at the stance, it stands
+PolicyFile standing_policy(const fs::path& path) {
+  const ObsLayout layout = locomotion_teacher_layout();
+  const int d = layout.size();
+  SafetensorsFile f;
+  auto add = [&](const std::string& name, std::vector<int64_t> shape, float value) {
+    NamedTensor t;
+    t.name = name;
+    t.shape = shape;
+    int64_t n = 1;
+    for (int64_t s : shape) n *= s;
+    t.data.assign(n, value);
+    f.tensors.push_back(t);
+  };
+  add("actor.0.weight", {kNumJoints, d}, 0.0f);
+  add("actor.0.bias", {kNumJoints}, 0.0f);
+  add("obs_norm.mean", {d}, 0.0f);
+  add("obs_norm.var", {d}, 1.0f);
+  nlohmann::json slices = nlohmann::json::array();
+  for (const auto& s : layout.slices) slices.push_back({{"name", s.name}, {"offset", s.offset}, {"size", s.size}});
+  f.metadata["format"] = "hipan-policy/1";
+  f.metadata["task"] = "locomotion";
+  f.metadata["architecture"] = nlohmann::json({{"type", "mlp_gaussian"}, {"activation", "elu"}, {"obs_dim", d},
+                                               {"action_dim", kNumJoints}, {"layers", 1}})
+                                   .dump();
+  f.metadata["obs_layout"] = nlohmann::json({{"name", layout.name}, {"slices", slices}}).dump();
+  f.metadata["normalizer"] = R"({"enabled": true, "eps": 0.01})";
+  f.metadata["command_ranges"] = R"({"vx": [0.4, 0.8]})";
+  save_safetensors(f, path);
+  return PolicyFile::load(path);
+}
+
+TEST(LocomotionEval, AStandingPolicyHasZeroGainAndTheCommandsRmsAsItsError) {
+  const fs::path dir = fs::temp_directory_path() / "hipan_loco_eval";
+  fs::create_directories(dir);
+  const PolicyFile p = standing_policy(dir / "stand.safetensors");
+  LocoEvalConfig c;
+  c.dr = "none";
+  c.episodes = 5;  // robot i starts on channel i: every channel is varied once per 5 s hold
+  c.episode_s = 10.0;
+  const LocoEvalResult r = evaluate_locomotion(p, c);
+  EXPECT_EQ(r.fall_rate, 0.0);
+  EXPECT_NEAR(r.ranges[kCmdVx][0], 0.4, 1e-12);  // the file's reached range
+  // vx commands lie in [0.4, 0.8]: standing gives an error of at least 0.4 on those holds, but the
+  // gain says what happened: nothing follows the command
+  EXPECT_LT(std::abs(r.gain[kCmdVx]), 0.15);
+  double vx_holds = 0;
+  for (const auto& h : r.holds) {
+    if (h.channel == kCmdVx) {
+      EXPECT_GE(h.command[kCmdVx], 0.4);
+      EXPECT_NEAR(h.achieved[kCmdVx], 0.0, 0.05);
+      ++vx_holds;
+    }
+  }
+  EXPECT_EQ(vx_holds, 2);
+  EXPECT_GT(r.rmse[kCmdVx], 0.4 * std::sqrt(1.0 / 5));  // one hold in five varies vx
+}
+
+}  // namespace
+}  // namespace hipan
