@@ -82,6 +82,8 @@ env:
     r10_torque: -1.0e-4
     r11_joint_limit: -10.0
     r12_collision: -10.0
+    r13_feet_air_time: 0.4         # ours, legged_gym's feet_air_time (weight = r1's): not in the table;
+                                   # without it 130 iterations never left the standing optimum (docs/TRAINING.md)
     sigma: [0.25, 0.25, 0.0025, 0.05]
     squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
                                    # gives no signal beyond ~1 cm (docs/TRAINING.md)

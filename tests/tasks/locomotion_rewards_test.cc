@@ -77,5 +77,26 @@ TEST(LocomotionRewards, PenaltyCurriculumRisesToOne) {
   EXPECT_LT(penalty_scale(c, 24 * 100), penalty_scale(c, 24 * 200));
 }
 
+TEST(LocomotionRewards, FeetAirTimeRewardsLongStepsAtTouchdownWhileCommandedToMove) {
+  const std::array<double, kNumFeet> air{0.6, 0.3, 0.9, 0.2};
+  const std::array<uint8_t, kNumFeet> down{1, 1, 0, 0};
+  // feet 0 and 1 touch down: (0.6 - 0.5) + (0.3 - 0.5) = -0.1; the airborne ones do not count
+  EXPECT_NEAR(reward_feet_air_time(air, down, 0.5, 0.0), -0.1, 1e-12);
+  EXPECT_NEAR(reward_feet_air_time(air, {1, 0, 1, 0}, 0.0, -0.3), 0.5, 1e-12);
+  EXPECT_EQ(reward_feet_air_time(air, down, 0.05, 0.05), 0.0);  // standing commands: no step reward
+  // it is a task term: off by default (the table has none) and not scaled by the penalty curriculum
+  LocoStep s;
+  s.cmd = {0.5, 0, 0, 0.28, 0};
+  s.air_time = air;
+  s.touchdown = {0, 0, 1, 0};
+  LocoRewardConfig c;
+  c.only_positive = false;
+  EXPECT_EQ(locomotion_reward(s, c, 0.1).terms[12], 0.0);
+  c.weights[12] = 0.4;
+  EXPECT_NEAR(locomotion_reward(s, c, 0.1).terms[12], 0.4 * 0.4 * 0.02, 1e-12);
+  EXPECT_FALSE(is_penalty_term(12));
+  EXPECT_TRUE(is_penalty_term(11));
+}
+
 }  // namespace
 }  // namespace hipan

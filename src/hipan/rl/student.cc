@@ -324,6 +324,7 @@ void StudentTrainer::train(bool progress) {
     const double since_save = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save).count() / 60.0;
     if (iteration_ % config_.save_interval == 0 || since_save >= config_.save_minutes) {
       save_checkpoint(out_ / "checkpoint.pt");
+      export_policy(out_ / "student.safetensors", out_ / "motion_estimator.safetensors");
       last_save = std::chrono::steady_clock::now();
     }
   }

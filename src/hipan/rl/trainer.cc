@@ -294,6 +294,7 @@ void PpoTrainer::train(bool progress) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save).count() / 60.0;
     if (iteration_ % config_.save_interval == 0 || since_save >= config_.save_minutes) {
       save_checkpoint(out_ / "checkpoint.pt");
+      export_policy(out_ / "policy.safetensors");  // a run in progress can be evaluated as it goes
       last_save = std::chrono::steady_clock::now();
     }
   }

@@ -136,6 +136,8 @@ void LocomotionEnv::reset(const std::vector<int>& ids) {
     r.a1.fill(0);
     r.a2.fill(0);
     r.qd_prev.fill(0);
+    r.air_time.fill(0);
+    r.last_contact.fill(1);
     new_command(id);
     record_proprioception(id, true);
   }
@@ -305,6 +307,17 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
     s.joint_limit = sim_->joint_limit(i);
     s.collision = sim_->collided(i);
     collided[i] = s.collision;
+    // legged_gym's air time: a contact counts if seen now or last step (mujoco's contacts flicker)
+    const auto forces = sim_->foot_forces(i);
+    for (int f = 0; f < kNumFeet; ++f) {
+      const bool contact = forces[f] > 1.0;
+      const bool filtered = contact || r.last_contact[f];
+      r.last_contact[f] = contact;
+      r.air_time[f] += config_.rewards.dt;
+      s.touchdown[f] = filtered && r.air_time[f] > config_.rewards.dt + 1e-9;
+      s.air_time[f] = r.air_time[f];
+      if (filtered) r.air_time[f] = 0;
+    }
     const LocoReward rw = locomotion_reward(s, config_.rewards, penalty);
     out.rewards[i] = static_cast<float>(rw.total);
     terms[i] = rw.terms;

@@ -106,6 +106,8 @@ class LocomotionEnv : public VecEnv {
     int level{0}, column{0};
     Vec2 spawn{0, 0};
     JointVec a1{}, a2{}, qd_prev{};
+    std::array<double, kNumFeet> air_time{};  // s since each foot last touched the ground
+    std::array<uint8_t, kNumFeet> last_contact{};
     std::vector<float> history;  // the student's o_p frames, a ring: frame k of age a at (head - a) mod H
     int head{0};
   };

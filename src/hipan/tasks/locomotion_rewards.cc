@@ -55,10 +55,19 @@ double reward_torque(const JointVec& tau) {
   return s;
 }
 
+double reward_feet_air_time(const std::array<double, kNumFeet>& air_time, const std::array<uint8_t, kNumFeet>& touchdown,
+                            double cmd_vx, double cmd_vy, double target) {
+  if (std::hypot(cmd_vx, cmd_vy) <= 0.1) return 0.0;
+  double s = 0;
+  for (int f = 0; f < kNumFeet; ++f) s += touchdown[f] ? air_time[f] - target : 0.0;
+  return s;
+}
+
 const std::array<const char*, kNumLocoTerms>& locomotion_term_names() {
   static const std::array<const char*, kNumLocoTerms> names{
       "r1_velocity", "r2_yaw_rate", "r3_height", "r4_roll", "r5_action_rate", "r6_smooth_action",
-      "r7_orientation", "r8_body_velocity", "r9_smooth_joint", "r10_torque", "r11_joint_limit", "r12_collision"};
+      "r7_orientation", "r8_body_velocity", "r9_smooth_joint", "r10_torque", "r11_joint_limit", "r12_collision",
+      "r13_feet_air_time"};
   return names;
 }
 
@@ -99,11 +108,12 @@ LocoReward locomotion_reward(const LocoStep& s, const LocoRewardConfig& c, doubl
       reward_smooth_joint(s.qd, s.qd_prev, c.dt, c.w10, c.w11),
       reward_torque(s.torque),
       reward_indicator(s.joint_limit),
-      reward_indicator(s.collision)};
+      reward_indicator(s.collision),
+      reward_feet_air_time(s.air_time, s.touchdown, s.cmd[0], s.cmd[1])};
   LocoReward out;
   const double scale = c.scale_by_dt ? c.dt : 1.0;
   for (int k = 0; k < kNumLocoTerms; ++k) {
-    out.terms[k] = c.weights[k] * raw[k] * scale * (k >= 4 ? penalty : 1.0)  /* r5.. are the penalties */;
+    out.terms[k] = c.weights[k] * raw[k] * scale * (is_penalty_term(k) ? penalty : 1.0);
     out.total += out.terms[k];
   }
   if (c.only_positive) out.total = std::max(0.0, out.total);

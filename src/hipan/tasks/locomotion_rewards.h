@@ -37,8 +37,14 @@ double reward_smooth_joint(const JointVec& qd, const JointVec& qd_prev, double d
 double reward_torque(const JointVec& tau);
 /// r11 and r12: indicators.
 inline double reward_indicator(bool flag) { return flag ? 1.0 : 0.0; }
+/// r13 (ours, legged_gym's feet_air_time; not in the paper's table): at each foot's touch-down,
+/// its air time minus `target`, summed over the feet, while the planar command is above 0.1 m/s.
+double reward_feet_air_time(const std::array<double, kNumFeet>& air_time, const std::array<uint8_t, kNumFeet>& touchdown,
+                            double cmd_vx, double cmd_vy, double target = 0.5);
 
-inline constexpr int kNumLocoTerms = 12;
+inline constexpr int kNumLocoTerms = 13;
+/// r5..r12 are the table's penalties (scaled by the penalty curriculum); r1..r4 and r13 are not.
+inline constexpr bool is_penalty_term(int k) { return k >= 4 && k < 12; }
 /// The terms' names, as logged: "r1_velocity", ...
 const std::array<const char*, kNumLocoTerms>& locomotion_term_names();
 
@@ -51,11 +57,14 @@ struct LocoStep {
   JointVec qd{}, qd_prev{};
   JointVec torque{};
   bool joint_limit{false}, collision{false};
+  std::array<double, kNumFeet> air_time{};      // s in the air before this step's touch-downs
+  std::array<uint8_t, kNumFeet> touchdown{};    // the foot touched down this step
 };
 
 struct LocoRewardConfig {
   // paper Table (low-level rewards): w1..w7, w10-w12 per term; r8 and r9 carry inner weights
-  std::array<double, kNumLocoTerms> weights{0.4, 0.2, 0.2, 0.2, -1e-2, -0.1, -0.5, 1.0, 1.0, -1e-4, -10.0, -10.0};
+  // r13 (feet air time) is ours and off by default: the table has no such term
+  std::array<double, kNumLocoTerms> weights{0.4, 0.2, 0.2, 0.2, -1e-2, -0.1, -0.5, 1.0, 1.0, -1e-4, -10.0, -10.0, 0.0};
   double w8{-0.2}, w9{-1e-3}, w10{-1e-4}, w11{-2e-7};
   std::array<double, 4> sigma{0.25, 0.25, 0.0025, 0.05};  // r1..r4 kernels
   // r3 and r4 as exp(-err^2 / sigma) (legged_gym's form) instead of the table's exp(-|err| / sigma):
