@@ -28,6 +28,13 @@ struct TrainArgs {
 
 void on_signal(int) { PpoTrainer::stop_requested() = true; }
 
+// the command line's --task, --iterations and --seed over the config's
+void apply_overrides(const TrainArgs& a, RunSettings& run) {
+  if (!a.task.empty()) run.task = a.task;
+  if (a.iterations >= 0) run.iterations = a.iterations;
+  if (a.seed >= 0) run.seed = static_cast<uint64_t>(a.seed);
+}
+
 void run_train(const TrainArgs& a) {
   std::filesystem::path config_path = a.config;
   if (config_path.empty()) {
@@ -45,9 +52,7 @@ void run_train(const TrainArgs& a) {
   const std::string algorithm = reader.get_string("algorithm", "ppo");
   if (algorithm == "dagger") {
     StudentTrainConfig config = StudentTrainConfig::from_config(reader);
-    if (!a.task.empty()) config.task = a.task;
-    if (a.iterations >= 0) config.iterations = a.iterations;
-    if (a.seed >= 0) config.seed = static_cast<uint64_t>(a.seed);
+    apply_overrides(a, config);
     auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed);
     StudentTrainer trainer(*env, config, a.out);
     if (a.resume) {
@@ -64,9 +69,7 @@ void run_train(const TrainArgs& a) {
   }
   if (algorithm != "ppo") reader.fail("algorithm", "ppo or dagger");
   TrainConfig config = TrainConfig::from_config(reader);
-  if (!a.task.empty()) config.task = a.task;
-  if (a.iterations >= 0) config.iterations = a.iterations;
-  if (a.seed >= 0) config.seed = static_cast<uint64_t>(a.seed);
+  apply_overrides(a, config);
   auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed);
   PpoTrainer trainer(*env, config, a.out);
   if (a.resume) {

@@ -120,17 +120,7 @@ HistoryStudentImpl::Output HistoryStudentImpl::forward(const torch::Tensor& obs)
 
 StudentTrainConfig StudentTrainConfig::from_config(const ConfigReader& c) {
   StudentTrainConfig t;
-  t.task = c.require_string("task");
-  t.num_envs = static_cast<int>(c.get_int("num_envs", t.num_envs));
-  t.iterations = static_cast<int>(c.get_int("iterations", t.iterations));
-  t.seed = static_cast<uint64_t>(c.get_int("seed", 0));
-  t.save_interval = static_cast<int>(c.get_int("save_interval", t.save_interval));
-  t.save_minutes = c.get_positive("save_minutes", t.save_minutes);
-  t.torch_threads = static_cast<int>(c.get_int("torch_threads", t.torch_threads));
-  t.max_wall_hours = c.get_positive("max_wall_hours", t.max_wall_hours);
-  if (t.num_envs < 1 || t.iterations < 0 || t.save_interval < 1 || t.torch_threads < 1) {
-    c.fail("num_envs", "positive num_envs, save_interval and torch_threads, and iterations >= 0");
-  }
+  t.read_run_settings(c);
   const ConfigReader d = c.child("dagger");
   t.teacher = d.require_string("teacher");
   t.steps_per_env = static_cast<int>(d.get_int("steps_per_env", t.steps_per_env));
@@ -152,7 +142,6 @@ StudentTrainConfig StudentTrainConfig::from_config(const ConfigReader& c) {
   t.network.domain_hidden = layer_sizes(n, "domain_hidden", t.network.domain_hidden);
   t.network.motion_hidden = layer_sizes(n, "motion_hidden", t.network.motion_hidden);
   t.motion_channels = d.get_strings("motion_channels", {});
-  t.source_yaml = YAML::Dump(c.node());
   return t;
 }
 

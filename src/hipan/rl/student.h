@@ -22,6 +22,7 @@
 #include "hipan/core/config.h"
 #include "hipan/rl/modules.h"
 #include "hipan/rl/policy_file.h"
+#include "hipan/rl/trainer.h"
 #include "hipan/rl/vec_env.h"
 
 namespace hipan {
@@ -66,12 +67,8 @@ struct HistoryStudentImpl : torch::nn::Module {
 };
 TORCH_MODULE(HistoryStudent);
 
-struct StudentTrainConfig {
-  std::string task;
+struct StudentTrainConfig : RunSettings {
   std::filesystem::path teacher;  // the teacher's exported policy
-  int num_envs{64};
-  int iterations{100};
-  uint64_t seed{0};
   int steps_per_env{24};           // one roll-out per iteration
   double beta_start{1.0};          // the probability that the teacher's action is executed
   double beta_decay{0.8};          // beta_k = beta_start * decay^k
@@ -81,13 +78,8 @@ struct StudentTrainConfig {
   double learning_rate{1e-3};
   double max_grad_norm{1.0};
   double latent_weight{1.0}, motion_weight{1.0};  // the loss's second and third terms (SPEC §4: 1, 1)
-  int save_interval{25};
-  double save_minutes{10};
-  int torch_threads{1};
-  double max_wall_hours{1e9};
   StudentNetworkConfig network;
   std::vector<std::string> motion_channels;  // names of x_m's values in the logs (else their indices)
-  std::string source_yaml;
 
   static StudentTrainConfig from_config(const ConfigReader& c);
 };

@@ -19,22 +19,26 @@ namespace hipan {
 
 namespace fs = std::filesystem;
 
-TrainConfig TrainConfig::from_config(const ConfigReader& c) {
-  TrainConfig t;
-  t.task = c.require_string("task");
-  t.num_envs = static_cast<int>(c.get_int("num_envs", t.num_envs));
-  t.iterations = static_cast<int>(c.get_int("iterations", t.iterations));
-  t.seed = static_cast<uint64_t>(c.get_int("seed", 0));
-  t.save_interval = static_cast<int>(c.get_int("save_interval", t.save_interval));
-  t.save_minutes = c.get_positive("save_minutes", t.save_minutes);
-  t.torch_threads = static_cast<int>(c.get_int("torch_threads", t.torch_threads));
-  t.max_wall_hours = c.get_positive("max_wall_hours", t.max_wall_hours);
-  if (t.num_envs < 1 || t.iterations < 0 || t.save_interval < 1 || t.torch_threads < 1) {
+void RunSettings::read_run_settings(const ConfigReader& c) {
+  task = c.require_string("task");
+  num_envs = static_cast<int>(c.get_int("num_envs", num_envs));
+  iterations = static_cast<int>(c.get_int("iterations", iterations));
+  seed = static_cast<uint64_t>(c.get_int("seed", 0));
+  save_interval = static_cast<int>(c.get_int("save_interval", save_interval));
+  save_minutes = c.get_positive("save_minutes", save_minutes);
+  torch_threads = static_cast<int>(c.get_int("torch_threads", torch_threads));
+  max_wall_hours = c.get_positive("max_wall_hours", max_wall_hours);
+  if (num_envs < 1 || iterations < 0 || save_interval < 1 || torch_threads < 1) {
     c.fail("num_envs", "positive num_envs, save_interval and torch_threads, and iterations >= 0");
   }
+  source_yaml = YAML::Dump(c.node());
+}
+
+TrainConfig TrainConfig::from_config(const ConfigReader& c) {
+  TrainConfig t;
+  t.read_run_settings(c);
   t.ppo = PpoConfig::from_config(c.child("ppo"));
   if (c.has("env")) t.env_yaml = YAML::Dump(c.node()["env"]);
-  t.source_yaml = YAML::Dump(c.node());
   return t;
 }
 

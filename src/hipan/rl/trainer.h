@@ -15,7 +15,8 @@
 
 namespace hipan {
 
-struct TrainConfig {
+/// What every training run has, ppo's and dagger's: the task, the batch, the budget, the saves.
+struct RunSettings {
   std::string task;
   int num_envs{16};
   int iterations{100};
@@ -24,9 +25,15 @@ struct TrainConfig {
   double save_minutes{10};  // and at least this often in wall time
   int torch_threads{1};    // libtorch's intra-op threads (the env pool takes the rest)
   double max_wall_hours{1e9};  // the run stops (checkpointed and exported) after this much training wall time
+  std::string source_yaml;  // the fully resolved config, written to DIR/config.yaml
+
+  /// Reads the keys above from the run's yaml (the top level), over the current values.
+  void read_run_settings(const ConfigReader& c);
+};
+
+struct TrainConfig : RunSettings {
   PpoConfig ppo;
   std::string env_yaml;     // the task's own section, passed to its factory
-  std::string source_yaml;  // the fully resolved config, written to DIR/config.yaml
 
   static TrainConfig from_config(const ConfigReader& c);
 };
