@@ -285,6 +285,9 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
   const double penalty = penalty_scale(config_.rewards, step_count_);
   ++step_count_;
   const RobotIndex& ix = model_->index();
+  // r5 and r6 read a = dq (SPEC §4: the pd targets are q0 + dq), i.e. the network's output times the
+  // action scale; on the raw output they were 16x too strong (docs/TRAINING.md, v3)
+  const double scale = RobotSpec::go1().action_scale;
   parallel_for(n, [&](int64_t i64) {
     const int i = static_cast<int>(i64);
     Robot& r = robots_[i];
@@ -299,7 +302,7 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
     const Vec3 e = sim_->euler(i);
     s.roll = e.x(), s.pitch = e.y();
     for (int j = 0; j < kNumJoints; ++j) {
-      s.action[j] = act[static_cast<size_t>(i) * kNumJoints + j];
+      s.action[j] = scale * act[static_cast<size_t>(i) * kNumJoints + j];
       s.qd[j] = md->qvel[ix.dof[j]];
     }
     s.action_prev = r.a1, s.action_prev2 = r.a2, s.qd_prev = r.qd_prev;
