@@ -60,6 +60,20 @@ TEST(LocomotionEnv, StandingStillEarnsTrackingRewardAndNoFalls) {
   EXPECT_NEAR(env.achieved(0)[kCmdHeight], 0.28, 0.03);
 }
 
+TEST(LocomotionEnv, TheActionPenaltiesReadDqNotTheRawOutput) {
+  // SPEC §4: a = dq, the pd targets are q0 + dq = q0 + action_scale * output
+  LocomotionEnv env(flat_config(), 1, 3);
+  env.hold_command(0, std::array<double, kCommandDim>{0, 0, 0, 0.28, 0});
+  std::vector<float> ones(kNumJoints, 1.0f), zeros(kNumJoints, 0.0f);
+  StepResult res;
+  env.step(ones.data(), res);
+  env.step(zeros.data(), res);
+  const LocoRewardConfig& c = LocoRewardConfig{};
+  const double dq = RobotSpec::go1().action_scale;
+  const double want = c.weights[4] * kNumJoints * dq * dq * 0.02 * penalty_scale(c, 1);
+  EXPECT_NEAR(res.extras.at("reward/r5_action_rate"), want, 1e-9);
+}
+
 TEST(LocomotionEnv, StateRoundTripsCurriculumAndLevels) {
   LocomotionConfig c;
   c.terrain.levels = 2;
