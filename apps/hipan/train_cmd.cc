@@ -35,6 +35,16 @@ void apply_overrides(const TrainArgs& a, RunSettings& run) {
   if (a.seed >= 0) run.seed = static_cast<uint64_t>(a.seed);
 }
 
+// either trainer: continue from DIR/checkpoint.pt when asked, then train
+template <class Trainer>
+void resume_and_train(const TrainArgs& a, Trainer& trainer) {
+  if (a.resume) {
+    trainer.resume();
+    std::cerr << fmt::format("resumed {} at iteration {}\n", a.out, trainer.iteration());
+  }
+  trainer.train();
+}
+
 void run_train(const TrainArgs& a) {
   std::filesystem::path config_path = a.config;
   if (config_path.empty()) {
@@ -55,11 +65,7 @@ void run_train(const TrainArgs& a) {
     apply_overrides(a, config);
     auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed);
     StudentTrainer trainer(*env, config, a.out);
-    if (a.resume) {
-      trainer.resume();
-      std::cerr << fmt::format("resumed {} at iteration {}\n", a.out, trainer.iteration());
-    }
-    trainer.train();
+    resume_and_train(a, trainer);
     std::cout << fmt::format("{}: {} iterations, {} samples, losses a {:.4f} z {:.4f} m {:.4f}; student in "
                              "{}/student.safetensors, motion estimator in {}/motion_estimator.safetensors\n",
                              a.out, trainer.iteration(), trainer.samples(), trainer.last_losses()[0],
@@ -72,11 +78,7 @@ void run_train(const TrainArgs& a) {
   apply_overrides(a, config);
   auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed);
   PpoTrainer trainer(*env, config, a.out);
-  if (a.resume) {
-    trainer.resume();
-    std::cerr << fmt::format("resumed {} at iteration {}\n", a.out, trainer.iteration());
-  }
-  trainer.train();
+  resume_and_train(a, trainer);
   std::cout << fmt::format("{}: {} iterations, {} samples, mean return {:.2f}; policy in {}/policy.safetensors\n",
                            a.out, trainer.iteration(), trainer.last().samples, trainer.last().mean_return, a.out);
   if (PpoTrainer::stop_requested()) throw Error("stopped by a signal; checkpoint saved, continue with --resume");

@@ -273,11 +273,9 @@ void StudentTrainer::fit() {
 }
 
 void StudentTrainer::write_logs() const {
-  std::string csv = "iteration,samples,wall_s,mean_return,loss_action,loss_latent,loss_motion,samples_per_s,collect_s,fit_s";
-  for (const auto& k : extra_keys_) csv += "," + k;
-  csv += "\n";
-  for (const auto& row : metric_rows_) csv += row + "\n";
-  write_file_atomic(out_ / "metrics.csv", csv);
+  write_metrics_csv(out_ / "metrics.csv",
+                    "iteration,samples,wall_s,mean_return,loss_action,loss_latent,loss_motion,samples_per_s,collect_s,fit_s",
+                    extra_keys_, metric_rows_);
 }
 
 void StudentTrainer::train(bool progress) {

@@ -240,14 +240,20 @@ void PpoTrainer::update() {
   last_.action_std = policy_->action_std().mean().item<double>();
 }
 
-void PpoTrainer::write_logs() const {
-  std::string csv =
-      "iteration,samples,wall_s,mean_return,mean_episode_length,surrogate_loss,value_loss,entropy,kl,"
-      "learning_rate,action_std,samples_per_s,curriculum,rollout_s,update_s";
-  for (const auto& k : extra_keys_) csv += "," + k;
+void write_metrics_csv(const fs::path& path, const std::string& header, const std::vector<std::string>& extra_keys,
+                       const std::vector<std::string>& rows) {
+  std::string csv = header;
+  for (const auto& k : extra_keys) csv += "," + k;
   csv += "\n";
-  for (const auto& row : metric_rows_) csv += row + "\n";
-  write_file_atomic(out_ / "metrics.csv", csv);
+  for (const auto& row : rows) csv += row + "\n";
+  write_file_atomic(path, csv);
+}
+
+void PpoTrainer::write_logs() const {
+  write_metrics_csv(out_ / "metrics.csv",
+                    "iteration,samples,wall_s,mean_return,mean_episode_length,surrogate_loss,value_loss,entropy,kl,"
+                    "learning_rate,action_std,samples_per_s,curriculum,rollout_s,update_s",
+                    extra_keys_, metric_rows_);
 }
 
 void PpoTrainer::train(bool progress) {

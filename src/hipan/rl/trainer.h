@@ -49,6 +49,10 @@ struct IterationStats {
   std::map<std::string, double> extras;
 };
 
+/// Writes DIR/metrics.csv atomically: the fixed header, then one column per extra key, then the rows.
+void write_metrics_csv(const std::filesystem::path& path, const std::string& header,
+                       const std::vector<std::string>& extra_keys, const std::vector<std::string>& rows);
+
 /// The span of the encoder's slices in `layout` (contiguous, in order); empty without an encoder.
 EncodedSpan encoded_span(const ObsLayout& layout, const ActorCriticConfig& network);
 
