@@ -14,7 +14,6 @@
 
 #include <torch/torch.h>
 
-#include <atomic>
 #include <deque>
 #include <filesystem>
 #include <string>

@@ -377,13 +377,16 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
   out.extras["terrain_level"] = level / n;
   out.extras["collision_rate"] = coll / n;
   out.extras["fall_rate"] = static_cast<double>(fell_now) / n;
-  out.extras["curriculum"] = curriculum_.open_share();
-  out.extras["posture_mastery"] = curriculum_.posture_mastery();
-  const auto rr = curriculum_.reached_ranges();
-  out.extras["range/vx_max"] = rr[kCmdVx][1];
-  out.extras["range/wz_max"] = rr[kCmdWz][1];
-  out.extras["range/h_min"] = rr[kCmdHeight][0];
-  out.extras["range/roll_max"] = rr[kCmdRoll][1];
+  if (config_.command_curriculum) {
+    // without the curriculum (the student's uniform commands) these would describe an unused grid
+    out.extras["curriculum"] = curriculum_.open_share();
+    out.extras["posture_mastery"] = curriculum_.posture_mastery();
+    const auto rr = curriculum_.reached_ranges();
+    out.extras["range/vx_max"] = rr[kCmdVx][1];
+    out.extras["range/wz_max"] = rr[kCmdWz][1];
+    out.extras["range/h_min"] = rr[kCmdHeight][0];
+    out.extras["range/roll_max"] = rr[kCmdRoll][1];
+  }
   out.extras["penalty_scale"] = penalty;
   out.extras["instabilities"] = static_cast<double>(sim_->instabilities());
 }
