@@ -1,4 +1,4 @@
-// hipan sim stand | hipan world export-mjcf
+// hipan sim stand | hipan sim trot | hipan world export-mjcf
 #include <fmt/format.h>
 
 #include <chrono>
@@ -10,6 +10,7 @@
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/plan/planner.h"
+#include "hipan/sim/scripted_gait.h"
 #include "hipan/sim/sim_batch.h"
 #include "hipan/world/family.h"
 #include "hipan/world/world_io.h"
@@ -40,6 +41,8 @@ struct StandArgs {
   int robots{1};
   int64_t seed{0};
   bool json{false};
+  bool trot{false};  // sim trot: play the gait below instead of holding q0
+  TrotGait gait;
 };
 
 void run_stand(const StandArgs& a) {
@@ -67,8 +70,13 @@ void run_stand(const StandArgs& a) {
   sim.reset(all);
   const double policy_dt = config.decimation * config.solver.timestep;
   const int steps = static_cast<int>(std::lround(a.seconds / policy_dt));
-  const std::vector<float> zeros(static_cast<size_t>(a.robots) * kNumJoints, 0.0f);
+  std::vector<float> actions(static_cast<size_t>(a.robots) * kNumJoints, 0.0f);
+  const double scale = RobotSpec::go1().action_scale;
   double sum = 0, sum2 = 0, contacts = 0;
+  std::vector<Vec3> settled(a.robots, Vec3::Zero());
+  double settled_at = 0;
+  // the thighs' achieved swing (the actuation check): per robot and thigh, min and max after 1 s
+  std::vector<std::array<double, 2>> thigh(static_cast<size_t>(a.robots) * kNumFeet, {1e9, -1e9});
   int64_t samples = 0, falls = 0;
   std::vector<uint8_t> fallen(a.robots, 0);
   std::string csv = "step,time_s,robot,x,y,z,roll,pitch,yaw";
@@ -76,7 +84,13 @@ void run_stand(const StandArgs& a) {
   csv += "\n";
   const auto start = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) {
-    sim.step(zeros);
+    if (a.trot)
+      for (int i = 0; i < a.robots; ++i) a.gait.actions(s * policy_dt, scale, &actions[static_cast<size_t>(i) * kNumJoints]);
+    sim.step(actions);
+    if (s * policy_dt <= 1.0 && (s + 1) * policy_dt > 1.0) {
+      for (int i = 0; i < a.robots; ++i) settled[i] = sim.base_position(i);
+      settled_at = (s + 1) * policy_dt;
+    }
     for (int i = 0; i < a.robots; ++i) {
       if (sim.fell(i) && !fallen[i]) fallen[i] = 1, ++falls;
       // statistics after one second of settling
@@ -84,6 +98,11 @@ void run_stand(const StandArgs& a) {
         const double h = sim.base_height(i);
         sum += h, sum2 += h * h, ++samples;
         for (double f : sim.foot_forces(i)) contacts += f > 1.0;
+        for (int leg = 0; leg < kNumFeet; ++leg) {
+          const double q = sim.data(i)->qpos[model->index().qpos[3 * leg + 1]];
+          auto& r = thigh[static_cast<size_t>(i) * kNumFeet + leg];
+          r[0] = std::min(r[0], q), r[1] = std::max(r[1], q);
+        }
       }
       if (!a.trajectory.empty()) {
         const Vec3 p = sim.base_position(i), e = sim.euler(i);
@@ -97,6 +116,17 @@ void run_stand(const StandArgs& a) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double mean = samples ? sum / samples : 0, var = samples ? sum2 / samples - mean * mean : 0;
+  // mean planar speed after the first second, along the robot's start heading (+x) and across it
+  double vx = 0, vy = 0;
+  const double window = steps * policy_dt - settled_at;
+  if (window > 0) {
+    for (int i = 0; i < a.robots; ++i) {
+      const Vec3 d = sim.base_position(i) - settled[i];
+      vx += d.x() / window / a.robots, vy += d.y() / window / a.robots;
+    }
+  }
+  double swing = 0;  // mean achieved thigh swing, peak to peak (rad)
+  for (const auto& r : thigh) swing += std::max(0.0, r[1] - r[0]) / static_cast<double>(thigh.size());
   const double physics_steps = static_cast<double>(steps) * config.decimation * a.robots;
   if (!a.trajectory.empty()) write_file_atomic(a.trajectory, csv);
   const nlohmann::json out = {{"world", a.world},
@@ -106,17 +136,24 @@ void run_stand(const StandArgs& a) {
                               {"base_height_mean", mean},
                               {"base_height_std", std::sqrt(std::max(0.0, var))},
                               {"feet_in_contact_mean", samples ? contacts / samples : 0},
+                              {"forward_velocity", vx},
+                              {"lateral_velocity", vy},
+                              {"thigh_swing", swing},
                               {"falls", falls},
                               {"instabilities", sim.instabilities()},
                               {"physics_steps_per_s", physics_steps / wall}};
   if (a.json) {
     std::cout << out.dump() << "\n";
   } else {
+    const std::string swung =
+        a.trot ? fmt::format(", thigh swing {:.2f} of {:.2f} rad ({:.0f} %)", swing, 2 * a.gait.thigh,
+                             100 * swing / (2 * a.gait.thigh))
+               : "";
     std::cout << fmt::format(
-        "stand {} s on {}: base height {:.4f} +- {:.4f} m, {:.2f} feet in contact, {} falls, {} instabilities, "
-        "{:.0f} physics steps/s\n",
-        a.seconds, a.world, mean, std::sqrt(std::max(0.0, var)), samples ? contacts / samples : 0, falls,
-        sim.instabilities(), physics_steps / wall);
+        "{} {} s on {}: base height {:.4f} +- {:.4f} m, {:.2f} feet in contact, {:.3f} m/s forward, "
+        "{:.3f} m/s sideways{}, {} falls, {} instabilities, {:.0f} physics steps/s\n",
+        a.trot ? "trot" : "stand", a.seconds, a.world, mean, std::sqrt(std::max(0.0, var)),
+        samples ? contacts / samples : 0, vx, vy, swung, falls, sim.instabilities(), physics_steps / wall);
   }
 }
 
@@ -125,21 +162,33 @@ void run_stand(const StandArgs& a) {
 void add_sim_commands(CLI::App& app, Action& action) {
   CLI::App* sim = app.add_subcommand("sim", "the go1 in mujoco");
   sim->require_subcommand(1);
+  const auto common = [](CLI::App* c, StandArgs& a) {
+    c->add_option("--world", a.world, "world file, or 'flat' (default)");
+    c->add_option("--seconds", a.seconds, "simulated seconds (default 10)")->check(CLI::PositiveNumber);
+    c->add_option("--robots", a.robots, "robots in the batch (default 1)")->check(CLI::Range(1, 4096));
+    c->add_option("--dr", a.dr, "domain randomisation preset: none, train, test (default none)");
+    c->add_option("--seed", a.seed, "seed")->check(CLI::NonNegativeNumber);
+    c->add_option("--trajectory", a.trajectory, "write base pose and joints per policy step (csv)");
+    c->add_flag("--json", a.json, "print one json object");
+    c->add_option("--config", a.config, "sim yaml (default configs/sim/sim.yaml)");
+    c->add_option("--cone", a.cone, "override the friction cone: elliptic or pyramidal")
+        ->check(CLI::IsMember({"pyramidal", "elliptic"}));
+    c->add_option("--impratio", a.impratio, "override mujoco's impratio")->check(CLI::PositiveNumber);
+    c->add_option("--iterations", a.iterations, "override the solver iterations")->check(CLI::PositiveNumber);
+  };
   auto* stand = sim->add_subcommand("stand", "hold q0 with the pd controller and report the base height");
   auto a = std::make_shared<StandArgs>();
-  stand->add_option("--world", a->world, "world file, or 'flat' (default)");
-  stand->add_option("--seconds", a->seconds, "simulated seconds (default 10)")->check(CLI::PositiveNumber);
-  stand->add_option("--robots", a->robots, "robots in the batch (default 1)")->check(CLI::Range(1, 4096));
-  stand->add_option("--dr", a->dr, "domain randomisation preset: none, train, test (default none)");
-  stand->add_option("--seed", a->seed, "seed")->check(CLI::NonNegativeNumber);
-  stand->add_option("--trajectory", a->trajectory, "write base pose and joints per policy step (csv)");
-  stand->add_flag("--json", a->json, "print one json object");
-  stand->add_option("--config", a->config, "sim yaml (default configs/sim/sim.yaml)");
-  stand->add_option("--cone", a->cone, "override the friction cone: elliptic or pyramidal")
-      ->check(CLI::IsMember({"pyramidal", "elliptic"}));
-  stand->add_option("--impratio", a->impratio, "override mujoco's impratio")->check(CLI::PositiveNumber);
-  stand->add_option("--iterations", a->iterations, "override the solver iterations")->check(CLI::PositiveNumber);
+  common(stand, *a);
   stand->callback([&action, a] { action = [a] { run_stand(*a); }; });
+  auto* trot = sim->add_subcommand(
+      "trot", "play an open-loop trot through the pd controller and report the speed it reaches (an actuation check)");
+  auto t = std::make_shared<StandArgs>();
+  t->trot = true;
+  common(trot, *t);
+  trot->add_option("--frequency", t->gait.frequency, "strides per second (default 2)")->check(CLI::PositiveNumber);
+  trot->add_option("--thigh", t->gait.thigh, "thigh swing amplitude, rad (default 0.35)")->check(CLI::Range(0.0, 1.0));
+  trot->add_option("--calf", t->gait.calf, "calf fold at mid-swing, rad (default 0.6)")->check(CLI::Range(0.0, 1.0));
+  trot->callback([&action, t] { action = [t] { run_stand(*t); }; });
 }
 
 void add_export_mjcf_command(CLI::App& world_app, Action& action) {

@@ -7,6 +7,9 @@
   <option timestep="0.005" cone="elliptic" impratio="100" iterations="20"/>
   <size njmax="300" nconmax="100"/>
   <default>
+    <!-- no passive joint damping: the pd controller's kd (0.5, legged_gym's gains) is the joint's
+         damping. menagerie's damping 1/2 belongs to its kp = 100 position actuators; under kp = 20 it
+         left a 2 hz leg swing at 27 % of its commanded amplitude (docs/simulation.md, "Joint damping"). -->
     <joint armature="0.01" frictionloss="0.2"/>
     <!-- robot geoms take priority in contacts, so their (randomised) friction and solref apply -->
     <geom contype="1" conaffinity="2" condim="3" priority="1" group="1" friction="0.8 0.02 0.01"/>
@@ -30,15 +33,15 @@
       <geom name="trunk_right" type="cylinder" size="0.058 0.125" pos="0 -0.04 0" quat="0.70710678 0 0.70710678 0" rgba="0.2 0.2 0.25 1"/>
       <body name="FL_hip" pos="0.18810 0.04675 0">
         <inertial pos="-0.0049166 -0.00762615 -8.865e-05" mass="0.68" diaginertia="0.000734064 0.000468438 0.000398719"/>
-        <joint name="FL_hip_joint" axis="1 0 0" range="-0.863 0.863" damping="1"/>
+        <joint name="FL_hip_joint" axis="1 0 0" range="-0.863 0.863" damping="0"/>
         <geom name="FL_hip" type="cylinder" size="0.046 0.02" pos="0 0.045 0" quat="0.70710678 0.70710678 0 0" rgba="0.3 0.3 0.35 1"/>
         <body name="FL_thigh" pos="0 0.08 0">
           <inertial pos="-0.00304722 -0.019315 -0.0305004" mass="1.009" diaginertia="0.00478717 0.00460903 0.000709268"/>
-          <joint name="FL_thigh_joint" axis="0 1 0" range="-0.686 4.501" damping="2"/>
+          <joint name="FL_thigh_joint" axis="0 1 0" range="-0.686 4.501" damping="0"/>
           <geom name="FL_thigh" type="capsule" size="0.015" fromto="0 0 0 0 0 -0.2" rgba="0.3 0.3 0.35 1"/>
           <body name="FL_calf" pos="0 0 -0.213">
             <inertial pos="0.00429862 0.000976676 -0.146197" mass="0.195862" diaginertia="0.00149767 0.00148468 3.58427e-05"/>
-            <joint name="FL_calf_joint" axis="0 1 0" range="-2.818 -0.888" damping="2"/>
+            <joint name="FL_calf_joint" axis="0 1 0" range="-2.818 -0.888" damping="0"/>
             <geom name="FL_calf" type="capsule" size="0.01" fromto="0 0 0 0 0 -0.2" rgba="0.3 0.3 0.35 1"/>
             <geom name="FL_foot" type="sphere" size="0.023" pos="0 0 -0.213" friction="0.8 0.02 0.01" rgba="0.1 0.1 0.1 1"/>
           </body>
@@ -46,15 +49,15 @@
       </body>
       <body name="FR_hip" pos="0.18810 -0.04675 0">
         <inertial pos="-0.0049166 0.00762615 -8.865e-05" mass="0.68" diaginertia="0.000734064 0.000468438 0.000398719"/>
-        <joint name="FR_hip_joint" axis="1 0 0" range="-0.863 0.863" damping="1"/>
+        <joint name="FR_hip_joint" axis="1 0 0" range="-0.863 0.863" damping="0"/>
         <geom name="FR_hip" type="cylinder" size="0.046 0.02" pos="0 -0.045 0" quat="0.70710678 0.70710678 0 0" rgba="0.3 0.3 0.35 1"/>
         <body name="FR_thigh" pos="0 -0.08 0">
           <inertial pos="-0.00304722 0.019315 -0.0305004" mass="1.009" diaginertia="0.00478717 0.00460903 0.000709268"/>
-          <joint name="FR_thigh_joint" axis="0 1 0" range="-0.686 4.501" damping="2"/>
+          <joint name="FR_thigh_joint" axis="0 1 0" range="-0.686 4.501" damping="0"/>
           <geom name="FR_thigh" type="capsule" size="0.015" fromto="0 0 0 0 0 -0.2" rgba="0.3 0.3 0.35 1"/>
           <body name="FR_calf" pos="0 0 -0.213">
             <inertial pos="0.00429862 0.000976676 -0.146197" mass="0.195862" diaginertia="0.00149767 0.00148468 3.58427e-05"/>
-            <joint name="FR_calf_joint" axis="0 1 0" range="-2.818 -0.888" damping="2"/>
+            <joint name="FR_calf_joint" axis="0 1 0" range="-2.818 -0.888" damping="0"/>
             <geom name="FR_calf" type="capsule" size="0.01" fromto="0 0 0 0 0 -0.2" rgba="0.3 0.3 0.35 1"/>
             <geom name="FR_foot" type="sphere" size="0.023" pos="0 0 -0.213" friction="0.8 0.02 0.01" rgba="0.1 0.1 0.1 1"/>
           </body>
@@ -62,15 +65,15 @@
       </body>
       <body name="RL_hip" pos="-0.18810 0.04675 0">
         <inertial pos="0.0049166 -0.00762615 -8.865e-05" mass="0.68" diaginertia="0.000734064 0.000468438 0.000398719"/>
-        <joint name="RL_hip_joint" axis="1 0 0" range="-0.863 0.863" damping="1"/>
+        <joint name="RL_hip_joint" axis="1 0 0" range="-0.863 0.863" damping="0"/>
         <geom name="RL_hip" type="cylinder" size="0.046 0.02" pos="0 0.045 0" quat="0.70710678 0.70710678 0 0" rgba="0.3 0.3 0.35 1"/>
         <body name="RL_thigh" pos="0 0.08 0">
           <inertial pos="-0.00304722 -0.019315 -0.0305004" mass="1.009" diaginertia="0.00478717 0.00460903 0.000709268"/>
-          <joint name="RL_thigh_joint" axis="0 1 0" range="-0.686 4.501" damping="2"/>
+          <joint name="RL_thigh_joint" axis="0 1 0" range="-0.686 4.501" damping="0"/>
           <geom name="RL_thigh" type="capsule" size="0.015" fromto="0 0 0 0 0 -0.2" rgba="0.3 0.3 0.35 1"/>
           <body name="RL_calf" pos="0 0 -0.213">
             <inertial pos="0.00429862 0.000976676 -0.146197" mass="0.195862" diaginertia="0.00149767 0.00148468 3.58427e-05"/>
-            <joint name="RL_calf_joint" axis="0 1 0" range="-2.818 -0.888" damping="2"/>
+            <joint name="RL_calf_joint" axis="0 1 0" range="-2.818 -0.888" damping="0"/>
             <geom name="RL_calf" type="capsule" size="0.01" fromto="0 0 0 0 0 -0.2" rgba="0.3 0.3 0.35 1"/>
             <geom name="RL_foot" type="sphere" size="0.023" pos="0 0 -0.213" friction="0.8 0.02 0.01" rgba="0.1 0.1 0.1 1"/>
           </body>
@@ -78,15 +81,15 @@
       </body>
       <body name="RR_hip" pos="-0.18810 -0.04675 0">
         <inertial pos="0.0049166 0.00762615 -8.865e-05" mass="0.68" diaginertia="0.000734064 0.000468438 0.000398719"/>
-        <joint name="RR_hip_joint" axis="1 0 0" range="-0.863 0.863" damping="1"/>
+        <joint name="RR_hip_joint" axis="1 0 0" range="-0.863 0.863" damping="0"/>
         <geom name="RR_hip" type="cylinder" size="0.046 0.02" pos="0 -0.045 0" quat="0.70710678 0.70710678 0 0" rgba="0.3 0.3 0.35 1"/>
         <body name="RR_thigh" pos="0 -0.08 0">
           <inertial pos="-0.00304722 0.019315 -0.0305004" mass="1.009" diaginertia="0.00478717 0.00460903 0.000709268"/>
-          <joint name="RR_thigh_joint" axis="0 1 0" range="-0.686 4.501" damping="2"/>
+          <joint name="RR_thigh_joint" axis="0 1 0" range="-0.686 4.501" damping="0"/>
           <geom name="RR_thigh" type="capsule" size="0.015" fromto="0 0 0 0 0 -0.2" rgba="0.3 0.3 0.35 1"/>
           <body name="RR_calf" pos="0 0 -0.213">
             <inertial pos="0.00429862 0.000976676 -0.146197" mass="0.195862" diaginertia="0.00149767 0.00148468 3.58427e-05"/>
-            <joint name="RR_calf_joint" axis="0 1 0" range="-2.818 -0.888" damping="2"/>
+            <joint name="RR_calf_joint" axis="0 1 0" range="-2.818 -0.888" damping="0"/>
             <geom name="RR_calf" type="capsule" size="0.01" fromto="0 0 0 0 0 -0.2" rgba="0.3 0.3 0.35 1"/>
             <geom name="RR_foot" type="sphere" size="0.023" pos="0 0 -0.213" friction="0.8 0.02 0.01" rgba="0.1 0.1 0.1 1"/>
           </body>

@@ -1,4 +1,5 @@
 #include "hipan/sim/sim_batch.h"
+#include "hipan/sim/scripted_gait.h"
 
 #include <gtest/gtest.h>
 
@@ -304,6 +305,31 @@ TEST(Sim, UnstableRobotsAreResetAndCounted) {
   EXPECT_EQ(sim.instabilities(), 1);
   EXPECT_LT(sim.base_position(1).x(), 1.0);  // back at its spawn
   EXPECT_FALSE(sim.fell(0));
+}
+
+// the legs must be fast enough to step: under legged_gym's pd gains a 2 hz trot's thigh swing
+// reaches most of its commanded amplitude. menagerie's passive joint damping on top of the pd
+// (kd 2.5 in effect) left 27 % and no teacher ever found a gait (docs/simulation.md).
+TEST(Sim, LegsFollowATwoHertzTrot) {
+  const auto model = SimModel::build(nullptr);
+  SimBatch sim(*model, 1, 3);
+  sim.reset({0});
+  const TrotGait gait{2.0, 0.35, 0.6};
+  const double scale = RobotSpec::go1().action_scale;
+  std::vector<float> a(kNumJoints);
+  std::array<double, kNumFeet> lo, hi;
+  lo.fill(1e9), hi.fill(-1e9);
+  for (int s = 0; s < 150; ++s) {  // 3 s; the swing measured over the last 2
+    gait.actions(s * 0.02, scale, a.data());
+    sim.step(a);
+    ASSERT_FALSE(sim.fell(0)) << "step " << s;
+    if (s < 50) continue;
+    for (int leg = 0; leg < kNumFeet; ++leg) {
+      const double q = sim.data(0)->qpos[model->index().qpos[3 * leg + 1]];
+      lo[leg] = std::min(lo[leg], q), hi[leg] = std::max(hi[leg], q);
+    }
+  }
+  for (int leg = 0; leg < kNumFeet; ++leg) EXPECT_GE(hi[leg] - lo[leg], 0.6 * 2 * gait.thigh) << "leg " << leg;
 }
 
 }  // namespace hipan
