@@ -4,11 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "hipan/core/math.h"
 #include "hipan/plan/planner.h"
 #include "hipan/sim/scripted_gait.h"
 #include "hipan/sim/sim_batch.h"
@@ -43,7 +45,18 @@ struct StandArgs {
   bool json{false};
   bool trot{false};  // sim trot: play the gait below instead of holding q0
   TrotGait gait;
+  std::array<double, 3> planar{0.5, 0.0, 0.0};  // the trot's command (vx, vy, wz)
 };
+
+std::array<double, 3> parse_planar(const std::string& text) {
+  std::array<double, 3> v{};
+  char c1 = 0, c2 = 0;
+  std::istringstream in(text);
+  if (!(in >> v[0] >> c1 >> v[1] >> c2 >> v[2]) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof()) {
+    throw UsageError("--cmd: expected vx,vy,wz (m/s, m/s, rad/s), got '" + text + "'");
+  }
+  return v;
+}
 
 void run_stand(const StandArgs& a) {
   if (!a.trajectory.empty()) require_writable_output(a.trajectory);
@@ -74,6 +87,7 @@ void run_stand(const StandArgs& a) {
   const double scale = RobotSpec::go1().action_scale;
   double sum = 0, sum2 = 0, contacts = 0;
   std::vector<Vec3> settled(a.robots, Vec3::Zero());
+  std::vector<double> yaw_settled(a.robots, 0.0), yaw(a.robots, 0.0);  // unwrapped
   double settled_at = 0;
   // the thighs' achieved swing (the actuation check): per robot and thigh, min and max after 1 s
   std::vector<std::array<double, 2>> thigh(static_cast<size_t>(a.robots) * kNumFeet, {1e9, -1e9});
@@ -85,14 +99,15 @@ void run_stand(const StandArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) {
     if (a.trot)
-      for (int i = 0; i < a.robots; ++i) a.gait.actions(s * policy_dt, scale, &actions[static_cast<size_t>(i) * kNumJoints]);
+      for (int i = 0; i < a.robots; ++i) a.gait.actions(s * policy_dt, a.planar, scale, &actions[static_cast<size_t>(i) * kNumJoints]);
     sim.step(actions);
     if (s * policy_dt <= 1.0 && (s + 1) * policy_dt > 1.0) {
-      for (int i = 0; i < a.robots; ++i) settled[i] = sim.base_position(i);
+      for (int i = 0; i < a.robots; ++i) settled[i] = sim.base_position(i), yaw_settled[i] = yaw[i];
       settled_at = (s + 1) * policy_dt;
     }
     for (int i = 0; i < a.robots; ++i) {
       if (sim.fell(i) && !fallen[i]) fallen[i] = 1, ++falls;
+      yaw[i] += std::remainder(sim.euler(i).z() - yaw[i], 2 * kPi);
       // statistics after one second of settling
       if ((s + 1) * policy_dt > 1.0) {
         const double h = sim.base_height(i);
@@ -117,12 +132,13 @@ void run_stand(const StandArgs& a) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double mean = samples ? sum / samples : 0, var = samples ? sum2 / samples - mean * mean : 0;
   // mean planar speed after the first second, along the robot's start heading (+x) and across it
-  double vx = 0, vy = 0;
+  double vx = 0, vy = 0, wz = 0;
   const double window = steps * policy_dt - settled_at;
   if (window > 0) {
     for (int i = 0; i < a.robots; ++i) {
       const Vec3 d = sim.base_position(i) - settled[i];
       vx += d.x() / window / a.robots, vy += d.y() / window / a.robots;
+      wz += (yaw[i] - yaw_settled[i]) / window / a.robots;
     }
   }
   double swing = 0;  // mean achieved thigh swing, peak to peak (rad)
@@ -138,6 +154,7 @@ void run_stand(const StandArgs& a) {
                               {"feet_in_contact_mean", samples ? contacts / samples : 0},
                               {"forward_velocity", vx},
                               {"lateral_velocity", vy},
+                              {"yaw_rate", wz},
                               {"thigh_swing", swing},
                               {"falls", falls},
                               {"instabilities", sim.instabilities()},
@@ -145,9 +162,10 @@ void run_stand(const StandArgs& a) {
   if (a.json) {
     std::cout << out.dump() << "\n";
   } else {
+    const double commanded = 2 * std::min(a.gait.max_swing, a.gait.stride * std::abs(a.planar[0]));
     const std::string swung =
-        a.trot ? fmt::format(", thigh swing {:.2f} of {:.2f} rad ({:.0f} %)", swing, 2 * a.gait.thigh,
-                             100 * swing / (2 * a.gait.thigh))
+        a.trot ? fmt::format(", {:.3f} rad/s yaw, thigh swing {:.2f} of {:.2f} rad ({:.0f} %)", wz, swing, commanded,
+                             commanded > 0 ? 100 * swing / commanded : 0.0)
                : "";
     std::cout << fmt::format(
         "{} {} s on {}: base height {:.4f} +- {:.4f} m, {:.2f} feet in contact, {:.3f} m/s forward, "
@@ -185,10 +203,20 @@ void add_sim_commands(CLI::App& app, Action& action) {
   auto t = std::make_shared<StandArgs>();
   t->trot = true;
   common(trot, *t);
+  auto cmd = std::make_shared<std::string>("0.5,0,0");
+  trot->add_option("--cmd", *cmd, "the trot's planar command vx,vy,wz (default 0.5,0,0)");
   trot->add_option("--frequency", t->gait.frequency, "strides per second (default 2)")->check(CLI::PositiveNumber);
-  trot->add_option("--thigh", t->gait.thigh, "thigh swing amplitude, rad (default 0.35)")->check(CLI::Range(0.0, 1.0));
-  trot->add_option("--calf", t->gait.calf, "calf fold at mid-swing, rad (default 0.6)")->check(CLI::Range(0.0, 1.0));
-  trot->callback([&action, t] { action = [t] { run_stand(*t); }; });
+  trot->add_option("--calf", t->gait.calf, "calf fold at mid-swing, rad (default 1.1)")->check(CLI::Range(0.0, 1.3));
+  trot->add_option("--stride", t->gait.stride, "thigh swing, rad per m/s (default 1)")->check(CLI::Range(0.0, 3.0));
+  trot->add_option("--lateral", t->gait.lateral, "hip swing, rad per m/s of vy (default 0)")->check(CLI::Range(-3.0, 3.0));
+  trot->add_option("--turn", t->gait.turn, "m: a leg strides for vx -+ turn * wz (default 0.13)")->check(CLI::Range(0.0, 1.0));
+  trot->add_option("--max-swing", t->gait.max_swing, "bound on each swing, rad (default 0.6)")->check(CLI::Range(0.0, 1.0));
+  trot->callback([&action, t, cmd] {
+    action = [t, cmd] {
+      t->planar = parse_planar(*cmd);
+      run_stand(*t);
+    };
+  });
 }
 
 void add_export_mjcf_command(CLI::App& world_app, Action& action) {

@@ -54,6 +54,8 @@ env:
     curriculum: true
     max_init_level: 1
   student_history: 50              # o = [o_p^50, c] (SPEC §4)
+  gait:                            # the teacher's gait prior (its actions are residuals on it)
+    from: models/lowlevel/teacher.safetensors
   commands:                        # uniform over the ranges the teacher's curriculum reached
     ranges_from: models/lowlevel/teacher.safetensors
     curriculum: false

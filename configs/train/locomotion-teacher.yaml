@@ -54,6 +54,16 @@ env:
     hole_depth: 0.30
     curriculum: true
     max_init_level: 1
+  gait:                            # ours: the action is a residual on an open-loop trot steered by c
+    enabled: true                  # (docs/TRAINING.md, "v6": without it no run found a gait in 1-4 M samples)
+    frequency: 2.0                 # hz (docs/simulation.md, "The open-loop trot")
+    calf: 1.1                      # rad of calf fold at mid-swing
+    stride: 1.0                    # rad of thigh swing per m/s
+    lateral: 0.0                   # sideways is left to the policy
+    turn: 0.13                     # m
+    max_swing: 0.6                 # rad
+    full_speed: 0.2                # m/s: full foot lift from here; none when standing still
+    full_yaw: 0.4                  # rad/s
   commands:                        # SPEC §3 ranges; the grid of the grid-adaptive curriculum
     curriculum: true
     weight_step: 0.2
@@ -82,8 +92,8 @@ env:
     r10_torque: -1.0e-4
     r11_joint_limit: -10.0
     r12_collision: -10.0
-    r13_feet_air_time: 0.4         # ours, legged_gym's feet_air_time (weight = r1's): not in the table;
-                                   # without it 130 iterations never left the standing optimum (docs/TRAINING.md)
+    r13_feet_air_time: 0.0         # ours, legged_gym's feet_air_time: not in the table, off since the gait
+                                   # prior (its 0.5 s target pays a 2 hz trot's touch-downs negatively)
     sigma: [0.25, 0.25, 0.0025, 0.05]
     squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
                                    # gives no signal beyond ~1 cm (docs/TRAINING.md)

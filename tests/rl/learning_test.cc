@@ -139,6 +139,7 @@ TEST(Learning, LocomotionStudentDaggerRunFitsItsTeacher) {
   sc.iterations = 1;
   YAML::Node env = YAML::Clone(sreader.node()["env"]);
   env["commands"]["ranges_from"] = sc.teacher.string();
+  env["gait"]["from"] = sc.teacher.string();
   const ConfigReader env_reader = ConfigReader::parse(YAML::Dump(env), "student env");
   auto senv = make_task("locomotion", env_reader, sc.num_envs, 5);
   StudentTrainer first(*senv, sc, dir / "student");

@@ -314,13 +314,14 @@ TEST(Sim, LegsFollowATwoHertzTrot) {
   const auto model = SimModel::build(nullptr);
   SimBatch sim(*model, 1, 3);
   sim.reset({0});
-  const TrotGait gait{2.0, 0.35, 0.6};
+  const TrotGait gait{2.0, 0.6};  // calf fold 0.6 rad
+  const std::array<double, 3> planar{0.35, 0, 0};  // a thigh swing of +-0.35 rad
   const double scale = RobotSpec::go1().action_scale;
   std::vector<float> a(kNumJoints);
   std::array<double, kNumFeet> lo, hi;
   lo.fill(1e9), hi.fill(-1e9);
   for (int s = 0; s < 150; ++s) {  // 3 s; the swing measured over the last 2
-    gait.actions(s * 0.02, scale, a.data());
+    gait.actions(s * 0.02, planar, scale, a.data());
     sim.step(a);
     ASSERT_FALSE(sim.fell(0)) << "step " << s;
     if (s < 50) continue;
@@ -329,7 +330,7 @@ TEST(Sim, LegsFollowATwoHertzTrot) {
       lo[leg] = std::min(lo[leg], q), hi[leg] = std::max(hi[leg], q);
     }
   }
-  for (int leg = 0; leg < kNumFeet; ++leg) EXPECT_GE(hi[leg] - lo[leg], 0.6 * 2 * gait.thigh) << "leg " << leg;
+  for (int leg = 0; leg < kNumFeet; ++leg) EXPECT_GE(hi[leg] - lo[leg], 0.6 * 2 * 0.35) << "leg " << leg;
 }
 
 }  // namespace hipan

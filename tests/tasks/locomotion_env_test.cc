@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "hipan/core/error.h"
 #include "hipan/robot/obs_layout.h"
 
 namespace hipan {
@@ -125,6 +126,63 @@ TEST(LocomotionEnv, StudentHistoryIsNewestFirstAndTheCriticIsTheTeachersState) {
   EXPECT_NE(seen[3], seen[2]);
   const int c0 = env.obs_layout().at("command").offset;
   for (int k = 0; k < kCommandDim; ++k) EXPECT_FLOAT_EQ(obs[c0 + k], static_cast<float>(env.command(0)[k]));
+}
+
+TEST(GaitPrior, GainRisesWithTheCommandAndTheJsonRoundTrips) {
+  GaitPrior g;
+  EXPECT_EQ(g.gain({0.5, 0, 0, 0.28, 0}), 0.0);  // disabled
+  EXPECT_EQ(g.to_json(), "{}");
+  g.enabled = true;
+  EXPECT_EQ(g.gain({0, 0, 0, 0.28, 0}), 0.0);  // standing still: no trot
+  EXPECT_NEAR(g.gain({0.06, 0.08, 0, 0.28, 0}), 0.5, 1e-12);  // 0.1 m/s of 0.2
+  EXPECT_NEAR(g.gain({0, 0, -0.1, 0.28, 0}), 0.25, 1e-12);    // 0.1 rad/s of 0.4
+  EXPECT_EQ(g.gain({1.2, 0, 0, 0.28, 0}), 1.0);
+  g.trot.frequency = 2.5, g.full_speed = 0.3;
+  const GaitPrior back = GaitPrior::from_json(g.to_json(), "test");
+  EXPECT_TRUE(back.enabled);
+  EXPECT_EQ(back.trot.frequency, 2.5);
+  EXPECT_EQ(back.full_speed, 0.3);
+  EXPECT_EQ(back.to_json(), g.to_json());
+  EXPECT_FALSE(GaitPrior::from_json("{}", "test").enabled);
+  EXPECT_THROW(GaitPrior::from_json(R"({"frequency": 2})", "test"), Error);
+  std::string zero = g.to_json();
+  zero.replace(zero.find("\"frequency\":2.5"), 15, "\"frequency\":0.0");
+  EXPECT_THROW(GaitPrior::from_json(zero, "test"), Error);
+}
+
+// with the prior on, a zero residual trots when commanded to move and stands when not; the
+// previous action in o_p is the whole dq / scale, the trot's, so the policy can read its phase
+TEST(LocomotionEnv, TheGaitPriorTrotsUnderAZeroResidual) {
+  LocomotionConfig c = flat_config();
+  c.gait.enabled = true;
+  LocomotionEnv env(c, 2, 7);
+  env.hold_command(0, std::array<double, kCommandDim>{0.5, 0, 0, 0.28, 0});
+  env.hold_command(1, std::array<double, kCommandDim>{0, 0, 0, 0.28, 0});
+  const auto meta = env.metadata();
+  ASSERT_EQ(meta.count("gait"), 1u);
+  EXPECT_TRUE(GaitPrior::from_json(meta.at("gait"), "env").enabled);
+  std::vector<float> zeros(2 * kNumJoints, 0.0f);
+  const int d = env.obs_layout().size();
+  const int pa = proprioception_layout().at("previous_action").offset;
+  std::vector<float> obs(2 * d);
+  StepResult res;
+  std::array<double, 2> lo{1e9, 1e9}, hi{-1e9, -1e9};
+  double prev_thigh_max = 0;
+  for (int t = 0; t < 100; ++t) {
+    env.step(zeros.data(), res);
+    env.observe(obs.data(), nullptr);
+    for (int i = 0; i < 2; ++i) {
+      ASSERT_FALSE(res.terminated[i]) << "robot " << i << " step " << t;
+      const double q = env.sim().data(i)->qpos[env.sim().model().index().qpos[1]];  // FL thigh
+      if (t >= 25) lo[i] = std::min(lo[i], q), hi[i] = std::max(hi[i], q);
+    }
+    prev_thigh_max = std::max(prev_thigh_max, static_cast<double>(std::abs(obs[pa + 1])));
+    EXPECT_EQ(obs[d + pa + 1], 0.0f);  // the standing robot's trot has gain 0
+  }
+  EXPECT_GT(hi[0] - lo[0], 0.4);  // trotting: most of the 0.7 rad swing
+  EXPECT_LT(hi[1] - lo[1], 0.05);  // standing
+  // the thigh's swing at 0.5 m/s: stride x 0.5 rad
+  EXPECT_NEAR(prev_thigh_max, c.gait.trot.stride * 0.5 / RobotSpec::go1().action_scale, 0.05);
 }
 
 }  // namespace

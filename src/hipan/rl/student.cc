@@ -154,6 +154,17 @@ StudentTrainer::StudentTrainer(VecEnv& env, const StudentTrainConfig& config, fs
   warn_if_reference_blas();
   torch::set_num_threads(config.torch_threads);
   limit_blas_threads(config.torch_threads);
+  {
+    // the teacher's actions are residuals on its gait prior when it had one: the env must apply the same
+    const PolicyFile tf = PolicyFile::load(config.teacher);
+    const auto em = env.metadata();
+    const std::string want = tf.metadata("gait", "{}");
+    const std::string have = em.count("gait") ? em.at("gait") : "{}";
+    if (want != have) {
+      throw Error(fmt::format("dagger: the env's gait prior {} is not the teacher's {} (set env.gait.from: {})", have,
+                              want, config.teacher.string()));
+    }
+  }
   if (!(env.critic_layout() == teacher_.layout)) {
     throw Error(fmt::format("dagger: the env's teacher state '{}' ({} values) is not the teacher's layout '{}' ({})",
                             env.critic_layout().name, env.critic_layout().size(), teacher_.layout.name,
@@ -395,6 +406,7 @@ void StudentTrainer::export_policy(const fs::path& student_path, const fs::path&
     f.metadata["samples"] = std::to_string(samples_);
     f.metadata["teacher"] = config_.teacher.string();
     f.metadata["command_ranges"] = teacher.metadata("command_ranges", "{}");
+    f.metadata["gait"] = teacher.metadata("gait", "{}");  // the teacher's gait prior is the student's too
   };
   {
     SafetensorsFile f;

@@ -29,6 +29,7 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
   l.max_init_level = static_cast<int>(c.child("terrain").get_int("max_init_level", l.max_init_level));
   l.spawn_jitter = c.get_nonnegative("spawn_jitter", l.spawn_jitter);
   l.action_clip = c.get_positive("action_clip", l.action_clip);
+  l.gait = GaitPrior::from_config(c.child("gait"));
   l.command_ranges_from = c.child("commands").get_string("ranges_from", "");
   if (!l.command_ranges_from.empty()) {
     l.command_curriculum = false;
@@ -37,6 +38,68 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
   l.student_history = static_cast<int>(c.get_int("student_history", l.student_history));
   if (l.student_history < 0) c.fail("student_history", "a frame count >= 0 (0: the teacher's layout)");
   return l;
+}
+
+double GaitPrior::gain(const std::array<double, kCommandDim>& cmd) const {
+  if (!enabled) return 0.0;
+  const double g = std::max(std::hypot(cmd[kCmdVx], cmd[kCmdVy]) / full_speed, std::abs(cmd[kCmdWz]) / full_yaw);
+  return std::min(1.0, g);
+}
+
+void GaitPrior::offsets(double phase, const std::array<double, kCommandDim>& cmd, double* out) const {
+  trot.offsets_at_phase(phase, {cmd[kCmdVx], cmd[kCmdVy], cmd[kCmdWz]}, gain(cmd), out);
+}
+
+namespace {
+// the prior's fields, as the metadata and the yaml name them
+template <class F>
+void for_each_gait_field(GaitPrior& g, F&& f) {
+  f("frequency", g.trot.frequency);
+  f("calf", g.trot.calf);
+  f("stride", g.trot.stride);
+  f("lateral", g.trot.lateral);
+  f("turn", g.trot.turn);
+  f("max_swing", g.trot.max_swing);
+  f("full_speed", g.full_speed);
+  f("full_yaw", g.full_yaw);
+}
+}  // namespace
+
+std::string GaitPrior::to_json() const {
+  if (!enabled) return "{}";
+  nlohmann::json j;
+  GaitPrior copy = *this;
+  for_each_gait_field(copy, [&](const char* k, double& v) { j[k] = v; });
+  return j.dump();
+}
+
+GaitPrior GaitPrior::from_json(const std::string& text, const std::string& origin) {
+  GaitPrior g;
+  if (text.empty() || text == "{}") return g;
+  g.enabled = true;
+  try {
+    const auto j = nlohmann::json::parse(text);
+    for_each_gait_field(g, [&](const char* k, double& v) { v = j.at(k).get<double>(); });
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(origin + ": metadata 'gait': expected {frequency, calf, stride, lateral, turn, max_swing, full_speed, "
+                         "full_yaw} (" + e.what() + ")");
+  }
+  if (g.trot.frequency <= 0 || g.full_speed <= 0 || g.full_yaw <= 0) {
+    throw Error(origin + ": metadata 'gait': frequency, full_speed and full_yaw must be positive");
+  }
+  return g;
+}
+
+GaitPrior GaitPrior::from_config(const ConfigReader& c) {
+  const std::string from = c.get_string("from", "");
+  if (!from.empty()) return from_json(PolicyFile::load(from).metadata("gait", "{}"), from);
+  GaitPrior g;
+  g.enabled = c.get_bool("enabled", g.enabled);
+  for_each_gait_field(g, [&](const char* k, double& v) { v = c.get_nonnegative(k, v); });
+  if (g.trot.frequency <= 0 || g.full_speed <= 0 || g.full_yaw <= 0) {
+    c.fail("frequency", "frequency, full_speed and full_yaw positive");
+  }
+  return g;
 }
 
 ObsLayout locomotion_teacher_layout(const LocalMapsConfig& maps) {
@@ -138,6 +201,7 @@ void LocomotionEnv::reset(const std::vector<int>& ids) {
     r.qd_prev.fill(0);
     r.air_time.fill(0);
     r.last_contact.fill(1);
+    if (config_.gait.enabled) r.phase = r.rng.uniform(0.0, 2 * kPi);
     new_command(id);
     record_proprioception(id, true);
   }
@@ -275,6 +339,20 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
   for (size_t i = 0; i < act.size(); ++i) {
     act[i] = std::clamp(actions[i], static_cast<float>(-config_.action_clip), static_cast<float>(config_.action_clip));
   }
+  // r5 and r6 read a = dq (SPEC §4: the pd targets are q0 + dq), i.e. the network's output times the
+  // action scale; on the raw output they were 16x too strong (docs/TRAINING.md, v3)
+  const double scale = RobotSpec::go1().action_scale;
+  if (config_.gait.enabled) {
+    // the gait prior: the network's output is a residual on the trot; dq is the sum
+    const double advance = 2 * kPi * config_.gait.trot.frequency * config_.rewards.dt;
+    for (int i = 0; i < n; ++i) {
+      Robot& r = robots_[i];
+      std::array<double, kNumJoints> q{};
+      config_.gait.offsets(r.phase, r.cmd, q.data());
+      for (int j = 0; j < kNumJoints; ++j) act[static_cast<size_t>(i) * kNumJoints + j] += static_cast<float>(q[j] / scale);
+      r.phase = std::fmod(r.phase + advance, 2 * kPi);
+    }
+  }
   sim_->step(act);
   out.rewards.assign(n, 0);
   out.terminated.assign(n, 0);
@@ -285,9 +363,6 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
   const double penalty = penalty_scale(config_.rewards, step_count_);
   ++step_count_;
   const RobotIndex& ix = model_->index();
-  // r5 and r6 read a = dq (SPEC §4: the pd targets are q0 + dq), i.e. the network's output times the
-  // action scale; on the raw output they were 16x too strong (docs/TRAINING.md, v3)
-  const double scale = RobotSpec::go1().action_scale;
   parallel_for(n, [&](int64_t i64) {
     const int i = static_cast<int>(i64);
     Robot& r = robots_[i];
@@ -438,7 +513,7 @@ std::map<std::string, std::string> LocomotionEnv::metadata() const {
   const auto rr = curriculum_.reached_ranges();
   const auto& names = command_channel_names();
   for (int k = 0; k < kCommandDim; ++k) ranges[names[k]] = {rr[k][0], rr[k][1]};
-  return {{"command_ranges", ranges.dump()}};
+  return {{"command_ranges", ranges.dump()}, {"gait", config_.gait.to_json()}};
 }
 
 std::unique_ptr<VecEnv> make_locomotion(const ConfigReader& env, int num_envs, uint64_t seed) {

@@ -20,6 +20,7 @@ const std::array<double, kCommandDim> kNominal = CurriculumConfig{}.start;
 LocomotionConfig eval_env_config(const PolicyFile& policy, const std::string& dr, double episode_s) {
   LocomotionConfig c;
   c.student_history = locomotion_student_history(policy.layout());
+  c.gait = GaitPrior::from_json(policy.metadata("gait", "{}"), "policy");
   c.flat = true;
   c.dr_preset = dr;
   c.command_curriculum = false;
