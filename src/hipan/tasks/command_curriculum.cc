@@ -120,9 +120,7 @@ void CommandCurriculum::update(const std::vector<int>& cells, const std::vector<
   const bool planar_open = posture_mastery() >= config_.posture_gate;
   auto raise = [&](int cell) { weights_[cell] = std::min(1.0, weights_[cell] + config_.weight_step); };
   for (size_t k = 0; k < cells.size(); ++k) {
-    bool tracked = true;
-    for (int i = 0; i < kCommandDim; ++i) tracked = tracked && errors[k][i] <= config_.tolerance[i];
-    if (!tracked) continue;
+    if (!tracked(errors[k])) continue;
     raise(cells[k]);
     const auto c = coords(cells[k]);
     for (int i = 0; i < kCommandDim; ++i) {
@@ -136,6 +134,13 @@ void CommandCurriculum::update(const std::vector<int>& cells, const std::vector<
       }
     }
   }
+}
+
+bool CommandCurriculum::tracked(const std::array<double, kCommandDim>& error) const {
+  for (int i = 0; i < kCommandDim; ++i) {
+    if (!(error[i] <= config_.tolerance[i])) return false;
+  }
+  return true;
 }
 
 double CommandCurriculum::posture_mastery() const {

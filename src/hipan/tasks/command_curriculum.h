@@ -29,7 +29,8 @@ struct CurriculumConfig {
   std::array<std::array<double, 2>, kCommandDim> range{{{-1.5, 1.5}, {-1.0, 1.0}, {-1.5, 1.5}, {0.1, 0.4}, {-1.0, 1.0}}};
   std::array<int, kCommandDim> bins{7, 5, 7, 6, 9};
   std::array<double, kCommandDim> start{0.0, 0.0, 0.0, 0.28, 0.0};  // the first open cell holds this command
-  // a command period counts as tracked when every channel's mean |error| is at most this
+  // a command period counts as tracked when every channel's error (the env's: |mean achieved -
+  // command| over the period) is at most this
   std::array<double, kCommandDim> tolerance{0.2, 0.2, 0.3, 0.03, 0.1};
   double weight_step{0.2};       // weight gained by a tracked cell and each of its neighbours
   double posture_gate{0.3};      // share of the posture cells (at the start's planar cell) that must be
@@ -47,8 +48,11 @@ class CommandCurriculum {
   int num_cells() const { return static_cast<int>(weights_.size()); }
   /// Draws a cell by weight, then a command uniformly inside it.
   int sample(Rng& rng, std::array<double, kCommandDim>& command) const;
-  /// Folds tracking results in: for each (cell, mean |error| per channel) of finished command periods.
+  /// Folds tracking results in: for each (cell, tracking error per channel) of finished command
+  /// periods (the env's: |mean achieved - command| over the period).
   void update(const std::vector<int>& cells, const std::vector<std::array<double, kCommandDim>>& errors);
+  /// Whether a period's errors are within every channel's tolerance.
+  bool tracked(const std::array<double, kCommandDim>& error) const;
 
   double weight(int cell) const { return weights_[cell]; }
   void set_weight(int cell, double w) { weights_[cell] = w; }

@@ -270,7 +270,10 @@ void LocomotionEnv::close_period(int id, bool failed) {
   Robot& r = robots_[id];
   if (config_.command_curriculum && !r.held && (failed || r.period_steps >= min_period_steps_)) {
     std::array<double, kCommandDim> e{};
-    for (int k = 0; k < kCommandDim; ++k) e[k] = failed ? 1e9 : r.err_sum[k] / std::max(1, r.period_steps);
+    // the period's mean tracking error: |mean achieved - command|. a trot's velocities, height and roll
+    // oscillate within each stride; the mean of |error| counted that as mistracking and no period of
+    // the first gait-prior run passed in 2 M samples (docs/TRAINING.md, "v6")
+    for (int k = 0; k < kCommandDim; ++k) e[k] = failed ? 1e9 : std::abs(r.err_sum[k]) / std::max(1, r.period_steps);
     scored_cells_.push_back(r.cell);
     scored_errors_.push_back(e);
   }
@@ -400,7 +403,7 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
     out.rewards[i] = static_cast<float>(rw.total);
     terms[i] = rw.terms;
     r.a2 = r.a1, r.a1 = s.action, r.qd_prev = s.qd;
-    for (int k = 0; k < kCommandDim; ++k) r.err_sum[k] += std::abs(r.cmd[k] - a[k]);
+    for (int k = 0; k < kCommandDim; ++k) r.err_sum[k] += a[k] - r.cmd[k];  // signed: the period's bias
     ++r.period_steps;
     ++r.steps;
     r.speed_sum += std::hypot(r.cmd[kCmdVx], r.cmd[kCmdVy]);
@@ -456,6 +459,11 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
     // without the curriculum (the student's uniform commands) these would describe an unused grid
     out.extras["curriculum"] = curriculum_.open_share();
     out.extras["posture_mastery"] = curriculum_.posture_mastery();
+    // scored command periods this step and how many tracked every channel (their ratio: the pass rate)
+    int passed = 0;
+    for (const auto& e : scored_errors_) passed += curriculum_.tracked(e);
+    out.extras["curriculum/scored"] = static_cast<double>(scored_errors_.size());
+    out.extras["curriculum/passed"] = passed;
     const auto rr = curriculum_.reached_ranges();
     out.extras["range/vx_max"] = rr[kCmdVx][1];
     out.extras["range/wz_max"] = rr[kCmdWz][1];
