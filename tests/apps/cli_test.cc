@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace {
@@ -52,7 +53,7 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "world", "world generate", "world tasks", "world render", "world info",
                           "plan", "sense", "sense depth", "sense maps", "sense preprocess", "sim",
-                          "sim stand", "world export-mjcf", "bench", "eval", "eval nav", "eval compare", "figure",
+                          "sim stand", "sim trot", "world export-mjcf", "bench", "eval", "eval nav", "eval compare", "figure",
                           "figure trajectories", "figure collisions"}) {
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0) << sub;
   }
@@ -162,6 +163,16 @@ TEST_F(Cli, SimStandsAndExportsAScene) {
   r = run("sim stand --dr moon --seconds 1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown domain-randomisation preset 'moon'"), std::string::npos);
+  // the open-loop trot walks forward (docs/simulation.md: 0.49 m/s at 0.5); a malformed command is a usage error
+  r = run("sim trot --cmd 0.5,0,0 --seconds 3 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream tin(kTmp / "stdout.txt");
+  const nlohmann::json trot = nlohmann::json::parse(tin);
+  EXPECT_GT(trot.at("forward_velocity").get<double>(), 0.25);
+  EXPECT_EQ(trot.at("falls").get<int>(), 0);
+  r = run("sim trot --cmd 0.5,0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--cmd: expected vx,vy,wz"), std::string::npos);
   const fs::path scene = kTmp / "scene.xml";
   ASSERT_EQ(run("world export-mjcf " + world_ + " --out " + scene.string()).code, 0);
   EXPECT_TRUE(fs::exists(kTmp / "scene.terrain.bin"));
