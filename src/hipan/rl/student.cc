@@ -150,7 +150,8 @@ StudentTrainer::StudentTrainer(VecEnv& env, const StudentTrainConfig& config, fs
       config_(config),
       out_(std::move(out_dir)),
       gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)),
-      teacher_(TorchTeacher::from_file(PolicyFile::load(config.teacher))) {
+      teacher_(TorchTeacher::from_file(PolicyFile::load(config.teacher))),
+      metrics_("iteration,samples,wall_s,mean_return,loss_action,loss_latent,loss_motion,samples_per_s,collect_s,fit_s") {
   warn_if_reference_blas();
   torch::set_num_threads(config.torch_threads);
   limit_blas_threads(config.torch_threads);
@@ -283,11 +284,7 @@ void StudentTrainer::fit() {
   }
 }
 
-void StudentTrainer::write_logs() const {
-  write_metrics_csv(out_ / "metrics.csv",
-                    "iteration,samples,wall_s,mean_return,loss_action,loss_latent,loss_motion,samples_per_s,collect_s,fit_s",
-                    extra_keys_, metric_rows_);
-}
+void StudentTrainer::write_logs() const { metrics_.write(out_ / "metrics.csv"); }
 
 void StudentTrainer::train(bool progress) {
   write_file_atomic(out_ / "config.yaml", config_.source_yaml);
@@ -305,17 +302,11 @@ void StudentTrainer::train(bool progress) {
     const double fit_s = std::chrono::duration<double>(end - mid).count();
     wall_s_ += collect_s + fit_s;
     ++iteration_;
-    if (extra_keys_.empty()) {
-      for (const auto& [k, v] : extras_) extra_keys_.push_back(k);
-    }
     const double rate = static_cast<double>(config_.steps_per_env) * env_.num_envs() / (collect_s + fit_s);
-    std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.6g},{:.6g},{:.6g},{:.1f},{:.3f},{:.3f}", iteration_, samples_,
-                                  wall_s_, recent_return(), losses_[0], losses_[1], losses_[2], rate, collect_s, fit_s);
-    for (const auto& k : extra_keys_) {
-      const auto it = extras_.find(k);
-      row += it == extras_.end() ? std::string(",") : fmt::format(",{:.6g}", it->second);
-    }
-    metric_rows_.push_back(row);
+    const std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.6g},{:.6g},{:.6g},{:.1f},{:.3f},{:.3f}", iteration_,
+                                        samples_, wall_s_, recent_return(), losses_[0], losses_[1], losses_[2], rate,
+                                        collect_s, fit_s);
+    metrics_.add(row, extras_);
     write_logs();
     line.advance(1, fmt::format("return {:.1f}, loss a {:.3f} z {:.3f} m {:.3f}, beta {:.2f}, {:.0f} samples/s",
                                 recent_return(), losses_[0], losses_[1], losses_[2], extras_["beta"], rate));
@@ -341,9 +332,7 @@ void StudentTrainer::save_checkpoint(const fs::path& path) const {
   ar.write("counters", torch::tensor({static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_},
                                      torch::kFloat64));
   ar.write("env_state", bytes_tensor(env_.save_state()));
-  std::string rows;
-  for (const auto& r : metric_rows_) rows += r + "\n";
-  ar.write("metrics", bytes_tensor(rows));
+  ar.write("metrics", bytes_tensor(metrics_.serialize()));
   ar.write("finished", torch::tensor(std::vector<float>(finished_.begin(), finished_.end()), torch::kFloat32));
   const fs::path tmp = temp_path_for(path);
   ar.save_to(tmp.string());
@@ -370,13 +359,7 @@ void StudentTrainer::load_checkpoint(const fs::path& path) {
     samples_ = static_cast<int64_t>(counters[1].item<double>());
     wall_s_ = counters[2].item<double>();
     env_.load_state(tensor_bytes(env_state));
-    metric_rows_.clear();
-    const std::string rows = tensor_bytes(metrics);
-    for (size_t at = 0; at < rows.size();) {
-      const size_t nl = rows.find('\n', at);
-      metric_rows_.push_back(rows.substr(at, nl - at));
-      at = nl + 1;
-    }
+    metrics_.restore(tensor_bytes(metrics), out_ / "metrics.csv");
     finished_.assign(finished.data_ptr<float>(), finished.data_ptr<float>() + finished.numel());
     // the dataset is not checkpointed (a gigabyte): it refills from the resumed student's roll-outs
   } catch (const c10::Error& e) {

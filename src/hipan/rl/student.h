@@ -127,7 +127,7 @@ class StudentTrainer {
   std::deque<float> finished_;
   std::array<double, 3> losses_{};
   std::map<std::string, double> extras_;
-  std::vector<std::string> metric_rows_, extra_keys_;
+  MetricsLog metrics_;
 };
 
 }  // namespace hipan

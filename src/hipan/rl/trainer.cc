@@ -82,7 +82,12 @@ EncodedSpan encoded_span(const ObsLayout& layout, const ActorCriticConfig& netwo
 }
 
 PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir)
-    : env_(env), config_(config), out_(std::move(out_dir)), gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)) {
+    : env_(env),
+      config_(config),
+      out_(std::move(out_dir)),
+      gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)),
+      metrics_("iteration,samples,wall_s,mean_return,mean_episode_length,surrogate_loss,value_loss,entropy,kl,"
+               "learning_rate,action_std,samples_per_s,curriculum,rollout_s,update_s") {
   warn_if_reference_blas();
   torch::set_num_threads(config.torch_threads);
   limit_blas_threads(config.torch_threads);
@@ -240,21 +245,7 @@ void PpoTrainer::update() {
   last_.action_std = policy_->action_std().mean().item<double>();
 }
 
-void write_metrics_csv(const fs::path& path, const std::string& header, const std::vector<std::string>& extra_keys,
-                       const std::vector<std::string>& rows) {
-  std::string csv = header;
-  for (const auto& k : extra_keys) csv += "," + k;
-  csv += "\n";
-  for (const auto& row : rows) csv += row + "\n";
-  write_file_atomic(path, csv);
-}
-
-void PpoTrainer::write_logs() const {
-  write_metrics_csv(out_ / "metrics.csv",
-                    "iteration,samples,wall_s,mean_return,mean_episode_length,surrogate_loss,value_loss,entropy,kl,"
-                    "learning_rate,action_std,samples_per_s,curriculum,rollout_s,update_s",
-                    extra_keys_, metric_rows_);
-}
+void PpoTrainer::write_logs() const { metrics_.write(out_ / "metrics.csv"); }
 
 void PpoTrainer::train(bool progress) {
   write_file_atomic(out_ / "config.yaml", config_.source_yaml);
@@ -282,21 +273,12 @@ void PpoTrainer::train(bool progress) {
     last_.samples_per_s = static_cast<double>(config_.ppo.steps_per_env) * env_.num_envs() / dt;
     double level = 0;
     if (last_.extras.count("curriculum")) level = last_.extras.at("curriculum");
-    // the env's logged means follow as columns, in the key order of the first iteration
-    if (extra_keys_.empty()) {
-      for (const auto& [k, v] : last_.extras) {
-        if (k != "curriculum") extra_keys_.push_back(k);
-      }
-    }
-    std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.2f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.5g},{:.1f},{:.4g},{:.3f},{:.3f}",
-                                  iteration_, samples_, wall_s_, last_.mean_return, last_.mean_length, last_.surrogate,
-                                  last_.value, last_.entropy, last_.kl, last_.learning_rate, last_.action_std,
-                                  last_.samples_per_s, level, last_.rollout_s, last_.update_s);
-    for (const auto& k : extra_keys_) {
-      const auto it = last_.extras.find(k);
-      row += it == last_.extras.end() ? std::string(",") : fmt::format(",{:.6g}", it->second);
-    }
-    metric_rows_.push_back(row);
+    // the env's logged means follow as columns (MetricsLog: first-seen order, new keys last)
+    const std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.2f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.5g},{:.1f},{:.4g},{:.3f},{:.3f}",
+                                        iteration_, samples_, wall_s_, last_.mean_return, last_.mean_length,
+                                        last_.surrogate, last_.value, last_.entropy, last_.kl, last_.learning_rate,
+                                        last_.action_std, last_.samples_per_s, level, last_.rollout_s, last_.update_s);
+    metrics_.add(row, last_.extras, "curriculum");
     write_logs();
     line.advance(1, fmt::format("return {:.1f}, length {:.0f}, {:.0f} samples/s", last_.mean_return,
                                 last_.mean_length, last_.samples_per_s));
@@ -327,9 +309,7 @@ void PpoTrainer::save_checkpoint(const fs::path& path) const {
   ar.write("counters", torch::tensor({static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_, lr_},
                                      torch::kFloat64));
   ar.write("env_state", bytes_tensor(env_.save_state()));
-  std::string rows;
-  for (const auto& r : metric_rows_) rows += r + "\n";
-  ar.write("metrics", bytes_tensor(rows));
+  ar.write("metrics", bytes_tensor(metrics_.serialize()));
   std::vector<float> ep;
   for (const auto& [r, l] : finished_) ep.push_back(r), ep.push_back(l);
   ar.write("finished", torch::tensor(ep, torch::kFloat32));
@@ -366,14 +346,7 @@ void PpoTrainer::load_checkpoint(const fs::path& path) {
     lr_ = counters[3].item<double>();
     for (auto& group : optimizer_->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
     env_.load_state(tensor_bytes(env_state));
-    const std::string rows = tensor_bytes(metrics);
-    metric_rows_.clear();
-    size_t at = 0;
-    while (at < rows.size()) {
-      const size_t nl = rows.find('\n', at);
-      metric_rows_.push_back(rows.substr(at, nl - at));
-      at = nl + 1;
-    }
+    metrics_.restore(tensor_bytes(metrics), out_ / "metrics.csv");
     finished_.clear();
     for (int64_t i = 0; i + 1 < finished.numel(); i += 2) {
       finished_.emplace_back(finished[i].item<float>(), finished[i + 1].item<float>());

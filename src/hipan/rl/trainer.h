@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hipan/core/config.h"
+#include "hipan/rl/metrics_log.h"
 #include "hipan/rl/ppo.h"
 #include "hipan/rl/vec_env.h"
 
@@ -48,10 +49,6 @@ struct IterationStats {
   double rollout_s{0}, update_s{0};  // wall time of this iteration's two halves
   std::map<std::string, double> extras;
 };
-
-/// Writes DIR/metrics.csv atomically: the fixed header, then one column per extra key, then the rows.
-void write_metrics_csv(const std::filesystem::path& path, const std::string& header,
-                       const std::vector<std::string>& extra_keys, const std::vector<std::string>& rows);
 
 /// The span of the encoder's slices in `layout` (contiguous, in order); empty without an encoder.
 EncodedSpan encoded_span(const ObsLayout& layout, const ActorCriticConfig& network);
@@ -105,8 +102,7 @@ class PpoTrainer {
   double wall_s_{0};
   std::vector<float> cur_return_, cur_length_;
   std::deque<std::pair<float, float>> finished_;  // recent (return, length)
-  std::vector<std::string> metric_rows_;
-  std::vector<std::string> extra_keys_;  // metrics.csv columns after the fixed ones
+  MetricsLog metrics_;
   IterationStats last_;
   Batch batch_;
 };
