@@ -145,27 +145,32 @@ StudentTrainConfig StudentTrainConfig::from_config(const ConfigReader& c) {
   return t;
 }
 
+namespace {
+// the teacher, once its file is read and checked against the env: its actions are residuals on its
+// gait prior when it had one, so the env must apply the same
+TorchTeacher teacher_for(const VecEnv& env, const fs::path& file) {
+  const PolicyFile tf = PolicyFile::load(file);
+  const auto em = env.metadata();
+  const std::string want = tf.metadata("gait", "{}");
+  const std::string have = em.count("gait") ? em.at("gait") : "{}";
+  if (want != have) {
+    throw Error(fmt::format("dagger: the env's gait prior {} is not the teacher's {} (set env.gait.from: {})", have,
+                            want, file.string()));
+  }
+  return TorchTeacher::from_file(tf);
+}
+}  // namespace
+
 StudentTrainer::StudentTrainer(VecEnv& env, const StudentTrainConfig& config, fs::path out_dir)
     : env_(env),
       config_(config),
       out_(std::move(out_dir)),
       gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)),
-      teacher_(TorchTeacher::from_file(PolicyFile::load(config.teacher))),
+      teacher_(teacher_for(env, config.teacher)),
       metrics_("iteration,samples,wall_s,mean_return,loss_action,loss_latent,loss_motion,samples_per_s,collect_s,fit_s") {
   warn_if_reference_blas();
   torch::set_num_threads(config.torch_threads);
   limit_blas_threads(config.torch_threads);
-  {
-    // the teacher's actions are residuals on its gait prior when it had one: the env must apply the same
-    const PolicyFile tf = PolicyFile::load(config.teacher);
-    const auto em = env.metadata();
-    const std::string want = tf.metadata("gait", "{}");
-    const std::string have = em.count("gait") ? em.at("gait") : "{}";
-    if (want != have) {
-      throw Error(fmt::format("dagger: the env's gait prior {} is not the teacher's {} (set env.gait.from: {})", have,
-                              want, config.teacher.string()));
-    }
-  }
   if (!(env.critic_layout() == teacher_.layout)) {
     throw Error(fmt::format("dagger: the env's teacher state '{}' ({} values) is not the teacher's layout '{}' ({})",
                             env.critic_layout().name, env.critic_layout().size(), teacher_.layout.name,

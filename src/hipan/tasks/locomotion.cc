@@ -459,11 +459,13 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
     // without the curriculum (the student's uniform commands) these would describe an unused grid
     out.extras["curriculum"] = curriculum_.open_share();
     out.extras["posture_mastery"] = curriculum_.posture_mastery();
-    // scored command periods this step and how many tracked every channel (their ratio: the pass rate)
-    int passed = 0;
-    for (const auto& e : scored_errors_) passed += curriculum_.tracked(e);
-    out.extras["curriculum/scored"] = static_cast<double>(scored_errors_.size());
-    out.extras["curriculum/passed"] = passed;
+    // the share of scored command periods that tracked every channel, a moving average over ~50
+    // periods (the trainer logs an iteration's last step, which alone scores a period or none)
+    for (const auto& e : scored_errors_) {
+      const double pass = curriculum_.tracked(e) ? 1.0 : 0.0;
+      pass_rate_ = pass_rate_ < 0 ? pass : pass_rate_ + 0.02 * (pass - pass_rate_);
+    }
+    out.extras["curriculum/pass_rate"] = std::max(0.0, pass_rate_);
     const auto rr = curriculum_.reached_ranges();
     out.extras["range/vx_max"] = rr[kCmdVx][1];
     out.extras["range/wz_max"] = rr[kCmdWz][1];

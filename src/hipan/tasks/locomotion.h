@@ -157,6 +157,7 @@ class LocomotionEnv : public VecEnv {
   std::vector<Robot> robots_;
   std::vector<int> scored_cells_;
   std::vector<std::array<double, kCommandDim>> scored_errors_;
+  double pass_rate_{-1};  // moving share of scored periods that passed (< 0: none scored yet)
   int episode_steps_{1000}, resample_steps_{500}, min_period_steps_{100};
   int64_t episodes_{0}, falls_{0};
   int64_t step_count_{0};  // policy steps since the start of training (the penalty curriculum's clock)
