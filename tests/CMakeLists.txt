@@ -13,10 +13,11 @@ function(hipan_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-hipan_test(test_core SOURCES core/rng_test.cc core/config_test.cc core/files_test.cc LIBS hipan_core)
+hipan_test(test_core SOURCES core/rng_test.cc core/config_test.cc core/files_test.cc
+  core/progress_test.cc LIBS hipan_core)
 hipan_test(test_world SOURCES world/world_io_test.cc world/maps_test.cc world/wfc_test.cc
   world/family_test.cc world/terrain_test.cc LIBS hipan_world)
-hipan_test(test_robot SOURCES robot/robot_shape_test.cc LIBS hipan_robot)
+hipan_test(test_robot SOURCES robot/robot_shape_test.cc robot/robot_spec_test.cc LIBS hipan_robot)
 hipan_test(test_plan SOURCES plan/search_test.cc plan/traversability_test.cc plan/planner_test.cc
   plan/path_test.cc LIBS hipan_plan)
 hipan_test(test_sense SOURCES sense/depth_renderer_test.cc sense/local_maps_test.cc

@@ -35,6 +35,7 @@ env:
   resample_s: 10.0
   min_period_s: 2.0
   action_clip: 10.0
+  target_margin: 0.1               # rad: pd targets kept inside the joint range (ours; docs/TRAINING.md, "v6")
   spawn_jitter: 0.5
   terrain:
     flat: false
@@ -78,7 +79,8 @@ env:
   rewards:                         # SPEC §4, the paper's low-level reward table
     r1_velocity: 0.4
     r2_yaw_rate: 0.2
-    r3_height: 0.2
+    r3_height: 0.5                 # the table: 0.2; raised from v6 iteration ~1790 (standing crouches
+                                   # held 5 cm high; docs/TRAINING.md, "v6")
     r4_roll: 0.2
     r5_action_rate: -1.0e-2
     r6_smooth_action: -0.1

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <fmt/format.h>
@@ -17,6 +18,15 @@ std::string format_duration(double s) {
   const int64_t t = static_cast<int64_t>(s + 0.5);
   if (t < 3600) return fmt::format("{}m{:02d}s", t / 60, t % 60);
   return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
+}
+
+std::string format_progress(const std::string& label, int64_t done, int64_t total, int64_t skipped,
+                            const std::string& unit, double elapsed_s, bool final_line) {
+  const double rate = elapsed_s > 0 ? static_cast<double>(done - skipped) / elapsed_s : 0.0;
+  std::string eta = "--";
+  if (rate > 0 && total > 0) eta = format_duration(static_cast<double>(std::max<int64_t>(total - done, 0)) / rate);
+  return fmt::format("{}: {}/{} {} | {:.1f} {}/s | {} {}", label, done, total, unit, rate, unit,
+                     final_line ? "took" : "eta", final_line ? format_duration(elapsed_s) : eta);
 }
 
 Progress::Progress(std::string label, int64_t total, std::string unit, bool quiet)
@@ -39,6 +49,12 @@ void Progress::advance(int64_t n, const std::string& extra) {
   }
 }
 
+void Progress::skip(int64_t n) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  done_ += n;
+  skipped_ += n;
+}
+
 void Progress::finish(const std::string& extra) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_) return;
@@ -50,12 +66,7 @@ void Progress::draw(bool final_line, const std::string& extra) {
   if (g_quiet || quiet_) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
-  std::string eta = "--";
-  if (rate > 0 && total_ > 0) eta = format_duration(static_cast<double>(total_ - done_) / rate);
-  std::string line = fmt::format("{}: {}/{} {} | {:.1f} {}/s | {} {}", label_, done_, total_,
-                                 unit_, rate, unit_, final_line ? "took" : "eta",
-                                 final_line ? format_duration(elapsed) : eta);
+  std::string line = format_progress(label_, done_, total_, skipped_, unit_, elapsed, final_line);
   if (!extra.empty()) line += " | " + extra;
   if (tty_) {
     std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), final_line ? "\n" : "");

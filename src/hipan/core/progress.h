@@ -15,6 +15,9 @@ class Progress {
   ~Progress();
   /// Adds n finished items (thread-safe); `extra` is appended to the line.
   void advance(int64_t n = 1, const std::string& extra = "");
+  /// Counts n items done before this line started (a resumed run): they show in done/total
+  /// but not in the rate, so the rate and the eta are this process's own.
+  void skip(int64_t n);
   void finish(const std::string& extra = "");
   /// Quiet progress prints nothing (tests, --json runs).
   static void set_quiet(bool quiet);
@@ -22,7 +25,7 @@ class Progress {
  private:
   void draw(bool final_line, const std::string& extra);
   std::string label_, unit_;
-  int64_t total_{0}, done_{0};
+  int64_t total_{0}, done_{0}, skipped_{0};
   bool finished_{false}, tty_{false}, quiet_{false};
   std::chrono::steady_clock::time_point start_, last_draw_;
   std::mutex mutex_;
@@ -30,5 +33,10 @@ class Progress {
 
 /// Formats seconds as "1h02m", "3m05s" or "4.2s".
 std::string format_duration(double seconds);
+
+/// One progress line: "label: done/total unit | rate unit/s | eta T" (or "took T" when final),
+/// the rate counting only the items done in `elapsed_s` (done - skipped).
+std::string format_progress(const std::string& label, int64_t done, int64_t total, int64_t skipped,
+                            const std::string& unit, double elapsed_s, bool final_line);
 
 }  // namespace hipan

@@ -294,7 +294,7 @@ void StudentTrainer::write_logs() const { metrics_.write(out_ / "metrics.csv"); 
 void StudentTrainer::train(bool progress) {
   write_file_atomic(out_ / "config.yaml", config_.source_yaml);
   Progress line("dagger " + config_.task, config_.iterations, "it", !progress);
-  line.advance(iteration_);
+  line.skip(iteration_);
   auto last_save = std::chrono::steady_clock::now();
   while (iteration_ < config_.iterations && !PpoTrainer::stop_requested() &&
          wall_s_ < 3600.0 * config_.max_wall_hours) {

@@ -251,7 +251,7 @@ void PpoTrainer::train(bool progress) {
   write_file_atomic(out_ / "config.yaml", config_.source_yaml);
   // a quiet run silences its own line only, not every later one in the process
   Progress line("train " + config_.task, config_.iterations, "it", !progress);
-  line.advance(iteration_);
+  line.skip(iteration_);
   auto last_save = std::chrono::steady_clock::now();
   while (iteration_ < config_.iterations && !stop_requested() && wall_s_ < 3600.0 * config_.max_wall_hours) {
     const auto start = std::chrono::steady_clock::now();

@@ -1,5 +1,7 @@
 #include "hipan/robot/robot_spec.h"
 
+#include <algorithm>
+
 namespace hipan {
 
 const RobotSpec& RobotSpec::go1() {
@@ -26,6 +28,17 @@ const RobotSpec& RobotSpec::go1() {
     return s;
   }();
   return spec;
+}
+
+void RobotSpec::clamp_to_joint_range(float* actions, int n, double margin) const {
+  for (int j = 0; j < kNumJoints; ++j) {
+    const auto lo = static_cast<float>((q_min[j] + margin - q0[j]) / action_scale);
+    const auto hi = static_cast<float>((q_max[j] - margin - q0[j]) / action_scale);
+    for (int i = 0; i < n; ++i) {
+      float& a = actions[static_cast<size_t>(i) * kNumJoints + j];
+      a = std::clamp(a, lo, hi);
+    }
+  }
 }
 
 }  // namespace hipan

@@ -25,6 +25,10 @@ struct RobotSpec {
   double nominal_height{0.30};  // m, trunk height at q0
 
   static const RobotSpec& go1();
+
+  /// Bounds n robots' actions (kNumJoints each) so that every pd target q0 + scale * a lies at
+  /// least `margin` rad inside the joint range [q_min, q_max].
+  void clamp_to_joint_range(float* actions, int n, double margin) const;
 };
 
 }  // namespace hipan

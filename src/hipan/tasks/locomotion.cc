@@ -29,6 +29,7 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
   l.max_init_level = static_cast<int>(c.child("terrain").get_int("max_init_level", l.max_init_level));
   l.spawn_jitter = c.get_nonnegative("spawn_jitter", l.spawn_jitter);
   l.action_clip = c.get_positive("action_clip", l.action_clip);
+  l.target_margin = c.get_double("target_margin", l.target_margin);
   l.gait = GaitPrior::from_config(c.child("gait"));
   l.command_ranges_from = c.child("commands").get_string("ranges_from", "");
   if (!l.command_ranges_from.empty()) {
@@ -356,6 +357,7 @@ void LocomotionEnv::step(const float* actions, StepResult& out) {
       r.phase = std::fmod(r.phase + advance, 2 * kPi);
     }
   }
+  if (config_.target_margin >= 0) RobotSpec::go1().clamp_to_joint_range(act.data(), n, config_.target_margin);
   sim_->step(act);
   out.rewards.assign(n, 0);
   out.terminated.assign(n, 0);

@@ -61,6 +61,9 @@ struct LocomotionConfig {
   int max_init_level{1};
   double spawn_jitter{0.5};         // m, uniform around the tile centre
   double action_clip{10.0};         // |a| bound before the pd targets (legged_gym clips at 100)
+  double target_margin{0.1};        // rad: pd targets stay this far inside the joint range (< 0: no
+                                    // bound); the gait's calf fold on a crouch drove the calves into
+                                    // their stops (docs/TRAINING.md, "v6")
   uint64_t terrain_seed{1};
   std::string command_ranges_from;  // a policy file: commands uniform over the ranges its curriculum
                                     // reached (the student's dagger), no command curriculum
