@@ -32,6 +32,6 @@ hipan_test(test_learning SOURCES rl/learning_test.cc LIBS hipan_rl hipan_tasks h
 target_precompile_headers(test_learning REUSE_FROM hipan_rl)
 hipan_test(test_body SOURCES body/body_model_test.cc LIBS hipan_body)
 hipan_test(test_nav SOURCES nav/nav_test.cc LIBS hipan_nav)
-hipan_test(test_viz SOURCES viz/world_render_test.cc LIBS hipan_viz)
+hipan_test(test_viz SOURCES viz/world_render_test.cc viz/plot_test.cc LIBS hipan_viz)
 hipan_test(test_cli SOURCES apps/cli_test.cc LIBS hipan_core)
 add_dependencies(test_cli hipan)

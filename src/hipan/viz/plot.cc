@@ -158,13 +158,21 @@ void plot_training_run(const std::filesystem::path& dir, const std::filesystem::
   int row = 1;
   while (std::getline(in, line)) {
     ++row;
-    std::stringstream ss(line);
-    std::string cell;
-    for (size_t k = 0; k < columns.size(); ++k) {
-      if (!std::getline(ss, cell, ',')) {
-        throw Error(fmt::format("{}: row {} has fewer than {} columns", (dir / "metrics.csv").string(), row,
-                                columns.size()));
+    // split keeping empty cells: a blank last column ("...,0.47,") is a cell too
+    std::vector<std::string> cells(1);
+    for (const char ch : line) {
+      if (ch == ',') {
+        cells.emplace_back();
+      } else {
+        cells.back() += ch;
       }
+    }
+    if (cells.size() < columns.size()) {
+      throw Error(fmt::format("{}: row {} has {} columns, the header {}", (dir / "metrics.csv").string(), row,
+                              cells.size(), columns.size()));
+    }
+    for (size_t k = 0; k < columns.size(); ++k) {
+      const std::string& cell = cells[k];
       try {
         data[columns[k]].push_back(std::stod(cell));
       } catch (const std::exception&) {

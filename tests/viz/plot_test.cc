@@ -1,0 +1,35 @@
+#include "hipan/viz/plot.h"
+
+#include <gtest/gtest.h>
+
+#include "hipan/core/error.h"
+#include "hipan/core/files.h"
+
+namespace hipan {
+
+namespace fs = std::filesystem;
+
+TEST(PlotTrainingRun, ReadsBlankCellsIncludingALastOne) {
+  // a column added after a resume is blank in the older rows, the last one included
+  const fs::path dir = fs::temp_directory_path() / "hipan_plot_test";
+  fs::remove_all(dir);
+  write_file_atomic(dir / "metrics.csv",
+                    "iteration,samples,mean_return,curriculum/pass_rate\n1,10,0.5,\n2,20,0.7,0.25\n");
+  plot_training_run(dir, dir / "curves.png");
+  EXPECT_GT(fs::file_size(dir / "curves.png"), 1000u);
+}
+
+TEST(PlotTrainingRun, ShortRowNamesTheFileAndRow) {
+  const fs::path dir = fs::temp_directory_path() / "hipan_plot_test_short";
+  fs::remove_all(dir);
+  write_file_atomic(dir / "metrics.csv", "iteration,samples,mean_return\n1,10,0.5\n2,20\n");
+  try {
+    plot_training_run(dir, dir / "curves.png");
+    FAIL() << "a short row was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("metrics.csv: row 3"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "curves.png"));
+}
+
+}  // namespace hipan
