@@ -14,7 +14,11 @@ namespace hipan {
 
 namespace {
 
-constexpr Rgb kLineColors[4] = {{0.10, 0.40, 0.85}, {0.85, 0.30, 0.10}, {0.10, 0.60, 0.30}, {0.55, 0.25, 0.70}};
+// eight distinguishable line colours (a step-response panel has six series)
+constexpr int kNumLineColors = 8;
+constexpr Rgb kLineColors[kNumLineColors] = {{0.10, 0.40, 0.85}, {0.85, 0.30, 0.10}, {0.10, 0.60, 0.30},
+                                             {0.55, 0.25, 0.70}, {0.80, 0.10, 0.45}, {0.05, 0.65, 0.75},
+                                             {0.60, 0.55, 0.05}, {0.45, 0.30, 0.20}};
 
 // about five round tick values covering [lo, hi]
 std::vector<double> ticks(double lo, double hi) {
@@ -109,7 +113,7 @@ void draw_panel(Canvas& c, const Panel& p, double left, double top, double width
   cairo_clip(cr);
   for (size_t k = 0; k < p.series.size(); ++k) {
     const Series& s = p.series[k];
-    c.set_color(kLineColors[k % 4]);
+    c.set_color(kLineColors[k % kNumLineColors]);
     cairo_set_line_width(cr, 1.6);
     bool started = false;
     for (size_t i = 0; i < s.x.size() && s.points; ++i) {
