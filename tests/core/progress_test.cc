@@ -21,4 +21,11 @@ TEST(Progress, NoRateYetGivesNoEta) {
   EXPECT_EQ(format_progress("x", 5, 9, 5, "it", 3.0, false), "x: 5/9 it | 0.0 it/s | eta --");
 }
 
+TEST(Progress, WallCapNoteCountsDownTheBudget) {
+  EXPECT_EQ(wall_cap_note(3600.0, 3.0), ", wall cap in 2h00m");
+  EXPECT_EQ(wall_cap_note(4000.0, 1.0), ", wall cap in 0.0s");
+  EXPECT_EQ(wall_cap_note(10.0, 0.0), "");
+  EXPECT_EQ(wall_cap_note(10.0, 1e9), "") << "the trainers' default: no cap";
+}
+
 }  // namespace hipan

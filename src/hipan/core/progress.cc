@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
 
@@ -18,6 +19,11 @@ std::string format_duration(double s) {
   const int64_t t = static_cast<int64_t>(s + 0.5);
   if (t < 3600) return fmt::format("{}m{:02d}s", t / 60, t % 60);
   return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
+}
+
+std::string wall_cap_note(double used_s, double max_hours) {
+  if (!std::isfinite(max_hours) || max_hours <= 0 || max_hours >= 1e6) return "";  // 1e9: the default, no cap
+  return ", wall cap in " + format_duration(std::max(0.0, 3600.0 * max_hours - used_s));
 }
 
 std::string format_progress(const std::string& label, int64_t done, int64_t total, int64_t skipped,

@@ -34,6 +34,10 @@ class Progress {
 /// Formats seconds as "1h02m", "3m05s" or "4.2s".
 std::string format_duration(double seconds);
 
+/// ", wall cap in 42m05s" for a run that stops after max_hours of work and has used used_s of them
+/// (its eta to the last iteration can be far later); "" when there is no cap (<= 0 or >= 1e6 h).
+std::string wall_cap_note(double used_s, double max_hours);
+
 /// One progress line: "label: done/total unit | rate unit/s | eta T" (or "took T" when final),
 /// the rate counting only the items done in `elapsed_s` (done - skipped).
 std::string format_progress(const std::string& label, int64_t done, int64_t total, int64_t skipped,

@@ -313,8 +313,9 @@ void StudentTrainer::train(bool progress) {
                                         collect_s, fit_s);
     metrics_.add(row, extras_);
     write_logs();
-    line.advance(1, fmt::format("return {:.1f}, loss a {:.3f} z {:.3f} m {:.3f}, beta {:.2f}, {:.0f} samples/s",
-                                recent_return(), losses_[0], losses_[1], losses_[2], extras_["beta"], rate));
+    line.advance(1, fmt::format("return {:.1f}, loss a {:.3f} z {:.3f} m {:.3f}, beta {:.2f}, {:.0f} samples/s{}",
+                                recent_return(), losses_[0], losses_[1], losses_[2], extras_["beta"], rate,
+                                wall_cap_note(wall_s_, config_.max_wall_hours)));
     const double since_save = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save).count() / 60.0;
     if (iteration_ % config_.save_interval == 0 || since_save >= config_.save_minutes) {
       save_checkpoint(out_ / "checkpoint.pt");

@@ -280,8 +280,8 @@ void PpoTrainer::train(bool progress) {
                                         last_.action_std, last_.samples_per_s, level, last_.rollout_s, last_.update_s);
     metrics_.add(row, last_.extras, "curriculum");
     write_logs();
-    line.advance(1, fmt::format("return {:.1f}, length {:.0f}, {:.0f} samples/s", last_.mean_return,
-                                last_.mean_length, last_.samples_per_s));
+    line.advance(1, fmt::format("return {:.1f}, length {:.0f}, {:.0f} samples/s{}", last_.mean_return,
+                                last_.mean_length, last_.samples_per_s, wall_cap_note(wall_s_, config_.max_wall_hours)));
     const double since_save =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save).count() / 60.0;
     if (iteration_ % config_.save_interval == 0 || since_save >= config_.save_minutes) {
