@@ -70,7 +70,7 @@ env:
   rewards:                         # SPEC §4, the paper's low-level reward table
     r1_velocity: 0.4
     r2_yaw_rate: 0.2
-    r3_height: 0.5                 # the table: 0.2; raised from v6 iteration ~1790 (standing crouches
+    r3_height: 0.5                 # the table: 0.2; raised from v6 iteration 1776 (standing crouches
                                    # held 5 cm high; docs/TRAINING.md, "v6")
     r4_roll: 0.2
     r5_action_rate: -1.0e-2
