@@ -59,6 +59,8 @@ env:
     from: models/lowlevel/teacher.safetensors
   commands:                        # uniform over the ranges the teacher's curriculum reached
     ranges_from: models/lowlevel/teacher.safetensors
+    standing_share: 0.1            # ours (Isaac Lab's rel_standing_envs): 10 % of commands stand,
+                                   # planar zero, posture drawn; v7 from iteration 1437 (docs/TRAINING.md)
     curriculum: false
     weight_step: 0.2
     posture_gate: 0.25

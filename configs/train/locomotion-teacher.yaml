@@ -67,6 +67,8 @@ env:
     full_yaw: 0.4                  # rad/s
   commands:                        # SPEC §3 ranges; the grid of the grid-adaptive curriculum
     curriculum: true
+    standing_share: 0.1            # ours (Isaac Lab's rel_standing_envs): 10 % of commands stand,
+                                   # planar zero, posture drawn; v7 from iteration 1437 (docs/TRAINING.md)
     weight_step: 0.2
     posture_gate: 0.25             # higher planar speeds open once 25 % of the posture cells are mastered
     initial_planar_bins: 1         # the planar cells next to the start (|vx| < 0.64, |vy| < 0.6, |wz| < 0.64)

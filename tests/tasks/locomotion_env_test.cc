@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "hipan/core/error.h"
 #include "hipan/robot/obs_layout.h"
@@ -59,6 +60,34 @@ TEST(LocomotionEnv, StandingStillEarnsTrackingRewardAndNoFalls) {
   EXPECT_GT(total / 200, 0.3 * 0.02);  // velocity and yaw terms alone give 0.6 dt
   EXPECT_EQ(env.falls(), 0);
   EXPECT_NEAR(env.achieved(0)[kCmdHeight], 0.28, 0.03);
+}
+
+TEST(LocomotionEnv, AStandingShareOfCommandsStandsWithTheirPosture) {
+  LocomotionConfig c = flat_config();
+  c.command_curriculum = false;  // uniform over the full ranges
+  const int n = 64;
+  auto standing = [&](double share) {
+    c.standing_share = share;
+    LocomotionEnv env(c, n, 3);
+    int still = 0;
+    double h_lo = 1, h_hi = 0;
+    for (int i = 0; i < n; ++i) {
+      const auto& cmd = env.command(i);
+      const bool zero = cmd[kCmdVx] == 0 && cmd[kCmdVy] == 0 && cmd[kCmdWz] == 0;
+      still += zero;
+      if (zero) h_lo = std::min(h_lo, cmd[kCmdHeight]), h_hi = std::max(h_hi, cmd[kCmdHeight]);
+    }
+    return std::make_tuple(still, h_lo, h_hi);
+  };
+  EXPECT_EQ(std::get<0>(standing(0.0)), 0);
+  const auto [all, lo, hi] = standing(1.0);
+  EXPECT_EQ(all, n);
+  EXPECT_GT(hi - lo, 0.1) << "the posture is still drawn over its range";
+  const int some = std::get<0>(standing(0.25));
+  EXPECT_GT(some, 5);
+  EXPECT_LT(some, 30);
+  ConfigReader bad = ConfigReader::parse("commands: {standing_share: 1.5}", "bad.yaml");
+  EXPECT_THROW(LocomotionConfig::from_config(bad), Error);
 }
 
 TEST(LocomotionEnv, TheActionPenaltiesReadDqNotTheRawOutput) {

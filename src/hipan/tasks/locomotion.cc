@@ -20,6 +20,8 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
   l.terrain_seed = static_cast<uint64_t>(c.child("terrain").get_int("seed", 1));
   l.commands = CurriculumConfig::from_config(c.child("commands"));
   l.command_curriculum = c.child("commands").get_bool("curriculum", l.command_curriculum);
+  l.standing_share = c.child("commands").get_nonnegative("standing_share", l.standing_share);
+  if (l.standing_share > 1.0) c.child("commands").fail("standing_share", "a share in [0, 1]");
   l.rewards = LocoRewardConfig::from_config(c.child("rewards"));
   l.dr_preset = c.get_string("domain_randomization", l.dr_preset);
   l.episode_s = c.get_positive("episode_s", l.episode_s);
@@ -244,6 +246,11 @@ void LocomotionEnv::new_command(int id) {
     } else {
       for (int k = 0; k < kCommandDim; ++k) r.cmd[k] = r.rng.uniform(config_.commands.range[k][0], config_.commands.range[k][1]);
       r.cell = curriculum_.cell_of(r.cmd);
+    }
+    // no draw at share 0: older configs keep their random streams
+    if (config_.standing_share > 0.0 && r.rng.uniform(0.0, 1.0) < config_.standing_share) {
+      r.cmd[kCmdVx] = r.cmd[kCmdVy] = r.cmd[kCmdWz] = 0.0;
+      r.cell = curriculum_.cell_of(r.cmd);  // scored where it is: the standing cell of its posture
     }
   }
   sim_->set_posture_command(id, r.cmd[kCmdHeight], r.cmd[kCmdRoll]);
