@@ -60,7 +60,8 @@ env:
   commands:                        # uniform over the ranges the teacher's curriculum reached
     ranges_from: models/lowlevel/teacher.safetensors
     standing_share: 0.1            # ours (Isaac Lab's rel_standing_envs): 10 % of commands stand,
-                                   # planar zero, posture drawn; v7 from iteration 1437 (docs/TRAINING.md)
+                                   # planar zero, posture drawn, so the teacher labels stands too
+                                   # (the teacher's share; docs/TRAINING.md, "v7")
     curriculum: false
     weight_step: 0.2
     posture_gate: 0.25
