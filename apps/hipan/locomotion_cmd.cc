@@ -84,6 +84,18 @@ void run_eval(const LocoArgs& a) {
   md += fmt::format("\nGain (slope of achieved on commanded; 1 tracks, 0 ignores): vx {:.2f}, vy {:.2f}, wz {:.2f}, "
                     "h {:.2f}, roll {:.2f}\n",
                     r.gain[0], r.gain[1], r.gain[2], r.gain[3], r.gain[4]);
+  // where the falls happened: the channel each fallen episode's hold varied, and its value
+  std::array<int, kCommandDim> by_channel{};
+  j["falls"] = nlohmann::json::array();
+  for (const auto& f : r.falls) {
+    ++by_channel[f.channel];
+    j["falls"].push_back({{"t", f.t}, {"channel", names[f.channel]}, {"command", f.command}});
+  }
+  if (!r.falls.empty()) {
+    md += fmt::format("\nFalls by the held channel ({} of {} episodes): vx {}, vy {}, wz {}, h {}, roll {}\n",
+                      r.falls.size(), r.episodes, by_channel[0], by_channel[1], by_channel[2], by_channel[3],
+                      by_channel[4]);
+  }
   if (!a.out.empty()) {
     fs::create_directories(a.out);
     write_json_atomic(fs::path(a.out) / "results.json", j);

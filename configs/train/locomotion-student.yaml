@@ -71,11 +71,12 @@ env:
     h:    {range: [0.1, 0.4],  bins: 6, start: 0.28, tolerance: 0.03}
     roll: {range: [-1.0, 1.0], bins: 9, start: 0.0,  tolerance: 0.1}
   rewards:                         # SPEC §4, the paper's low-level reward table
-    r1_velocity: 0.4
-    r2_yaw_rate: 0.2
-    r3_height: 0.5                 # the table: 0.2; raised from v6 iteration 1776 (standing crouches
-                                   # held 5 cm high; docs/TRAINING.md, "v6")
-    r4_roll: 0.2
+    # dagger does not train on the reward: it is logged as the return, so the weights are the
+    # teacher's (the table's four tracking weights x 2.5; docs/TRAINING.md, "v7")
+    r1_velocity: 1.0
+    r2_yaw_rate: 0.5
+    r3_height: 0.5
+    r4_roll: 0.5
     r5_action_rate: -1.0e-2
     r6_smooth_action: -0.1
     r7_orientation: -0.5

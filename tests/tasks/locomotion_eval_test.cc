@@ -13,8 +13,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// a teacher-layout policy whose action is always 0: the pd targets stay at the stance, it stands
-PolicyFile standing_policy(const fs::path& path) {
+// a teacher-layout policy whose action is always `action`: at 0 the pd targets stay at the stance
+// and it stands
+PolicyFile constant_policy(const fs::path& path, float action) {
   const ObsLayout layout = locomotion_teacher_layout();
   const int d = layout.size();
   SafetensorsFile f;
@@ -28,7 +29,7 @@ PolicyFile standing_policy(const fs::path& path) {
     f.tensors.push_back(t);
   };
   add("actor.0.weight", {kNumJoints, d}, 0.0f);
-  add("actor.0.bias", {kNumJoints}, 0.0f);
+  add("actor.0.bias", {kNumJoints}, action);
   add("obs_norm.mean", {d}, 0.0f);
   add("obs_norm.var", {d}, 1.0f);
   nlohmann::json slices = nlohmann::json::array();
@@ -48,7 +49,7 @@ PolicyFile standing_policy(const fs::path& path) {
 TEST(LocomotionEval, AStandingPolicyHasZeroGainAndTheCommandsRmsAsItsError) {
   const fs::path dir = fs::temp_directory_path() / "hipan_loco_eval";
   fs::create_directories(dir);
-  const PolicyFile p = standing_policy(dir / "stand.safetensors");
+  const PolicyFile p = constant_policy(dir / "stand.safetensors", 0.0f);
   LocoEvalConfig c;
   c.dr = "none";
   c.episodes = 5;  // robot i starts on channel i: every channel is varied once per 5 s hold
@@ -69,6 +70,29 @@ TEST(LocomotionEval, AStandingPolicyHasZeroGainAndTheCommandsRmsAsItsError) {
   }
   EXPECT_EQ(vx_holds, 2);
   EXPECT_GT(r.rmse[kCmdVx], 0.4 * std::sqrt(1.0 / 5));  // one hold in five varies vx
+}
+
+TEST(LocomotionEval, EveryFallIsRecordedWithTheHoldItFellUnder) {
+  const fs::path dir = fs::temp_directory_path() / "hipan_loco_eval";
+  fs::create_directories(dir);
+  // every target at the far end of its joint range: the legs fold and the robot goes down
+  const PolicyFile p = constant_policy(dir / "fold.safetensors", 10.0f);
+  LocoEvalConfig c;
+  c.dr = "none";
+  c.episodes = 4;
+  c.episode_s = 6.0;
+  const LocoEvalResult r = evaluate_locomotion(p, c);
+  ASSERT_GT(r.fall_rate, 0.0);
+  EXPECT_EQ(static_cast<int>(r.falls.size()), static_cast<int>(std::lround(r.fall_rate * c.episodes)));
+  for (const auto& f : r.falls) {
+    EXPECT_GT(f.t, 0.0);
+    EXPECT_LE(f.t, c.episode_s);
+    ASSERT_GE(f.channel, 0);
+    ASSERT_LT(f.channel, kCommandDim);
+    // the other channels sit at the nominal command; the varied one lies in its reached range
+    EXPECT_GE(f.command[f.channel], r.ranges[f.channel][0]);
+    EXPECT_LE(f.command[f.channel], r.ranges[f.channel][1]);
+  }
 }
 
 }  // namespace

@@ -90,6 +90,7 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
       if (fell[i]) continue;
       if (res.terminated[i]) {
         fell[i] = 1;
+        out.falls.push_back({(t + 1) * dt, (t / hold + i) % kCommandDim, cmd[i]});
         continue;
       }
       const auto a = env.achieved(i);

@@ -30,6 +30,12 @@ struct HoldRecord {
   int channel{0};  // the channel this hold varied (the others at the nominal command)
 };
 
+struct FallRecord {
+  double t{0};     // s into the episode
+  int channel{0};  // the channel the hold varied when the robot fell
+  std::array<double, kCommandDim> command{};
+};
+
 struct LocoEvalResult {
   std::array<double, kCommandDim> rmse{};  // vx, vy (m/s), wz (rad/s), h (m), roll (rad)
   // per channel, the least-squares slope of achieved on commanded over the holds that varied it:
@@ -41,6 +47,7 @@ struct LocoEvalResult {
   int episodes{0};
   std::array<std::array<double, 2>, kCommandDim> ranges{};
   std::vector<HoldRecord> holds;
+  std::vector<FallRecord> falls;  // one per fallen episode: which held command it fell under
 };
 
 /// The sweep: each hold varies one channel uniformly over its reached range, the others at the
