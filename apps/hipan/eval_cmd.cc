@@ -102,13 +102,14 @@ void run_eval_nav(const NavArgs& a) {
     line.advance(1, fmt::format("SR {:.1f} %", 100.0 * s / d));
   });
   line.finish();
-  write_evaluation(records, a.out);
+  write_evaluation(records, a.out, config.response.source);
   const auto sums = summarize(records);
   if (a.json) {
     std::cout << read_json(std::filesystem::path(a.out) / "summary.json").dump() << "\n";
   } else {
     std::cout << summary_table(sums);
-    std::cout << fmt::format("{} episodes in {}\n", records.size(), a.out);
+    std::cout << fmt::format("{} episodes in {} (body tier, response model: {})\n", records.size(), a.out,
+                             config.response.source);
   }
 }
 

@@ -225,6 +225,12 @@ TEST_F(Cli, EvalNavWritesItsOutputs) {
   for (const char* f : {"episodes.csv", "summary.json", "table.md", "trajectories/complex-1.csv"}) {
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   }
+  {  // the summary says which response model the body tier ran on ("provisional" or a measured one)
+    std::ifstream in(fs::path(out) / "summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    ASSERT_TRUE(summary.contains("response")) << summary.dump();
+    EXPECT_FALSE(summary["response"].get<std::string>().empty());
+  }
   EXPECT_EQ(run("figure collisions " + out + " --out " + (kTmp / "c.png").string()).code, 0);
   EXPECT_TRUE(fs::exists(kTmp / "c.png"));
   const std::string merged = (kTmp / "merged").string();

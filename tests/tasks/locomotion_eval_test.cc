@@ -46,15 +46,20 @@ PolicyFile constant_policy(const fs::path& path, float action) {
   return PolicyFile::load(path);
 }
 
-TEST(LocomotionEval, AStandingPolicyHasZeroGainAndTheCommandsRmsAsItsError) {
+// the sweep of a constant policy, without randomisation
+LocoEvalResult evaluate_constant(const std::string& name, float action, int episodes, double seconds) {
   const fs::path dir = fs::temp_directory_path() / "hipan_loco_eval";
   fs::create_directories(dir);
-  const PolicyFile p = constant_policy(dir / "stand.safetensors", 0.0f);
   LocoEvalConfig c;
   c.dr = "none";
-  c.episodes = 5;  // robot i starts on channel i: every channel is varied once per 5 s hold
-  c.episode_s = 10.0;
-  const LocoEvalResult r = evaluate_locomotion(p, c);
+  c.episodes = episodes;
+  c.episode_s = seconds;
+  return evaluate_locomotion(constant_policy(dir / (name + ".safetensors"), action), c);
+}
+
+TEST(LocomotionEval, AStandingPolicyHasZeroGainAndTheCommandsRmsAsItsError) {
+  // robot i starts on channel i: every channel is varied once per 5 s hold
+  const LocoEvalResult r = evaluate_constant("stand", 0.0f, 5, 10.0);
   EXPECT_EQ(r.fall_rate, 0.0);
   EXPECT_NEAR(r.ranges[kCmdVx][0], 0.4, 1e-12);  // the file's reached range
   // vx commands lie in [0.4, 0.8]: standing gives an error of at least 0.4 on those holds, but the
@@ -73,20 +78,13 @@ TEST(LocomotionEval, AStandingPolicyHasZeroGainAndTheCommandsRmsAsItsError) {
 }
 
 TEST(LocomotionEval, EveryFallIsRecordedWithTheHoldItFellUnder) {
-  const fs::path dir = fs::temp_directory_path() / "hipan_loco_eval";
-  fs::create_directories(dir);
   // every target at the far end of its joint range: the legs fold and the robot goes down
-  const PolicyFile p = constant_policy(dir / "fold.safetensors", 10.0f);
-  LocoEvalConfig c;
-  c.dr = "none";
-  c.episodes = 4;
-  c.episode_s = 6.0;
-  const LocoEvalResult r = evaluate_locomotion(p, c);
+  const LocoEvalResult r = evaluate_constant("fold", 10.0f, 4, 6.0);
   ASSERT_GT(r.fall_rate, 0.0);
-  EXPECT_EQ(static_cast<int>(r.falls.size()), static_cast<int>(std::lround(r.fall_rate * c.episodes)));
+  EXPECT_EQ(static_cast<int>(r.falls.size()), static_cast<int>(std::lround(r.fall_rate * 4)));
   for (const auto& f : r.falls) {
     EXPECT_GT(f.t, 0.0);
-    EXPECT_LE(f.t, c.episode_s);
+    EXPECT_LE(f.t, 6.0);
     ASSERT_GE(f.channel, 0);
     ASSERT_LT(f.channel, kCommandDim);
     // the other channels sit at the nominal command; the varied one lies in its reached range

@@ -274,7 +274,7 @@ std::string summary_table(const std::vector<FamilySummary>& summaries) {
   return md;
 }
 
-void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path& dir) {
+void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path& dir, const std::string& response) {
   fs::create_directories(dir / "trajectories");
   std::string csv =
       "method,family,world_seed,run_seed,task_id,band_lo,band_hi,success,timeout,fell,time_s,path_length_m,"
@@ -296,6 +296,7 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
   const auto sums = summarize(episodes);
   nlohmann::json j;
   j["tier"] = "body";
+  if (!response.empty()) j["response"] = response;
   for (const auto& s : sums) {
     nlohmann::json f{{"sr_mean", s.sr_mean}, {"sr_std", s.sr_std},       {"spl_mean", s.spl_mean},
                      {"spl_std", s.spl_std}, {"collisions_mean", s.collisions_mean}, {"episodes", s.episodes},

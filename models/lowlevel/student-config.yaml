@@ -55,6 +55,7 @@ env:
     from: models/lowlevel/teacher.safetensors
   commands:
     ranges_from: models/lowlevel/teacher.safetensors
+    standing_share: 0.1
     curriculum: false
     weight_step: 0.2
     posture_gate: 0.25
@@ -64,10 +65,10 @@ env:
     h: {range: [0.1, 0.4], bins: 6, start: 0.28, tolerance: 0.03}
     roll: {range: [-1.0, 1.0], bins: 9, start: 0.0, tolerance: 0.1}
   rewards:
-    r1_velocity: 0.4
-    r2_yaw_rate: 0.2
+    r1_velocity: 1.0
+    r2_yaw_rate: 0.5
     r3_height: 0.5
-    r4_roll: 0.2
+    r4_roll: 0.5
     r5_action_rate: -1.0e-2
     r6_smooth_action: -0.1
     r7_orientation: -0.5
