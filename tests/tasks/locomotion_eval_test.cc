@@ -90,6 +90,9 @@ TEST(LocomotionEval, EveryFallIsRecordedWithTheHoldItFellUnder) {
     // the other channels sit at the nominal command; the varied one lies in its reached range
     EXPECT_GE(f.command[f.channel], r.ranges[f.channel][0]);
     EXPECT_LE(f.command[f.channel], r.ranges[f.channel][1]);
+    for (int k = 0; k < kCommandDim; ++k) {
+      if (k != f.channel) EXPECT_EQ(f.command[k], CurriculumConfig{}.start[k]) << k;
+    }
   }
 }
 

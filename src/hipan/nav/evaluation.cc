@@ -296,7 +296,7 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
   const auto sums = summarize(episodes);
   nlohmann::json j;
   j["tier"] = "body";
-  if (!response.empty()) j["response"] = response;
+  j["response"] = response;
   for (const auto& s : sums) {
     nlohmann::json f{{"sr_mean", s.sr_mean}, {"sr_std", s.sr_std},       {"spl_mean", s.spl_mean},
                      {"spl_std", s.spl_std}, {"collisions_mean", s.collisions_mean}, {"episodes", s.episodes},

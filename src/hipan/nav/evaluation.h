@@ -91,9 +91,9 @@ EpisodeRecord run_episode(const NavWorld& world, Navigator& navigator, const Nav
                           const EvalConfig& config);
 
 /// Writes episodes.csv, summary.json, table.md and trajectories/ into dir (atomically per file).
-/// `response`: the body tier's response model (its source is recorded, "provisional" or the calibrated file's).
+/// `response`: the source of the body tier's response model ("provisional", or the calibrated file's), recorded.
 void write_evaluation(const std::vector<EpisodeRecord>& episodes, const std::filesystem::path& dir,
-                      const std::string& response = "");
+                      const std::string& response);
 /// Reads a directory's episodes.csv back (trajectories are not read).
 std::vector<EpisodeRecord> read_episodes(const std::filesystem::path& dir);
 /// Table I's layout: methods x families, "SR / SPL" as mean ± std.

@@ -64,6 +64,8 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   double power = 0;
   Rng rng(c.seed, 0xe7a1);
   StepResult res;
+  // robot i's hold number k varies channel (k + i) mod 5: the channel held at step t
+  auto channel_at = [&](int t, int i) { return (t / hold + i) % kCommandDim; };
   auto close_hold = [&](int i, int channel) {
     HoldRecord r;
     r.command = cmd[i];
@@ -74,10 +76,10 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   Progress line("eval locomotion", steps, "steps");
   for (int t = 0; t < steps; ++t) {
     if (t % hold == 0) {
-      // close the holds, then draw the next: hold number h varies channel h mod 5
+      // close the holds, then draw the next
       for (int i = 0; i < n; ++i) {
-        if (t > 0 && !fell[i] && count[i] > 0) close_hold(i, (t / hold - 1 + i) % kCommandDim);
-        const int ch = (t / hold + i) % kCommandDim;
+        if (t > 0 && !fell[i] && count[i] > 0) close_hold(i, channel_at(t - 1, i));
+        const int ch = channel_at(t, i);
         cmd[i] = kNominal;
         cmd[i][ch] = rng.uniform(out.ranges[ch][0], out.ranges[ch][1]);
         env.hold_command(i, cmd[i]);
@@ -90,7 +92,7 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
       if (fell[i]) continue;
       if (res.terminated[i]) {
         fell[i] = 1;
-        out.falls.push_back({(t + 1) * dt, (t / hold + i) % kCommandDim, cmd[i]});
+        out.falls.push_back({(t + 1) * dt, channel_at(t, i), cmd[i]});
         continue;
       }
       const auto a = env.achieved(i);
@@ -112,7 +114,7 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   }
   line.finish();
   for (int i = 0; i < n; ++i) {
-    if (!fell[i] && count[i] > 0) close_hold(i, ((steps - 1) / hold + i) % kCommandDim);
+    if (!fell[i] && count[i] > 0) close_hold(i, channel_at(steps - 1, i));
   }
   for (int k = 0; k < kCommandDim; ++k) out.rmse[k] = sq_n ? std::sqrt(sq[k] / sq_n) : 0.0;
   for (int k = 0; k < kCommandDim; ++k) {
@@ -131,9 +133,7 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
     }
     out.gain[k] = var > 0 ? cov / var : 0.0;
   }
-  int falls = 0;
-  for (uint8_t f : fell) falls += f;
-  out.fall_rate = static_cast<double>(falls) / n;
+  out.fall_rate = static_cast<double>(out.falls.size()) / n;
   out.collision_rate = coll_n ? static_cast<double>(coll) / coll_n : 0.0;
   out.power_w = coll_n ? power / coll_n : 0.0;
   return out;
