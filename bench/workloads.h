@@ -58,6 +58,9 @@ struct BodyWorkload {
 /// The `body` benchmark: one high-level step (teacher local maps included) per core.
 nlohmann::json bench_body(int repeats);
 
+/// The `navigation` benchmark: the high-level teacher's roll-out and update, and where the time goes.
+nlohmann::json bench_navigation(int repeats);
+
 /// Names of the benchmarks `hipan bench` runs.
 std::vector<std::string> bench_names();
 nlohmann::json run_bench(const std::string& name, int repeats);

@@ -12,6 +12,7 @@
 #include "hipan/core/parallel.h"
 #include "hipan/core/progress.h"
 #include "hipan/nav/evaluation.h"
+#include "hipan/nav/hipan_teacher.h"
 #include "hipan/world/family.h"
 #include "hipan/world/tasks.h"
 #include "hipan/world/world_io.h"
@@ -21,7 +22,7 @@ namespace hipan::cli {
 namespace {
 
 struct NavArgs {
-  std::string method, family{"all"}, tier{"body"}, out, world_file, tasks_file;
+  std::string method, family{"all"}, tier{"body"}, out, world_file, tasks_file, policy;
   int seeds{1}, tasks_per_band{100}, worlds{1}, task{-1};
   int64_t seed{0};
   bool json{false};
@@ -47,6 +48,13 @@ void run_eval_nav(const NavArgs& a) {
       throw UsageError(fmt::format("--family: unknown family '{}' (known: all, {})", a.family, fmt::join(known, ", ")));
     }
     families = {a.family};
+  }
+  // a learned method's weights: loaded (and checked) once, shared read-only by every episode
+  std::shared_ptr<const PolicyFile> policy;
+  if (a.method == "hipan-teacher") {
+    policy = load_teacher_policy(a.policy.empty() ? default_teacher_policy() : std::filesystem::path(a.policy));
+  } else if (!a.policy.empty()) {
+    throw UsageError(fmt::format("--policy: method '{}' takes no policy file", a.method));
   }
   require_writable_output(std::filesystem::path(a.out) / "episodes.csv");
   const EvalConfig config = EvalConfig::load_default();
@@ -82,6 +90,7 @@ void run_eval_nav(const NavArgs& a) {
   for (auto& w : worlds) {
     NavContext probe;
     probe.planner = w->planner.get();
+    probe.policy = policy;
     if (make_navigator(a.method, probe)->needs().depth) w->ensure_renderer(config.camera);
     for (int s = 0; s < a.seeds; ++s) {
       for (const NavTask& t : w->tasks.tasks) jobs.push_back({w.get(), &t, static_cast<uint64_t>(a.seed + s)});
@@ -96,6 +105,7 @@ void run_eval_nav(const NavArgs& a) {
     ctx.planner = j.world->planner.get();
     ctx.nominal = j.world->planner->shape().nominal();
     ctx.camera = config.camera;
+    ctx.policy = policy;
     auto nav = make_navigator(a.method, ctx);
     records[i] = run_episode(*j.world, *nav, *j.task, j.run_seed, config);
     const int d = ++done, s = ok += records[i].success;
@@ -152,6 +162,8 @@ void add_eval_commands(CLI::App& app, Action& action) {
       ->check(CLI::PositiveNumber);
   nav->add_option("--task", na->task, "only this task id (of each world's set)")->check(CLI::NonNegativeNumber);
   nav->add_option("--tier", na->tier, "dynamics tier (body)");
+  nav->add_option("--policy", na->policy,
+                  "a learned method's policy file (hipan-teacher: default models/highlevel/teacher.safetensors)");
   nav->add_option("--world", na->world_file, "evaluate on this world file instead (with --tasks)");
   nav->add_option("--tasks", na->tasks_file, "the tasks file of --world");
   nav->add_option("--out", na->out, "output directory")->required();

@@ -40,14 +40,16 @@ target_link_libraries(hipan_rl PUBLIC hipan_rl_io ${TORCH_LIBRARIES})
 target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 
 add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc tasks/locomotion_rewards.cc
-  tasks/command_curriculum.cc tasks/locomotion.cc tasks/locomotion_eval.cc)
+  tasks/command_curriculum.cc tasks/locomotion.cc tasks/locomotion_eval.cc tasks/navigation_rewards.cc
+  tasks/path_curriculum.cc tasks/navigation.cc)
 target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense hipan_rl_io hipan_body)
 
 add_library(hipan_body STATIC body/response.cc body/body_model.cc)
 target_link_libraries(hipan_body PUBLIC hipan_world hipan_robot hipan_plan)
 
-add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc nav/oracle.cc nav/evaluation.cc)
-target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense)
+add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc nav/oracle.cc nav/evaluation.cc
+  nav/hipan_teacher.cc)
+target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense hipan_rl_io)
 
 add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc viz/plot.cc viz/nav_figures.cc)
 target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan hipan_sense hipan_nav PkgConfig::CAIRO)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include "../test_dirs.h"
 
 namespace {
 
@@ -20,8 +21,8 @@ struct Result {
   std::string err;
 };
 
-// ctest runs each test in its own process, maybe in parallel: one folder each
-const fs::path kTmp = fs::temp_directory_path() / ("hipan_cli_test_" + std::to_string(getpid()));
+// ctest runs each test in its own process, maybe in parallel: one fresh folder each, removed at exit
+const hipan::testing::TempDir kTmp("cli");
 
 Result run(const std::string& args) {
   fs::create_directories(kTmp);

@@ -6,6 +6,7 @@
 
 #include "../test_worlds.h"
 #include "hipan/core/files.h"
+#include "../test_dirs.h"
 
 namespace hipan {
 namespace {
@@ -132,7 +133,8 @@ TEST(Response, InterpolatesAndRoundTripsItsFile) {
   EXPECT_NEAR(mid.gain, 0.9, 1e-12);
   EXPECT_NEAR(ch.at(5).tau, 0.4, 1e-12);
   const ResponseModel m = ResponseModel::provisional();
-  const auto file = std::filesystem::temp_directory_path() / ("hipan_response_" + std::to_string(::getpid()) + ".yaml");
+  const testing::TempDir dir("response");
+  const auto file = dir / "response.yaml";
   m.save(file);
   const ResponseModel r = ResponseModel::load(file);
   for (int k = 0; k < kNumChannels; ++k) {

@@ -5,14 +5,14 @@
 #include <nlohmann/json.hpp>
 
 #include "hipan/core/error.h"
+#include "../test_dirs.h"
 
 namespace hipan {
 
 namespace fs = std::filesystem;
 
 TEST(Files, AtomicWriteLeavesOnlyTheFinishedFile) {
-  const fs::path dir = fs::temp_directory_path() / "hipan_files_test";
-  fs::remove_all(dir);
+  const testing::TempDir dir("files");
   write_file_atomic(dir / "sub" / "a.txt", "hello");
   EXPECT_EQ(read_file(dir / "sub" / "a.txt"), "hello");
   write_file_atomic(dir / "sub" / "a.txt", "again");
@@ -20,11 +20,11 @@ TEST(Files, AtomicWriteLeavesOnlyTheFinishedFile) {
   int entries = 0;
   for (const auto& e : fs::directory_iterator(dir / "sub")) entries += e.is_regular_file();
   EXPECT_EQ(entries, 1);  // no temporary left behind
-  fs::remove_all(dir);
 }
 
 TEST(Files, MalformedJsonNamesTheFile) {
-  const fs::path p = fs::temp_directory_path() / "hipan_bad.json";
+  const testing::TempDir dir("files_bad");
+  const fs::path p = dir / "hipan_bad.json";
   write_file_atomic(p, "{\"a\": [1, 2");
   try {
     read_json(p);

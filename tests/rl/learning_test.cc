@@ -1,16 +1,22 @@
 // slow: proof that the ppo learns, against known results, over 3 seeds each.
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include <fmt/format.h>
+
 #include <cmath>
+#include <filesystem>
+#include <iostream>
 
 #include "hipan/rl/dagger.h"
 #include "hipan/rl/student.h"
 #include "hipan/rl/trainer.h"
 #include "hipan/tasks/classic.h"
 #include "hipan/tasks/locomotion_eval.h"
+#include "hipan/tasks/navigation.h"
 #include "hipan/tasks/registry.h"
 #include "hipan/world/family.h"
+#include "../test_dirs.h"
+#include "../test_worlds.h"
 
 namespace hipan {
 
@@ -25,11 +31,13 @@ double train_within(const std::string& task, uint64_t seed, int64_t budget) {
   c.seed = seed;
   c.iterations = static_cast<int>(budget / (static_cast<int64_t>(c.num_envs) * c.ppo.steps_per_env));
   auto env = make_task(task, reader.child("env"), c.num_envs, seed);
-  const fs::path dir = fs::temp_directory_path() / ("hipan_learn_" + task + "_" + std::to_string(seed));
-  fs::remove_all(dir);
+  const testing::TempDir dir("learn_" + task + "_" + std::to_string(seed));
   PpoTrainer t(*env, c, dir);
   t.train(false);
   EXPECT_LE(t.last().samples, budget);
+  // recorded for the per-kernel table (docs/TRAINING.md)
+  std::cout << fmt::format("[ result   ] {} seed {}: mean return {:.1f} after {} steps\n", task, seed,
+                           t.last().mean_return, t.last().samples);
   return t.last().mean_return;
 }
 
@@ -54,7 +62,8 @@ TEST(Learning, DaggerDistilsAnMlpTeacherIntoARecurrentStudentOfAPomdp) {
   TrainConfig c = TrainConfig::from_config(reader);
   c.iterations = 260;  // 200k steps
   auto full = make_cartpole({c.num_envs, 5, false});
-  PpoTrainer teacher(*full, c, fs::temp_directory_path() / "hipan_dagger_teacher");
+  const testing::TempDir dir("dagger_teacher");
+  PpoTrainer teacher(*full, c, dir);
   teacher.train(false);
   // the teacher's own return, acting deterministically
   ClassicConfig ec{16, 6, true};
@@ -89,6 +98,7 @@ TEST(Learning, DaggerDistilsAnMlpTeacherIntoARecurrentStudentOfAPomdp) {
   DaggerTrainer student(*partial, label, dc, 7);
   student.train();
   const double student_return = student.evaluate(2000);
+  std::cout << fmt::format("[ result   ] dagger: teacher {:.1f}, student {:.1f}\n", teacher_return, student_return);
   EXPECT_GE(student_return, 0.9 * teacher_return) << "teacher " << teacher_return << ", student " << student_return;
 }
 
@@ -103,8 +113,7 @@ TEST(Learning, LocomotionTeacherSmokeRunImprovesTheReturn) {
   c.num_envs = 32;
   c.iterations = 3;
   auto env = make_task("locomotion", reader.child("env"), c.num_envs, 9);
-  const fs::path dir = fs::temp_directory_path() / "hipan_learn_locomotion";
-  fs::remove_all(dir);
+  const testing::TempDir dir("learn_locomotion");
   PpoTrainer t(*env, c, dir);
   t.train(false);
   const double early = t.recent_return();
@@ -112,6 +121,8 @@ TEST(Learning, LocomotionTeacherSmokeRunImprovesTheReturn) {
   PpoTrainer more(*env, c, dir);
   more.resume();
   more.train(false);
+  std::cout << fmt::format("[ result   ] locomotion teacher smoke: return {:.3f} -> {:.3f}, length {:.0f}\n", early,
+                           more.recent_return(), more.last().mean_length);
   EXPECT_GT(more.recent_return(), early + 0.05) << "early " << early;
   EXPECT_GT(more.last().mean_length, 100.0);  // episodes last beyond the first stumbles
 }
@@ -122,8 +133,7 @@ namespace hipan {
 
 TEST(Learning, LocomotionStudentDaggerRunFitsItsTeacher) {
   // the shipped student config against a briefly trained teacher: the loss terms fall
-  const fs::path dir = fs::temp_directory_path() / "hipan_learn_student";
-  fs::remove_all(dir);
+  const testing::TempDir dir("learn_student");
   const ConfigReader treader = ConfigReader::load(config_dir() / "train" / "locomotion-teacher.yaml");
   TrainConfig tc = TrainConfig::from_config(treader);
   tc.num_envs = 16;
@@ -150,6 +160,8 @@ TEST(Learning, LocomotionStudentDaggerRunFitsItsTeacher) {
   more.resume();
   more.train(false);
   const auto late = more.last_losses();
+  std::cout << fmt::format("[ result   ] locomotion student: losses / first {:.3f} {:.3f} {:.3f}\n", late[0] / early[0],
+                           late[1] / early[1], late[2] / early[2]);
   for (int k = 0; k < 3; ++k) EXPECT_LT(late[k], 0.5 * early[k]) << "loss term " << k;
 }
 
@@ -178,7 +190,47 @@ TEST(ShippedStudent, WalksAtHalfAMetrePerSecondAndCrouches) {
   for (const auto& r : crouch) {
     if (r[0] > 3.0) h += r[7], ++n;
   }
+  std::cout << fmt::format("[ result   ] shipped student: vx {:.3f} m/s, {:.2f} m in 10 s, crouch {:.3f} m\n", vx, dist,
+                           h / n);
   EXPECT_NEAR(h / n, 0.2, 0.03);
+}
+
+}  // namespace hipan
+
+namespace hipan {
+
+constexpr int kNavigationSmokeIterations = 60;
+
+TEST(Learning, NavigationTeacherSmokeRunRaisesTheSubGoalArrivals) {
+  // the shipped teacher config on a small open world (8 x 8 m, one table): short problems,
+  // level 1's sub-goals a metre apart; the arrivals per step (r1) and the return rise
+  const ConfigReader reader = ConfigReader::load(config_dir() / "train" / "navigation-teacher.yaml");
+  NavigationConfig nc = NavigationConfig::from_config(reader.child("env"));
+  World w = make_flat_world({8.0, 8.0}, 0.1);
+  w.family = "open";
+  w.seed = 5;
+  w.boxes.push_back(testing::make_box(BoxKind::kTable, 4.0, 4.0, 0.2, 0.25, 0.6, 0.6));
+  nc.worlds = {w};
+  nc.bands = {{2, 4}};
+  nc.problems_per_band = 30;
+  nc.time_base = 10.0;
+  TrainConfig c = TrainConfig::from_config(reader);
+  c.num_envs = 64;
+  c.iterations = 1;
+  NavigationEnv env(nc, c.num_envs, 3);
+  const testing::TempDir dir("learn_navigation");
+  PpoTrainer t(env, c, dir);
+  t.train(false);
+  const double early = t.last().extras.at("reward/r1_goal_arrival");
+  c.iterations = kNavigationSmokeIterations;
+  PpoTrainer more(env, c, dir);
+  more.resume();
+  more.train(false);
+  const double late = more.last().extras.at("reward/r1_goal_arrival");
+  std::cout << fmt::format("[ result   ] navigation teacher smoke: r1 per step {:.4f} -> {:.4f}, success {:.3f}, level {:.2f}\n",
+                           early, late, more.last().extras.at("nav/success_rate"),
+                           more.last().extras.at("pgcl/level_mean"));
+  EXPECT_GT(late, 2.0 * early + 0.01);
 }
 
 }  // namespace hipan

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <sstream>
+#include "../test_dirs.h"
 
 namespace hipan {
 namespace {
@@ -21,7 +22,8 @@ TEST(MetricsLog, KeysFirstSeenStayAndLaterOnesGoLast) {
   MetricsLog log("iteration,samples");
   log.add("1,10", {{"b", 2}, {"a", 1}, {"skip", 9}}, "skip");
   log.add("2,20", {{"a", 3}, {"b", 4}, {"aa", 5}});  // a new key: a new last column
-  const fs::path csv = fs::temp_directory_path() / "hipan_metrics_log.csv";
+  const testing::TempDir dir("metrics_log");
+  const fs::path csv = dir / "metrics.csv";
   log.write(csv);
   EXPECT_EQ(read(csv), "iteration,samples,a,b,aa\n1,10,1,2,\n2,20,3,4,5\n");
   // the checkpoint's text restores the same log, and it goes on in the same columns
@@ -34,7 +36,8 @@ TEST(MetricsLog, KeysFirstSeenStayAndLaterOnesGoLast) {
 
 TEST(MetricsLog, AnOlderCheckpointTakesItsHeaderAndRowsFromTheCsv) {
   // older checkpoints held rows without a header; the run's metrics.csv has both
-  const fs::path csv = fs::temp_directory_path() / "hipan_metrics_legacy.csv";
+  const testing::TempDir dir("metrics_legacy");
+  const fs::path csv = dir / "metrics.csv";
   {
     std::ofstream out(csv);
     out << "iteration,samples,x,y\n1,10,1,2\n2,20,3,4\n3,30,5,6\n";  // one row past the checkpoint

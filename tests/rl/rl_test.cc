@@ -17,7 +17,13 @@
 #include "hipan/rl/trainer.h"
 #include "hipan/tasks/classic.h"
 #include "hipan/tasks/locomotion.h"
+#include "hipan/tasks/navigation.h"
+#include "hipan/world/family.h"
 #include "hipan/tasks/registry.h"
+#include "hipan/nav/hipan_teacher.h"
+#include "hipan/robot/obs_layout.h"
+#include "../test_worlds.h"
+#include "../test_dirs.h"
 
 namespace hipan {
 
@@ -136,9 +142,8 @@ std::vector<torch::Tensor> parameters_of(PpoTrainer& t) {
 }  // namespace
 
 TEST(Trainer, ResumeContinuesBitForBit) {
-  const fs::path a = fs::temp_directory_path() / "hipan_rl_a", b = fs::temp_directory_path() / "hipan_rl_b";
-  fs::remove_all(a);
-  fs::remove_all(b);
+  const testing::TempDir dir("rl_resume");
+  const fs::path a = dir / "a", b = dir / "b";
   ClassicConfig ec;
   ec.num_envs = 8;
   ec.seed = 3;
@@ -175,8 +180,7 @@ TEST(Trainer, ResumeContinuesBitForBit) {
 }
 
 TEST(Trainer, ExportedPolicyRunsWithoutTorchAndChecksItsLayout) {
-  const fs::path dir = fs::temp_directory_path() / "hipan_rl_export";
-  fs::remove_all(dir);
+  const testing::TempDir dir("rl_export");
   ClassicConfig ec;
   ec.num_envs = 8;
   auto env = make_cartpole(ec);
@@ -204,8 +208,7 @@ TEST(Trainer, ExportedPolicyRunsWithoutTorchAndChecksItsLayout) {
 
 TEST(Trainer, AnEncodedPolicyExportsAndRunsWithoutTorch) {
   // the teacher's form (paper Fig. 3): an encoder over some slices, a backbone over the rest and z
-  const fs::path dir = fs::temp_directory_path() / "hipan_rl_export_encoder";
-  fs::remove_all(dir);
+  const testing::TempDir dir("rl_export_encoder");
   ClassicConfig ec;
   ec.num_envs = 8;
   auto env = make_cartpole(ec);
@@ -233,9 +236,80 @@ TEST(Trainer, AnEncodedPolicyExportsAndRunsWithoutTorch) {
   EXPECT_THROW(PpoTrainer(*env, c, dir), Error);
 }
 
+// a small high-level teacher (the shipped config's network) on an open 8 x 8 m world
+struct SmallTeacher {
+  std::unique_ptr<NavigationEnv> env;
+  TrainConfig config;
+};
+SmallTeacher small_teacher() {
+  NavigationConfig nc;
+  World w = make_flat_world({8.0, 8.0}, 0.1);
+  w.family = "open";
+  w.seed = 5;
+  w.boxes.push_back(testing::make_box(BoxKind::kTable, 4.0, 4.0, 0.2, 0.25, 0.6, 0.6));
+  nc.worlds = {w};
+  nc.bands = {{2, 5}};
+  nc.problems_per_band = 10;
+  SmallTeacher t;
+  t.env = std::make_unique<NavigationEnv>(nc, 4, 1);
+  const ConfigReader reader = ConfigReader::load(config_dir() / "train" / "navigation-teacher.yaml");
+  t.config = TrainConfig::from_config(reader);
+  t.config.num_envs = 4;
+  t.config.iterations = 2;
+  t.config.ppo.steps_per_env = 8;
+  t.config.ppo.minibatches = 2;
+  return t;
+}
+
+TEST(Trainer, ASpatialPolicyExportsAndRunsWithoutTorch) {
+  // the high-level teacher's form (paper Fig. 3): convolutions over M_3D and M_2.5D to z_s
+  const testing::TempDir dir("rl_export_spatial");
+  SmallTeacher st = small_teacher();
+  PpoTrainer t(*st.env, st.config, dir);
+  ASSERT_TRUE(t.policy()->has_spatial());
+  t.train(false);
+  const PolicyFile p = PolicyFile::load(dir / "policy.safetensors");
+  p.require_layout(navigation_teacher_layout());
+  ASSERT_TRUE(p.has_encoder());
+  EXPECT_EQ(p.latent_dim(), 32);
+  // an observation with structure in the maps: a random occupancy and elevation
+  const int d = navigation_teacher_layout().size();
+  std::vector<float> obs(d), crit(d);
+  std::vector<float> all(4 * d), all_crit(4 * d);
+  st.env->observe(all.data(), all_crit.data());
+  Rng rng(4, 5);
+  for (int k = 0; k < d; ++k) obs[k] = all[k] + static_cast<float>(k < 1694 ? rng.bernoulli(0.3) : rng.uniform(-0.2, 0.2));
+  const torch::Tensor x = normalised_input(p, obs);
+  const auto ref = t.policy()->action_mean(x);
+  const auto mine = p.act(obs);
+  ASSERT_EQ(mine.size(), 5u);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(mine[k], ref[0][k].item<float>(), 2e-4) << "channel " << k;
+  const std::vector<float> z = p.latent(obs);
+  const torch::Tensor zref = t.policy()->latent(x);
+  for (int k = 0; k < 32; ++k) EXPECT_NEAR(z[k], zref[0][k].item<float>(), 2e-4) << "z " << k;
+  // the navigator loads it; a policy of another kind or layout is refused with the file's name
+  EXPECT_NO_THROW(load_teacher_policy(dir / "policy.safetensors"));
+  ClassicConfig ec;
+  auto cart = make_cartpole(ec);
+  PpoTrainer ct(*cart, small_config("cartpole", 1), dir / "cart");
+  ct.train(false);
+  try {
+    load_teacher_policy(dir / "cart" / "policy.safetensors");
+    FAIL() << "a cart-pole policy was taken for a teacher";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a high-level teacher"), std::string::npos) << e.what();
+  }
+  SafetensorsFile broken = p.file();
+  for (auto& tensor : broken.tensors) {
+    if (tensor.name == "spatial.map3d.0.weight") tensor.shape = {16, 12, 3, 3}, tensor.data.resize(16 * 12 * 9);
+  }
+  save_safetensors(broken, dir / "broken.safetensors");
+  EXPECT_THROW(PolicyFile::load(dir / "broken.safetensors"), Error);
+  EXPECT_THROW(load_teacher_policy(dir / "missing.safetensors"), UsageError);
+}
+
 TEST(Student, StartsAsTheTeacherAndItsExportsMatchLibtorch) {
-  const fs::path dir = fs::temp_directory_path() / "hipan_rl_student";
-  fs::remove_all(dir);
+  const testing::TempDir dir("rl_student");
   LocomotionConfig lc;
   lc.flat = true;
   lc.dr_preset = "none";
@@ -330,7 +404,8 @@ TEST(Trainer, NonFiniteObservationsAreReported) {
     std::string save_state() const override { return ""; }
     void load_state(const std::string&) override {}
   } env;
-  PpoTrainer t(env, small_config("bad", 1), fs::temp_directory_path() / "hipan_rl_bad");
+  const testing::TempDir dir("rl_bad");
+  PpoTrainer t(env, small_config("bad", 1), dir);
   try {
     t.train(false);
     FAIL();

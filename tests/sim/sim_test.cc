@@ -11,6 +11,7 @@
 #include "hipan/core/parallel.h"
 #include "hipan/robot/obs_layout.h"
 #include "hipan/world/family.h"
+#include "../test_dirs.h"
 
 namespace hipan {
 
@@ -222,7 +223,8 @@ TEST(Sim, ObservationsFollowTheLayout) {
 TEST(Sim, ExportedSceneReloadsAndHeightsAgree) {
   const World w = rough_world();
   const auto model = SimModel::build(&w);
-  const fs::path out = fs::temp_directory_path() / "hipan_scene_test" / "scene.xml";
+  const testing::TempDir dir("scene");
+  const fs::path out = dir / "scene.xml";
   model->export_xml(out);
   char err[1000] = "";
   mjModel* reloaded = mj_loadXML(out.c_str(), nullptr, err, sizeof(err));

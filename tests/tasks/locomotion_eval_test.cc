@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hipan/rl/safetensors.h"
+#include "../test_dirs.h"
 
 namespace hipan {
 namespace {
@@ -48,8 +49,7 @@ PolicyFile constant_policy(const fs::path& path, float action) {
 
 // the sweep of a constant policy, without randomisation
 LocoEvalResult evaluate_constant(const std::string& name, float action, int episodes, double seconds) {
-  const fs::path dir = fs::temp_directory_path() / "hipan_loco_eval";
-  fs::create_directories(dir);
+  const testing::TempDir dir("loco_eval");
   LocoEvalConfig c;
   c.dr = "none";
   c.episodes = episodes;

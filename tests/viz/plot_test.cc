@@ -4,6 +4,7 @@
 
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "../test_dirs.h"
 
 namespace hipan {
 
@@ -11,8 +12,7 @@ namespace fs = std::filesystem;
 
 TEST(PlotTrainingRun, ReadsBlankCellsIncludingALastOne) {
   // a column added after a resume is blank in the older rows, the last one included
-  const fs::path dir = fs::temp_directory_path() / "hipan_plot_test";
-  fs::remove_all(dir);
+  const testing::TempDir dir("plot");
   write_file_atomic(dir / "metrics.csv",
                     "iteration,samples,mean_return,curriculum/pass_rate\n1,10,0.5,\n2,20,0.7,0.25\n");
   plot_training_run(dir, dir / "curves.png");
@@ -20,8 +20,7 @@ TEST(PlotTrainingRun, ReadsBlankCellsIncludingALastOne) {
 }
 
 TEST(PlotTrainingRun, ShortRowNamesTheFileAndRow) {
-  const fs::path dir = fs::temp_directory_path() / "hipan_plot_test_short";
-  fs::remove_all(dir);
+  const testing::TempDir dir("plot_short");
   write_file_atomic(dir / "metrics.csv", "iteration,samples,mean_return\n1,10,0.5\n2,20\n");
   try {
     plot_training_run(dir, dir / "curves.png");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../test_worlds.h"
+#include "../test_dirs.h"
 
 namespace hipan {
 
@@ -18,7 +19,8 @@ TEST(WorldRender, DrawsBoxesWhereTheyAre) {
   path.length = 8;
   RenderOptions o;
   o.paths = {&path};
-  const auto out = std::filesystem::temp_directory_path() / "hipan_render_test.png";
+  const testing::TempDir dir("render");
+  const auto out = dir / "world.png";
   render_world_png(w, o, out);
   cairo_surface_t* img = cairo_image_surface_create_from_png(out.c_str());
   ASSERT_EQ(cairo_surface_status(img), CAIRO_STATUS_SUCCESS);

@@ -5,6 +5,7 @@
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/world/world_io.h"
+#include "../test_dirs.h"
 
 namespace hipan {
 
@@ -19,8 +20,9 @@ TEST(Family, AllPaperFamiliesExist) {
 }
 
 TEST(Family, SameFamilyAndSeedGiveByteIdenticalFiles) {
-  const fs::path a = fs::temp_directory_path() / "hipan_fam_a.json";
-  const fs::path b = fs::temp_directory_path() / "hipan_fam_b.json";
+  const testing::TempDir dir("family");
+  const fs::path a = dir / "a.json";
+  const fs::path b = dir / "b.json";
   for (const std::string& name : list_families()) {
     const FamilyConfig f = load_family(name);
     save_world(generate_world(f, 77), a);

@@ -7,6 +7,7 @@
 #include "../test_worlds.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "../test_dirs.h"
 
 namespace hipan {
 
@@ -14,8 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string load_error(const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / "hipan_world_io_test.json";
+std::string load_error(const std::string& text, const fs::path& p) {
   write_file_atomic(p, text);
   try {
     load_world(p);
@@ -25,11 +25,17 @@ std::string load_error(const std::string& text) {
   return "";
 }
 
+std::string load_error(const std::string& text) {
+  const testing::TempDir dir("world_io");
+  return load_error(text, dir / "world.json");
+}
+
 }  // namespace
 
 TEST(WorldIo, RoundTripKeepsEveryField) {
   const World w = testing::random_world(5);
-  const fs::path p = fs::temp_directory_path() / "hipan_world_rt.json";
+  const testing::TempDir dir("world_io");
+  const fs::path p = dir / "rt.json";
   save_world(w, p);
   const World r = load_world(p);
   EXPECT_EQ(r.family, w.family);
@@ -45,7 +51,7 @@ TEST(WorldIo, RoundTripKeepsEveryField) {
     EXPECT_EQ(r.boxes[i].yaw, w.boxes[i].yaw);
   }
   // saving what was loaded gives the same bytes
-  const fs::path p2 = fs::temp_directory_path() / "hipan_world_rt2.json";
+  const fs::path p2 = dir / "rt2.json";
   save_world(r, p2);
   EXPECT_EQ(read_file(p), read_file(p2));
 }
@@ -55,8 +61,9 @@ TEST(WorldIo, HandWrittenMinimalWorldLoads) {
     "size": [2, 1], "heightfield": {"resolution": 0.5, "nx": 4, "ny": 2,
     "heights": [0, 0, 0, 0, 0, 0, 0.1, 0]},
     "boxes": [{"kind": "table", "center": [1, 0.5, 0.3], "half_extents": [0.2, 0.2, 0.02]}]})";
-  EXPECT_EQ(load_error(text), "");
-  const fs::path p = fs::temp_directory_path() / "hipan_world_io_test.json";
+  const testing::TempDir dir("world_io");
+  const fs::path p = dir / "minimal.json";
+  EXPECT_EQ(load_error(text, p), "");
   const World w = load_world(p);
   EXPECT_EQ(w.boxes[0].kind, BoxKind::kTable);
   EXPECT_DOUBLE_EQ(w.boxes[0].yaw, 0.0);  // yaw is optional

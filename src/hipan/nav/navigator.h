@@ -54,15 +54,19 @@ class Navigator {
 };
 
 /// Everything a navigator factory may use: the world's planner (privileged navigators only).
+class PolicyFile;
+
 struct NavContext {
   const Planner* planner{nullptr};
+  std::shared_ptr<const PolicyFile> policy;  // a learned navigator's weights, shared read-only
   Posture nominal{0.30, 0.0};
   CameraConfig camera;
 };
 
-/// The registered methods: "oracle", "bug", "wall-following".
+/// The registered methods: "oracle", "bug", "wall-following", "hipan-teacher".
 std::vector<std::string> navigator_names();
-/// Makes a fresh navigator; an unknown name is a UsageError listing the known ones.
+/// Makes a fresh navigator; an unknown name is a UsageError listing the known ones. A learned
+/// method without context.policy loads its default file.
 std::unique_ptr<Navigator> make_navigator(const std::string& name, const NavContext& context);
 
 }  // namespace hipan

@@ -1,5 +1,7 @@
 #include "hipan/rl/blas_check.h"
 
+#include <malloc.h>
+
 #include <dlfcn.h>
 
 #include <fstream>
@@ -43,6 +45,15 @@ bool limit_blas_threads(int n) {
   if (set == nullptr) return false;
   set(n);
   return true;
+}
+
+void keep_freed_memory() {
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    return true;
+  }();
+  (void)done;
 }
 
 }  // namespace hipan

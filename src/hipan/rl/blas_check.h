@@ -15,5 +15,10 @@ bool reference_blas_loaded();
 void warn_if_reference_blas();
 /// Caps openblas's own thread pool at n (returns false when openblas is not loaded).
 bool limit_blas_threads(int n);
+/// Keeps freed tensor memory in the process (glibc: blocks up to 32 MiB from the heap, no trim
+/// below 1 GiB) instead of unmapping it: a ppo update allocates and frees its mini-batches' tens
+/// of megabytes every step, and mmap, page faults and munmap then took 3x the update's own time
+/// (docs/PERFORMANCE.md). Idempotent.
+void keep_freed_memory();
 
 }  // namespace hipan

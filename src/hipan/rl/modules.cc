@@ -50,18 +50,41 @@ ActorCriticImpl::ActorCriticImpl(int obs_dim, int critic_dim, int action_dim, co
     if (span.offset < 0 || span.offset + span.size > obs_dim) {
       throw std::invalid_argument("ActorCritic: the encoded span lies outside the observation");
     }
-    encoder = register_module("encoder", Mlp(span.size, c.encoder_hidden, c.latent));
-    actor = register_module("actor", Mlp(obs_dim - span.size + c.latent, c.actor_hidden, action_dim));
+    if (c.spatial.enabled()) {
+      spatial = register_module("spatial", SpatialEncoder(c.spatial));
+      if (spatial->size3d + spatial->size2d != span.size) {
+        throw std::invalid_argument("ActorCritic: the spatial encoder's map shapes do not cover the encoded span");
+      }
+      if (critic_dim != obs_dim) throw std::invalid_argument("ActorCritic: a spatial critic reads the actor's layout");
+      critic_spatial = register_module("critic_spatial", SpatialEncoder(c.spatial));
+      const int latent = c.spatial.latent;
+      actor = register_module("actor", Mlp(obs_dim - span.size + latent, c.actor_hidden, action_dim));
+      critic = register_module("critic", Mlp(critic_dim - span.size + latent, c.critic_hidden, 1));
+    } else {
+      encoder = register_module("encoder", Mlp(span.size, c.encoder_hidden, c.latent));
+      actor = register_module("actor", Mlp(obs_dim - span.size + c.latent, c.actor_hidden, action_dim));
+      critic = register_module("critic", Mlp(critic_dim, c.critic_hidden, 1));
+    }
   } else {
     actor = register_module("actor", Mlp(obs_dim, c.actor_hidden, action_dim));
+    critic = register_module("critic", Mlp(critic_dim, c.critic_hidden, 1));
   }
-  critic = register_module("critic", Mlp(critic_dim, c.critic_hidden, 1));
   log_std = register_parameter("log_std", torch::full({action_dim}, std::log(c.init_std)));
 }
 
 torch::Tensor ActorCriticImpl::latent(const torch::Tensor& obs) {
   if (!has_encoder()) return {};
-  return encoder->forward(obs.narrow(1, encoded.offset, encoded.size));
+  const auto span = obs.narrow(1, encoded.offset, encoded.size);
+  return has_spatial() ? spatial->forward(span) : encoder->forward(span);
+}
+
+torch::Tensor ActorCriticImpl::value(const torch::Tensor& critic_obs) {
+  if (!has_spatial()) return critic->forward(critic_obs).squeeze(-1);
+  const int64_t d = critic_obs.size(1);
+  const auto before = critic_obs.narrow(1, 0, encoded.offset);
+  const auto after = critic_obs.narrow(1, encoded.offset + encoded.size, d - encoded.offset - encoded.size);
+  const auto z = critic_spatial->forward(critic_obs.narrow(1, encoded.offset, encoded.size));
+  return critic->forward(torch::cat({before, after, z}, 1)).squeeze(-1);
 }
 
 torch::Tensor ActorCriticImpl::action_mean_with_latent(const torch::Tensor& obs, const torch::Tensor& z) {
@@ -121,6 +144,28 @@ torch::Tensor ConvEncoder3dImpl::forward(const torch::Tensor& x) {
   return project->forward(convs->forward(x).flatten(1));
 }
 
+SpatialEncoderImpl::SpatialEncoderImpl(const SpatialEncoderConfig& c) : config(c) {
+  const auto& a = c.shape3d;
+  const auto& b = c.shape2d;
+  size3d = a[0] * a[1] * a[2];
+  size2d = b[0] * b[1];
+  map3d = register_module("map3d", ConvEncoder2d(a[2], a[0], a[1], c.map3d));
+  map25d = register_module("map25d", ConvEncoder2d(1, b[0], b[1], c.map25d));
+  fuse = register_module("fuse", torch::nn::Linear(c.map3d.latent + c.map25d.latent, c.latent));
+}
+
+torch::Tensor SpatialEncoderImpl::forward(const torch::Tensor& maps) {
+  const int64_t B = maps.size(0);
+  const auto& a = config.shape3d;
+  const auto& b = config.shape2d;
+  // (B, x, y, z) -> (B, z, x, y): height as channels, and in memory already channels-last, the
+  // layout mkldnn's cpu convolutions run fastest on
+  const auto m3 = maps.narrow(1, 0, size3d).contiguous().view({B, a[0], a[1], a[2]}).permute({0, 3, 1, 2});
+  const auto m2 = maps.narrow(1, size3d, size2d).contiguous().view({B, 1, b[0], b[1]});
+  const auto f = torch::cat({torch::elu(map3d->forward(m3)), torch::elu(map25d->forward(m2))}, 1);
+  return fuse->forward(f);
+}
+
 LatentPolicyImpl::LatentPolicyImpl(int obs_dim, int off, int sz, const std::vector<int>& enc_hidden, int latent,
                                    const std::vector<int>& bb_hidden, int out_dim)
     : offset(off), size(sz) {
@@ -163,6 +208,15 @@ void init_linear_layers(torch::nn::Module& module, torch::Generator& gen) {
       lin->weight.uniform_(-bound, bound, gen);
       lin->bias.uniform_(-bound, bound, gen);
     }
+    // convolutions the same way, with fan_in = in_channels x kernel volume
+    torch::Tensor w, b;
+    if (auto* c2 = m->as<torch::nn::Conv2d>()) w = c2->weight, b = c2->bias;
+    if (auto* c3 = m->as<torch::nn::Conv3d>()) w = c3->weight, b = c3->bias;
+    if (w.defined()) {
+      const double bound = 1.0 / std::sqrt(static_cast<double>(w[0].numel()));
+      w.uniform_(-bound, bound, gen);
+      b.uniform_(-bound, bound, gen);
+    }
   }
 }
 
@@ -185,6 +239,33 @@ int append_mlp(SafetensorsFile& file, const std::string& prefix, const Mlp& mlp)
     }
   }
   return k;
+}
+
+namespace {
+
+void append_convs(SafetensorsFile& file, const std::string& prefix, const torch::nn::Sequential& convs,
+                  const torch::nn::Linear& project) {
+  int k = 0;
+  for (auto& m : convs->children()) {
+    torch::Tensor w, b;
+    if (auto* c2 = m->as<torch::nn::Conv2d>()) w = c2->weight, b = c2->bias;
+    if (auto* c3 = m->as<torch::nn::Conv3d>()) w = c3->weight, b = c3->bias;
+    if (!w.defined()) continue;
+    append_tensor(file, prefix + "." + std::to_string(k) + ".weight", w);
+    append_tensor(file, prefix + "." + std::to_string(k) + ".bias", b);
+    ++k;
+  }
+  append_tensor(file, prefix + ".project.weight", project->weight);
+  append_tensor(file, prefix + ".project.bias", project->bias);
+}
+
+}  // namespace
+
+void append_spatial(SafetensorsFile& file, const std::string& prefix, const SpatialEncoder& encoder) {
+  append_convs(file, prefix + ".map3d", encoder->map3d->convs, encoder->map3d->project);
+  append_convs(file, prefix + ".map25d", encoder->map25d->convs, encoder->map25d->project);
+  append_tensor(file, prefix + ".fuse.weight", encoder->fuse->weight);
+  append_tensor(file, prefix + ".fuse.bias", encoder->fuse->bias);
 }
 
 torch::Tensor bytes_tensor(const std::string& s) {

@@ -5,6 +5,7 @@
 
 #include <torch/torch.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,28 @@ struct NormalizerImpl : torch::nn::Module {
 };
 TORCH_MODULE(Normalizer);
 
+struct ConvEncoderConfig {
+  std::vector<int> channels{16, 32, 32};  // per conv layer
+  std::vector<int> kernels{5, 3, 3};
+  std::vector<int> strides{2, 2, 2};
+  int latent{32};                          // z_d, z_s in R^32 (paper Fig. 3)
+};
+
+/// The high level's spatial encoder (paper Fig. 3, SPEC §5): a convolution over M_3D and one over
+/// M_2.5D, each to a feature vector, fused by a linear layer into z_s. M_3D's convolution is 3d
+/// with kernels that span the map's full height (3 x 3 x 11): computed as a 2d convolution over
+/// (x, y) with the height cells as channels, which libtorch runs ~60x faster than its conv3d on a
+/// cpu (docs/navigation-teacher.md).
+struct SpatialEncoderConfig {
+  std::string slice3d, slice2d;     // the two map slices (contiguous, M_3D first) of the observation
+  std::array<int, 3> shape3d{14, 11, 11};  // (x, y, z), x-major as the slice is laid out
+  std::array<int, 2> shape2d{31, 21};      // (x, y)
+  ConvEncoderConfig map3d{{16, 16}, {3, 3}, {1, 2}, 64};
+  ConvEncoderConfig map25d{{8, 16, 16}, {3, 3, 3}, {2, 2, 1}, 64};
+  int latent{32};                   // z_s in R^32 (paper Fig. 3)
+  bool enabled() const { return !slice3d.empty(); }
+};
+
 struct ActorCriticConfig {
   std::vector<int> actor_hidden{256, 128, 64};
   std::vector<int> critic_hidden{256, 128, 64};
@@ -41,35 +64,13 @@ struct ActorCriticConfig {
   std::vector<std::string> encoder_slices;
   std::vector<int> encoder_hidden{128, 64};
   int latent{32};  // z_d in R^32 (paper §IV-A)
+  // or, instead of the mlp encoder, the spatial encoder over two map slices (the high level)
+  SpatialEncoderConfig spatial;
 };
 
 /// Where the encoded part of the observation lies: [offset, offset + size); size 0 = no encoder.
 struct EncodedSpan {
   int offset{0}, size{0};
-};
-
-struct ActorCriticImpl : torch::nn::Module {
-  ActorCriticImpl(int obs_dim, int critic_dim, int action_dim, const ActorCriticConfig& config,
-                  EncodedSpan encoded = {});
-  torch::Tensor action_mean(const torch::Tensor& obs);
-  /// z of the encoder; undefined when there is none.
-  torch::Tensor latent(const torch::Tensor& obs);
-  /// The backbone on the unencoded slices and a given latent.
-  torch::Tensor action_mean_with_latent(const torch::Tensor& obs, const torch::Tensor& z);
-  torch::Tensor action_std() const { return log_std.exp(); }
-  torch::Tensor value(const torch::Tensor& critic_obs) { return critic->forward(critic_obs).squeeze(-1); }
-  bool has_encoder() const { return !encoder.is_empty(); }
-  Mlp actor{nullptr}, critic{nullptr}, encoder{nullptr};
-  EncodedSpan encoded;
-  torch::Tensor log_std;
-};
-TORCH_MODULE(ActorCritic);
-
-struct ConvEncoderConfig {
-  std::vector<int> channels{16, 32, 32};  // per conv layer
-  std::vector<int> kernels{5, 3, 3};
-  std::vector<int> strides{2, 2, 2};
-  int latent{32};                          // z_d, z_s in R^32 (paper Fig. 3)
 };
 
 /// A convolutional encoder of 2d inputs (C x H x W: the 2.5d map, depth images) to a latent.
@@ -89,6 +90,40 @@ struct ConvEncoder3dImpl : torch::nn::Module {
   torch::nn::Linear project{nullptr};
 };
 TORCH_MODULE(ConvEncoder3d);
+
+/// The spatial encoder: z_s = W [elu(conv(M_3D)), elu(conv(M_2.5D))] + b, over the span
+/// [M_3D, M_2.5D] of the observation (B x (X*Y*Z + X2*Y2)) -> (B x latent).
+struct SpatialEncoderImpl : torch::nn::Module {
+  explicit SpatialEncoderImpl(const SpatialEncoderConfig& config);
+  torch::Tensor forward(const torch::Tensor& maps);
+  SpatialEncoderConfig config;
+  ConvEncoder2d map3d{nullptr};   // over (x, y), the height cells as channels
+  ConvEncoder2d map25d{nullptr};
+  torch::nn::Linear fuse{nullptr};
+  int size3d{0}, size2d{0};
+};
+TORCH_MODULE(SpatialEncoder);
+
+struct ActorCriticImpl : torch::nn::Module {
+  ActorCriticImpl(int obs_dim, int critic_dim, int action_dim, const ActorCriticConfig& config,
+                  EncodedSpan encoded = {});
+  torch::Tensor action_mean(const torch::Tensor& obs);
+  /// z of the encoder; undefined when there is none.
+  torch::Tensor latent(const torch::Tensor& obs);
+  /// The backbone on the unencoded slices and a given latent.
+  torch::Tensor action_mean_with_latent(const torch::Tensor& obs, const torch::Tensor& z);
+  torch::Tensor action_std() const { return log_std.exp(); }
+  torch::Tensor value(const torch::Tensor& critic_obs);
+  /// An encoder of either kind (the mlp's z_d or the spatial z_s).
+  bool has_encoder() const { return !encoder.is_empty() || !spatial.is_empty(); }
+  bool has_spatial() const { return !spatial.is_empty(); }
+  Mlp actor{nullptr}, critic{nullptr}, encoder{nullptr};
+  // the spatial encoders of the actor and of the critic (the critic's own weights, same span)
+  SpatialEncoder spatial{nullptr}, critic_spatial{nullptr};
+  EncodedSpan encoded;
+  torch::Tensor log_std;
+};
+TORCH_MODULE(ActorCritic);
 
 /// An encoder composed with a backbone (paper Fig. 3): the encoder maps one slice of the
 /// observation to a latent z, the backbone maps [the other slices, z] to the output.
@@ -115,14 +150,17 @@ torch::Tensor gaussian_log_prob(const torch::Tensor& x, const torch::Tensor& mea
 /// Entropy of a diagonal gaussian per sample, summed over the action dimension.
 torch::Tensor gaussian_entropy(const torch::Tensor& std, int64_t batch);
 
-/// Re-initialises every linear layer from `gen` (pytorch's default: U(+-1/sqrt(fan_in))), so that
-/// weights depend on the run's seed and no global rng.
+/// Re-initialises every linear and conv layer from `gen` (pytorch's default bound: U(+-1/sqrt(fan_in))),
+/// so that weights depend on the run's seed and no global rng.
 void init_linear_layers(torch::nn::Module& module, torch::Generator& gen);
 
 /// Appends a tensor (as float32) to a safetensors file under `name`.
 void append_tensor(SafetensorsFile& file, const std::string& name, const torch::Tensor& t);
 /// Appends an mlp's linear layers as prefix.k.weight / prefix.k.bias; returns their count.
 int append_mlp(SafetensorsFile& file, const std::string& prefix, const Mlp& mlp);
+/// Appends a spatial encoder as prefix.conv3d.k.{weight,bias} (then .project), prefix.conv2d...,
+/// prefix.fuse (the torch-free PolicyFile runs them).
+void append_spatial(SafetensorsFile& file, const std::string& prefix, const SpatialEncoder& encoder);
 /// The bytes of a string as a uint8 tensor (for checkpoint archives), and back.
 torch::Tensor bytes_tensor(const std::string& s);
 std::string tensor_bytes(const torch::Tensor& t);

@@ -68,7 +68,65 @@ PolicyFile PolicyFile::load(const std::filesystem::path& path) {
     if (size > 0) p.inputs_.push_back({offset, size, -1});
   };
   const json enc = arch.value("encoder", json::object());
-  if (arch.contains("estimators")) {
+  // a conv stack prefix.k.{weight,bias} over an input (c, d, h, w), then prefix.project
+  auto conv_net = [&](const std::string& prefix, const json& spec, std::array<int, 4> input, ConvNet& net) {
+    net.input = input;
+    const auto strides = spec.value("strides", std::vector<int>{});
+    int c = input[0], d = input[1], h = input[2], w = input[3];
+    for (size_t k = 0; k < strides.size(); ++k) {
+      const std::string wn = prefix + "." + std::to_string(k) + ".weight", bn = prefix + "." + std::to_string(k) + ".bias";
+      if (!p.file_.has(wn) || !p.file_.has(bn)) fail("missing tensor " + wn + " or " + bn);
+      const NamedTensor& W = p.file_.at(wn);
+      const NamedTensor& B = p.file_.at(bn);
+      const size_t rank = W.shape.size();
+      const bool is3d = rank == 5;
+      if ((rank != 4 && rank != 5) || (rank == 4 && d != 1) || W.shape[1] != c || B.shape.size() != 1 || B.shape[0] != W.shape[0] ||
+          strides[k] < 1) {
+        fail("tensor " + wn + " has a shape mismatching the layer before it");
+      }
+      const int kd = is3d ? static_cast<int>(W.shape[2]) : 1;
+      const int kh = static_cast<int>(W.shape[rank - 2]), kw = static_cast<int>(W.shape[rank - 1]);
+      d = (d - kd) / strides[k] + 1, h = (h - kh) / strides[k] + 1, w = (w - kw) / strides[k] + 1;
+      if (d < 1 || h < 1 || w < 1) fail("convolution " + wn + " leaves no output");
+      c = static_cast<int>(W.shape[0]);
+      net.layers.push_back({&W, &B, strides[k]});
+    }
+    const std::string pw = prefix + ".project.weight", pb = prefix + ".project.bias";
+    if (!p.file_.has(pw) || !p.file_.has(pb)) fail("missing tensor " + pw);
+    net.project_w = &p.file_.at(pw), net.project_b = &p.file_.at(pb);
+    if (net.project_w->shape.size() != 2 || net.project_w->shape[1] != static_cast<int64_t>(c) * d * h * w) {
+      fail("tensor " + pw + " does not take the convolutions' output");
+    }
+    return static_cast<int>(net.project_w->shape[0]);
+  };
+  if (arch.contains("spatial")) {
+    const json sp = arch["spatial"];
+    Estimator est;
+    est.name = "spatial";
+    est.offset = sp.value("offset", -1);
+    est.size = sp.value("size", 0);
+    const auto a = sp.value("shape3d", std::vector<int>{}), b = sp.value("shape2d", std::vector<int>{});
+    if (a.size() != 3 || b.size() != 2 || est.offset < 0 || est.offset + est.size > p.obs_dim_ ||
+        a[0] * a[1] * a[2] + b[0] * b[1] != est.size) {
+      fail("the spatial encoder's map shapes do not match its span of the observation");
+    }
+    if (sp.value("map3d_encoding", "") != "height_channels") fail("spatial.map3d_encoding must be height_channels");
+    auto net = std::make_shared<Spatial>();
+    // M_3D as (z, x, y): the height cells are the channels of a 2d convolution over (x, y)
+    const int f3 = conv_net("spatial.map3d", sp.value("map3d", json::object()), {a[2], 1, a[0], a[1]}, net->net3d);
+    const int f2 = conv_net("spatial.map25d", sp.value("map25d", json::object()), {1, 1, b[0], b[1]}, net->net2d);
+    if (!p.file_.has("spatial.fuse.weight") || !p.file_.has("spatial.fuse.bias")) fail("missing tensor spatial.fuse");
+    net->fuse_w = &p.file_.at("spatial.fuse.weight"), net->fuse_b = &p.file_.at("spatial.fuse.bias");
+    if (net->fuse_w->shape.size() != 2 || net->fuse_w->shape[1] != f3 + f2) fail("spatial.fuse does not take both halves");
+    est.out = static_cast<int>(net->fuse_w->shape[0]);
+    est.spatial = std::move(net);
+    p.estimators_.push_back(std::move(est));
+    const Estimator& e = p.estimators_.back();
+    span(0, e.offset);
+    span(e.offset + e.size, p.obs_dim_ - e.offset - e.size);
+    p.inputs_.push_back({0, 0, 0});
+    p.latent_ = 0;
+  } else if (arch.contains("estimators")) {
     for (const auto& e : arch["estimators"]) add_estimator(e.value("name", ""), "estimator." + e.value("name", ""), e);
     for (const auto& in : arch.value("backbone_inputs", json::array())) {
       if (in.contains("estimator")) {
@@ -154,7 +212,63 @@ std::vector<float> PolicyFile::normalized(const std::vector<float>& obs) const {
   return x;
 }
 
+std::vector<float> PolicyFile::run_conv_net(const ConvNet& net, const float* x) {
+  // (c, d, h, w) row-major; each layer: valid padding, its stride, then elu
+  std::vector<float> cur(x, x + static_cast<size_t>(net.input[0]) * net.input[1] * net.input[2] * net.input[3]);
+  int c = net.input[0], d = net.input[1], h = net.input[2], w = net.input[3];
+  for (const ConvLayer& L : net.layers) {
+    const auto& sh = L.weight->shape;
+    const bool is3d = sh.size() == 5;
+    const int oc = static_cast<int>(sh[0]), kd = is3d ? static_cast<int>(sh[2]) : 1;
+    const int kh = static_cast<int>(sh[sh.size() - 2]), kw = static_cast<int>(sh[sh.size() - 1]);
+    const int s = L.stride;
+    const int od = (d - kd) / s + 1, oh = (h - kh) / s + 1, ow = (w - kw) / s + 1;
+    std::vector<float> out(static_cast<size_t>(oc) * od * oh * ow);
+    const float* W = L.weight->data.data();
+    for (int o = 0; o < oc; ++o) {
+      for (int z = 0; z < od; ++z) {
+        for (int y = 0; y < oh; ++y) {
+          for (int xx = 0; xx < ow; ++xx) {
+            double acc = L.bias->data[o];
+            for (int ci = 0; ci < c; ++ci) {
+              for (int a = 0; a < kd; ++a) {
+                for (int b = 0; b < kh; ++b) {
+                  const float* in_row = cur.data() + ((static_cast<size_t>(ci) * d + z * s + a) * h + y * s + b) * w + xx * s;
+                  const float* w_row = W + (((static_cast<size_t>(o) * c + ci) * kd + a) * kh + b) * kw;
+                  for (int e = 0; e < kw; ++e) acc += static_cast<double>(w_row[e]) * in_row[e];
+                }
+              }
+            }
+            out[((static_cast<size_t>(o) * od + z) * oh + y) * ow + xx] = static_cast<float>(acc > 0 ? acc : std::expm1(acc));
+          }
+        }
+      }
+    }
+    cur = std::move(out);
+    c = oc, d = od, h = oh, w = ow;
+  }
+  return run_mlp({net.project_w}, {net.project_b}, std::move(cur));
+}
+
+std::vector<float> PolicyFile::run_spatial(const Spatial& s, const float* maps) const {
+  // M_3D is laid out [x][y][z]; the net reads [z][x][y]
+  const auto& in3 = s.net3d.input;
+  const int nz = in3[0], nx = in3[2], ny = in3[3];
+  std::vector<float> zxy(static_cast<size_t>(nz) * nx * ny);
+  for (int x = 0; x < nx; ++x) {
+    for (int y = 0; y < ny; ++y) {
+      for (int z = 0; z < nz; ++z) zxy[(static_cast<size_t>(z) * nx + x) * ny + y] = maps[(static_cast<size_t>(x) * ny + y) * nz + z];
+    }
+  }
+  std::vector<float> f = run_conv_net(s.net3d, zxy.data());
+  const std::vector<float> f2 = run_conv_net(s.net2d, maps + zxy.size());
+  f.insert(f.end(), f2.begin(), f2.end());
+  for (float& v : f) v = v > 0 ? v : std::expm1(v);
+  return run_mlp({s.fuse_w}, {s.fuse_b}, std::move(f));
+}
+
 std::vector<float> PolicyFile::run_estimator(const Estimator& e, const std::vector<float>& x) const {
+  if (e.spatial) return run_spatial(*e.spatial, x.data() + e.offset);
   return run_mlp(e.chain.weights, e.chain.biases, std::vector<float>(x.begin() + e.offset, x.begin() + e.offset + e.size));
 }
 

@@ -6,10 +6,14 @@
 // observation: the teacher's domain encoder, the student's domain and motion
 // estimators) and a backbone (the actor mlp) over a list of inputs, each a
 // span of the normalised observation or an estimator's output. a file with
-// only an "encoder" entry reads as [the other slices, encoder(span)].
+// only an "encoder" entry reads as [the other slices, encoder(span)]; a "spatial" entry (the high
+// level's encoder: convolutions over M_3D, its height as channels, and over M_2.5D, fused) reads
+// the same way.
 #pragma once
 
+#include <array>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,11 +53,31 @@ class PolicyFile {
   struct Chain {
     std::vector<const NamedTensor*> weights, biases;
   };
+  // a valid-padding convolution stack then a linear projection (the spatial encoder's halves)
+  struct ConvLayer {
+    const NamedTensor* weight{nullptr};  // (out x in x kd x kh x kw); 2d layers read kd = 1
+    const NamedTensor* bias{nullptr};
+    int stride{1};
+  };
+  struct ConvNet {
+    std::array<int, 4> input{1, 1, 1, 1};  // channels, d, h, w
+    std::vector<ConvLayer> layers;
+    const NamedTensor* project_w{nullptr};
+    const NamedTensor* project_b{nullptr};
+  };
+  struct Spatial {
+    ConvNet net3d, net2d;
+    const NamedTensor* fuse_w{nullptr};
+    const NamedTensor* fuse_b{nullptr};
+  };
   struct Estimator {
     std::string name;
     int offset{0}, size{0}, out{0};
     Chain chain;
+    std::shared_ptr<const Spatial> spatial;  // set: the spatial encoder instead of the chain
   };
+  static std::vector<float> run_conv_net(const ConvNet& net, const float* x);
+  std::vector<float> run_spatial(const Spatial& s, const float* maps) const;
   struct Input {
     int offset{0}, size{0};
     int estimator{-1};  // >= 0: that estimator's output, else the span [offset, offset + size)

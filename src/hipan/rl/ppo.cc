@@ -17,10 +17,16 @@ PpoConfig PpoConfig::from_config(const ConfigReader& c) {
   p.lambda = c.get_nonnegative("lambda", p.lambda);
   p.entropy_coef = c.get_nonnegative("entropy_coef", p.entropy_coef);
   p.learning_rate = c.get_positive("learning_rate", p.learning_rate);
-  p.adaptive_lr = c.get_string("schedule", "adaptive") == "adaptive";
+  const std::string schedule = c.get_string("schedule", "adaptive");
+  if (schedule != "adaptive" && schedule != "fixed" && schedule != "linear") {
+    c.fail("schedule", "adaptive (rsl_rl's kl target), fixed or linear (annealed to 0 over the run's iterations)");
+  }
+  p.adaptive_lr = schedule == "adaptive";
+  p.linear_lr = schedule == "linear";
   p.desired_kl = c.get_positive("desired_kl", p.desired_kl);
   p.max_grad_norm = c.get_positive("max_grad_norm", p.max_grad_norm);
   p.normalize_obs = c.get_bool("normalize_obs", p.normalize_obs);
+  p.unnormalized_slices = c.get_strings("unnormalized_slices", p.unnormalized_slices);
   const ConfigReader n = c.child("network");
   auto ints = [&](const std::string& key, const std::vector<int>& fallback) { return layer_sizes(n, key, fallback); };
   p.network.actor_hidden = ints("actor_hidden", p.network.actor_hidden);
@@ -30,7 +36,46 @@ PpoConfig PpoConfig::from_config(const ConfigReader& c) {
   p.network.encoder_hidden = ints("encoder_hidden", p.network.encoder_hidden);
   p.network.latent = static_cast<int>(n.get_int("latent", p.network.latent));
   if (p.network.latent < 1) n.fail("latent", "a positive latent size");
+  if (n.has("spatial")) p.network.spatial = spatial_encoder_config(n.child("spatial"));
+  if (p.network.spatial.enabled()) {
+    if (!p.network.encoder_slices.empty()) n.fail("encoder_slices", "no encoder_slices beside a spatial encoder");
+    p.network.encoder_slices = {p.network.spatial.slice3d, p.network.spatial.slice2d};
+  }
   return p;
+}
+
+namespace {
+
+ConvEncoderConfig conv_config(const ConfigReader& c, ConvEncoderConfig e) {
+  e.channels = layer_sizes(c, "channels", e.channels);
+  e.kernels = layer_sizes(c, "kernels", e.kernels);
+  e.strides = layer_sizes(c, "strides", e.strides);
+  e.latent = static_cast<int>(c.get_int("features", e.latent));
+  if (e.kernels.size() != e.channels.size() || e.strides.size() != e.channels.size()) {
+    c.fail("channels", "channels, kernels and strides of one length (one entry per conv layer)");
+  }
+  if (e.latent < 1) c.fail("features", "a positive feature size");
+  return e;
+}
+
+}  // namespace
+
+SpatialEncoderConfig spatial_encoder_config(const ConfigReader& c) {
+  SpatialEncoderConfig s;
+  const std::vector<std::string> slices = c.get_strings("slices", {});
+  if (slices.size() != 2) c.fail("slices", "two slice names, [M_3D's, M_2.5D's], e.g. [map3d, map25d]");
+  s.slice3d = slices[0], s.slice2d = slices[1];
+  const std::vector<int> a = layer_sizes(c, "shape3d", {s.shape3d.begin(), s.shape3d.end()});
+  const std::vector<int> b = layer_sizes(c, "shape2d", {s.shape2d.begin(), s.shape2d.end()});
+  if (a.size() != 3) c.fail("shape3d", "three sizes (x, y, z)");
+  if (b.size() != 2) c.fail("shape2d", "two sizes (x, y)");
+  std::copy(a.begin(), a.end(), s.shape3d.begin());
+  std::copy(b.begin(), b.end(), s.shape2d.begin());
+  if (c.has("map3d")) s.map3d = conv_config(c.child("map3d"), s.map3d);
+  if (c.has("map25d")) s.map25d = conv_config(c.child("map25d"), s.map25d);
+  s.latent = static_cast<int>(c.get_int("latent", s.latent));
+  if (s.latent < 1) c.fail("latent", "a positive latent size");
+  return s;
 }
 
 std::vector<int> layer_sizes(const ConfigReader& c, const std::string& key, const std::vector<int>& fallback) {

@@ -21,14 +21,21 @@ struct PpoConfig {
   double entropy_coef{0.01};
   double learning_rate{1e-3};
   bool adaptive_lr{true};     // schedule "adaptive" on a kl target
+  bool linear_lr{false};      // schedule "linear": annealed from learning_rate to 0 over the iterations
   double desired_kl{0.01};
   double max_grad_norm{1.0};
   ActorCriticConfig network;
   bool normalize_obs{true};   // empirical normalisation, saved with the policy
+  // slices passed through unnormalised (mean 0, var 1): occupancy and elevation maps, whose
+  // rarely-seen cells would otherwise be scaled by 1 / eps when they first appear
+  std::vector<std::string> unnormalized_slices;
 
   static PpoConfig from_config(const ConfigReader& c);
 };
 
+/// network.spatial: slices [M_3D, M_2.5D], shape3d, shape2d, map3d and map25d (each: channels,
+/// kernels, strides, features), latent.
+SpatialEncoderConfig spatial_encoder_config(const ConfigReader& c);
 /// A yaml list of hidden-layer sizes (positive integers); `fallback` when the key is absent.
 std::vector<int> layer_sizes(const ConfigReader& c, const std::string& key, const std::vector<int>& fallback);
 

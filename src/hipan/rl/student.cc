@@ -169,6 +169,7 @@ StudentTrainer::StudentTrainer(VecEnv& env, const StudentTrainConfig& config, fs
       teacher_(teacher_for(env, config.teacher)),
       metrics_("iteration,samples,wall_s,mean_return,loss_action,loss_latent,loss_motion,samples_per_s,collect_s,fit_s") {
   warn_if_reference_blas();
+  keep_freed_memory();
   torch::set_num_threads(config.torch_threads);
   limit_blas_threads(config.torch_threads);
   if (!(env.critic_layout() == teacher_.layout)) {

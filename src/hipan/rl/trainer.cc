@@ -89,6 +89,7 @@ PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir)
       metrics_("iteration,samples,wall_s,mean_return,mean_episode_length,surrogate_loss,value_loss,entropy,kl,"
                "learning_rate,action_std,samples_per_s,curriculum,rollout_s,update_s") {
   warn_if_reference_blas();
+  keep_freed_memory();
   torch::set_num_threads(config.torch_threads);
   limit_blas_threads(config.torch_threads);
   const int od = env.obs_layout().size(), cd = env.critic_layout().size(), ad = env.action_dim();
@@ -96,6 +97,16 @@ PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir)
   init_linear_layers(*policy_, gen_);
   obs_norm_ = Normalizer(od);
   critic_norm_ = Normalizer(cd);
+  auto identity = [](const ObsLayout& layout, const std::vector<std::string>& names) {
+    std::vector<int64_t> idx;
+    for (const std::string& n : names) {
+      const ObsSlice& sl = layout.at(n);
+      for (int k = 0; k < sl.size; ++k) idx.push_back(sl.offset + k);
+    }
+    return torch::tensor(idx, torch::kInt64);
+  };
+  identity_obs_ = identity(env.obs_layout(), config.ppo.unnormalized_slices);
+  identity_critic_ = identity(env.critic_layout(), config.ppo.unnormalized_slices);
   lr_ = config.ppo.learning_rate;
   optimizer_ = std::make_unique<torch::optim::Adam>(policy_->parameters(), torch::optim::AdamOptions(lr_));
   cur_return_.assign(env.num_envs(), 0);
@@ -133,6 +144,11 @@ void PpoTrainer::rollout() {
       if (p.normalize_obs) {
         obs_norm_->update(o);
         critic_norm_->update(c);
+        if (identity_obs_.numel() > 0) {
+          obs_norm_->mean.index_fill_(0, identity_obs_, 0.0), obs_norm_->var.index_fill_(0, identity_obs_, 1.0);
+          critic_norm_->mean.index_fill_(0, identity_critic_, 0.0);
+          critic_norm_->var.index_fill_(0, identity_critic_, 1.0);
+        }
         o = obs_norm_->forward(o);
         c = critic_norm_->forward(c);
       }
@@ -207,6 +223,11 @@ void PpoTrainer::update() {
   double sum_s = 0, sum_v = 0, sum_e = 0, sum_kl = 0;
   int updates = 0;
   const int64_t mb = B / p.minibatches;
+  if (p.linear_lr) {
+    // annealed over the run (cleanrl's anneal_lr): this update's share of what is left
+    lr_ = p.learning_rate * std::max(0.0, 1.0 - static_cast<double>(iteration_) / std::max(1, config_.iterations));
+    for (auto& group : optimizer_->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
+  }
   for (int e = 0; e < p.epochs; ++e) {
     const auto perm = torch::randperm(B, gen_);
     for (int m = 0; m < p.minibatches; ++m) {
@@ -371,7 +392,9 @@ void PpoTrainer::resume() { load_checkpoint(out_ / "checkpoint.pt"); }
 void PpoTrainer::export_policy(const fs::path& path) const {
   SafetensorsFile f;
   const int k = append_mlp(f, "actor", policy_->actor);
-  const int ke = policy_->has_encoder() ? append_mlp(f, "encoder", policy_->encoder) : 0;
+  const bool spatial = policy_->has_spatial();
+  const int ke = policy_->has_encoder() && !spatial ? append_mlp(f, "encoder", policy_->encoder) : 0;
+  if (spatial) append_spatial(f, "spatial", policy_->spatial);
   append_tensor(f, "actor.log_std", policy_->log_std);
   append_tensor(f, "obs_norm.mean", obs_norm_->mean);
   append_tensor(f, "obs_norm.var", obs_norm_->var);
@@ -379,7 +402,7 @@ void PpoTrainer::export_policy(const fs::path& path) const {
   for (const auto& s : env_.obs_layout().slices) layout.push_back({{"name", s.name}, {"offset", s.offset}, {"size", s.size}});
   f.metadata["format"] = "hipan-policy/1";
   f.metadata["task"] = config_.task;
-  f.metadata["architecture"] = nlohmann::json({{"type", "mlp_gaussian"},
+  nlohmann::json arch = nlohmann::json({{"type", "mlp_gaussian"},
                                                {"activation", "elu"},
                                                {"obs_dim", env_.obs_layout().size()},
                                                {"action_dim", env_.action_dim()},
@@ -388,10 +411,22 @@ void PpoTrainer::export_policy(const fs::path& path) const {
                                                {"encoder", {{"offset", policy_->encoded.offset},
                                                             {"size", policy_->encoded.size},
                                                             {"layers", ke},
-                                                            {"latent", policy_->has_encoder()
+                                                            {"latent", policy_->has_encoder() && !spatial
                                                                            ? config_.ppo.network.latent
-                                                                           : 0}}}})
-                                   .dump();
+                                                                           : 0}}}});
+  if (spatial) {
+    const SpatialEncoderConfig& sc = config_.ppo.network.spatial;
+    auto conv = [](const ConvEncoderConfig& c) {
+      return nlohmann::json({{"channels", c.channels}, {"kernels", c.kernels}, {"strides", c.strides},
+                             {"features", c.latent}});
+    };
+    arch["spatial"] = {{"offset", policy_->encoded.offset}, {"size", policy_->encoded.size},
+                       {"shape3d", sc.shape3d},         {"shape2d", sc.shape2d},
+                       {"map3d", conv(sc.map3d)},       {"map25d", conv(sc.map25d)},
+                       {"map3d_encoding", "height_channels"},
+                       {"latent", sc.latent}};
+  }
+  f.metadata["architecture"] = arch.dump();
   f.metadata["obs_layout"] = nlohmann::json({{"name", env_.obs_layout().name}, {"slices", layout}}).dump();
   f.metadata["normalizer"] = nlohmann::json({{"enabled", config_.ppo.normalize_obs},
                                              {"eps", obs_norm_->eps},

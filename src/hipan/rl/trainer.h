@@ -95,6 +95,7 @@ class PpoTrainer {
   torch::Generator gen_;
   ActorCritic policy_{nullptr};
   Normalizer obs_norm_{nullptr}, critic_norm_{nullptr};
+  torch::Tensor identity_obs_, identity_critic_;  // (dims) indices kept at mean 0, var 1
   std::unique_ptr<torch::optim::Adam> optimizer_;
   double lr_{0};
   int iteration_{0};

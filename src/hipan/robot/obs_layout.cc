@@ -1,5 +1,8 @@
 #include "hipan/robot/obs_layout.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace hipan {
 
 const ObsLayout& proprioception_layout() {
@@ -25,4 +28,38 @@ const ObsLayout& domain_parameters_layout() {
   return l;
 }
 
+std::array<double, kNumCommands> command_from_action(const float* action, bool* beyond) {
+  std::array<double, kNumCommands> c{};
+  *beyond = false;
+  for (int k = 0; k < kNumCommands; ++k) {
+    double a = action[k];
+    if (!std::isfinite(a)) a = 0, *beyond = true;
+    if (std::abs(a) > 1.0) *beyond = true;
+    a = std::clamp(a, -1.0, 1.0);
+    const auto& r = kCommandRanges[k];
+    c[k] = 0.5 * (r[0] + r[1]) + 0.5 * (r[1] - r[0]) * a;
+  }
+  return c;
+}
+
+const ObsLayout& high_level_proprioception_layout() {
+  static const ObsLayout l = ObsLayout::sequential(
+      "o_p_high", {{"roll_pitch", 2}, {"angular_velocity_body", 3}, {"previous_command", kNumCommands}});
+  return l;
+}
+
+const ObsLayout& navigation_teacher_layout() {
+  static const ObsLayout l = ObsLayout::sequential("s_high_teacher", {{"map3d", 14 * 11 * 11},
+                                                                      {"map25d", 31 * 21},
+                                                                      {"roll_pitch", 2},
+                                                                      {"angular_velocity_body", 3},
+                                                                      {"previous_command", kNumCommands},
+                                                                      {"linear_velocity_body", 3},
+                                                                      {"height", 1},
+                                                                      {"roll", 1},
+                                                                      {"subgoal_body", 3}});
+  return l;
+}
+
 }  // namespace hipan
+

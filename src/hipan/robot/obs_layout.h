@@ -2,9 +2,16 @@
 // them, policies read them, exports carry them.
 #pragma once
 
+#include <array>
+
 #include "hipan/core/obs_layout.h"
 
 namespace hipan {
+
+/// The command interface c = [vx, vy, wz, h, roll] and its ranges (SPEC §3), defined once.
+inline constexpr int kNumCommands = 5;
+inline constexpr std::array<std::array<double, 2>, kNumCommands> kCommandRanges{
+    {{-1.5, 1.5}, {-1.0, 1.0}, {-1.5, 1.5}, {0.1, 0.4}, {-1.0, 1.0}}};
 
 /// o_p (57): q, qdot, feet in the body frame, contacts, roll and pitch, body angular velocity,
 /// previous action.
@@ -13,5 +20,17 @@ const ObsLayout& proprioception_layout();
 const ObsLayout& motion_state_layout();
 /// The randomised parameters in x_d (18): payload, com offset, friction, restitution, torque scale.
 const ObsLayout& domain_parameters_layout();
+
+/// The command for a high-level policy's normalised action a (kNumCommands values): per channel
+/// centre + half_width * clip(a, -1, 1) over kCommandRanges; `beyond` is set when a channel lies
+/// outside [-1, 1] or is not finite (r9's flag, SPEC §5).
+std::array<double, kNumCommands> command_from_action(const float* action, bool* beyond);
+
+/// The high level's proprioception o_p^H (10, SPEC Departures 7): roll and pitch (world), the
+/// body's angular velocity (body frame), the previous command c_{t-1}.
+const ObsLayout& high_level_proprioception_layout();
+/// The high-level teacher's state s = (x_M, o_p^H, x_m, p_gs^B) (SPEC §5): M_3D (14 x 11 x 11,
+/// x-major), M_2.5D (31 x 21), o_p^H (10), x_m (5), the next sub-goal in the body frame (3).
+const ObsLayout& navigation_teacher_layout();
 
 }  // namespace hipan

@@ -5,13 +5,15 @@
 #include "hipan/core/error.h"
 #include "hipan/tasks/classic.h"
 #include "hipan/tasks/locomotion.h"
+#include "hipan/tasks/navigation.h"
 
 namespace hipan {
 
-std::vector<std::string> task_names() { return {"cartpole", "cartpole-partial", "pendulum", "pendulum-partial", "locomotion"}; }
+std::vector<std::string> task_names() { return {"cartpole", "cartpole-partial", "pendulum", "pendulum-partial", "locomotion", "navigation"}; }
 
 std::unique_ptr<VecEnv> make_task(const std::string& name, const ConfigReader& env, int num_envs, uint64_t seed) {
   if (name == "locomotion") return make_locomotion(env, num_envs, seed);
+  if (name == "navigation") return make_navigation(env, num_envs, seed);
   ClassicConfig c;
   c.num_envs = num_envs;
   c.seed = seed;

@@ -1,0 +1,72 @@
+# the high-level teacher pi_H^T (SPEC §5, paper Sec. IV-B): ppo on the body tier over the six
+# training worlds, with path-guided curriculum and the state count (docs/navigation-teacher.md).
+# paper: 18 h, 1024 robots on an rtx 4090; ours: <= 6 h of training wall on 2 cores.
+task: navigation
+num_envs: 512          # paper: 1024
+iterations: 20000        # the wall cap below ends the run first
+seed: 0
+save_interval: 50
+save_minutes: 10
+torch_threads: 2
+max_wall_hours: 6.0
+ppo:
+  steps_per_env: 24      # rsl_rl num_steps_per_env
+  epochs: 3              # rsl_rl's 5, traded for samples: on 2 cores the update costs 5x the body-tier roll-out
+  minibatches: 4
+  clip: 0.2
+  clipped_value_loss: true
+  value_coef: 1.0
+  gamma: 0.99
+  lambda: 0.95
+  entropy_coef: 0.005
+  learning_rate: 1.0e-3
+  schedule: adaptive
+  desired_kl: 0.01
+  max_grad_norm: 1.0
+  normalize_obs: true
+  unnormalized_slices: [map3d, map25d]   # occupancy 0/1 and elevation in [-1, 1] m, as they are
+  network:
+    actor_hidden: [256, 128, 64]
+    critic_hidden: [256, 128, 64]
+    init_std: 0.5
+    spatial:             # z_s in R^32 from M_3D and M_2.5D (paper Fig. 3)
+      slices: [map3d, map25d]
+      shape3d: [14, 11, 11]
+      shape2d: [31, 21]
+      # M_3D: a 3d convolution whose kernels span the full height (3 x 3 x 11), run as a 2d
+      # convolution with the 11 height cells as channels (docs/navigation-teacher.md)
+      map3d: {channels: [16, 16], kernels: [3, 3], strides: [1, 2], features: 64}
+      map25d: {channels: [8, 16, 16], kernels: [3, 3, 3], strides: [2, 2, 1], features: 64}
+      latent: 32
+env:
+  family: train          # six 20 x 20 m worlds (SPEC §2): the family's training_seeds
+  bands: [2, 10, 10, 20, 20, 30]   # m, euclidean start-goal distance (the task sampler's rules, up to 30 m)
+  problems_per_band: 60
+  body: {dt: 0.1, substeps: 2, noise: true, margin: 0.0}   # 10 hz (SPEC §5)
+  response_randomisation: 0.25   # delay, lag, gain, noise, reach each x U(0.75, 1.25) per episode
+  time_base: 30.0        # s, + time_per_m per metre of the problem's path (SPEC Departures 4)
+  time_per_m: 4.0
+  desired_speed: [0.3, 1.2]      # r3's v_des ~ U (SPEC §5)
+  count_cell: 0.5        # m, the state count's cell
+  count_scope: episode
+  # r8's surrogate ||q - q0||^2 ~ a_h (h - 0.30)^2 + a_r roll^2 (docs/navigation-teacher.md)
+  posture_cost_height: 180.0
+  posture_cost_roll: 4.0
+  curriculum:            # pgcl (SPEC §5)
+    enabled: true
+    spacing: 1.0         # m: d = k metres at level k
+    radius: 0.1          # m: a sub-goal is reached
+    consistent_successes: 2
+    demotion: 1
+    max_failures: 3
+  rewards:               # paper Table (high-level rewards)
+    r1_goal_arrival: 5.0
+    r2_state_count: 0.5
+    r3_desired_speed: 0.25
+    r4_command_rate: -0.1
+    r5_smooth_command: -0.1
+    r6_tracking_error: -0.2
+    r7_body_velocity: -0.1
+    r8_nominal_posture: -0.04
+    r9_command_limit: -2.5
+    r10_collision: -2.5

@@ -1,0 +1,38 @@
+// hipan's high-level teacher pi_H^T as a navigator (SPEC §5): the exported
+// policy file (torch-free, its spatial encoder included) over the privileged
+// state s = (x_M, o_p^H, x_m, p_g^B). at evaluation it gets the maps and the
+// final goal, and no sub-goals. the weights are loaded once and shared
+// read-only by every episode's navigator.
+#pragma once
+
+#include <memory>
+
+#include "hipan/nav/navigator.h"
+#include "hipan/rl/policy_file.h"
+
+namespace hipan {
+
+/// The shipped teacher: models/highlevel/teacher.safetensors.
+std::filesystem::path default_teacher_policy();
+/// Loads a high-level teacher policy file; refuses one of another kind or layout with the file
+/// and what it expected.
+std::shared_ptr<const PolicyFile> load_teacher_policy(const std::filesystem::path& file);
+
+class HipanTeacherNavigator : public Navigator {
+ public:
+  explicit HipanTeacherNavigator(std::shared_ptr<const PolicyFile> policy);
+  std::string name() const override { return "hipan-teacher"; }
+  NavNeeds needs() const override { return {false, true, true}; }
+  void reset(const EpisodeStart& start) override;
+  Command act(const NavObservation& obs) override;
+
+ private:
+  std::shared_ptr<const PolicyFile> policy_;
+  double dt_{0.1};
+  Command last_{};
+  double prev_z_{0}, prev_roll_{0};
+  bool first_{true};
+  std::vector<float> state_;
+};
+
+}  // namespace hipan

@@ -1,0 +1,458 @@
+#include "hipan/tasks/navigation.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "hipan/core/error.h"
+#include "hipan/core/parallel.h"
+#include "hipan/robot/obs_layout.h"
+#include "hipan/world/family.h"
+
+namespace hipan {
+
+namespace {
+
+// where each block of the teacher's state lies (robot/obs_layout)
+struct TeacherSlices {
+  int map3d, map25d, roll_pitch, angular, previous, velocity, height, roll, subgoal, size;
+  TeacherSlices() {
+    const ObsLayout& l = navigation_teacher_layout();
+    map3d = l.at("map3d").offset, map25d = l.at("map25d").offset;
+    roll_pitch = l.at("roll_pitch").offset, angular = l.at("angular_velocity_body").offset;
+    previous = l.at("previous_command").offset, velocity = l.at("linear_velocity_body").offset;
+    height = l.at("height").offset, roll = l.at("roll").offset, subgoal = l.at("subgoal_body").offset;
+    size = l.size();
+  }
+};
+const TeacherSlices& slices() {
+  static const TeacherSlices s;
+  return s;
+}
+
+// level buckets of the log: 1, 2-3, 4-7, 8-15, 16+
+constexpr int kLevelBuckets = 5;
+int level_bucket(int level) {
+  int b = 0;
+  while (b + 1 < kLevelBuckets && level >= (2 << b)) ++b;
+  return b;
+}
+const char* bucket_name(int b) {
+  static const char* names[kLevelBuckets] = {"1", "2-3", "4-7", "8-15", "16+"};
+  return names[b];
+}
+
+constexpr double kLogDecay = 0.99;  // per step, for the running means of the log
+
+}  // namespace
+
+NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
+  NavigationConfig n;
+  n.family = c.get_string("family", n.family);
+  if (c.has("world_seeds")) {
+    for (double s : c.get_doubles("world_seeds", {})) {
+      if (s < 0 || s != std::floor(s)) c.fail("world_seeds", "a list of non-negative integer seeds");
+      n.world_seeds.push_back(static_cast<uint64_t>(s));
+    }
+  }
+  if (c.has("bands")) {
+    n.bands.clear();
+    const std::vector<double> b = c.get_doubles("bands", {});
+    if (b.empty() || b.size() % 2 != 0) c.fail("bands", "a flat list of [lo, hi] pairs in metres, e.g. [2, 10, 10, 20]");
+    for (size_t i = 0; i < b.size(); i += 2) {
+      if (!(b[i] >= 0 && b[i + 1] > b[i])) c.fail("bands", "pairs with 0 <= lo < hi");
+      n.bands.push_back({b[i], b[i + 1]});
+    }
+  }
+  n.problems_per_band = static_cast<int>(c.get_int("problems_per_band", n.problems_per_band));
+  if (n.problems_per_band < 1) c.fail("problems_per_band", "a positive integer");
+  if (c.has("body")) n.body = BodyConfig::from_config(c.child("body"));
+  n.response_file = c.get_string("response_file", n.response_file);
+  n.response_randomisation = c.get_nonnegative("response_randomisation", n.response_randomisation);
+  if (n.response_randomisation >= 1) c.fail("response_randomisation", "a fraction in [0, 1)");
+  n.time_base = c.get_positive("time_base", n.time_base);
+  n.time_per_m = c.get_nonnegative("time_per_m", n.time_per_m);
+  n.desired_speed = c.get_range("desired_speed", n.desired_speed);
+  if (c.has("rewards")) n.rewards = NavRewardConfig::from_config(c.child("rewards"));
+  if (c.has("curriculum")) n.curriculum = PathCurriculumConfig::from_config(c.child("curriculum"));
+  n.count_cell = c.get_positive("count_cell", n.count_cell);
+  const std::string scope = c.get_string("count_scope", n.count_per_problem ? "problem" : "episode");
+  if (scope != "episode" && scope != "problem") c.fail("count_scope", "episode or problem");
+  n.count_per_problem = scope == "problem";
+  n.posture_cost_height = c.get_nonnegative("posture_cost_height", n.posture_cost_height);
+  n.posture_cost_roll = c.get_nonnegative("posture_cost_roll", n.posture_cost_roll);
+  return n;
+}
+
+ResponseModel randomize_response(const ResponseModel& base, double r, Rng& rng) {
+  ResponseModel m = base;
+  if (r <= 0) return m;
+  for (int k = 0; k < kNumChannels; ++k) {
+    ChannelResponse& ch = m.channels[k];
+    const double f_delay = rng.uniform(1 - r, 1 + r), f_tau = rng.uniform(1 - r, 1 + r);
+    const double f_gain = rng.uniform(1 - r, 1 + r), f_noise = rng.uniform(1 - r, 1 + r);
+    for (ResponsePoint& p : ch.points) {
+      p.delay *= f_delay, p.tau *= f_tau, p.gain *= f_gain, p.noise *= f_noise;
+    }
+    // the posture reach: the lowest height and the largest roll come closer to the nominal
+    if (k == 3) ch.range[0] += (0.30 - ch.range[0]) * rng.uniform(0, r);
+    if (k == 4) {
+      const double shrink = 1 - rng.uniform(0, r);
+      ch.range = {ch.range[0] * shrink, ch.range[1] * shrink};
+    }
+  }
+  return m;
+}
+
+NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed) : config_(config) {
+  if (num_envs < 1) throw UsageError("navigation: num_envs must be positive");
+  const LocalMapsConfig& mc = config_.maps;
+  const ObsLayout& layout = navigation_teacher_layout();
+  if (mc.map3d_size() != layout.at("map3d").size || mc.map25d_size() != layout.at("map25d").size) {
+    throw UsageError(fmt::format("navigation: the local maps ({} and {} cells) do not match the teacher's layout "
+                                 "(M_3D 14 x 11 x 11, M_2.5D 31 x 21)",
+                                 mc.map3d_size(), mc.map25d_size()));
+  }
+  if (config_.response_file.empty()) {
+    response_ = default_response();
+  } else {
+    if (!std::filesystem::exists(config_.response_file)) {
+      throw UsageError(fmt::format("navigation: response_file '{}' does not exist (a hipan-response/1 file from "
+                                   "`hipan eval locomotion --calibrate`)",
+                                   config_.response_file));
+    }
+    response_ = ResponseModel::load(config_.response_file);
+  }
+  // the worlds and their problems, built side by side (each slot written by one task)
+  const bool given = !config_.worlds.empty();
+  FamilyConfig family;
+  std::vector<uint64_t> seeds;
+  if (given) {
+    for (const World& w : config_.worlds) seeds.push_back(w.seed);
+    config_.family = config_.worlds.front().family;
+  } else {
+    family = load_family(config_.family);
+    seeds = config_.world_seeds.empty() ? family.training_seeds : config_.world_seeds;
+    if (seeds.empty()) seeds.push_back(family.benchmark_seed);
+  }
+  worlds_.resize(seeds.size());
+  std::vector<std::string> errors(seeds.size());
+  parallel_for(static_cast<int64_t>(seeds.size()), [&](int64_t w) {
+    NavTrainingWorld& tw = worlds_[w];
+    tw.seed = seeds[w];
+    try {
+      tw.world = given ? config_.worlds[w] : generate_world(family, tw.seed);
+      tw.planner = std::make_unique<Planner>(tw.world);
+      tw.body = std::make_unique<BodyWorld>(tw.planner->maps(), tw.planner->shape());
+      if (tw.planner->standing_cells().empty()) {
+        errors[w] = fmt::format("world seed {} has no standing space for a start or goal", tw.seed);
+        return;
+      }
+      TaskSamplerConfig tc;
+      tc.bands = config_.bands;
+      tc.per_band = config_.problems_per_band;
+      const TaskSet tasks = sample_tasks(*tw.planner, tc, derive_seed(tw.seed, 0x7a5c));
+      for (const NavTask& t : tasks.tasks) {
+        const Vec2 from{t.start.x(), t.start.y()}, to{t.goal.x(), t.goal.y()};
+        const PlannedPath path = tw.planner->gvd_path(from, to);
+        if (!path.found || path.points.size() < 2) continue;
+        tw.problems.push_back({t.start, to, path.points, path.length});
+      }
+      if (tw.problems.empty()) errors[w] = fmt::format("world seed {}: no problem has a path", tw.seed);
+    } catch (const std::exception& e) {
+      errors[w] = fmt::format("world seed {}: {}", tw.seed, e.what());
+    }
+  });
+  for (const std::string& e : errors) {
+    if (!e.empty()) throw UsageError(fmt::format("navigation: family '{}': {}", config_.family, e));
+  }
+  const Vec2 size = worlds_.front().world.size;
+  count_nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / config_.count_cell)));
+  count_ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / config_.count_cell)));
+  robots_.reserve(num_envs);
+  for (int i = 0; i < num_envs; ++i) {
+    Robot r;
+    r.rng = Rng(derive_seed(seed, static_cast<uint64_t>(i)), 0x6e6176);
+    r.visits.assign(static_cast<size_t>(count_nx_) * count_ny_, 0);
+    robots_.push_back(std::move(r));
+  }
+  for (Robot& r : robots_) {
+    draw_problem(r);
+    start_episode(r);
+  }
+  level_success_.assign(kLevelBuckets, 0);
+  level_episodes_.assign(kLevelBuckets, 0);
+}
+
+const ObsLayout& NavigationEnv::obs_layout() const { return navigation_teacher_layout(); }
+
+const NavProblem& NavigationEnv::problem(int i) const {
+  return worlds_[robots_[i].world].problems[robots_[i].problem];
+}
+
+void NavigationEnv::set_problem(int i, int world, int p) {
+  Robot& r = robots_.at(i);
+  require(world >= 0 && world < static_cast<int>(worlds_.size()), "set_problem", "world out of range");
+  require(p >= 0 && p < static_cast<int>(worlds_[world].problems.size()), "set_problem", "problem out of range");
+  r.world = world, r.problem = p;
+  r.pgcl.failures = r.pgcl.final_successes = 0;
+  clear_counts(r);
+  start_episode(r);
+}
+
+int NavigationEnv::count_cell_of(double x, double y) const {
+  const int cx = std::clamp(static_cast<int>(x / config_.count_cell), 0, count_nx_ - 1);
+  const int cy = std::clamp(static_cast<int>(y / config_.count_cell), 0, count_ny_ - 1);
+  return cy * count_nx_ + cx;
+}
+
+int NavigationEnv::visits(int i) const {
+  const Robot& r = robots_.at(i);
+  return r.visits[count_cell_of(r.body->state().x, r.body->state().y)];
+}
+
+void NavigationEnv::clear_counts(Robot& r) const {
+  for (int c : r.touched) r.visits[c] = 0;
+  r.touched.clear();
+}
+
+void NavigationEnv::draw_problem(Robot& r) {
+  r.world = static_cast<int>(r.rng.uniform_int(static_cast<uint64_t>(worlds_.size())));
+  r.problem = static_cast<int>(r.rng.uniform_int(static_cast<uint64_t>(worlds_[r.world].problems.size())));
+  r.pgcl.failures = r.pgcl.final_successes = 0;
+  if (config_.count_per_problem) clear_counts(r);
+}
+
+void NavigationEnv::start_episode(Robot& r) {
+  const NavTrainingWorld& w = worlds_[r.world];
+  const NavProblem& p = w.problems[r.problem];
+  r.body.emplace(*w.body, randomize_response(response_, config_.response_randomisation, r.rng), config_.body);
+  const Posture nominal = w.planner->shape().nominal();
+  r.body->reset(p.start.x(), p.start.y(), p.start.z(), nominal);
+  begin_episode(config_.curriculum, p.path, r.pgcl);
+  r.c1 = r.c2 = {0, 0, 0, nominal.height, nominal.roll};
+  r.v_des = r.rng.uniform(config_.desired_speed[0], config_.desired_speed[1]);
+  r.step = 0;
+  r.max_steps = std::max(1, static_cast<int>(std::ceil((config_.time_base + config_.time_per_m * p.length) /
+                                                        config_.body.dt)));
+  r.prev_z = r.body->state().z, r.prev_roll = r.body->state().roll;
+  r.vz = r.roll_rate = 0;
+  if (!config_.count_per_problem) clear_counts(r);
+}
+
+void NavigationEnv::reset(const std::vector<int>& ids) {
+  for (int i : ids) start_episode(robots_.at(i));
+}
+
+void NavigationEnv::write_obs(const Robot& r, float* out) const {
+  const TeacherSlices& sl = slices();
+  const BodyState& s = r.body->state();
+  const NavTrainingWorld& w = worlds_[r.world];
+  crop_local_maps(w.planner->maps(), config_.maps, PlanarPose{s.x, s.y, s.yaw}, out + sl.map3d, out + sl.map25d);
+  // the body tier has no pitch (flat body): its slots read 0 (SPEC Departures 7)
+  out[sl.roll_pitch] = static_cast<float>(s.roll), out[sl.roll_pitch + 1] = 0.0f;
+  out[sl.angular] = static_cast<float>(r.roll_rate), out[sl.angular + 1] = 0.0f;
+  out[sl.angular + 2] = static_cast<float>(s.wz);
+  for (int k = 0; k < kNumChannels; ++k) out[sl.previous + k] = static_cast<float>(r.c1[k]);
+  out[sl.velocity] = static_cast<float>(s.vx), out[sl.velocity + 1] = static_cast<float>(s.vy);
+  out[sl.velocity + 2] = static_cast<float>(r.vz);
+  out[sl.height] = static_cast<float>(s.height), out[sl.roll] = static_cast<float>(s.roll);
+  const Vec2 g = observed_subgoal(r.pgcl);
+  const double dx = g.x() - s.x, dy = g.y() - s.y, c = std::cos(s.yaw), sn = std::sin(s.yaw);
+  out[sl.subgoal] = static_cast<float>(c * dx + sn * dy);
+  out[sl.subgoal + 1] = static_cast<float>(-sn * dx + c * dy);
+  out[sl.subgoal + 2] = static_cast<float>(r.body->ground_at(g.x(), g.y()) - r.body->ground_at(s.x, s.y));
+}
+
+void NavigationEnv::observe(float* obs, float* critic) const {
+  const int d = slices().size;
+  parallel_for(num_envs(), [&](int64_t i) {
+    write_obs(robots_[i], obs + i * d);
+  }, 8);
+  std::copy(obs, obs + static_cast<size_t>(num_envs()) * d, critic);
+}
+
+void NavigationEnv::step(const float* actions, StepResult& out) {
+  const int N = num_envs(), d = slices().size;
+  out.rewards.assign(N, 0.0f);
+  out.terminated.assign(N, 0);
+  out.truncated.assign(N, 0);
+  out.final_critic_obs.resize(static_cast<size_t>(N) * d);
+  // per robot, for the log: weighted terms, collision, and an ended episode's level and success
+  std::vector<std::array<double, kNumNavTerms>> terms(N);
+  std::vector<uint8_t> hits(N, 0), ended(N, 0), succeeded(N, 0), fresh_problem(N, 0);
+  std::vector<int> ended_level(N, 0);
+  const double dt = config_.body.dt;
+  parallel_for(N, [&](int64_t i) {
+    Robot& r = robots_[i];
+    bool beyond = false;
+    const NavCommand c = command_from_action(actions + i * kNumChannels, &beyond);
+    const Vec2 observed = observed_subgoal(r.pgcl);
+    const bool hit = r.body->step(c, r.rng);
+    const BodyState& s = r.body->state();
+    r.vz = (s.z - r.prev_z) / dt;
+    r.roll_rate = (s.roll - r.prev_roll) / dt;
+    r.prev_z = s.z, r.prev_roll = s.roll;
+    const Vec2 p{s.x, s.y};
+    const bool reached = reach_subgoal(config_.curriculum, p, r.pgcl);
+    // the state count (SPEC §5 IR): this step's visit included
+    const int cell = count_cell_of(s.x, s.y);
+    uint16_t& eta = r.visits[cell];
+    if (eta == 0) r.touched.push_back(cell);
+    if (eta < 65535) ++eta;
+    NavStep st;
+    st.subgoal_distance = reached ? 0.0 : (p - observed).norm();
+    st.visits = eta;
+    st.v_des = r.v_des;
+    st.cmd = c, st.cmd_prev = r.c1, st.cmd_prev2 = r.c2;
+    st.achieved = {s.vx, s.vy, s.wz, s.height, s.roll};
+    st.vz = r.vz, st.roll_rate = r.roll_rate, st.pitch_rate = 0.0;
+    const double dh = s.height - worlds_[r.world].planner->shape().nominal().height;
+    st.joint_deviation_sq = config_.posture_cost_height * dh * dh + config_.posture_cost_roll * s.roll * s.roll;
+    st.beyond_limit = beyond, st.collision = hit;
+    const NavReward rw = navigation_reward(st, config_.rewards);
+    out.rewards[i] = static_cast<float>(rw.total);
+    terms[i] = rw.terms;
+    hits[i] = hit;
+    r.c2 = r.c1, r.c1 = c;
+    ++r.step;
+    const bool success = reached_goal(r.pgcl);
+    const bool timeout = !success && r.step >= r.max_steps;
+    if (!success && !timeout) return;
+    if (timeout) {
+      out.truncated[i] = 1;
+      write_obs(r, out.final_critic_obs.data() + i * d);
+    } else {
+      out.terminated[i] = 1;
+    }
+    ended[i] = 1, succeeded[i] = success, ended_level[i] = r.pgcl.level;
+    const EpisodeOutcome o = end_episode(config_.curriculum, success, problem(static_cast<int>(i)).length, r.pgcl);
+    if (o.new_problem) draw_problem(r), fresh_problem[i] = 1;
+    start_episode(r);
+  }, 8);
+  // the log: running means per step, decayed episode counts
+  auto ema = [&](const std::string& key, double value) {
+    auto [it, fresh] = stats_.try_emplace(key, value);
+    if (!fresh) it->second = kLogDecay * it->second + (1 - kLogDecay) * value;
+  };
+  const auto& names = navigation_term_names();
+  for (int k = 0; k < kNumNavTerms; ++k) {
+    double m = 0;
+    for (int i = 0; i < N; ++i) m += terms[i][k];
+    ema(std::string("reward/") + names[k], m / N);
+  }
+  double coll = 0;
+  for (int i = 0; i < N; ++i) coll += hits[i];
+  ema("nav/collision_rate", coll / N);
+  for (int b = 0; b < kLevelBuckets; ++b) level_success_[b] *= kLogDecay, level_episodes_[b] *= kLogDecay;
+  double ends = 0, wins = 0;
+  for (int i = 0; i < N; ++i) {
+    if (!ended[i]) continue;
+    ++episodes_, ends += 1;
+    new_problems_ += fresh_problem[i];
+    if (succeeded[i]) ++successes_, wins += 1;
+    const int b = level_bucket(ended_level[i]);
+    level_episodes_[b] += 1, level_success_[b] += succeeded[i];
+  }
+  double s_ep = stats_.count("_episodes") ? stats_["_episodes"] : 0, s_win = stats_.count("_wins") ? stats_["_wins"] : 0;
+  s_ep = kLogDecay * s_ep + ends, s_win = kLogDecay * s_win + wins;
+  stats_["_episodes"] = s_ep, stats_["_wins"] = s_win;
+  std::array<double, kLevelBuckets> hist{};
+  double level = 0, spacing = 0, final_share = 0;
+  for (int i = 0; i < N; ++i) {
+    const Robot& r = robots_[i];
+    hist[level_bucket(r.pgcl.level)] += 1.0 / N;
+    level += r.pgcl.level;
+    spacing += subgoal_spacing(config_.curriculum, r.pgcl.level);
+    final_share += at_final_level(config_.curriculum, r.pgcl.level, problem(i).length);
+  }
+  out.extras.clear();
+  for (const auto& [k, v] : stats_) {
+    if (k[0] != '_') out.extras[k] = v;
+  }
+  out.extras["nav/success_rate"] = s_ep > 0 ? s_win / s_ep : 0.0;
+  out.extras["curriculum"] = level / N;
+  out.extras["pgcl/level_mean"] = level / N;
+  out.extras["pgcl/spacing_mean"] = spacing / N;
+  out.extras["pgcl/final_share"] = final_share / N;
+  for (int b = 0; b < kLevelBuckets; ++b) {
+    out.extras[fmt::format("pgcl/robots_level_{}", bucket_name(b))] = hist[b];
+    out.extras[fmt::format("pgcl/success_level_{}", bucket_name(b))] =
+        level_episodes_[b] > 1e-9 ? level_success_[b] / level_episodes_[b] : 0.0;
+  }
+  out.extras["pgcl/new_problems"] = static_cast<double>(new_problems_);
+}
+
+std::string NavigationEnv::save_state() const {
+  nlohmann::json j;
+  nlohmann::json robots = nlohmann::json::array();
+  for (const Robot& r : robots_) {
+    robots.push_back({{"rng", r.rng.state()},
+                      {"world", r.world},
+                      {"problem", r.problem},
+                      {"level", r.pgcl.level},
+                      {"final_successes", r.pgcl.final_successes},
+                      {"failures", r.pgcl.failures}});
+  }
+  j["robots"] = robots;
+  j["episodes"] = episodes_;
+  j["successes"] = successes_;
+  j["stats"] = stats_;
+  j["level_success"] = level_success_;
+  j["level_episodes"] = level_episodes_;
+  return j.dump();
+}
+
+void NavigationEnv::load_state(const std::string& state) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(state);
+    const auto& robots = j.at("robots");
+    if (robots.size() != robots_.size()) {
+      throw Error(fmt::format("navigation: the saved state has {} robots, this env {}", robots.size(), robots_.size()));
+    }
+    for (size_t i = 0; i < robots_.size(); ++i) {
+      Robot& r = robots_[i];
+      const auto& s = robots[i];
+      r.rng.set_state(s.at("rng").get<std::array<uint64_t, 4>>());
+      r.world = s.at("world").get<int>(), r.problem = s.at("problem").get<int>();
+      if (r.world < 0 || r.world >= static_cast<int>(worlds_.size()) || r.problem < 0 ||
+          r.problem >= static_cast<int>(worlds_[r.world].problems.size())) {
+        throw Error("navigation: the saved state names a world or problem this env does not have");
+      }
+      r.pgcl.level = s.at("level").get<int>();
+      r.pgcl.final_successes = s.at("final_successes").get<int>();
+      r.pgcl.failures = s.at("failures").get<int>();
+      clear_counts(r);
+      start_episode(r);
+    }
+    episodes_ = j.at("episodes").get<int64_t>();
+    successes_ = j.at("successes").get<int64_t>();
+    stats_ = j.at("stats").get<std::map<std::string, double>>();
+    level_success_ = j.at("level_success").get<std::vector<double>>();
+    level_episodes_ = j.at("level_episodes").get<std::vector<double>>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(std::string("navigation: corrupted env state (") + e.what() + ")");
+  }
+}
+
+std::map<std::string, std::string> NavigationEnv::metadata() const {
+  nlohmann::json centre = nlohmann::json::array(), half = nlohmann::json::array();
+  for (const auto& r : kCommandRanges) centre.push_back(0.5 * (r[0] + r[1])), half.push_back(0.5 * (r[1] - r[0]));
+  std::vector<uint64_t> seeds;
+  for (const auto& w : worlds_) seeds.push_back(w.seed);
+  return {{"navigation", nlohmann::json({{"family", config_.family},
+                                         {"world_seeds", seeds},
+                                         {"response", response_.source},
+                                         {"action", {{"centre", centre}, {"half_width", half}}},
+                                         {"dt", config_.body.dt}})
+                             .dump()}};
+}
+
+std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed) {
+  return std::make_unique<NavigationEnv>(NavigationConfig::from_config(env), num_envs, seed);
+}
+
+}  // namespace hipan

@@ -1,0 +1,133 @@
+// the high-level teacher's task (SPEC §5, paper Sec. IV-B): N robots over the
+// six training worlds on the body tier at 10 hz, each with its own problem
+// (start, goal, the a* path over the gvd), path-guided curriculum and state
+// count. the action is the command c, normalised: c = centre + half_width * a
+// over the SPEC §3 ranges; |a| > 1 is clipped before the low level and
+// penalised by r9. the body tier's response is randomised per episode around
+// the calibrated low level's (delay, lag, gain, noise, reach). rules and
+// surrogates: docs/navigation-teacher.md.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hipan/body/body_model.h"
+#include "hipan/core/config.h"
+#include "hipan/core/rng.h"
+#include "hipan/plan/planner.h"
+#include "hipan/plan/task_sampler.h"
+#include "hipan/rl/vec_env.h"
+#include "hipan/sense/local_maps.h"
+#include "hipan/tasks/navigation_rewards.h"
+#include "hipan/tasks/path_curriculum.h"
+
+namespace hipan {
+
+struct NavigationConfig {
+  std::string family{"train"};
+  std::vector<uint64_t> world_seeds;  // empty: the family's training_seeds (SPEC §2: six worlds)
+  std::vector<World> worlds;          // given worlds instead of the family's (tests, own worlds)
+  // the problems of each world: the task sampler's rules (SPEC §2 bands, up to 30 m)
+  std::vector<std::array<double, 2>> bands{{2, 10}, {10, 20}, {20, 30}};
+  int problems_per_band{100};
+  BodyConfig body;
+  std::string response_file;          // empty: models/lowlevel/response.yaml (default_response())
+  double response_randomisation{0.25};  // each of delay, lag, gain, noise, reach scaled by U(1 -+ this)
+  double time_base{30.0}, time_per_m{4.0};  // s: the episode's time-out (SPEC Departures 4)
+  std::array<double, 2> desired_speed{0.3, 1.2};  // r3's v_des ~ U (SPEC §5)
+  NavRewardConfig rewards;
+  PathCurriculumConfig curriculum;
+  double count_cell{0.5};             // m: the state count's xy cell
+  bool count_per_problem{false};      // the count's scope: per robot and episode (false) or problem
+  LocalMapsConfig maps;
+  // r8's surrogate: ||q - q0||^2 ~ a_h (h - h0)^2 + a_r roll^2, from the response file's
+  // posture_cost when it has one
+  double posture_cost_height{0}, posture_cost_roll{0};
+
+  static NavigationConfig from_config(const ConfigReader& c);
+};
+
+/// A training problem: start (x, y, yaw), goal, the gvd path between them and its length.
+struct NavProblem {
+  Vec3 start{Vec3::Zero()};
+  Vec2 goal{0, 0};
+  std::vector<Vec2> path;
+  double length{0};
+};
+
+/// One training world with what its robots share read-only.
+struct NavTrainingWorld {
+  uint64_t seed{0};
+  World world;
+  std::unique_ptr<Planner> planner;
+  std::unique_ptr<BodyWorld> body;
+  std::vector<NavProblem> problems;
+};
+
+/// A response model scaled per channel by factors drawn from rng (delay, lag, gain, noise in
+/// U(1 - r, 1 + r); the posture reach shrunk by up to r): the per-episode randomisation.
+ResponseModel randomize_response(const ResponseModel& base, double r, Rng& rng);
+
+class NavigationEnv : public VecEnv {
+ public:
+  NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed);
+
+  int num_envs() const override { return static_cast<int>(robots_.size()); }
+  int action_dim() const override { return kNumChannels; }
+  const ObsLayout& obs_layout() const override;
+  void reset(const std::vector<int>& ids) override;
+  void observe(float* obs, float* critic) const override;
+  void step(const float* actions, StepResult& out) override;
+  std::string save_state() const override;
+  void load_state(const std::string& state) override;
+  bool resumes_episodes() const override { return false; }
+  std::map<std::string, std::string> metadata() const override;
+
+  const NavigationConfig& config() const { return config_; }
+  const std::vector<NavTrainingWorld>& worlds() const { return worlds_; }
+  /// For tests: a robot's curriculum state, body and problem.
+  const PathCurriculumState& curriculum(int i) const { return robots_[i].pgcl; }
+  /// The state count eta of the cell robot i is in.
+  int visits(int i) const;
+  const BodyState& body_state(int i) const { return robots_[i].body->state(); }
+  const NavProblem& problem(int i) const;
+  /// Places robot i on world w's problem p at its current level (tests, scripted checks).
+  void set_problem(int i, int world, int problem);
+
+ private:
+  struct Robot {
+    Rng rng;
+    int world{0}, problem{0};
+    PathCurriculumState pgcl;
+    std::optional<BodyModel> body;
+    NavCommand c1{}, c2{};  // c_{t-1}, c_{t-2}
+    double v_des{0.5};
+    int step{0}, max_steps{1};
+    double prev_z{0}, prev_roll{0};
+    double vz{0}, roll_rate{0};
+    std::vector<uint16_t> visits;  // (cells) the state count over the world
+    std::vector<int> touched;      // cells with a count, to clear them
+  };
+  void draw_problem(Robot& r);
+  void start_episode(Robot& r);
+  void write_obs(const Robot& r, float* out) const;
+  void clear_counts(Robot& r) const;
+  int count_cell_of(double x, double y) const;
+
+  NavigationConfig config_;
+  ResponseModel response_;
+  std::vector<NavTrainingWorld> worlds_;
+  std::vector<Robot> robots_;
+  int count_nx_{1}, count_ny_{1};
+  // running means for the log (per step, exponential)
+  std::map<std::string, double> stats_;
+  std::vector<double> level_success_, level_episodes_;  // per level bucket, decayed counts
+  int64_t episodes_{0}, successes_{0}, new_problems_{0};
+};
+
+std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed);
+
+}  // namespace hipan

@@ -1,0 +1,76 @@
+#include "hipan/tasks/navigation_rewards.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hipan {
+
+double reward_goal_arrival(double distance, double radius) { return distance < radius ? 1.0 : 0.0; }
+
+double reward_state_count(int visits) { return 1.0 / std::sqrt(static_cast<double>(std::max(visits, 1))); }
+
+double reward_desired_speed(double v_des, double vx, double vy, double sigma) {
+  return std::exp(-std::abs(v_des - std::hypot(vx, vy)) / sigma);
+}
+
+double reward_command_rate(const NavCommand& c, const NavCommand& c1) {
+  double s = 0;
+  for (int k = 0; k < kNumChannels; ++k) s += (c[k] - c1[k]) * (c[k] - c1[k]);
+  return s;
+}
+
+double reward_smooth_command(const NavCommand& c, const NavCommand& c1, const NavCommand& c2) {
+  double s = 0;
+  for (int k = 0; k < kNumChannels; ++k) {
+    const double d = c[k] - 2 * c1[k] + c2[k];
+    s += d * d;
+  }
+  return s;
+}
+
+double reward_tracking_error(const NavCommand& c, const NavCommand& achieved) {
+  return std::sqrt(reward_command_rate(c, achieved));
+}
+
+double reward_body_velocity(double vz, double roll_rate, double pitch_rate) {
+  return vz * vz + roll_rate * roll_rate + pitch_rate * pitch_rate;
+}
+
+double reward_nominal_posture(double joint_deviation_sq) { return joint_deviation_sq; }
+
+const std::array<const char*, kNumNavTerms>& navigation_term_names() {
+  static const std::array<const char*, kNumNavTerms> names{
+      "r1_goal_arrival", "r2_state_count",   "r3_desired_speed",  "r4_command_rate",  "r5_smooth_command",
+      "r6_tracking_error", "r7_body_velocity", "r8_nominal_posture", "r9_command_limit", "r10_collision"};
+  return names;
+}
+
+NavRewardConfig NavRewardConfig::from_config(const ConfigReader& c) {
+  NavRewardConfig r;
+  const auto& names = navigation_term_names();
+  for (int k = 0; k < kNumNavTerms; ++k) r.weights[k] = c.get_double(names[k], r.weights[k]);
+  r.arrival_radius = c.get_positive("arrival_radius", r.arrival_radius);
+  r.speed_sigma = c.get_positive("speed_sigma", r.speed_sigma);
+  return r;
+}
+
+NavReward navigation_reward(const NavStep& s, const NavRewardConfig& c) {
+  const std::array<double, kNumNavTerms> raw{reward_goal_arrival(s.subgoal_distance, c.arrival_radius),
+                                             reward_state_count(s.visits),
+                                             reward_desired_speed(s.v_des, s.achieved[0], s.achieved[1], c.speed_sigma),
+                                             reward_command_rate(s.cmd, s.cmd_prev),
+                                             reward_smooth_command(s.cmd, s.cmd_prev, s.cmd_prev2),
+                                             reward_tracking_error(s.cmd, s.achieved),
+                                             reward_body_velocity(s.vz, s.roll_rate, s.pitch_rate),
+                                             reward_nominal_posture(s.joint_deviation_sq),
+                                             reward_flag(s.beyond_limit),
+                                             reward_flag(s.collision)};
+  NavReward out;
+  for (int k = 0; k < kNumNavTerms; ++k) {
+    out.terms[k] = c.weights[k] * raw[k];
+    out.total += out.terms[k];
+  }
+  return out;
+}
+
+}  // namespace hipan

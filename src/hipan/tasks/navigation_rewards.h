@@ -1,0 +1,68 @@
+// the high-level reward table (SPEC §5, paper Table "high-level rewards"):
+// every term a pure function of one 10 hz step's quantities, the weights in
+// yaml (configs/train/navigation-teacher.yaml, `rewards:`) beside the table's
+// name. r7 and r8 are body-tier surrogates (SPEC Departures 8).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "hipan/body/response.h"
+#include "hipan/core/config.h"
+
+namespace hipan {
+
+using NavCommand = std::array<double, kNumChannels>;  // vx, vy, wz, h, roll (SPEC §3)
+
+// --- the terms, as in the table; each returns the unweighted value ---
+/// r1: 1[||p_gs - p_B|| < radius], radius 0.1 m (SPEC §5).
+double reward_goal_arrival(double distance_to_subgoal, double radius = 0.1);
+/// r2: 1 / sqrt(eta), eta >= 1 the visits to the robot's xy cell (this step's included).
+double reward_state_count(int visits);
+/// r3: exp(-|v_des - ||v_xy||| / sigma), sigma = 0.3.
+double reward_desired_speed(double v_des, double vx, double vy, double sigma = 0.3);
+/// r4: ||c_t - c_{t-1}||^2.
+double reward_command_rate(const NavCommand& c, const NavCommand& c1);
+/// r5: ||c_t - 2 c_{t-1} + c_{t-2}||^2.
+double reward_smooth_command(const NavCommand& c, const NavCommand& c1, const NavCommand& c2);
+/// r6: ||c - [vx, vy, wz, h, roll]||_2 (the command against what the body achieved).
+double reward_tracking_error(const NavCommand& c, const NavCommand& achieved);
+/// r7 (body-tier surrogate): |v_z|^2 + ||w_xy||^2, from the body's vertical speed and its
+/// roll and pitch rates.
+double reward_body_velocity(double vz, double roll_rate, double pitch_rate);
+/// r8 (body-tier surrogate): ||q - q0||^2, the low level's steady joint deviation in this posture.
+double reward_nominal_posture(double joint_deviation_sq);
+/// r9, r10: indicators (a command beyond its §3 limit; a collision).
+inline double reward_flag(bool flag) { return flag ? 1.0 : 0.0; }
+
+inline constexpr int kNumNavTerms = 10;
+/// The terms' names, as logged and as keyed in yaml: "r1_goal_arrival", ...
+const std::array<const char*, kNumNavTerms>& navigation_term_names();
+
+/// What one step of one robot offers the reward.
+struct NavStep {
+  double subgoal_distance{1e9};  // m, xy, after the step, to the sub-goal that was observed
+  int visits{1};                  // eta of the cell the body is in after the step
+  double v_des{0.5};              // m/s, this episode's desired speed
+  NavCommand cmd{}, cmd_prev{}, cmd_prev2{};  // the (clipped) commands c_t, c_{t-1}, c_{t-2}
+  NavCommand achieved{};                      // vx, vy, wz, h, roll after the step
+  double vz{0}, roll_rate{0}, pitch_rate{0};
+  double joint_deviation_sq{0};
+  bool beyond_limit{false}, collision{false};
+};
+
+struct NavRewardConfig {
+  // paper Table (high-level rewards), r1..r10
+  std::array<double, kNumNavTerms> weights{5.0, 0.5, 0.25, -0.1, -0.1, -0.2, -0.1, -0.04, -2.5, -2.5};
+  double arrival_radius{0.1};  // m (SPEC §5)
+  double speed_sigma{0.3};     // r3's kernel
+  static NavRewardConfig from_config(const ConfigReader& c);
+};
+
+struct NavReward {
+  std::array<double, kNumNavTerms> terms{};  // weighted
+  double total{0};
+};
+NavReward navigation_reward(const NavStep& s, const NavRewardConfig& c);
+
+}  // namespace hipan

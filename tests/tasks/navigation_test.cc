@@ -1,0 +1,279 @@
+// the high-level teacher's task: the reward table by hand, the path-guided
+// curriculum's rules, the state count, the observation's slices, refusals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../test_worlds.h"
+#include "hipan/core/error.h"
+#include "hipan/robot/obs_layout.h"
+#include "hipan/tasks/navigation.h"
+#include "hipan/tasks/navigation_rewards.h"
+#include "hipan/tasks/path_curriculum.h"
+#include "hipan/tasks/registry.h"
+
+namespace hipan {
+namespace {
+
+TEST(NavigationRewards, TermsMatchHandValues) {
+  // r1: inside 0.1 m only
+  EXPECT_DOUBLE_EQ(reward_goal_arrival(0.05), 1.0);
+  EXPECT_DOUBLE_EQ(reward_goal_arrival(0.1), 0.0);
+  // r2: 1 / sqrt(eta)
+  EXPECT_DOUBLE_EQ(reward_state_count(1), 1.0);
+  EXPECT_DOUBLE_EQ(reward_state_count(4), 0.5);
+  // r3: |1.0 - ||(0.6, 0.8)||| = 0 -> 1; speed 0.5: exp(-0.5 / 0.3) = 0.18888
+  EXPECT_NEAR(reward_desired_speed(1.0, 0.6, 0.8), 1.0, 1e-12);
+  EXPECT_NEAR(reward_desired_speed(1.0, 0.3, 0.4), 0.188876, 1e-6);
+  // r4: (1 - 0.5)^2 + (0 - 0.2)^2 = 0.29
+  const NavCommand c{1, 0, 0, 0.3, 0}, c1{0.5, 0, 0, 0.3, 0.2}, c2{0.5, 0, 0, 0.3, 0.6};
+  EXPECT_NEAR(reward_command_rate(c, c1), 0.29, 1e-12);
+  // r5: c - 2 c1 + c2 = (0.5, 0, 0, 0, 0.2) -> 0.25 + 0.04
+  EXPECT_NEAR(reward_smooth_command(c, c1, c2), 0.29, 1e-12);
+  // r6: ||(0.5, 0, 0, 0.3, 0) - (0.2, 0.4, 0, 0.3, 0)|| = 0.5
+  EXPECT_NEAR(reward_tracking_error({0.5, 0, 0, 0.3, 0}, {0.2, 0.4, 0, 0.3, 0}), 0.5, 1e-12);
+  // r7: 0.5^2 + 1 + 4
+  EXPECT_NEAR(reward_body_velocity(0.5, 1.0, 2.0), 5.25, 1e-12);
+  EXPECT_DOUBLE_EQ(reward_nominal_posture(0.7), 0.7);
+  EXPECT_DOUBLE_EQ(reward_flag(true), 1.0);
+  EXPECT_DOUBLE_EQ(reward_flag(false), 0.0);
+}
+
+TEST(NavigationRewards, WeightedSumUsesTheTablesWeights) {
+  NavStep s;
+  s.subgoal_distance = 0.0;  // r1 = 1
+  s.visits = 4;              // r2 = 0.5
+  s.v_des = 1.0;
+  s.achieved = {0.6, 0.8, 0, 0.3, 0};  // r3 = 1
+  s.cmd = {0.6, 0.8, 0, 0.3, 0};       // r6 = 0
+  s.cmd_prev = s.cmd, s.cmd_prev2 = s.cmd;  // r4 = r5 = 0
+  s.vz = 1.0;                               // r7 = 1
+  s.joint_deviation_sq = 2.0;               // r8 = 2
+  s.beyond_limit = true, s.collision = true;
+  const NavRewardConfig config;
+  const NavReward r = navigation_reward(s, config);
+  EXPECT_NEAR(r.terms[0], 5.0, 1e-12);
+  EXPECT_NEAR(r.terms[1], 0.25, 1e-12);
+  EXPECT_NEAR(r.terms[2], 0.25, 1e-12);
+  EXPECT_NEAR(r.terms[6], -0.1, 1e-12);
+  EXPECT_NEAR(r.terms[7], -0.08, 1e-12);
+  EXPECT_NEAR(r.terms[8], -2.5, 1e-12);
+  EXPECT_NEAR(r.terms[9], -2.5, 1e-12);
+  EXPECT_NEAR(r.total, 5.0 + 0.25 + 0.25 - 0.1 - 0.08 - 5.0, 1e-12);
+}
+
+std::vector<Vec2> straight(double length) { return {Vec2{0, 0}, Vec2{length, 0}}; }
+
+TEST(PathCurriculum, SubGoalsEveryLevelMetresEndingAtTheGoal) {
+  PathCurriculumConfig c;
+  PathCurriculumState s;
+  begin_episode(c, straight(5.5), s);
+  ASSERT_EQ(s.subgoals.size(), 6u);  // 1, 2, 3, 4, 5 and the goal
+  EXPECT_NEAR(s.subgoals[0].x(), 1.0, 1e-12);
+  EXPECT_NEAR(s.subgoals[4].x(), 5.0, 1e-12);
+  EXPECT_NEAR(s.subgoals[5].x(), 5.5, 1e-12);
+  s.level = 2;
+  begin_episode(c, straight(5.5), s);
+  ASSERT_EQ(s.subgoals.size(), 3u);  // 2, 4 and the goal
+  EXPECT_NEAR(s.subgoals[1].x(), 4.0, 1e-12);
+  EXPECT_FALSE(at_final_level(c, 5, 5.5));
+  EXPECT_TRUE(at_final_level(c, 6, 5.5));
+  s.level = 6;
+  begin_episode(c, straight(5.5), s);
+  ASSERT_EQ(s.subgoals.size(), 1u);  // the final level: only the goal remains
+}
+
+TEST(PathCurriculum, SubGoalsAreReachedInOrderWithinTheRadius) {
+  PathCurriculumConfig c;
+  PathCurriculumState s;
+  begin_episode(c, straight(3.0), s);
+  EXPECT_NEAR(observed_subgoal(s).x(), 1.0, 1e-12);
+  EXPECT_FALSE(reach_subgoal(c, {2.0, 0.0}, s));   // the second one first: not counted
+  EXPECT_FALSE(reach_subgoal(c, {1.0, 0.11}, s));  // outside 0.1 m
+  EXPECT_TRUE(reach_subgoal(c, {1.05, 0.05}, s));
+  EXPECT_NEAR(observed_subgoal(s).x(), 2.0, 1e-12);
+  EXPECT_TRUE(reach_subgoal(c, {2.0, 0.0}, s));
+  EXPECT_FALSE(reached_goal(s));
+  EXPECT_TRUE(reach_subgoal(c, {2.99, 0.0}, s));
+  EXPECT_TRUE(reached_goal(s));
+  EXPECT_FALSE(reach_subgoal(c, {3.0, 0.0}, s));  // nothing left
+}
+
+TEST(PathCurriculum, LevelsRiseUntilTheFinalLevelThenANewProblemAfterConsistentSuccess) {
+  PathCurriculumConfig c;  // consistent_successes 2
+  PathCurriculumState s;
+  const double length = 2.5;
+  auto o = end_episode(c, true, length, s);
+  EXPECT_TRUE(o.level_up);
+  EXPECT_EQ(s.level, 2);
+  o = end_episode(c, true, length, s);
+  EXPECT_EQ(s.level, 3);  // d = 3 >= 2.5: final
+  EXPECT_FALSE(o.new_problem);
+  o = end_episode(c, true, length, s);
+  EXPECT_FALSE(o.level_up);
+  EXPECT_FALSE(o.new_problem);  // one success at the final level
+  o = end_episode(c, true, length, s);
+  EXPECT_TRUE(o.new_problem);  // two in a row
+  EXPECT_EQ(s.level, 3);       // the level stays with the robot
+  EXPECT_EQ(s.final_successes, 0);
+}
+
+TEST(PathCurriculum, TimeOutsDemoteAndRepeatedTimeOutsDrawANewProblem) {
+  PathCurriculumConfig c;  // demotion 1, max_failures 3
+  PathCurriculumState s;
+  s.level = 3;
+  auto o = end_episode(c, false, 10.0, s);
+  EXPECT_EQ(s.level, 2);
+  EXPECT_FALSE(o.new_problem);
+  end_episode(c, false, 10.0, s);
+  EXPECT_EQ(s.level, 1);
+  o = end_episode(c, false, 10.0, s);
+  EXPECT_EQ(s.level, 1);  // never below 1
+  EXPECT_TRUE(o.new_problem);
+  EXPECT_EQ(s.failures, 0);
+}
+
+TEST(PathCurriculum, DisabledMeansTheGoalAloneAndANewProblemEachEpisode) {
+  PathCurriculumConfig c;
+  c.enabled = false;
+  PathCurriculumState s;
+  begin_episode(c, straight(7.0), s);
+  ASSERT_EQ(s.subgoals.size(), 1u);
+  EXPECT_NEAR(s.subgoals[0].x(), 7.0, 1e-12);
+  EXPECT_TRUE(end_episode(c, false, 7.0, s).new_problem);
+  EXPECT_TRUE(end_episode(c, true, 7.0, s).new_problem);
+}
+
+// a small open world: flat 8 x 8 m, one wall
+NavigationConfig open_world_config() {
+  NavigationConfig c;
+  World w = make_flat_world({8.0, 8.0}, 0.1);
+  w.family = "open";
+  w.seed = 5;
+  w.boxes.push_back(testing::make_box(BoxKind::kWall, 4.0, 6.0, -0.05, 1.0, 1.0, 0.1));
+  c.worlds = {w};
+  c.bands = {{2, 5}};
+  c.problems_per_band = 20;
+  c.response_randomisation = 0.25;
+  return c;
+}
+
+TEST(NavigationEnv, ObservationSlicesHoldTheMapsTheStateAndTheSubGoal) {
+  const ObsLayout& l = navigation_teacher_layout();
+  EXPECT_EQ(l.size(), 1694 + 651 + 2 + 3 + 5 + 3 + 1 + 1 + 3);
+  EXPECT_EQ(l.at("map25d").offset, l.at("map3d").offset + 1694);  // contiguous, for the encoder
+  NavigationEnv env(open_world_config(), 2, 3);
+  std::vector<float> obs(2 * l.size()), crit(2 * l.size());
+  env.observe(obs.data(), crit.data());
+  EXPECT_EQ(obs, crit);
+  const BodyState& s = env.body_state(1);
+  const float* o = obs.data() + l.size();
+  // the maps are the crop at the robot's pose
+  std::vector<float> m3(1694), m25(651);
+  crop_local_maps(env.worlds()[0].planner->maps(), LocalMapsConfig{}, {s.x, s.y, s.yaw}, m3.data(), m25.data());
+  EXPECT_TRUE(std::equal(m3.begin(), m3.end(), o + l.at("map3d").offset));
+  EXPECT_TRUE(std::equal(m25.begin(), m25.end(), o + l.at("map25d").offset));
+  // the sub-goal in the body frame
+  const Vec2 g = observed_subgoal(env.curriculum(1));
+  const double dx = g.x() - s.x, dy = g.y() - s.y;
+  const int sg = l.at("subgoal_body").offset;
+  EXPECT_NEAR(o[sg], std::cos(s.yaw) * dx + std::sin(s.yaw) * dy, 1e-5);
+  EXPECT_NEAR(o[sg + 1], -std::sin(s.yaw) * dx + std::cos(s.yaw) * dy, 1e-5);
+  // level 1: the first sub-goal lies 1 m along the path, so at most 1 m away
+  EXPECT_LE(std::hypot(o[sg], o[sg + 1]), 1.0 + 1e-4);
+  EXPECT_GT(std::hypot(o[sg], o[sg + 1]), 0.3);
+  // the nominal posture and the previous command at rest
+  EXPECT_NEAR(o[l.at("height").offset], 0.30, 1e-6);
+  EXPECT_NEAR(o[l.at("previous_command").offset + 3], 0.30, 1e-6);
+}
+
+TEST(NavigationEnv, TheStateCountRisesWhileStandingAndClearsPerEpisode) {
+  NavigationEnv env(open_world_config(), 1, 4);
+  StepResult res;
+  // a stand: vx = vy = wz = 0 (the action's centre), nominal-ish posture
+  const float stand[5] = {0, 0, 0, 0.33f, 0};
+  for (int k = 1; k <= 6; ++k) {
+    env.step(stand, res);
+    EXPECT_EQ(env.visits(0), k) << "step " << k;
+  }
+  env.reset({0});
+  EXPECT_EQ(env.visits(0), 0);
+  // walking forward leaves the cell: the new cell starts from 1
+  const float walk[5] = {0.6f, 0, 0, 0.33f, 0};  // vx 0.9 m/s
+  int fresh = 0;
+  for (int k = 0; k < 30; ++k) {
+    env.step(walk, res);
+    fresh += env.visits(0) == 1;
+  }
+  EXPECT_GE(fresh, 2) << "a walk enters new cells";
+}
+
+TEST(NavigationEnv, CommandsAreTheRangesAndBeyondIsFlagged) {
+  bool beyond = false;
+  const float a[5] = {1, -1, 0, -1, 0.5f};
+  const NavCommand c = command_from_action(a, &beyond);
+  EXPECT_FALSE(beyond);
+  EXPECT_DOUBLE_EQ(c[0], 1.5);
+  EXPECT_DOUBLE_EQ(c[1], -1.0);
+  EXPECT_DOUBLE_EQ(c[2], 0.0);
+  EXPECT_NEAR(c[3], 0.1, 1e-12);
+  EXPECT_NEAR(c[4], 0.5, 1e-12);
+  const float b[5] = {2, 0, 0, 0, 0};
+  EXPECT_DOUBLE_EQ(command_from_action(b, &beyond)[0], 1.5);  // clipped
+  EXPECT_TRUE(beyond);
+}
+
+TEST(NavigationEnv, ResponseRandomisationStaysWithinItsBounds) {
+  const ResponseModel base = ResponseModel::provisional();
+  Rng rng(1, 2);
+  for (int n = 0; n < 200; ++n) {
+    const ResponseModel m = randomize_response(base, 0.25, rng);
+    for (int k = 0; k < kNumChannels; ++k) {
+      for (size_t p = 0; p < m.channels[k].points.size(); ++p) {
+        const double g = m.channels[k].points[p].gain / base.channels[k].points[p].gain;
+        ASSERT_GE(g, 0.75 - 1e-12);
+        ASSERT_LE(g, 1.25 + 1e-12);
+      }
+    }
+    ASSERT_GE(m.channels[3].range[0], base.channels[3].range[0]);  // the reach only shrinks
+    ASSERT_LE(std::abs(m.channels[4].range[1]), std::abs(base.channels[4].range[1]) + 1e-12);
+  }
+}
+
+TEST(NavigationEnv, RefusesAFamilyWithoutStandingSpaceAndAMissingResponseFile) {
+  NavigationConfig c = open_world_config();
+  // a world filled by one low table: nowhere to stand in the nominal posture
+  c.worlds[0].boxes = {testing::make_box(BoxKind::kTable, 4.0, 4.0, 0.15, 0.2, 4.0, 4.0)};
+  try {
+    NavigationEnv env(c, 1, 0);
+    FAIL() << "a world without standing space was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("no standing space"), std::string::npos) << e.what();
+  }
+  NavigationConfig d = open_world_config();
+  d.response_file = "/nonexistent/response.yaml";
+  try {
+    NavigationEnv env(d, 1, 0);
+    FAIL() << "a missing response file was accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/response.yaml"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NavigationEnv, SaveAndLoadKeepTheLevelsAndProblems) {
+  NavigationEnv a(open_world_config(), 3, 8);
+  a.set_problem(1, 0, 2);
+  StepResult res;
+  std::vector<float> act(15, 0.3f);
+  for (int k = 0; k < 5; ++k) a.step(act.data(), res);
+  NavigationEnv b(open_world_config(), 3, 9);
+  b.load_state(a.save_state());
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(b.curriculum(i).level, a.curriculum(i).level);
+    EXPECT_EQ(b.problem(i).length, a.problem(i).length);
+  }
+  EXPECT_THROW(NavigationEnv(open_world_config(), 2, 9).load_state(a.save_state()), Error);
+}
+
+}  // namespace
+}  // namespace hipan
