@@ -32,4 +32,13 @@ inline World random_world(uint64_t seed, Vec2 size = {6.0, 5.0}, int boxes = 25)
   return w;
 }
 
+/// A small open world for the navigation task: flat, 8 x 8 m, one low table in the middle.
+inline World open_world() {
+  World w = make_flat_world({8.0, 8.0}, 0.1);
+  w.family = "open";
+  w.seed = 5;
+  w.boxes.push_back(make_box(BoxKind::kTable, 4.0, 4.0, 0.2, 0.25, 0.6, 0.6));
+  return w;
+}
+
 }  // namespace hipan::testing

@@ -28,7 +28,7 @@ ppo:
   network:
     actor_hidden: [256, 128, 64]
     critic_hidden: [256, 128, 64]
-    init_std: 0.5
+    init_std: 0.3        # 0.5: the exploration's own rate penalties dominated (docs/navigation-teacher.md)
     spatial:             # z_s in R^32 from M_3D and M_2.5D (paper Fig. 3)
       slices: [map3d, map25d]
       shape3d: [14, 11, 11]
@@ -60,6 +60,7 @@ env:
     demotion: 1
     max_failures: 3
   rewards:               # paper Table (high-level rewards)
+    scale_by_dt: true    # every term x 0.1 s (legged_gym's convention; docs/navigation-teacher.md)
     r1_goal_arrival: 5.0
     r2_state_count: 0.5
     r3_desired_speed: 0.25
@@ -70,3 +71,6 @@ env:
     r8_nominal_posture: -0.04
     r9_command_limit: -2.5
     r10_collision: -2.5
+    # ours, not in the table (docs/navigation-teacher.md): potential-based progress towards the
+    # observed sub-goal, per metre. at 0 or 2.5 no robot reached a goal in 1.5e5 samples
+    r11_progress: 10.0

@@ -199,18 +199,14 @@ TEST(ShippedStudent, WalksAtHalfAMetrePerSecondAndCrouches) {
 
 namespace hipan {
 
-constexpr int kNavigationSmokeIterations = 60;
+constexpr int kNavigationSmokeIterations = 80;  // ~120k samples, ~70 s on 2 cores
 
-TEST(Learning, NavigationTeacherSmokeRunRaisesTheSubGoalArrivals) {
+TEST(Learning, NavigationTeacherSmokeRunRaisesTheTrainingSuccess) {
   // the shipped teacher config on a small open world (8 x 8 m, one table): short problems,
-  // level 1's sub-goals a metre apart; the arrivals per step (r1) and the return rise
+  // level 1's sub-goals a metre apart; the arrivals per step (r1) and the success rate rise
   const ConfigReader reader = ConfigReader::load(config_dir() / "train" / "navigation-teacher.yaml");
   NavigationConfig nc = NavigationConfig::from_config(reader.child("env"));
-  World w = make_flat_world({8.0, 8.0}, 0.1);
-  w.family = "open";
-  w.seed = 5;
-  w.boxes.push_back(testing::make_box(BoxKind::kTable, 4.0, 4.0, 0.2, 0.25, 0.6, 0.6));
-  nc.worlds = {w};
+  nc.worlds = {testing::open_world()};
   nc.bands = {{2, 4}};
   nc.problems_per_band = 30;
   nc.time_base = 10.0;
@@ -230,7 +226,9 @@ TEST(Learning, NavigationTeacherSmokeRunRaisesTheSubGoalArrivals) {
   std::cout << fmt::format("[ result   ] navigation teacher smoke: r1 per step {:.4f} -> {:.4f}, success {:.3f}, level {:.2f}\n",
                            early, late, more.last().extras.at("nav/success_rate"),
                            more.last().extras.at("pgcl/level_mean"));
-  EXPECT_GT(late, 2.0 * early + 0.01);
+  // measured 2026-12-15: success 0 -> 0.45-0.54 by 60-80 iterations, the level past 2
+  EXPECT_GT(late, 3.0 * early + 1e-3);
+  EXPECT_GT(more.last().extras.at("nav/success_rate"), 0.15);
 }
 
 }  // namespace hipan

@@ -243,11 +243,7 @@ struct SmallTeacher {
 };
 SmallTeacher small_teacher() {
   NavigationConfig nc;
-  World w = make_flat_world({8.0, 8.0}, 0.1);
-  w.family = "open";
-  w.seed = 5;
-  w.boxes.push_back(testing::make_box(BoxKind::kTable, 4.0, 4.0, 0.2, 0.25, 0.6, 0.6));
-  nc.worlds = {w};
+  nc.worlds = {testing::open_world()};
   nc.bands = {{2, 5}};
   nc.problems_per_band = 10;
   SmallTeacher t;

@@ -37,6 +37,9 @@ TEST(NavigationRewards, TermsMatchHandValues) {
   EXPECT_DOUBLE_EQ(reward_nominal_posture(0.7), 0.7);
   EXPECT_DOUBLE_EQ(reward_flag(true), 1.0);
   EXPECT_DOUBLE_EQ(reward_flag(false), 0.0);
+  // r11 (ours): 0.12 m closer
+  EXPECT_NEAR(reward_progress(1.0, 0.88), 0.12, 1e-12);
+  EXPECT_NEAR(reward_progress(1.0, 1.05), -0.05, 1e-12);
 }
 
 TEST(NavigationRewards, WeightedSumUsesTheTablesWeights) {
@@ -50,7 +53,8 @@ TEST(NavigationRewards, WeightedSumUsesTheTablesWeights) {
   s.vz = 1.0;                               // r7 = 1
   s.joint_deviation_sq = 2.0;               // r8 = 2
   s.beyond_limit = true, s.collision = true;
-  const NavRewardConfig config;
+  NavRewardConfig config;
+  config.scale_by_dt = false;
   const NavReward r = navigation_reward(s, config);
   EXPECT_NEAR(r.terms[0], 5.0, 1e-12);
   EXPECT_NEAR(r.terms[1], 0.25, 1e-12);
@@ -60,6 +64,9 @@ TEST(NavigationRewards, WeightedSumUsesTheTablesWeights) {
   EXPECT_NEAR(r.terms[8], -2.5, 1e-12);
   EXPECT_NEAR(r.terms[9], -2.5, 1e-12);
   EXPECT_NEAR(r.total, 5.0 + 0.25 + 0.25 - 0.1 - 0.08 - 5.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.terms[10], 0.0);  // r11 is off in the table's weights
+  config.scale_by_dt = true;  // legged_gym's convention: every term times the 0.1 s step
+  EXPECT_NEAR(navigation_reward(s, config).total, 0.1 * r.total, 1e-12);
 }
 
 std::vector<Vec2> straight(double length) { return {Vec2{0, 0}, Vec2{length, 0}}; }
@@ -144,14 +151,10 @@ TEST(PathCurriculum, DisabledMeansTheGoalAloneAndANewProblemEachEpisode) {
   EXPECT_TRUE(end_episode(c, true, 7.0, s).new_problem);
 }
 
-// a small open world: flat 8 x 8 m, one wall
+// the task on a small open world
 NavigationConfig open_world_config() {
   NavigationConfig c;
-  World w = make_flat_world({8.0, 8.0}, 0.1);
-  w.family = "open";
-  w.seed = 5;
-  w.boxes.push_back(testing::make_box(BoxKind::kWall, 4.0, 6.0, -0.05, 1.0, 1.0, 0.1));
-  c.worlds = {w};
+  c.worlds = {testing::open_world()};
   c.bands = {{2, 5}};
   c.problems_per_band = 20;
   c.response_randomisation = 0.25;

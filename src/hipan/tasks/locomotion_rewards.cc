@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hipan/core/squared.h"
+
 namespace hipan {
 
 double reward_velocity_tracking(double cvx, double cvy, double vx, double vy, double sigma) {
@@ -18,19 +20,10 @@ double kernel(double err, double sigma, bool squared) {
 double reward_height_tracking(double ch, double h, double sigma, bool squared) { return kernel(ch - h, sigma, squared); }
 double reward_roll_tracking(double cr, double r, double sigma, bool squared) { return kernel(cr - r, sigma, squared); }
 
-double reward_action_rate(const JointVec& a, const JointVec& a1) {
-  double s = 0;
-  for (int j = 0; j < kNumJoints; ++j) s += (a[j] - a1[j]) * (a[j] - a1[j]);
-  return s;
-}
+double reward_action_rate(const JointVec& a, const JointVec& a1) { return squared_difference(a, a1); }
 
 double reward_smooth_action(const JointVec& a, const JointVec& a1, const JointVec& a2) {
-  double s = 0;
-  for (int j = 0; j < kNumJoints; ++j) {
-    const double d = a[j] - 2 * a1[j] + a2[j];
-    s += d * d;
-  }
-  return s;
+  return squared_second_difference(a, a1, a2);
 }
 
 double reward_body_orientation(double pitch) { return std::abs(pitch); }

@@ -77,6 +77,7 @@ NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
   n.time_per_m = c.get_nonnegative("time_per_m", n.time_per_m);
   n.desired_speed = c.get_range("desired_speed", n.desired_speed);
   if (c.has("rewards")) n.rewards = NavRewardConfig::from_config(c.child("rewards"));
+  n.rewards.dt = n.body.dt;
   if (c.has("curriculum")) n.curriculum = PathCurriculumConfig::from_config(c.child("curriculum"));
   n.count_cell = c.get_positive("count_cell", n.count_cell);
   const std::string scope = c.get_string("count_scope", n.count_per_problem ? "problem" : "episode");
@@ -291,20 +292,22 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     bool beyond = false;
     const NavCommand c = command_from_action(actions + i * kNumChannels, &beyond);
     const Vec2 observed = observed_subgoal(r.pgcl);
+    const double before = (Vec2{r.body->state().x, r.body->state().y} - observed).norm();
     const bool hit = r.body->step(c, r.rng);
     const BodyState& s = r.body->state();
     r.vz = (s.z - r.prev_z) / dt;
     r.roll_rate = (s.roll - r.prev_roll) / dt;
     r.prev_z = s.z, r.prev_roll = s.roll;
     const Vec2 p{s.x, s.y};
-    const bool reached = reach_subgoal(config_.curriculum, p, r.pgcl);
+    reach_subgoal(config_.curriculum, p, r.pgcl);  // advances to the next sub-goal within the radius
     // the state count (SPEC §5 IR): this step's visit included
     const int cell = count_cell_of(s.x, s.y);
     uint16_t& eta = r.visits[cell];
     if (eta == 0) r.touched.push_back(cell);
     if (eta < 65535) ++eta;
     NavStep st;
-    st.subgoal_distance = reached ? 0.0 : (p - observed).norm();
+    st.subgoal_distance_before = before;
+    st.subgoal_distance = (p - observed).norm();
     st.visits = eta;
     st.v_des = r.v_des;
     st.cmd = c, st.cmd_prev = r.c1, st.cmd_prev2 = r.c2;

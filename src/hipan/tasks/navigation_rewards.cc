@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hipan/core/squared.h"
+
 namespace hipan {
 
 double reward_goal_arrival(double distance, double radius) { return distance < radius ? 1.0 : 0.0; }
@@ -13,23 +15,14 @@ double reward_desired_speed(double v_des, double vx, double vy, double sigma) {
   return std::exp(-std::abs(v_des - std::hypot(vx, vy)) / sigma);
 }
 
-double reward_command_rate(const NavCommand& c, const NavCommand& c1) {
-  double s = 0;
-  for (int k = 0; k < kNumChannels; ++k) s += (c[k] - c1[k]) * (c[k] - c1[k]);
-  return s;
-}
+double reward_command_rate(const NavCommand& c, const NavCommand& c1) { return squared_difference(c, c1); }
 
 double reward_smooth_command(const NavCommand& c, const NavCommand& c1, const NavCommand& c2) {
-  double s = 0;
-  for (int k = 0; k < kNumChannels; ++k) {
-    const double d = c[k] - 2 * c1[k] + c2[k];
-    s += d * d;
-  }
-  return s;
+  return squared_second_difference(c, c1, c2);
 }
 
 double reward_tracking_error(const NavCommand& c, const NavCommand& achieved) {
-  return std::sqrt(reward_command_rate(c, achieved));
+  return std::sqrt(squared_difference(c, achieved));
 }
 
 double reward_body_velocity(double vz, double roll_rate, double pitch_rate) {
@@ -38,10 +31,13 @@ double reward_body_velocity(double vz, double roll_rate, double pitch_rate) {
 
 double reward_nominal_posture(double joint_deviation_sq) { return joint_deviation_sq; }
 
+double reward_progress(double before, double after) { return before - after; }
+
 const std::array<const char*, kNumNavTerms>& navigation_term_names() {
   static const std::array<const char*, kNumNavTerms> names{
       "r1_goal_arrival", "r2_state_count",   "r3_desired_speed",  "r4_command_rate",  "r5_smooth_command",
-      "r6_tracking_error", "r7_body_velocity", "r8_nominal_posture", "r9_command_limit", "r10_collision"};
+      "r6_tracking_error", "r7_body_velocity", "r8_nominal_posture", "r9_command_limit", "r10_collision",
+      "r11_progress"};
   return names;
 }
 
@@ -51,6 +47,7 @@ NavRewardConfig NavRewardConfig::from_config(const ConfigReader& c) {
   for (int k = 0; k < kNumNavTerms; ++k) r.weights[k] = c.get_double(names[k], r.weights[k]);
   r.arrival_radius = c.get_positive("arrival_radius", r.arrival_radius);
   r.speed_sigma = c.get_positive("speed_sigma", r.speed_sigma);
+  r.scale_by_dt = c.get_bool("scale_by_dt", r.scale_by_dt);
   return r;
 }
 
@@ -64,10 +61,12 @@ NavReward navigation_reward(const NavStep& s, const NavRewardConfig& c) {
                                              reward_body_velocity(s.vz, s.roll_rate, s.pitch_rate),
                                              reward_nominal_posture(s.joint_deviation_sq),
                                              reward_flag(s.beyond_limit),
-                                             reward_flag(s.collision)};
+                                             reward_flag(s.collision),
+                                             reward_progress(s.subgoal_distance_before, s.subgoal_distance)};
   NavReward out;
+  const double scale = c.scale_by_dt ? c.dt : 1.0;
   for (int k = 0; k < kNumNavTerms; ++k) {
-    out.terms[k] = c.weights[k] * raw[k];
+    out.terms[k] = c.weights[k] * raw[k] * scale;
     out.total += out.terms[k];
   }
   return out;

@@ -1,7 +1,8 @@
 // the high-level reward table (SPEC §5, paper Table "high-level rewards"):
 // every term a pure function of one 10 hz step's quantities, the weights in
 // yaml (configs/train/navigation-teacher.yaml, `rewards:`) beside the table's
-// name. r7 and r8 are body-tier surrogates (SPEC Departures 8).
+// name, each term times dt (legged_gym's convention). r7 and r8 are body-tier
+// surrogates (SPEC Departures 8).
 #pragma once
 
 #include <array>
@@ -34,14 +35,19 @@ double reward_body_velocity(double vz, double roll_rate, double pitch_rate);
 double reward_nominal_posture(double joint_deviation_sq);
 /// r9, r10: indicators (a command beyond its §3 limit; a collision).
 inline double reward_flag(bool flag) { return flag ? 1.0 : 0.0; }
+/// r11 (ours, not in the paper's table; weight 0 keeps the table): progress, the metres by which
+/// this step brought the body closer to the sub-goal it observed at the step's start. A
+/// potential-based shaping term (Ng et al. 1999), so the optimal policy is unchanged.
+double reward_progress(double distance_before, double distance_after);
 
-inline constexpr int kNumNavTerms = 10;
+inline constexpr int kNumNavTerms = 11;
 /// The terms' names, as logged and as keyed in yaml: "r1_goal_arrival", ...
 const std::array<const char*, kNumNavTerms>& navigation_term_names();
 
 /// What one step of one robot offers the reward.
 struct NavStep {
   double subgoal_distance{1e9};  // m, xy, after the step, to the sub-goal that was observed
+  double subgoal_distance_before{1e9};  // m, xy, before the step, to the same sub-goal
   int visits{1};                  // eta of the cell the body is in after the step
   double v_des{0.5};              // m/s, this episode's desired speed
   NavCommand cmd{}, cmd_prev{}, cmd_prev2{};  // the (clipped) commands c_t, c_{t-1}, c_{t-2}
@@ -52,10 +58,14 @@ struct NavStep {
 };
 
 struct NavRewardConfig {
-  // paper Table (high-level rewards), r1..r10
-  std::array<double, kNumNavTerms> weights{5.0, 0.5, 0.25, -0.1, -0.1, -0.2, -0.1, -0.04, -2.5, -2.5};
+  // paper Table (high-level rewards), r1..r10; r11 (progress) is ours and off by default
+  std::array<double, kNumNavTerms> weights{5.0, 0.5, 0.25, -0.1, -0.1, -0.2, -0.1, -0.04, -2.5, -2.5, 0.0};
   double arrival_radius{0.1};  // m (SPEC §5)
   double speed_sigma{0.3};     // r3's kernel
+  // legged_gym multiplies every term by the policy step (here 0.1 s): returns of O(10), whose
+  // value loss no longer swamps the policy's gradient under the shared gradient-norm clip
+  bool scale_by_dt{true};
+  double dt{0.1};
   static NavRewardConfig from_config(const ConfigReader& c);
 };
 
