@@ -6,6 +6,7 @@
 
 #include "../test_worlds.h"
 #include "hipan/core/error.h"
+#include "hipan/core/parallel.h"
 #include "hipan/robot/obs_layout.h"
 #include "hipan/tasks/navigation.h"
 #include "hipan/tasks/navigation_rewards.h"
@@ -261,6 +262,24 @@ TEST(NavigationEnv, RefusesAFamilyWithoutStandingSpaceAndAMissingResponseFile) {
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/response.yaml"), std::string::npos) << e.what();
   }
+}
+
+TEST(NavigationEnv, StepsDoNotDependOnTheThreadCount) {
+  auto run = [](int threads) {
+    ThreadLimit limit(threads);
+    NavigationEnv env(open_world_config(), 16, 6);
+    StepResult res;
+    std::vector<float> act(16 * 5);
+    std::vector<float> rewards;
+    Rng rng(2, 3);
+    for (int k = 0; k < 40; ++k) {
+      for (float& a : act) a = static_cast<float>(rng.uniform(-1.2, 1.2));
+      env.step(act.data(), res);
+      rewards.insert(rewards.end(), res.rewards.begin(), res.rewards.end());
+    }
+    return rewards;
+  };
+  EXPECT_EQ(run(1), run(2));
 }
 
 TEST(NavigationEnv, SaveAndLoadKeepTheLevelsAndProblems) {
