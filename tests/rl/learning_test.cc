@@ -199,7 +199,7 @@ TEST(ShippedStudent, WalksAtHalfAMetrePerSecondAndCrouches) {
 
 namespace hipan {
 
-constexpr int kNavigationSmokeIterations = 80;  // ~120k samples, ~70 s on 2 cores
+constexpr int kNavigationSmokeIterations = 80;  // ~120k samples, ~50 s on one core
 
 TEST(Learning, NavigationTeacherSmokeRunRaisesTheTrainingSuccess) {
   // the shipped teacher config on a small open world (8 x 8 m, one table): short problems,
@@ -213,6 +213,7 @@ TEST(Learning, NavigationTeacherSmokeRunRaisesTheTrainingSuccess) {
   TrainConfig c = TrainConfig::from_config(reader);
   c.num_envs = 64;
   c.iterations = 1;
+  c.torch_threads = 1;  // ctest runs two slow tests side by side: no openmp pool spinning against the other
   NavigationEnv env(nc, c.num_envs, 3);
   const testing::TempDir dir("learn_navigation");
   PpoTrainer t(env, c, dir);
