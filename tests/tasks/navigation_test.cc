@@ -17,9 +17,7 @@ namespace hipan {
 namespace {
 
 TEST(NavigationRewards, TermsMatchHandValues) {
-  // r1: inside 0.1 m only
-  EXPECT_DOUBLE_EQ(reward_goal_arrival(0.05), 1.0);
-  EXPECT_DOUBLE_EQ(reward_goal_arrival(0.1), 0.0);
+  // r1: an indicator of the curriculum's reach (PathCurriculum.SubGoalsAreReachedInOrderWithinTheRadius)
   // r2: 1 / sqrt(eta)
   EXPECT_DOUBLE_EQ(reward_state_count(1), 1.0);
   EXPECT_DOUBLE_EQ(reward_state_count(4), 0.5);
@@ -45,7 +43,8 @@ TEST(NavigationRewards, TermsMatchHandValues) {
 
 TEST(NavigationRewards, WeightedSumUsesTheTablesWeights) {
   NavStep s;
-  s.subgoal_distance = 0.0;  // r1 = 1
+  s.subgoal_reached = true;  // r1 = 1
+  s.subgoal_distance_before = s.subgoal_distance = 0.0;  // r11 = 0
   s.visits = 4;              // r2 = 0.5
   s.v_des = 1.0;
   s.achieved = {0.6, 0.8, 0, 0.3, 0};  // r3 = 1
@@ -98,6 +97,7 @@ TEST(PathCurriculum, SubGoalsAreReachedInOrderWithinTheRadius) {
   EXPECT_NEAR(observed_subgoal(s).x(), 1.0, 1e-12);
   EXPECT_FALSE(reach_subgoal(c, {2.0, 0.0}, s));   // the second one first: not counted
   EXPECT_FALSE(reach_subgoal(c, {1.0, 0.11}, s));  // outside 0.1 m
+  EXPECT_FALSE(reach_subgoal(c, {1.0, 0.1}, s));   // on the radius: not inside
   EXPECT_TRUE(reach_subgoal(c, {1.05, 0.05}, s));
   EXPECT_NEAR(observed_subgoal(s).x(), 2.0, 1e-12);
   EXPECT_TRUE(reach_subgoal(c, {2.0, 0.0}, s));
@@ -231,7 +231,7 @@ TEST(NavigationEnv, ResponseRandomisationStaysWithinItsBounds) {
   const ResponseModel base = ResponseModel::provisional();
   Rng rng(1, 2);
   for (int n = 0; n < 200; ++n) {
-    const ResponseModel m = randomize_response(base, 0.25, rng);
+    const ResponseModel m = randomize_response(base, 0.25, 0.30, rng);
     for (int k = 0; k < kNumChannels; ++k) {
       for (size_t p = 0; p < m.channels[k].points.size(); ++p) {
         const double g = m.channels[k].points[p].gain / base.channels[k].points[p].gain;

@@ -44,16 +44,14 @@ HipanTeacherNavigator::HipanTeacherNavigator(std::shared_ptr<const PolicyFile> p
   state_.assign(navigation_teacher_layout().size(), 0.0f);
 }
 
-void HipanTeacherNavigator::reset(const EpisodeStart&) {
-  first_ = true;
-  last_ = {0, 0, 0, 0.30, 0};
-}
+void HipanTeacherNavigator::reset(const EpisodeStart&) { first_ = true; }
 
 Command HipanTeacherNavigator::act(const NavObservation& obs) {
   require(obs.map3d && obs.map25d && obs.true_state, "hipan-teacher", "needs the local maps and the true state");
   const ObsLayout& l = navigation_teacher_layout();
   const BodyState& s = *obs.true_state;
-  if (first_) prev_z_ = s.z, prev_roll_ = s.roll, last_[3] = s.height, last_[4] = s.roll, first_ = false;
+  // the episode starts at rest: c_{t-1} is a stand in the current posture (as in training)
+  if (first_) prev_z_ = s.z, prev_roll_ = s.roll, last_ = {0, 0, 0, s.height, s.roll}, first_ = false;
   const double vz = (s.z - prev_z_) / dt_, roll_rate = (s.roll - prev_roll_) / dt_;
   prev_z_ = s.z, prev_roll_ = s.roll;
   float* x = state_.data();

@@ -77,7 +77,6 @@ NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
   n.time_per_m = c.get_nonnegative("time_per_m", n.time_per_m);
   n.desired_speed = c.get_range("desired_speed", n.desired_speed);
   if (c.has("rewards")) n.rewards = NavRewardConfig::from_config(c.child("rewards"));
-  n.rewards.dt = n.body.dt;
   if (c.has("curriculum")) n.curriculum = PathCurriculumConfig::from_config(c.child("curriculum"));
   n.count_cell = c.get_positive("count_cell", n.count_cell);
   const std::string scope = c.get_string("count_scope", n.count_per_problem ? "problem" : "episode");
@@ -88,7 +87,7 @@ NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
   return n;
 }
 
-ResponseModel randomize_response(const ResponseModel& base, double r, Rng& rng) {
+ResponseModel randomize_response(const ResponseModel& base, double r, double nominal_height, Rng& rng) {
   ResponseModel m = base;
   if (r <= 0) return m;
   for (int k = 0; k < kNumChannels; ++k) {
@@ -99,7 +98,7 @@ ResponseModel randomize_response(const ResponseModel& base, double r, Rng& rng) 
       p.delay *= f_delay, p.tau *= f_tau, p.gain *= f_gain, p.noise *= f_noise;
     }
     // the posture reach: the lowest height and the largest roll come closer to the nominal
-    if (k == 3) ch.range[0] += (0.30 - ch.range[0]) * rng.uniform(0, r);
+    if (k == 3) ch.range[0] += (nominal_height - ch.range[0]) * rng.uniform(0, r);
     if (k == 4) {
       const double shrink = 1 - rng.uniform(0, r);
       ch.range = {ch.range[0] * shrink, ch.range[1] * shrink};
@@ -110,6 +109,7 @@ ResponseModel randomize_response(const ResponseModel& base, double r, Rng& rng) 
 
 NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed) : config_(config) {
   if (num_envs < 1) throw UsageError("navigation: num_envs must be positive");
+  config_.rewards.dt = config_.body.dt;  // the rewards' dt is the policy step, whatever the config says
   const LocalMapsConfig& mc = config_.maps;
   const ObsLayout& layout = navigation_teacher_layout();
   if (mc.map3d_size() != layout.at("map3d").size || mc.map25d_size() != layout.at("map25d").size) {
@@ -186,6 +186,9 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
   }
   level_success_.assign(kLevelBuckets, 0);
   level_episodes_.assign(kLevelBuckets, 0);
+  log_.terms.resize(num_envs);
+  log_.hits.assign(num_envs, 0), log_.ended.assign(num_envs, 0), log_.succeeded.assign(num_envs, 0);
+  log_.fresh_problem.assign(num_envs, 0), log_.ended_level.assign(num_envs, 0);
 }
 
 const ObsLayout& NavigationEnv::obs_layout() const { return navigation_teacher_layout(); }
@@ -230,8 +233,9 @@ void NavigationEnv::draw_problem(Robot& r) {
 void NavigationEnv::start_episode(Robot& r) {
   const NavTrainingWorld& w = worlds_[r.world];
   const NavProblem& p = w.problems[r.problem];
-  r.body.emplace(*w.body, randomize_response(response_, config_.response_randomisation, r.rng), config_.body);
   const Posture nominal = w.planner->shape().nominal();
+  r.body.emplace(*w.body, randomize_response(response_, config_.response_randomisation, nominal.height, r.rng),
+                 config_.body);
   r.body->reset(p.start.x(), p.start.y(), p.start.z(), nominal);
   begin_episode(config_.curriculum, p.path, r.pgcl);
   r.c1 = r.c2 = {0, 0, 0, nominal.height, nominal.roll};
@@ -282,10 +286,16 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
   out.terminated.assign(N, 0);
   out.truncated.assign(N, 0);
   out.final_critic_obs.resize(static_cast<size_t>(N) * d);
-  // per robot, for the log: weighted terms, collision, and an ended episode's level and success
-  std::vector<std::array<double, kNumNavTerms>> terms(N);
-  std::vector<uint8_t> hits(N, 0), ended(N, 0), succeeded(N, 0), fresh_problem(N, 0);
-  std::vector<int> ended_level(N, 0);
+  // per robot, for the log (buffers of the env, sized once): weighted terms, collision, and an
+  // ended episode's level and success
+  StepLog& log = log_;
+  auto& terms = log.terms;
+  auto& hits = log.hits;
+  auto& ended = log.ended;
+  auto& succeeded = log.succeeded;
+  auto& fresh_problem = log.fresh_problem;
+  auto& ended_level = log.ended_level;
+  std::fill(ended.begin(), ended.end(), 0);
   const double dt = config_.body.dt;
   parallel_for(N, [&](int64_t i) {
     Robot& r = robots_[i];
@@ -299,13 +309,14 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     r.roll_rate = (s.roll - r.prev_roll) / dt;
     r.prev_z = s.z, r.prev_roll = s.roll;
     const Vec2 p{s.x, s.y};
-    reach_subgoal(config_.curriculum, p, r.pgcl);  // advances to the next sub-goal within the radius
+    const bool reached = reach_subgoal(config_.curriculum, p, r.pgcl);
     // the state count (SPEC §5 IR): this step's visit included
     const int cell = count_cell_of(s.x, s.y);
     uint16_t& eta = r.visits[cell];
     if (eta == 0) r.touched.push_back(cell);
     if (eta < 65535) ++eta;
     NavStep st;
+    st.subgoal_reached = reached;
     st.subgoal_distance_before = before;
     st.subgoal_distance = (p - observed).norm();
     st.visits = eta;
@@ -324,6 +335,7 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     ++r.step;
     const bool success = reached_goal(r.pgcl);
     const bool timeout = !success && r.step >= r.max_steps;
+    fresh_problem[i] = 0;
     if (!success && !timeout) return;
     if (timeout) {
       out.truncated[i] = 1;

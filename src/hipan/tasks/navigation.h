@@ -68,8 +68,9 @@ struct NavTrainingWorld {
 };
 
 /// A response model scaled per channel by factors drawn from rng (delay, lag, gain, noise in
-/// U(1 - r, 1 + r); the posture reach shrunk by up to r): the per-episode randomisation.
-ResponseModel randomize_response(const ResponseModel& base, double r, Rng& rng);
+/// U(1 - r, 1 + r); the lowest height moved up to r of the way to nominal_height, the roll range
+/// shrunk by up to r): the per-episode randomisation.
+ResponseModel randomize_response(const ResponseModel& base, double r, double nominal_height, Rng& rng);
 
 class NavigationEnv : public VecEnv {
  public:
@@ -124,6 +125,11 @@ class NavigationEnv : public VecEnv {
   int count_nx_{1}, count_ny_{1};
   // running means for the log (per step, exponential)
   std::map<std::string, double> stats_;
+  struct StepLog {
+    std::vector<std::array<double, kNumNavTerms>> terms;  // (num_envs) weighted reward terms
+    std::vector<uint8_t> hits, ended, succeeded, fresh_problem;
+    std::vector<int> ended_level;
+  } log_;
   std::vector<double> level_success_, level_episodes_;  // per level bucket, decayed counts
   int64_t episodes_{0}, successes_{0}, new_problems_{0};
 };

@@ -7,8 +7,6 @@
 
 namespace hipan {
 
-double reward_goal_arrival(double distance, double radius) { return distance < radius ? 1.0 : 0.0; }
-
 double reward_state_count(int visits) { return 1.0 / std::sqrt(static_cast<double>(std::max(visits, 1))); }
 
 double reward_desired_speed(double v_des, double vx, double vy, double sigma) {
@@ -45,14 +43,13 @@ NavRewardConfig NavRewardConfig::from_config(const ConfigReader& c) {
   NavRewardConfig r;
   const auto& names = navigation_term_names();
   for (int k = 0; k < kNumNavTerms; ++k) r.weights[k] = c.get_double(names[k], r.weights[k]);
-  r.arrival_radius = c.get_positive("arrival_radius", r.arrival_radius);
   r.speed_sigma = c.get_positive("speed_sigma", r.speed_sigma);
   r.scale_by_dt = c.get_bool("scale_by_dt", r.scale_by_dt);
   return r;
 }
 
 NavReward navigation_reward(const NavStep& s, const NavRewardConfig& c) {
-  const std::array<double, kNumNavTerms> raw{reward_goal_arrival(s.subgoal_distance, c.arrival_radius),
+  const std::array<double, kNumNavTerms> raw{reward_flag(s.subgoal_reached),
                                              reward_state_count(s.visits),
                                              reward_desired_speed(s.v_des, s.achieved[0], s.achieved[1], c.speed_sigma),
                                              reward_command_rate(s.cmd, s.cmd_prev),

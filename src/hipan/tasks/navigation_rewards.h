@@ -16,8 +16,6 @@ namespace hipan {
 using NavCommand = std::array<double, kNumChannels>;  // vx, vy, wz, h, roll (SPEC §3)
 
 // --- the terms, as in the table; each returns the unweighted value ---
-/// r1: 1[||p_gs - p_B|| < radius], radius 0.1 m (SPEC §5).
-double reward_goal_arrival(double distance_to_subgoal, double radius = 0.1);
 /// r2: 1 / sqrt(eta), eta >= 1 the visits to the robot's xy cell (this step's included).
 double reward_state_count(int visits);
 /// r3: exp(-|v_des - ||v_xy||| / sigma), sigma = 0.3.
@@ -33,7 +31,8 @@ double reward_tracking_error(const NavCommand& c, const NavCommand& achieved);
 double reward_body_velocity(double vz, double roll_rate, double pitch_rate);
 /// r8 (body-tier surrogate): ||q - q0||^2, the low level's steady joint deviation in this posture.
 double reward_nominal_posture(double joint_deviation_sq);
-/// r9, r10: indicators (a command beyond its §3 limit; a collision).
+/// r1, r9, r10: indicators (a sub-goal reached: within the curriculum's radius, 0.1 m by SPEC §5,
+/// in order, decided by tasks/path_curriculum; a command beyond its §3 limit; a collision).
 inline double reward_flag(bool flag) { return flag ? 1.0 : 0.0; }
 /// r11 (ours, not in the paper's table; weight 0 keeps the table): progress, the metres by which
 /// this step brought the body closer to the sub-goal it observed at the step's start. A
@@ -46,6 +45,7 @@ const std::array<const char*, kNumNavTerms>& navigation_term_names();
 
 /// What one step of one robot offers the reward.
 struct NavStep {
+  bool subgoal_reached{false};    // r1: this step reached the sub-goal it observed
   double subgoal_distance{1e9};  // m, xy, after the step, to the sub-goal that was observed
   double subgoal_distance_before{1e9};  // m, xy, before the step, to the same sub-goal
   int visits{1};                  // eta of the cell the body is in after the step
@@ -60,12 +60,11 @@ struct NavStep {
 struct NavRewardConfig {
   // paper Table (high-level rewards), r1..r10; r11 (progress) is ours and off by default
   std::array<double, kNumNavTerms> weights{5.0, 0.5, 0.25, -0.1, -0.1, -0.2, -0.1, -0.04, -2.5, -2.5, 0.0};
-  double arrival_radius{0.1};  // m (SPEC §5)
   double speed_sigma{0.3};     // r3's kernel
   // legged_gym multiplies every term by the policy step (here 0.1 s): returns of O(10), whose
   // value loss no longer swamps the policy's gradient under the shared gradient-norm clip
   bool scale_by_dt{true};
-  double dt{0.1};
+  double dt{0.1};              // s; the navigation task sets it to its body tier's step
   static NavRewardConfig from_config(const ConfigReader& c);
 };
 
