@@ -11,7 +11,7 @@
 #include "hipan/core/files.h"
 #include "hipan/core/parallel.h"
 #include "hipan/core/progress.h"
-#include "hipan/nav/evaluation.h"
+#include "hipan/eval/evaluation.h"
 #include "hipan/nav/hipan_teacher.h"
 #include "hipan/world/family.h"
 #include "hipan/world/tasks.h"
@@ -22,7 +22,8 @@ namespace hipan::cli {
 namespace {
 
 struct NavArgs {
-  std::string method, family{"all"}, tier{"body"}, out, world_file, tasks_file, policy;
+  std::string method, family{"all"}, tier{"body"}, out, world_file, tasks_file, policy, dr{"none"}, low_level;
+  bool pushes{false};
   int seeds{1}, tasks_per_band{100}, worlds{1}, task{-1};
   int64_t seed{0};
   bool json{false};
@@ -38,7 +39,17 @@ void run_eval_nav(const NavArgs& a) {
   if (std::find(names.begin(), names.end(), a.method) == names.end()) {
     throw UsageError(fmt::format("--method: unknown method '{}' (known: {})", a.method, fmt::join(names, ", ")));
   }
-  if (a.tier != "body") throw UsageError("--tier: only the body tier exists yet (the physics tier comes with HiPAN)");
+  const auto& tiers = tier_names();
+  if (std::find(tiers.begin(), tiers.end(), a.tier) == tiers.end()) {
+    throw UsageError(fmt::format("--tier: unknown tier '{}' (known: {})", a.tier, fmt::join(tiers, ", ")));
+  }
+  const std::vector<std::string> presets{"none", "train", "test"};
+  if (std::find(presets.begin(), presets.end(), a.dr) == presets.end()) {
+    throw UsageError(fmt::format("--dr: unknown preset '{}' (known: {})", a.dr, fmt::join(presets, ", ")));
+  }
+  if (a.tier == "body" && (a.dr != "none" || a.pushes || !a.low_level.empty())) {
+    throw UsageError("--dr, --pushes and --low-level set the physics tier (add --tier physics)");
+  }
   std::vector<std::string> families;
   if (a.family == "all") {
     families = benchmark_families();
@@ -56,8 +67,19 @@ void run_eval_nav(const NavArgs& a) {
   } else if (!a.policy.empty()) {
     throw UsageError(fmt::format("--policy: method '{}' takes no policy file", a.method));
   }
+  EvalConfig config = EvalConfig::load_default();
+  config.tier = a.tier;
+  config.physics.dr = a.dr;
+  config.physics.pushes = a.pushes;
+  if (!a.low_level.empty()) {
+    // a student given by hand: its motion estimator beside it, if there is one
+    config.physics.policy = a.low_level;
+    const auto beside = std::filesystem::path(a.low_level).parent_path() / "motion_estimator.safetensors";
+    config.physics.motion = std::filesystem::exists(beside) ? beside : std::filesystem::path();
+  }
+  // the low level is checked before anything is written
+  if (a.tier == "physics") (void)LowLevelController::load(1, config.physics.policy.string(), config.physics.motion.string());
   require_writable_output(std::filesystem::path(a.out) / "episodes.csv");
-  const EvalConfig config = EvalConfig::load_default();
   // the worlds: the family's benchmark world, then further instances by seed
   std::vector<std::unique_ptr<NavWorld>> worlds;
   if (!a.world_file.empty() || !a.tasks_file.empty()) {
@@ -92,13 +114,15 @@ void run_eval_nav(const NavArgs& a) {
     probe.planner = w->planner.get();
     probe.policy = policy;
     if (make_navigator(a.method, probe)->needs().depth) w->ensure_renderer(config.camera);
+    if (a.tier == "physics") w->ensure_physics(config.physics);
     for (int s = 0; s < a.seeds; ++s) {
       for (const NavTask& t : w->tasks.tasks) jobs.push_back({w.get(), &t, static_cast<uint64_t>(a.seed + s)});
     }
   }
   std::vector<EpisodeRecord> records(jobs.size());
-  Progress line(fmt::format("eval {} ({})", a.method, a.family), static_cast<int64_t>(jobs.size()), "episodes", a.json);
-  std::atomic<int> done{0}, ok{0};
+  Progress line(fmt::format("eval {} ({}, {} tier)", a.method, a.family, a.tier), static_cast<int64_t>(jobs.size()),
+                "episodes", a.json);
+  std::atomic<int> done{0}, ok{0}, falls{0};
   parallel_for(static_cast<int64_t>(jobs.size()), [&](int64_t i) {
     const Job& j = jobs[i];
     NavContext ctx;
@@ -108,8 +132,8 @@ void run_eval_nav(const NavArgs& a) {
     ctx.policy = policy;
     auto nav = make_navigator(a.method, ctx);
     records[i] = run_episode(*j.world, *nav, *j.task, j.run_seed, config);
-    const int d = ++done, s = ok += records[i].success;
-    line.advance(1, fmt::format("SR {:.1f} %", 100.0 * s / d));
+    const int d = ++done, s = ok += records[i].success, f = falls += records[i].fell;
+    line.advance(1, fmt::format("SR {:.1f} %, falls {:.1f} %", 100.0 * s / d, 100.0 * f / d));
   });
   line.finish();
   write_evaluation(records, a.out, config.response.source);
@@ -118,8 +142,13 @@ void run_eval_nav(const NavArgs& a) {
     std::cout << read_json(std::filesystem::path(a.out) / "summary.json").dump() << "\n";
   } else {
     std::cout << summary_table(sums);
-    std::cout << fmt::format("{} episodes in {} (body tier, response model: {})\n", records.size(), a.out,
-                             config.response.source);
+    if (a.tier == "body") {
+      std::cout << fmt::format("{} episodes in {} (body tier, response model: {})\n", records.size(), a.out,
+                               config.response.source);
+    } else {
+      std::cout << fmt::format("{} episodes in {} (physics tier, low level: {}, randomisation: {}{})\n", records.size(),
+                               a.out, config.physics.policy.string(), a.dr, a.pushes ? ", pushes" : "");
+    }
   }
 }
 
@@ -161,7 +190,11 @@ void add_eval_commands(CLI::App& app, Action& action) {
   nav->add_option("--worlds", na->worlds, "world instances per family (the benchmark seed, then the next ones)")
       ->check(CLI::PositiveNumber);
   nav->add_option("--task", na->task, "only this task id (of each world's set)")->check(CLI::NonNegativeNumber);
-  nav->add_option("--tier", na->tier, "dynamics tier (body)");
+  nav->add_option("--tier", na->tier, "dynamics tier: body (default) or physics (mujoco with the low-level student)");
+  nav->add_option("--dr", na->dr, "physics tier: domain randomisation preset none (default), train or test");
+  nav->add_flag("--pushes", na->pushes, "physics tier: the preset's pushes (off by default)");
+  nav->add_option("--low-level", na->low_level,
+                  "physics tier: the low-level student (default models/lowlevel/student.safetensors)");
   nav->add_option("--policy", na->policy,
                   "a learned method's policy file (hipan-teacher: default models/highlevel/teacher.safetensors)");
   nav->add_option("--world", na->world_file, "evaluate on this world file instead (with --tasks)");

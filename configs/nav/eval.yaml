@@ -11,3 +11,6 @@ body:                  # the body tier (SPEC Departures 2; docs/body.md)
 camera:                # the baselines' range-scan camera: the d435i's optics (configs/sense.yaml)
   width: 160           # at half resolution; the high-level student will use 320 x 180
   height: 90
+physics:               # the physics tier (docs/navigation.md): mujoco with the low-level student in the loop
+  settle_s: 0.5        # s standing in the start posture before the clock starts
+  low_level_steps: 5   # 50 hz low-level steps per 10 hz command (SPEC §4, §5)

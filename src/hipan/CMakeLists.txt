@@ -39,17 +39,24 @@ add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/trainer.cc rl/d
 target_link_libraries(hipan_rl PUBLIC hipan_rl_io ${TORCH_LIBRARIES})
 target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 
+# the low-level controller: torch-free, below the tasks that train it and the tiers that run it
+add_library(hipan_deploy STATIC deploy/low_level_controller.cc)
+target_link_libraries(hipan_deploy PUBLIC hipan_sim hipan_rl_io)
+
 add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc tasks/locomotion_rewards.cc
   tasks/command_curriculum.cc tasks/locomotion.cc tasks/locomotion_eval.cc tasks/navigation_rewards.cc
   tasks/path_curriculum.cc tasks/navigation.cc)
-target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense hipan_rl_io hipan_body)
+target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense hipan_rl_io hipan_body hipan_deploy)
 
-add_library(hipan_body STATIC body/response.cc body/body_model.cc)
+add_library(hipan_body STATIC body/response.cc body/body_model.cc body/nav_tier.cc)
 target_link_libraries(hipan_body PUBLIC hipan_world hipan_robot hipan_plan)
 
-add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc nav/oracle.cc nav/evaluation.cc
-  nav/hipan_teacher.cc)
+add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc nav/oracle.cc nav/hipan_teacher.cc)
 target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense hipan_rl_io)
 
+# the benchmark harness, with the tier as a parameter (body: body/nav_tier.h; physics: here)
+add_library(hipan_eval STATIC eval/evaluation.cc eval/physics_tier.cc)
+target_link_libraries(hipan_eval PUBLIC hipan_nav hipan_sim hipan_deploy hipan_body)
+
 add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc viz/plot.cc viz/nav_figures.cc)
-target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan hipan_sense hipan_nav PkgConfig::CAIRO)
+target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan hipan_sense hipan_eval PkgConfig::CAIRO)

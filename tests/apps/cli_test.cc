@@ -204,6 +204,22 @@ TEST_F(Cli, EvalNavRefusesBadInputClearly) {
   r = run("eval nav --method bug --family swamp --out " + out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("unknown family 'swamp'"), std::string::npos) << r.err;
+  // the tiers' input: each refused before anything is written
+  r = run("eval nav --method oracle --family corridor --tier warp --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown tier 'warp' (known: body, physics)"), std::string::npos) << r.err;
+  r = run("eval nav --method oracle --family corridor --tier physics --dr storm --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown preset 'storm'"), std::string::npos) << r.err;
+  const std::string teacher = (fs::path(HIPAN_SOURCE_DIR) / "models" / "lowlevel" / "teacher.safetensors").string();
+  r = run("eval nav --method oracle --family corridor --tier physics --low-level " + teacher + " --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not a low-level student"), std::string::npos) << r.err;
+  r = run("eval nav --method oracle --family corridor --tier physics --low-level " + (kTmp / "none.safetensors").string() +
+          " --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no such low-level policy file"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
   // a tasks file sampled on another world
   const std::string other = (kTmp / "other.json").string(), tasks = (kTmp / "tasks.json").string();
   ASSERT_EQ(run("world generate --family complex-1 --seed 5 --out " + other).code, 0);
@@ -238,7 +254,7 @@ TEST_F(Cli, EvalNavWritesItsOutputs) {
   ASSERT_EQ(run("eval compare " + out + " " + out + " --out " + merged).code, 0);
   std::ifstream table(fs::path(merged) / "table.md");
   std::string text((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("| oracle | 100.0 ± 0.0"), std::string::npos) << text;
+  EXPECT_NE(text.find("| oracle (body) | 100.0 ± 0.0"), std::string::npos) << text;
   EXPECT_EQ(run("eval compare " + (kTmp / "nowhere").string() + " --out " + merged).code, 1);
 }
 

@@ -4,7 +4,7 @@
 
 #include "../test_worlds.h"
 #include "hipan/core/parallel.h"
-#include "hipan/nav/evaluation.h"
+#include "hipan/eval/evaluation.h"
 #include "hipan/core/error.h"
 #include "hipan/plan/task_sampler.h"
 

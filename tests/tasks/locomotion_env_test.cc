@@ -157,28 +157,6 @@ TEST(LocomotionEnv, StudentHistoryIsNewestFirstAndTheCriticIsTheTeachersState) {
   for (int k = 0; k < kCommandDim; ++k) EXPECT_FLOAT_EQ(obs[c0 + k], static_cast<float>(env.command(0)[k]));
 }
 
-TEST(GaitPrior, GainRisesWithTheCommandAndTheJsonRoundTrips) {
-  GaitPrior g;
-  EXPECT_EQ(g.gain({0.5, 0, 0, 0.28, 0}), 0.0);  // disabled
-  EXPECT_EQ(g.to_json(), "{}");
-  g.enabled = true;
-  EXPECT_EQ(g.gain({0, 0, 0, 0.28, 0}), 0.0);  // standing still: no trot
-  EXPECT_NEAR(g.gain({0.06, 0.08, 0, 0.28, 0}), 0.5, 1e-12);  // 0.1 m/s of 0.2
-  EXPECT_NEAR(g.gain({0, 0, -0.1, 0.28, 0}), 0.25, 1e-12);    // 0.1 rad/s of 0.4
-  EXPECT_EQ(g.gain({1.2, 0, 0, 0.28, 0}), 1.0);
-  g.trot.frequency = 2.5, g.full_speed = 0.3;
-  const GaitPrior back = GaitPrior::from_json(g.to_json(), "test");
-  EXPECT_TRUE(back.enabled);
-  EXPECT_EQ(back.trot.frequency, 2.5);
-  EXPECT_EQ(back.full_speed, 0.3);
-  EXPECT_EQ(back.to_json(), g.to_json());
-  EXPECT_FALSE(GaitPrior::from_json("{}", "test").enabled);
-  EXPECT_THROW(GaitPrior::from_json(R"({"frequency": 2})", "test"), Error);
-  std::string zero = g.to_json();
-  zero.replace(zero.find("\"frequency\":2.5"), 15, "\"frequency\":0.0");
-  EXPECT_THROW(GaitPrior::from_json(zero, "test"), Error);
-}
-
 // with the prior on, a zero residual trots when commanded to move and stands when not; the
 // previous action in o_p is the whole dq / scale, the trot's, so the policy can read its phase
 TEST(LocomotionEnv, TheGaitPriorTrotsUnderAZeroResidual) {

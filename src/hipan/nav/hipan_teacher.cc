@@ -37,7 +37,8 @@ std::shared_ptr<const PolicyFile> load_teacher_policy(const std::filesystem::pat
 HipanTeacherNavigator::HipanTeacherNavigator(std::shared_ptr<const PolicyFile> policy) : policy_(std::move(policy)) {
   require(policy_ != nullptr, "HipanTeacherNavigator", "no policy");
   try {
-    dt_ = nlohmann::json::parse(policy_->metadata("navigation", "{}")).value("dt", 0.1);
+    // the command mapping and the step it was trained at; the tier supplies the rates
+    (void)nlohmann::json::parse(policy_->metadata("navigation", "{}"));
   } catch (const nlohmann::json::exception&) {
     throw Error("the teacher's 'navigation' metadata is not json");
   }
@@ -49,23 +50,22 @@ void HipanTeacherNavigator::reset(const EpisodeStart&) { first_ = true; }
 Command HipanTeacherNavigator::act(const NavObservation& obs) {
   require(obs.map3d && obs.map25d && obs.true_state, "hipan-teacher", "needs the local maps and the true state");
   const ObsLayout& l = navigation_teacher_layout();
-  const BodyState& s = *obs.true_state;
+  const TierState& s = *obs.true_state;
   // the episode starts at rest: c_{t-1} is a stand in the current posture (as in training)
-  if (first_) prev_z_ = s.z, prev_roll_ = s.roll, last_ = {0, 0, 0, s.height, s.roll}, first_ = false;
-  const double vz = (s.z - prev_z_) / dt_, roll_rate = (s.roll - prev_roll_) / dt_;
-  prev_z_ = s.z, prev_roll_ = s.roll;
+  if (first_) last_ = {0, 0, 0, s.height, s.roll}, first_ = false;
   float* x = state_.data();
   const ObsSlice& m3 = l.at("map3d");
   const ObsSlice& m25 = l.at("map25d");
   std::copy(obs.map3d, obs.map3d + m3.size, x + m3.offset);
   std::copy(obs.map25d, obs.map25d + m25.size, x + m25.offset);
+  // o_p^H from the tier: roll, pitch, the body rates (the body tier: differences over the step)
   const int rp = l.at("roll_pitch").offset, av = l.at("angular_velocity_body").offset;
-  x[rp] = static_cast<float>(s.roll), x[rp + 1] = 0.0f;  // the body tier has no pitch
-  x[av] = static_cast<float>(roll_rate), x[av + 1] = 0.0f, x[av + 2] = static_cast<float>(s.wz);
+  x[rp] = static_cast<float>(s.roll), x[rp + 1] = static_cast<float>(s.pitch);
+  x[av] = static_cast<float>(s.wx), x[av + 1] = static_cast<float>(s.wy), x[av + 2] = static_cast<float>(s.wz);
   const int pc = l.at("previous_command").offset;
   for (int k = 0; k < kNumCommands; ++k) x[pc + k] = static_cast<float>(last_[k]);
   const int v = l.at("linear_velocity_body").offset;
-  x[v] = static_cast<float>(s.vx), x[v + 1] = static_cast<float>(s.vy), x[v + 2] = static_cast<float>(vz);
+  x[v] = static_cast<float>(s.vx), x[v + 1] = static_cast<float>(s.vy), x[v + 2] = static_cast<float>(s.vz);
   x[l.at("height").offset] = static_cast<float>(s.height);
   x[l.at("roll").offset] = static_cast<float>(s.roll);
   // the final goal in the body frame; z as in training: the ground under it against the ground here

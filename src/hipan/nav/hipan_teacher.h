@@ -28,9 +28,7 @@ class HipanTeacherNavigator : public Navigator {
 
  private:
   std::shared_ptr<const PolicyFile> policy_;
-  double dt_{0.1};
   Command last_{};
-  double prev_z_{0}, prev_roll_{0};
   bool first_{true};
   std::vector<float> state_;
 };

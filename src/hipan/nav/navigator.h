@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hipan/body/body_model.h"
+#include "hipan/body/nav_tier.h"
 #include "hipan/core/math.h"
 #include "hipan/sense/camera.h"
 
@@ -27,7 +28,7 @@ struct NavObservation {
   // the depth image (H x W, row-major, metres, clipped at camera->clip); null when not needed
   const float* depth{nullptr};
   const CameraConfig* camera{nullptr};
-  // proprioception of the tier: the body tier gives [vx, vy, wz, h, roll, pitch, last command (5)]
+  // proprioception of the tier: [vx, vy, wz, h, roll, pitch, last command (5)] (both tiers)
   std::vector<float> proprioception;
   Vec3 goal_body{Vec3::Zero()};  // the goal relative to the base, in the body frame
   // odometry: the pose in the episode's start frame (dead reckoning; exact in the body tier)
@@ -35,7 +36,7 @@ struct NavObservation {
   // privileged, for teachers and the oracle only
   const float* map3d{nullptr};
   const float* map25d{nullptr};
-  const BodyState* true_state{nullptr};
+  const TierState* true_state{nullptr};  // the tier's state: pose, velocities, posture
 };
 
 struct EpisodeStart {

@@ -53,7 +53,7 @@ Vec2 point_at(const std::vector<Vec2>& pts, const std::vector<double>& along, do
 
 Command OracleNavigator::act(const NavObservation& obs) {
   require(obs.true_state != nullptr, "oracle", "the oracle needs the true pose (privileged)");
-  const BodyState& s = *obs.true_state;
+  const TierState& s = *obs.true_state;
   const Posture nominal = context_.nominal;
   if (!path_.found || path_.points.size() < 2) return {0, 0, 0, nominal.height, nominal.roll};
   const Vec2 p{s.x, s.y};

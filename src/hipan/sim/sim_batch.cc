@@ -102,6 +102,12 @@ void SimBatch::set_spawn(int id, const Vec3& position, double yaw) {
   robots_[id].spawn_yaw = yaw;
 }
 
+void SimBatch::add_base_velocity(int id, const Vec3& linear, const Vec3& angular) {
+  require(id >= 0 && id < size(), "SimBatch::add_base_velocity", "robot id out of range");
+  mjtNum* v = data_[id]->qvel + model_.index().root_dof;
+  for (int a = 0; a < 3; ++a) v[a] += linear[a], v[3 + a] += angular[a];
+}
+
 void SimBatch::set_posture_command(int id, double height, double roll) {
   robots_[id].command_height = height;
   robots_[id].command_roll = roll;

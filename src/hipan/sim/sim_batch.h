@@ -78,6 +78,9 @@ class SimBatch {
   void reset(const std::vector<int>& ids);
   void set_spawn(int id, const Vec3& position, double yaw);
   void set_state(int id, const RobotState& state);
+  /// An impulse on the trunk: adds to its velocity (linear: world frame, m/s; angular: body frame,
+  /// rad/s), as the pushes do.
+  void add_base_velocity(int id, const Vec3& linear, const Vec3& angular);
   /// The commanded posture, so a commanded low body is not a fall.
   void set_posture_command(int id, double height, double roll);
 

@@ -43,68 +43,6 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
   return l;
 }
 
-double GaitPrior::gain(const std::array<double, kCommandDim>& cmd) const {
-  if (!enabled) return 0.0;
-  const double g = std::max(std::hypot(cmd[kCmdVx], cmd[kCmdVy]) / full_speed, std::abs(cmd[kCmdWz]) / full_yaw);
-  return std::min(1.0, g);
-}
-
-void GaitPrior::offsets(double phase, const std::array<double, kCommandDim>& cmd, double* out) const {
-  trot.offsets_at_phase(phase, {cmd[kCmdVx], cmd[kCmdVy], cmd[kCmdWz]}, gain(cmd), out);
-}
-
-namespace {
-// the prior's fields, as the metadata and the yaml name them
-template <class F>
-void for_each_gait_field(GaitPrior& g, F&& f) {
-  f("frequency", g.trot.frequency);
-  f("calf", g.trot.calf);
-  f("stride", g.trot.stride);
-  f("lateral", g.trot.lateral);
-  f("turn", g.trot.turn);
-  f("max_swing", g.trot.max_swing);
-  f("full_speed", g.full_speed);
-  f("full_yaw", g.full_yaw);
-}
-}  // namespace
-
-std::string GaitPrior::to_json() const {
-  if (!enabled) return "{}";
-  nlohmann::json j;
-  GaitPrior copy = *this;
-  for_each_gait_field(copy, [&](const char* k, double& v) { j[k] = v; });
-  return j.dump();
-}
-
-GaitPrior GaitPrior::from_json(const std::string& text, const std::string& origin) {
-  GaitPrior g;
-  if (text.empty() || text == "{}") return g;
-  g.enabled = true;
-  try {
-    const auto j = nlohmann::json::parse(text);
-    for_each_gait_field(g, [&](const char* k, double& v) { v = j.at(k).get<double>(); });
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(origin + ": metadata 'gait': expected {frequency, calf, stride, lateral, turn, max_swing, full_speed, "
-                         "full_yaw} (" + e.what() + ")");
-  }
-  if (g.trot.frequency <= 0 || g.full_speed <= 0 || g.full_yaw <= 0) {
-    throw Error(origin + ": metadata 'gait': frequency, full_speed and full_yaw must be positive");
-  }
-  return g;
-}
-
-GaitPrior GaitPrior::from_config(const ConfigReader& c) {
-  const std::string from = c.get_string("from", "");
-  if (!from.empty()) return from_json(PolicyFile::load(from).metadata("gait", "{}"), from);
-  GaitPrior g;
-  g.enabled = c.get_bool("enabled", g.enabled);
-  for_each_gait_field(g, [&](const char* k, double& v) { v = c.get_nonnegative(k, v); });
-  if (g.trot.frequency <= 0 || g.full_speed <= 0 || g.full_yaw <= 0) {
-    c.fail("frequency", "frequency, full_speed and full_yaw positive");
-  }
-  return g;
-}
-
 ObsLayout locomotion_teacher_layout(const LocalMapsConfig& maps) {
   return ObsLayout::sequential("locomotion_teacher", {{"proprioception", proprioception_layout().size()},
                                                       {"command", kCommandDim},
@@ -137,8 +75,24 @@ int locomotion_student_history(const ObsLayout& layout) {
   return layout.at("proprioception_history").size / proprioception_layout().size();
 }
 
+namespace {
+constexpr double kOutsideMargin = 0.5;  // m: a robot this close to the world's edge ends its episode
+constexpr double kContactForce = 1.0;   // N: a foot pressing this hard touches the ground
+
+ActionMap action_map_of(const LocomotionConfig& c, double dt) {
+  ActionMap m;
+  m.gait = c.gait;
+  m.action_clip = c.action_clip;
+  m.target_margin = c.target_margin;
+  m.dt = dt;
+  return m;
+}
+}  // namespace
+
 LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t seed)
-    : config_(config), curriculum_(config.commands) {
+    : config_(config),
+      curriculum_(config.commands),
+      controller_(1, ActionMap{}) {
   require(n > 0, "locomotion", "num_envs must be positive");
   if (config_.flat) {
     terrain_.config = config_.terrain;
@@ -160,6 +114,7 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
   if (config_.student_history > 0) student_layout_ = locomotion_student_layout(config_.student_history);
   config_.rewards.dt = sim_config.decimation * sim_config.solver.timestep;
   const double dt = config_.rewards.dt;
+  controller_ = LowLevelController(n, action_map_of(config_, dt), nullptr, nullptr, config_.student_history);
   episode_steps_ = static_cast<int>(std::lround(config_.episode_s / dt));
   resample_steps_ = std::max(1, static_cast<int>(std::lround(config_.resample_s / dt)));
   min_period_steps_ = static_cast<int>(std::lround(config_.min_period_s / dt));
@@ -169,8 +124,12 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
     r.rng = Rng(seed, 0x10c0 + static_cast<uint64_t>(i));
     r.column = i % terrain_.columns();
     r.level = static_cast<int>(r.rng.uniform_int(0, std::min(config_.max_init_level, terrain_.config.levels - 1)));
-    r.history.assign(static_cast<size_t>(config_.student_history) * proprioception_layout().size(), 0.0f);
   }
+  offsets_.assign(static_cast<size_t>(n) * kNumJoints, 0.0f);
+  frame_.assign(static_cast<size_t>(n) * proprioception_layout().size(), 0.0f);
+  terms_.resize(n);
+  collided_.assign(n, 0), restarted_.assign(n, 0), fell_.assign(n, 0);
+  for (const char* name : locomotion_term_names()) term_keys_.push_back(std::string("reward/") + name);
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
   reset(all);
@@ -204,36 +163,13 @@ void LocomotionEnv::reset(const std::vector<int>& ids) {
     r.qd_prev.fill(0);
     r.air_time.fill(0);
     r.last_contact.fill(1);
-    if (config_.gait.enabled) r.phase = r.rng.uniform(0.0, 2 * kPi);
+    // the controller's episode: the stride's phase, the student's history filled with o_p now
+    const double phase = config_.gait.enabled ? r.rng.uniform(0.0, 2 * kPi) : controller_.phase(id);
+    float* frame = frame_.data() + static_cast<size_t>(id) * proprioception_layout().size();
+    if (config_.student_history > 0) sim_->proprioception(id, frame);
+    controller_.reset(id, phase, frame);
     new_command(id);
-    record_proprioception(id, true);
   }
-}
-
-void LocomotionEnv::record_proprioception(int id, bool fill) {
-  const int H = config_.student_history;
-  if (H == 0) return;
-  Robot& r = robots_[id];
-  const int P = proprioception_layout().size();
-  r.head = (r.head + 1) % H;
-  float* frame = r.history.data() + static_cast<size_t>(r.head) * P;
-  sim_->proprioception(id, frame);
-  if (fill) {
-    for (int k = 0; k < H; ++k) {
-      if (k != r.head) std::copy(frame, frame + P, r.history.data() + static_cast<size_t>(k) * P);
-    }
-  }
-}
-
-void LocomotionEnv::write_student_obs(int id, float* out) const {
-  const Robot& r = robots_[id];
-  const int H = config_.student_history, P = proprioception_layout().size();
-  for (int age = 0; age < H; ++age) {
-    const int k = ((r.head - age) % H + H) % H;
-    std::copy(r.history.begin() + static_cast<size_t>(k) * P, r.history.begin() + static_cast<size_t>(k + 1) * P,
-              out + static_cast<size_t>(age) * P);
-  }
-  for (int c = 0; c < kCommandDim; ++c) out[static_cast<size_t>(H) * P + c] = static_cast<float>(r.cmd[c]);
 }
 
 void LocomotionEnv::new_command(int id) {
@@ -335,7 +271,7 @@ void LocomotionEnv::observe(float* obs, float* critic) const {
   if (config_.student_history > 0) {
     const int ds = student_layout_.size();
     parallel_for(num_envs(), [&](int64_t i) {
-      write_student_obs(static_cast<int>(i), obs + i * ds);
+      controller_.student_obs(static_cast<int>(i), robots_[i].cmd, obs + i * ds);
       if (critic != nullptr && critic != obs) write_obs(static_cast<int>(i), critic + i * d);
     });
     return;
@@ -346,124 +282,129 @@ void LocomotionEnv::observe(float* obs, float* critic) const {
 
 void LocomotionEnv::step(const float* actions, StepResult& out) {
   const int n = num_envs(), d = layout_.size();
-  std::vector<float> act(static_cast<size_t>(n) * kNumJoints);
-  for (size_t i = 0; i < act.size(); ++i) {
-    act[i] = std::clamp(actions[i], static_cast<float>(-config_.action_clip), static_cast<float>(config_.action_clip));
-  }
-  // r5 and r6 read a = dq (SPEC §4: the pd targets are q0 + dq), i.e. the network's output times the
-  // action scale; on the raw output they were 16x too strong (docs/TRAINING.md, v3)
-  const double scale = RobotSpec::go1().action_scale;
-  if (config_.gait.enabled) {
-    // the gait prior: the network's output is a residual on the trot; dq is the sum
-    const double advance = 2 * kPi * config_.gait.trot.frequency * config_.rewards.dt;
-    for (int i = 0; i < n; ++i) {
-      Robot& r = robots_[i];
-      std::array<double, kNumJoints> q{};
-      config_.gait.offsets(r.phase, r.cmd, q.data());
-      for (int j = 0; j < kNumJoints; ++j) act[static_cast<size_t>(i) * kNumJoints + j] += static_cast<float>(q[j] / scale);
-      r.phase = std::fmod(r.phase + advance, 2 * kPi);
-    }
-  }
-  if (config_.target_margin >= 0) RobotSpec::go1().clamp_to_joint_range(act.data(), n, config_.target_margin);
-  sim_->step(act);
+  // the controller maps the network's actions to the pd offsets: clip, the gait prior, the joint range
+  parallel_for(n, [&](int64_t i) {
+    controller_.map_action(static_cast<int>(i), robots_[i].cmd, actions + i * kNumJoints,
+                           offsets_.data() + i * kNumJoints);
+  });
+  sim_->step(offsets_);
   out.rewards.assign(n, 0);
   out.terminated.assign(n, 0);
   out.truncated.assign(n, 0);
   out.final_critic_obs.assign(static_cast<size_t>(n) * d, 0);
-  std::vector<std::array<double, kNumLocoTerms>> terms(n);
-  std::vector<uint8_t> collided(n);
   const double penalty = penalty_scale(config_.rewards, step_count_);
   ++step_count_;
-  const RobotIndex& ix = model_->index();
   parallel_for(n, [&](int64_t i64) {
     const int i = static_cast<int>(i64);
-    Robot& r = robots_[i];
-    const mjData* md = sim_->data(i);
-    LocoStep s;
-    s.cmd = r.cmd;
-    float m[5];
-    sim_->motion_state(i, m);  // one ground ray per step
-    const std::array<double, kCommandDim> a{m[0], m[1], md->qvel[ix.root_dof + 5], m[3], m[4]};
-    for (int k = 0; k < 3; ++k) s.v_body[k] = m[k], s.w_body[k] = md->qvel[ix.root_dof + 3 + k];
-    s.height = a[kCmdHeight];
-    const Vec3 e = sim_->euler(i);
-    s.roll = e.x(), s.pitch = e.y();
-    for (int j = 0; j < kNumJoints; ++j) {
-      s.action[j] = scale * act[static_cast<size_t>(i) * kNumJoints + j];
-      s.qd[j] = md->qvel[ix.dof[j]];
-    }
-    s.action_prev = r.a1, s.action_prev2 = r.a2, s.qd_prev = r.qd_prev;
-    s.torque = sim_->torques(i);
-    s.joint_limit = sim_->joint_limit(i);
-    s.collision = sim_->collided(i);
-    collided[i] = s.collision;
-    // legged_gym's air time: a contact counts if seen now or last step (mujoco's contacts flicker)
-    const auto forces = sim_->foot_forces(i);
-    for (int f = 0; f < kNumFeet; ++f) {
-      const bool contact = forces[f] > 1.0;
-      const bool filtered = contact || r.last_contact[f];
-      r.last_contact[f] = contact;
-      r.air_time[f] += config_.rewards.dt;
-      s.touchdown[f] = filtered && r.air_time[f] > config_.rewards.dt + 1e-9;
-      s.air_time[f] = r.air_time[f];
-      if (filtered) r.air_time[f] = 0;
-    }
+    const LocoStep s = step_state(i, offsets_.data() + i64 * kNumJoints);
     const LocoReward rw = locomotion_reward(s, config_.rewards, penalty);
     out.rewards[i] = static_cast<float>(rw.total);
-    terms[i] = rw.terms;
-    r.a2 = r.a1, r.a1 = s.action, r.qd_prev = s.qd;
-    for (int k = 0; k < kCommandDim; ++k) r.err_sum[k] += a[k] - r.cmd[k];  // signed: the period's bias
-    ++r.period_steps;
-    ++r.steps;
-    r.speed_sum += std::hypot(r.cmd[kCmdVx], r.cmd[kCmdVy]);
-    const Vec3 pos = sim_->base_position(i);
-    r.travelled += std::hypot(pos.x() - r.last_xy.x(), pos.y() - r.last_xy.y());
-    r.last_xy = {pos.x(), pos.y()};
+    terms_[i] = rw.terms;
+    collided_[i] = s.collision;
   });
-  // episode ends and command periods, in robot order (the curriculum's updates are deterministic)
+  end_of_step(out);
+  log_step(out, penalty);
+}
+
+LocoStep LocomotionEnv::step_state(int i, const float* offsets) {
+  Robot& r = robots_[i];
+  const mjData* md = sim_->data(i);
+  const RobotIndex& ix = model_->index();
+  // r5 and r6 read a = dq (SPEC §4: the pd targets are q0 + dq), i.e. the offsets times the action
+  // scale; on the raw output they were 16x too strong (docs/TRAINING.md, v3)
+  const double scale = RobotSpec::go1().action_scale;
+  LocoStep s;
+  s.cmd = r.cmd;
+  float m[5];
+  sim_->motion_state(i, m);  // one ground ray per step
+  const std::array<double, kCommandDim> a{m[0], m[1], md->qvel[ix.root_dof + 5], m[3], m[4]};
+  for (int k = 0; k < 3; ++k) s.v_body[k] = m[k], s.w_body[k] = md->qvel[ix.root_dof + 3 + k];
+  s.height = a[kCmdHeight];
+  const Vec3 e = sim_->euler(i);
+  s.roll = e.x(), s.pitch = e.y();
+  for (int j = 0; j < kNumJoints; ++j) {
+    s.action[j] = scale * offsets[j];
+    s.qd[j] = md->qvel[ix.dof[j]];
+  }
+  s.action_prev = r.a1, s.action_prev2 = r.a2, s.qd_prev = r.qd_prev;
+  s.torque = sim_->torques(i);
+  s.joint_limit = sim_->joint_limit(i);
+  s.collision = sim_->collided(i);
+  // legged_gym's air time: a contact counts if seen now or last step (mujoco's contacts flicker)
+  const auto forces = sim_->foot_forces(i);
+  for (int f = 0; f < kNumFeet; ++f) {
+    const bool contact = forces[f] > kContactForce;
+    const bool filtered = contact || r.last_contact[f];
+    r.last_contact[f] = contact;
+    r.air_time[f] += config_.rewards.dt;
+    s.touchdown[f] = filtered && r.air_time[f] > config_.rewards.dt + 1e-9;
+    s.air_time[f] = r.air_time[f];
+    if (filtered) r.air_time[f] = 0;
+  }
+  // the robot's step memory: actions, joint velocities, the period's tracking bias, the path
+  r.a2 = r.a1, r.a1 = s.action, r.qd_prev = s.qd;
+  for (int k = 0; k < kCommandDim; ++k) r.err_sum[k] += a[k] - r.cmd[k];  // signed: the period's bias
+  ++r.period_steps;
+  ++r.steps;
+  r.speed_sum += std::hypot(r.cmd[kCmdVx], r.cmd[kCmdVy]);
+  const Vec3 pos = sim_->base_position(i);
+  r.travelled += std::hypot(pos.x() - r.last_xy.x(), pos.y() - r.last_xy.y());
+  r.last_xy = {pos.x(), pos.y()};
+  return s;
+}
+
+void LocomotionEnv::end_of_step(StepResult& out) {
+  const int n = num_envs(), d = layout_.size();
   scored_cells_.clear();
   scored_errors_.clear();
-  int fell_now = 0;
-  std::vector<uint8_t> restarted(n, 0);
+  std::fill(restarted_.begin(), restarted_.end(), 0);
+  std::fill(fell_.begin(), fell_.end(), 0);
   for (int i = 0; i < n; ++i) {
     Robot& r = robots_[i];
     const Vec3 p = sim_->base_position(i);
-    const double margin = 0.5;
+    const double margin = kOutsideMargin;
     const bool outside = p.x() < margin || p.y() < margin || p.x() > terrain_.world.size.x() - margin ||
                          p.y() > terrain_.world.size.y() - margin;
     if (sim_->fell(i)) {
       out.terminated[i] = 1;
-      ++fell_now;
+      fell_[i] = 1;
       end_episode(i, true);
-      restarted[i] = 1;
+      restarted_[i] = 1;
     } else if (r.steps >= episode_steps_ || outside) {
       out.truncated[i] = 1;
       write_obs(i, out.final_critic_obs.data() + static_cast<size_t>(i) * d);
       end_episode(i, false);
-      restarted[i] = 1;
+      restarted_[i] = 1;
     } else if (r.period_steps >= resample_steps_) {
       close_period(i, false);
       new_command(i);
     }
   }
   if (config_.command_curriculum) curriculum_.update(scored_cells_, scored_errors_);
+  // the student's history: o_p after the step (restarted robots were filled at their reset)
   if (config_.student_history > 0) {
+    const int P = proprioception_layout().size();
     parallel_for(n, [&](int64_t i) {
-      if (!restarted[i]) record_proprioception(static_cast<int>(i), false);
+      if (restarted_[i]) return;
+      float* frame = frame_.data() + i * P;
+      sim_->proprioception(static_cast<int>(i), frame);
+      controller_.record(static_cast<int>(i), frame);
     });
   }
-  // logged means
-  const auto& names = locomotion_term_names();
+}
+
+void LocomotionEnv::log_step(StepResult& out, double penalty) {
+  const int n = num_envs();
   for (int k = 0; k < kNumLocoTerms; ++k) {
     double sum = 0;
-    for (int i = 0; i < n; ++i) sum += terms[i][k];
-    out.extras[std::string("reward/") + names[k]] = sum / n;
+    for (int i = 0; i < n; ++i) sum += terms_[i][k];
+    out.extras[term_keys_[k]] = sum / n;
   }
-  double level = 0, coll = 0;
-  for (int i = 0; i < n; ++i) level += robots_[i].level, coll += collided[i];
+  double level = 0, coll = 0, fell = 0;
+  for (int i = 0; i < n; ++i) level += robots_[i].level, coll += collided_[i], fell += fell_[i];
   out.extras["terrain_level"] = level / n;
   out.extras["collision_rate"] = coll / n;
-  out.extras["fall_rate"] = static_cast<double>(fell_now) / n;
+  out.extras["fall_rate"] = fell / n;
   if (config_.command_curriculum) {
     // without the curriculum (the student's uniform commands) these would describe an unused grid
     out.extras["curriculum"] = curriculum_.open_share();

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "hipan/core/config.h"
+#include "hipan/deploy/low_level_controller.h"
 #include "hipan/rl/policy_file.h"
 #include "hipan/rl/vec_env.h"
 #include "hipan/sense/local_maps.h"
-#include "hipan/sim/scripted_gait.h"
 #include "hipan/sim/sim_batch.h"
 #include "hipan/tasks/command_curriculum.h"
 #include "hipan/tasks/locomotion_rewards.h"
@@ -22,30 +22,6 @@
 #include "hipan/world/terrain.h"
 
 namespace hipan {
-
-/// A gait prior (ours, docs/TRAINING.md "v6"): the policy's action is a residual on the open-loop
-/// trot steered by the command, Delta q = trot(phase, c) + scale * a, after Iscen et al.'s policies
-/// modulating trajectory generators. Each robot's phase starts at random and advances at the
-/// trot's frequency; the foot lift rises from 0 (standing still) to full at the planar speed or
-/// yaw rate given. The previous action in o_p is the whole Delta q, so the phase is observable.
-/// Part of the low-level controller: exported in the policy's metadata ("gait") and applied
-/// wherever the policy runs.
-struct GaitPrior {
-  bool enabled{false};
-  TrotGait trot;
-  double full_speed{0.2};  // m/s: planar commands at least this fast get the full lift
-  double full_yaw{0.4};    // rad/s: likewise for yaw-rate commands
-  /// The lift: 0 when disabled or standing still, 1 from full_speed or full_yaw on.
-  double gain(const std::array<double, kCommandDim>& cmd) const;
-  /// Delta q of the prior for robot command `cmd` at `phase` (rad, legged_gym order).
-  void offsets(double phase, const std::array<double, kCommandDim>& cmd, double* out) const;
-  std::string to_json() const;  // "{}" when disabled
-  /// From a policy's "gait" metadata; "" or "{}" is no prior. Throws Error naming `origin`.
-  static GaitPrior from_json(const std::string& json, const std::string& origin);
-  /// The yaml block `gait` (enabled and the fields above), or, with `from: FILE`, the prior a
-  /// policy file was trained with.
-  static GaitPrior from_config(const ConfigReader& c);
-};
 
 struct LocomotionConfig {
   TerrainConfig terrain;
@@ -69,7 +45,7 @@ struct LocomotionConfig {
   uint64_t terrain_seed{1};
   std::string command_ranges_from;  // a policy file: commands uniform over the ranges its curriculum
                                     // reached (the student's dagger), no command curriculum
-  GaitPrior gait;                   // off by default: the paper's a = Delta q
+  GaitPrior gait;                   // off by default: the paper's a = Delta q (deploy/low_level_controller.h)
   int student_history{0};           // > 0: the actor sees the student's o = [o_p^H, c] (SPEC §4) and
                                     // the critic slot carries the teacher's state s
 
@@ -139,17 +115,17 @@ class LocomotionEnv : public VecEnv {
     JointVec a1{}, a2{}, qd_prev{};
     std::array<double, kNumFeet> air_time{};  // s since each foot last touched the ground
     std::array<uint8_t, kNumFeet> last_contact{};
-    double phase{0};             // the gait prior's stride phase (rad)
-    std::vector<float> history;  // the student's o_p frames, a ring: frame k of age a at (head - a) mod H
-    int head{0};
   };
   void new_command(int id);
   void close_period(int id, bool failed);
   void end_episode(int id, bool fell);
   void write_obs(int id, float* out) const;
-  void write_student_obs(int id, float* out) const;
-  /// Pushes o_p(t) into the history (fill: every frame, as at an episode's start).
-  void record_proprioception(int id, bool fill);
+  /// Robot i's reward inputs after the physics step, from the offsets it was given (12).
+  LocoStep step_state(int id, const float* offsets);
+  /// Episode ends and command periods, in robot order (the curricula's updates are deterministic).
+  void end_of_step(StepResult& out);
+  /// The logged means of the step.
+  void log_step(StepResult& out, double penalty);
 
   LocomotionConfig config_;
   Terrain terrain_;
@@ -160,6 +136,13 @@ class LocomotionEnv : public VecEnv {
   ObsLayout layout_, student_layout_;
   CommandCurriculum curriculum_;
   std::vector<Robot> robots_;
+  LowLevelController controller_;  // the action map, the gait's phase and the student's o_p history
+  // per-step scratch, allocated once
+  std::vector<float> offsets_;                           // (num_envs x 12)
+  std::vector<float> frame_;                             // (num_envs x 57) o_p after the step
+  std::vector<std::array<double, kNumLocoTerms>> terms_;  // (num_envs)
+  std::vector<uint8_t> collided_, restarted_, fell_;      // (num_envs)
+  std::vector<std::string> term_keys_;                    // "reward/<term>"
   std::vector<int> scored_cells_;
   std::vector<std::array<double, kCommandDim>> scored_errors_;
   double pass_rate_{-1};  // moving share of scored periods that passed (< 0: none scored yet)

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "hipan/nav/evaluation.h"
+#include "hipan/eval/evaluation.h"
 #include "hipan/world/world.h"
 
 namespace hipan {

@@ -1,4 +1,4 @@
-#include "hipan/nav/evaluation.h"
+#include "hipan/eval/evaluation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +26,11 @@ EvalConfig EvalConfig::from_config(const ConfigReader& c) {
   e.success_radius = c.get_positive("success_radius", e.success_radius);
   e.body = BodyConfig::from_config(c.child("body"));
   e.trajectory_hz = c.get_positive("trajectory_hz", e.trajectory_hz);
+  e.physics = PhysicsTierConfig::defaults();
+  const ConfigReader p = c.child("physics");
+  e.physics.settle_s = p.get_nonnegative("settle_s", e.physics.settle_s);
+  e.physics.low_level_steps = static_cast<int>(p.get_int("low_level_steps", e.physics.low_level_steps));
+  if (e.physics.low_level_steps < 1) p.fail("low_level_steps", "a positive count of 50 hz steps per command");
   return e;
 }
 
@@ -83,6 +88,33 @@ void NavWorld::ensure_renderer(const CameraConfig& camera) {
   if (!renderer) renderer = std::make_unique<DepthRenderer>(world, camera);
 }
 
+void NavWorld::ensure_physics(const PhysicsTierConfig& config) {
+  if (!physics) physics = std::make_unique<PhysicsWorld>(world, config);
+}
+
+const std::vector<std::string>& tier_names() {
+  static const std::vector<std::string> names{"body", "physics"};
+  return names;
+}
+
+std::unique_ptr<NavTier> make_tier(const NavWorld& w, const EvalConfig& config) {
+  if (config.tier == "body") return std::make_unique<BodyTier>(*w.body, config.response, config.body);
+  if (config.tier == "physics") {
+    require(w.physics != nullptr, "make_tier", "the physics tier needs NavWorld::ensure_physics first");
+    return std::make_unique<PhysicsTier>(*w.physics);
+  }
+  throw UsageError(fmt::format("--tier: unknown tier '{}' (known: {})", config.tier, fmt::join(tier_names(), ", ")));
+}
+
+const char* outcome_name(Outcome o) {
+  switch (o) {
+    case Outcome::kReached: return "reached";
+    case Outcome::kFall: return "fall";
+    case Outcome::kTimeout: break;
+  }
+  return "timeout";
+}
+
 double episode_spl(bool success, double shortest, double travelled) {
   if (!success || shortest <= 0) return 0.0;
   return shortest / std::max(travelled, shortest);
@@ -99,19 +131,19 @@ int count_collisions(const std::vector<uint8_t>& flags) {
 }
 
 std::vector<FamilySummary> summarize(const std::vector<EpisodeRecord>& episodes) {
-  // (method, family) -> (run seed, world seed) -> episodes
-  std::map<std::pair<std::string, std::string>, std::map<std::pair<uint64_t, uint64_t>, std::vector<const EpisodeRecord*>>>
+  // (method, tier, family) -> (run seed, world seed) -> episodes
+  std::map<std::array<std::string, 3>, std::map<std::pair<uint64_t, uint64_t>, std::vector<const EpisodeRecord*>>>
       groups;
-  for (const auto& e : episodes) groups[{e.method, e.family}][{e.run_seed, e.world_seed}].push_back(&e);
+  for (const auto& e : episodes) groups[{e.method, e.tier, e.family}][{e.run_seed, e.world_seed}].push_back(&e);
   std::vector<FamilySummary> out;
   for (const auto& [key, runs] : groups) {
     FamilySummary s;
-    s.method = key.first, s.family = key.second;
+    s.method = key[0], s.tier = key[1], s.family = key[2];
     std::vector<double> sr, spl;
-    double coll = 0;
+    double coll = 0, falls = 0;
     for (const auto& [seed, eps] : runs) {
       double ok = 0, sp = 0;
-      for (const EpisodeRecord* e : eps) ok += e->success, sp += e->spl, coll += e->collisions;
+      for (const EpisodeRecord* e : eps) ok += e->success, sp += e->spl, coll += e->collisions, falls += e->fell;
       sr.push_back(100.0 * ok / eps.size());
       spl.push_back(100.0 * sp / eps.size());
       s.episodes += static_cast<int>(eps.size());
@@ -128,12 +160,13 @@ std::vector<FamilySummary> summarize(const std::vector<EpisodeRecord>& episodes)
     mean_std(sr, &s.sr_mean, &s.sr_std);
     mean_std(spl, &s.spl_mean, &s.spl_std);
     s.collisions_mean = coll / std::max(1, s.episodes);
+    s.fall_rate = 100.0 * falls / std::max(1, s.episodes);
     out.push_back(s);
   }
   return out;
 }
 
-EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, const NavTask& task, uint64_t run_seed,
+EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, const NavTask& task, uint64_t run_seed,
                           const EvalConfig& config) {
   const Planner& planner = *w.planner;
   const NavNeeds needs = nav.needs();
@@ -141,20 +174,20 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, const NavTask& task
   EpisodeRecord r;
   r.method = nav.name();
   r.family = w.family;
+  r.tier = tier.name();
   r.world_seed = w.world_seed;
   r.run_seed = run_seed;
   r.task_id = task.id;
   r.band_lo = task.band[0], r.band_hi = task.band[1];
   r.shortest_path_m = task.shortest_path_m;
-  Rng rng(derive_seed(run_seed, static_cast<uint64_t>(task.id)), 0xb0d7);
-  BodyModel body(*w.body, config.response, config.body);
   const Posture nominal = planner.shape().nominal();
-  body.reset(task.start.x(), task.start.y(), task.start.z(), nominal);
+  tier.reset(task.start.x(), task.start.y(), task.start.z(), nominal, derive_seed(run_seed, static_cast<uint64_t>(task.id)));
   EpisodeStart start{task.start, {task.goal.x(), task.goal.y()}, derive_seed(run_seed, 1000003ull + task.id)};
   nav.reset(start);
+  const double dt = tier.dt();
   const double limit = config.time_base + config.time_per_m * task.shortest_path_m;
-  const int steps = static_cast<int>(std::ceil(limit / config.body.dt));
-  const int keep_every = std::max(1, static_cast<int>(std::lround(1.0 / (config.trajectory_hz * config.body.dt))));
+  const int steps = static_cast<int>(std::ceil(limit / dt));
+  const int keep_every = std::max(1, static_cast<int>(std::lround(1.0 / (config.trajectory_hz * dt))));
   std::vector<float> depth, map3d, map25d;
   if (needs.depth) depth.resize(static_cast<size_t>(config.camera.width) * config.camera.height);
   if (needs.local_maps) map3d.resize(config.maps.map3d_size()), map25d.resize(config.maps.map25d_size());
@@ -162,22 +195,23 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, const NavTask& task
   Command last{0, 0, 0, nominal.height, nominal.roll};
   const double c0 = std::cos(task.start.z()), s0 = std::sin(task.start.z());
   auto sample = [&](double t, bool hit) {
-    const BodyState& s = body.state();
+    const TierState& s = tier.state();
     r.trajectory.push_back({static_cast<float>(t), static_cast<float>(s.x), static_cast<float>(s.y),
                             static_cast<float>(s.yaw), static_cast<float>(s.height), static_cast<float>(s.roll),
                             static_cast<uint8_t>(hit)});
   };
   sample(0, false);
   int step = 0;
-  bool success = false;
+  bool success = false, fell = false;
   for (; step < steps; ++step) {
-    const BodyState& s = body.state();
+    const TierState& s = tier.state();
     NavObservation obs;
-    obs.time = step * config.body.dt;
+    obs.time = step * dt;
     if (needs.depth) {
+      // the camera rides on the trunk: its pose from the tier's position, roll, pitch and yaw
       BasePose base;
       base.position = {s.x, s.y, s.z};
-      base.roll = s.roll, base.yaw = s.yaw;
+      base.roll = s.roll, base.pitch = s.pitch, base.yaw = s.yaw;
       w.renderer->render(camera_pose(config.camera, base), depth.data());
       obs.depth = depth.data();
       obs.camera = &config.camera;
@@ -188,7 +222,7 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, const NavTask& task
     }
     if (needs.privileged) obs.true_state = &s;
     obs.proprioception = {static_cast<float>(s.vx), static_cast<float>(s.vy), static_cast<float>(s.wz),
-                          static_cast<float>(s.height), static_cast<float>(s.roll), 0.0f};
+                          static_cast<float>(s.height), static_cast<float>(s.roll), static_cast<float>(s.pitch)};
     for (double c : last) obs.proprioception.push_back(static_cast<float>(c));
     const double gx = task.goal.x() - s.x, gy = task.goal.y() - s.y;
     const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
@@ -198,24 +232,33 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, const NavTask& task
     obs.odom_yaw = std::remainder(s.yaw - task.start.z(), 2 * kPi);
     last = nav.act(obs);
     const double px = s.x, py = s.y;
-    const bool hit = body.step(last, rng);
-    flags.push_back(hit);
-    r.path_length_m += std::hypot(body.state().x - px, body.state().y - py);
-    const double t = (step + 1) * config.body.dt;
-    if ((step + 1) % keep_every == 0) sample(t, hit);
-    if (std::hypot(task.goal.x() - body.state().x, task.goal.y() - body.state().y) < config.success_radius) {
-      success = true;
+    const TierStep done = tier.step(last);
+    flags.push_back(done.collided);
+    r.path_length_m += std::hypot(tier.state().x - px, tier.state().y - py);
+    const double t = (step + 1) * dt;
+    if ((step + 1) % keep_every == 0) sample(t, done.collided);
+    const bool reached =
+        !done.fell && std::hypot(task.goal.x() - tier.state().x, task.goal.y() - tier.state().y) < config.success_radius;
+    if (reached || done.fell) {
+      success = reached, fell = done.fell;
       ++step;
-      if ((step) % keep_every != 0) sample(t, hit);
+      if (step % keep_every != 0) sample(t, done.collided);
       break;
     }
   }
   r.success = success;
-  r.timeout = !success;
-  r.time_s = step * config.body.dt;
+  r.fell = fell;
+  r.timeout = !success && !fell;
+  r.time_s = step * dt;
   r.collisions = count_collisions(flags);
   r.spl = episode_spl(success, task.shortest_path_m, r.path_length_m);
   return r;
+}
+
+EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, const NavTask& task, uint64_t run_seed,
+                          const EvalConfig& config) {
+  const std::unique_ptr<NavTier> tier = make_tier(w, config);
+  return run_episode(w, nav, *tier, task, run_seed, config);
 }
 
 namespace {
@@ -250,21 +293,23 @@ std::vector<std::string> ordered_families(const std::vector<FamilySummary>& s) {
 
 std::string summary_table(const std::vector<FamilySummary>& summaries) {
   const auto fams = ordered_families(summaries);
-  std::vector<std::string> methods;
+  // a row per method and tier: "bug (body)", "bug (physics)"
+  auto row_of = [](const FamilySummary& s) { return fmt::format("{} ({})", s.method, s.tier); };
+  std::vector<std::string> rows;
   for (const auto& s : summaries) {
-    if (std::find(methods.begin(), methods.end(), s.method) == methods.end()) methods.push_back(s.method);
+    if (std::find(rows.begin(), rows.end(), row_of(s)) == rows.end()) rows.push_back(row_of(s));
   }
-  std::string md = "| method |";
+  std::string md = "| method (tier) |";
   for (const auto& f : fams) md += " " + f + " |";
   md += "\n|---|";
   for (size_t i = 0; i < fams.size(); ++i) md += "---|";
   md += "\n";
-  for (const auto& m : methods) {
-    md += "| " + m + " |";
+  for (const auto& row : rows) {
+    md += "| " + row + " |";
     for (const auto& f : fams) {
       const FamilySummary* hit = nullptr;
       for (const auto& s : summaries) {
-        if (s.method == m && s.family == f) hit = &s;
+        if (row_of(s) == row && s.family == f) hit = &s;
       }
       md += hit ? fmt::format(" {:.1f} ± {:.1f} / {:.1f} ± {:.1f} |", hit->sr_mean, hit->sr_std, hit->spl_mean, hit->spl_std)
                 : std::string(" – |");
@@ -278,12 +323,13 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
   fs::create_directories(dir / "trajectories");
   std::string csv =
       "method,family,world_seed,run_seed,task_id,band_lo,band_hi,success,timeout,fell,time_s,path_length_m,"
-      "shortest_path_m,spl,collisions\n";
+      "shortest_path_m,spl,collisions,tier,outcome\n";
   std::map<std::string, std::string> traj;  // family -> csv
   for (const auto& e : episodes) {
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.3f},{:.3f},{:.4f},{}\n", e.method, e.family, e.world_seed,
-                       e.run_seed, e.task_id, e.band_lo, e.band_hi, int(e.success), int(e.timeout), int(e.fell),
-                       e.time_s, e.path_length_m, e.shortest_path_m, e.spl, e.collisions);
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.3f},{:.3f},{:.4f},{},{},{}\n", e.method, e.family,
+                       e.world_seed, e.run_seed, e.task_id, e.band_lo, e.band_hi, int(e.success), int(e.timeout),
+                       int(e.fell), e.time_s, e.path_length_m, e.shortest_path_m, e.spl, e.collisions, e.tier,
+                       outcome_name(e.outcome()));
     std::string& t = traj[e.family];
     if (t.empty()) t = "method,world_seed,run_seed,task_id,t,x,y,yaw,h,roll,collision\n";
     for (const auto& s : e.trajectory) {
@@ -295,17 +341,24 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
   for (const auto& [family, text] : traj) write_file_atomic(dir / "trajectories" / (family + ".csv"), text);
   const auto sums = summarize(episodes);
   nlohmann::json j;
-  j["tier"] = "body";
+  std::vector<std::string> tiers;
+  for (const auto& e : episodes) {
+    if (std::find(tiers.begin(), tiers.end(), e.tier) == tiers.end()) tiers.push_back(e.tier);
+  }
+  j["tier"] = tiers.size() == 1 ? tiers[0] : fmt::format("{}", fmt::join(tiers, "+"));
   j["response"] = response;
   for (const auto& s : sums) {
-    nlohmann::json f{{"sr_mean", s.sr_mean}, {"sr_std", s.sr_std},       {"spl_mean", s.spl_mean},
-                     {"spl_std", s.spl_std}, {"collisions_mean", s.collisions_mean}, {"episodes", s.episodes},
-                     {"seeds", s.seeds}};
+    nlohmann::json f{{"sr_mean", s.sr_mean},     {"sr_std", s.sr_std},       {"spl_mean", s.spl_mean},
+                     {"spl_std", s.spl_std},     {"collisions_mean", s.collisions_mean},
+                     {"fall_rate", s.fall_rate}, {"episodes", s.episodes},   {"seeds", s.seeds},
+                     {"tier", s.tier}};
     j["methods"][s.method][s.family] = f;
   }
   if (j.contains("methods") && j["methods"].size() == 1) j["families"] = j["methods"].begin().value();
   write_json_atomic(dir / "summary.json", j);
-  write_file_atomic(dir / "table.md", summary_table(sums));
+  write_file_atomic(dir / "table.md", fmt::format("SR (%) / SPL (x 100), mean ± std over run seeds; tier: {}; "
+                                                  "body-tier response: {}\n\n{}",
+                                                  j["tier"].get<std::string>(), response, summary_table(sums)));
 }
 
 std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
@@ -321,7 +374,11 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
     ++row;
     if (line.empty()) continue;
     const std::vector<std::string> f = split_csv(line);
-    if (f.size() != 15) throw Error(fmt::format("{}: row {} has {} fields, expected 15", file.string(), row, f.size()));
+    // 15 fields before the tier existed (body-tier runs), 17 since
+    if (f.size() != 15 && f.size() != 17) {
+      throw Error(fmt::format("{}: row {} has {} fields, expected 17 (or 15 from before the tiers)", file.string(), row,
+                              f.size()));
+    }
     try {
       EpisodeRecord e;
       e.method = f[0], e.family = f[1];
@@ -332,6 +389,7 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
       e.time_s = std::stod(f[10]), e.path_length_m = std::stod(f[11]), e.shortest_path_m = std::stod(f[12]);
       e.spl = std::stod(f[13]);
       e.collisions = std::stoi(f[14]);
+      if (f.size() == 17) e.tier = f[15];
       out.push_back(e);
     } catch (const std::exception&) {
       throw Error(fmt::format("{}: row {} has a malformed number", file.string(), row));

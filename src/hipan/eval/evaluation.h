@@ -1,8 +1,9 @@
 // the navigation benchmark harness (SPEC §7, the paper's Table I): episodes
-// of a navigator on a family's fixed benchmark world, in the body tier, with
-// SR, SPL and collisions, written as episodes.csv, summary.json, table.md and
-// compact trajectories. episodes run in parallel; every episode draws from its
-// own stream, so results do not depend on the thread count.
+// of a navigator on a family's fixed benchmark world, on a dynamics tier (the
+// body tier or the physics tier, body/nav_tier.h), with SR, SPL, collisions
+// and outcomes, written as episodes.csv, summary.json, table.md and compact
+// trajectories. episodes run in parallel; every episode draws from its own
+// stream, so results do not depend on the thread count.
 #pragma once
 
 #include <filesystem>
@@ -12,7 +13,9 @@
 #include <vector>
 
 #include "hipan/body/body_model.h"
+#include "hipan/body/nav_tier.h"
 #include "hipan/core/config.h"
+#include "hipan/eval/physics_tier.h"
 #include "hipan/nav/navigator.h"
 #include "hipan/plan/planner.h"
 #include "hipan/sense/camera.h"
@@ -32,6 +35,8 @@ struct EvalConfig {
   LocalMapsConfig maps;
   double trajectory_hz{5.0};   // samples kept per second in trajectories/
   ResponseModel response{ResponseModel::provisional()};  // the body tier's dynamics
+  std::string tier{"body"};    // "body" | "physics" (tier_names())
+  PhysicsTierConfig physics;   // the physics tier's low level and randomisation
   static EvalConfig from_config(const ConfigReader& c);
   /// configs/nav/eval.yaml, with the camera's optics from configs/sense.yaml.
   static EvalConfig load_default();
@@ -46,13 +51,25 @@ struct NavWorld {
   std::unique_ptr<BodyWorld> body;  // the body tier's shared view of the planner's maps
   TaskSet tasks;
   std::unique_ptr<DepthRenderer> renderer;  // built when a navigator needs depth
+  std::unique_ptr<PhysicsWorld> physics;    // built when episodes run on the physics tier
 
   /// The family's world for `world_seed` and the first per_band tasks of each band of its benchmark set.
   static std::unique_ptr<NavWorld> build(const std::string& family, uint64_t world_seed, int per_band);
   /// A given world and task set; refuses tasks made for another world.
   static std::unique_ptr<NavWorld> from(World world, TaskSet tasks);
   void ensure_renderer(const CameraConfig& camera);
+  void ensure_physics(const PhysicsTierConfig& config);
 };
+
+/// The tiers: "body", "physics".
+const std::vector<std::string>& tier_names();
+/// A fresh tier of kind config.tier for one episode in `world` (the physics tier needs
+/// world.ensure_physics first); an unknown tier is a UsageError listing the known ones.
+std::unique_ptr<NavTier> make_tier(const NavWorld& world, const EvalConfig& config);
+
+/// How an episode ended.
+enum class Outcome { kReached, kTimeout, kFall };
+const char* outcome_name(Outcome o);  // "reached", "timeout", "fall"
 
 struct TrajectorySample {
   float t{0}, x{0}, y{0}, yaw{0}, height{0}, roll{0};
@@ -60,11 +77,12 @@ struct TrajectorySample {
 };
 
 struct EpisodeRecord {
-  std::string method, family;
+  std::string method, family, tier{"body"};
   uint64_t world_seed{0}, run_seed{0};
   int task_id{0};
   double band_lo{0}, band_hi{0};
   bool success{false}, timeout{false}, fell{false};
+  Outcome outcome() const { return success ? Outcome::kReached : fell ? Outcome::kFall : Outcome::kTimeout; }
   double time_s{0}, path_length_m{0}, shortest_path_m{0}, spl{0};
   int collisions{0};
   std::vector<TrajectorySample> trajectory;
@@ -77,16 +95,20 @@ double episode_spl(bool success, double shortest, double travelled);
 int count_collisions(const std::vector<uint8_t>& flags);
 
 struct FamilySummary {
-  std::string method, family;
+  std::string method, family, tier{"body"};
   int episodes{0}, seeds{0};
   double sr_mean{0}, sr_std{0};    // %, over run seeds (and worlds)
   double spl_mean{0}, spl_std{0};  // x 100
   double collisions_mean{0};       // per episode
+  double fall_rate{0};             // %, episodes that ended in a fall
 };
-/// Per (method, family): SR and SPL per run seed and world, then their mean and std.
+/// Per (method, tier, family): SR and SPL per run seed and world, then their mean and std.
 std::vector<FamilySummary> summarize(const std::vector<EpisodeRecord>& episodes);
 
-/// One episode of `navigator` on task `task`; run_seed varies the noise.
+/// One episode of `navigator` on task `task` on `tier`; run_seed varies the noise.
+EpisodeRecord run_episode(const NavWorld& world, Navigator& navigator, NavTier& tier, const NavTask& task,
+                          uint64_t run_seed, const EvalConfig& config);
+/// The same on a fresh tier of kind config.tier.
 EpisodeRecord run_episode(const NavWorld& world, Navigator& navigator, const NavTask& task, uint64_t run_seed,
                           const EvalConfig& config);
 
@@ -96,7 +118,7 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const std::fil
                       const std::string& response);
 /// Reads a directory's episodes.csv back (trajectories are not read).
 std::vector<EpisodeRecord> read_episodes(const std::filesystem::path& dir);
-/// Table I's layout: methods x families, "SR / SPL" as mean ± std.
+/// Table I's layout: methods (with their tier) x families, "SR / SPL" as mean ± std.
 std::string summary_table(const std::vector<FamilySummary>& summaries);
 /// Reads trajectories/<family>.csv of a run for one task (and run seed).
 std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& dir, const std::string& family,

@@ -1,0 +1,104 @@
+#include "hipan/eval/physics_tier.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "hipan/core/error.h"
+#include "hipan/core/math.h"
+#include "hipan/rl/policy_file.h"
+#include "hipan/world/family.h"
+
+namespace hipan {
+
+PhysicsTierConfig PhysicsTierConfig::defaults() {
+  PhysicsTierConfig c;
+  const auto dir = config_dir().parent_path() / "models" / "lowlevel";
+  c.policy = dir / "student.safetensors";
+  c.motion = dir / "motion_estimator.safetensors";
+  return c;
+}
+
+PhysicsWorld::PhysicsWorld(const World& world, const PhysicsTierConfig& config) : world_(world), config_(config) {
+  const LowLevelController probe = LowLevelController::load(1, config_.policy.string(), config_.motion.string());
+  policy_ = probe.policy();
+  motion_ = probe.motion();
+  map_ = probe.action_map();
+  sim_ = SimConfig::load(config_dir() / "sim" / "sim.yaml");
+  map_.dt = sim_.decimation * sim_.solver.timestep;
+  dr_ = DomainRandomization::load(config_dir() / "sim" / "domain_randomization.yaml", config_.dr);
+  if (!config_.pushes) dr_.push_interval = 0;
+  model_ = SimModel::build(&world_, sim_.solver);
+}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+LowLevelController PhysicsWorld::controller() const { return LowLevelController(1, map_, policy_, motion_); }
+
+PhysicsTier::PhysicsTier(const PhysicsWorld& world)
+    : world_(world), controller_(world.controller()), o_p_(proprioception_layout().size()), offsets_(kNumJoints) {}
+
+PhysicsTier::~PhysicsTier() = default;
+
+double PhysicsTier::dt() const {
+  return world_.config().low_level_steps * world_.sim().decimation * world_.sim().solver.timestep;
+}
+
+double PhysicsTier::ground_at(double x, double y) const { return world_.world().ground_height(x, y); }
+
+int64_t PhysicsTier::instabilities() const { return instabilities_ + (sim_ ? sim_->instabilities() : 0); }
+
+void PhysicsTier::reset(double x, double y, double yaw, const Posture& posture, uint64_t seed) {
+  // a fresh robot per episode: its parameters (the preset's) and pushes drawn from the episode's seed
+  if (sim_) instabilities_ += sim_->instabilities();
+  sim_ = std::make_unique<SimBatch>(world_.model(), 1, seed, world_.sim(), world_.dr());
+  const double ground = world_.world().ground_height(x, y);
+  sim_->set_spawn(0, Vec3(x, y, ground + RobotSpec::go1().nominal_height + 0.04), yaw);
+  sim_->reset({0});
+  Rng rng(seed, 0x9a17);
+  sim_->proprioception(0, o_p_.data());
+  controller_.reset(0, rng.uniform(0.0, 2 * kPi), o_p_.data());
+  // stand in the start posture until the drop onto the ground has settled
+  const Command stand{0, 0, 0, posture.height, posture.roll};
+  sim_->set_posture_command(0, posture.height, posture.roll);
+  const int settle = static_cast<int>(std::lround(world_.config().settle_s / (world_.sim().decimation * world_.sim().solver.timestep)));
+  bool collided = false;
+  for (int k = 0; k < settle; ++k) low_level_step(stand, &collided);
+  sync();
+}
+
+bool PhysicsTier::low_level_step(const Command& command, bool* collided) {
+  sim_->proprioception(0, o_p_.data());
+  controller_.act(0, o_p_.data(), command, offsets_.data());
+  sim_->step(offsets_);
+  *collided = *collided || sim_->collided(0);
+  return !sim_->fell(0);
+}
+
+TierStep PhysicsTier::step(const Command& command) {
+  TierStep out;
+  sim_->set_posture_command(0, command[3], command[4]);
+  for (int k = 0; k < world_.config().low_level_steps; ++k) {
+    if (!low_level_step(command, &out.collided)) {
+      out.fell = true;
+      break;
+    }
+  }
+  sync();
+  return out;
+}
+
+void PhysicsTier::sync() {
+  const Vec3 p = sim_->base_position(0);
+  const Vec3 e = sim_->euler(0);
+  float m[5];
+  sim_->motion_state(0, m);
+  const mjData* d = sim_->data(0);
+  const int rd = world_.model().index().root_dof;
+  state_.x = p.x(), state_.y = p.y(), state_.z = p.z(), state_.yaw = e.z();
+  state_.vx = m[0], state_.vy = m[1], state_.vz = m[2];
+  // the free joint's angular velocity is in the body frame
+  state_.wx = d->qvel[rd + 3], state_.wy = d->qvel[rd + 4], state_.wz = d->qvel[rd + 5];
+  state_.height = m[3], state_.roll = e.x(), state_.pitch = e.y();
+}
+
+}  // namespace hipan

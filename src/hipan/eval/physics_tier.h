@@ -1,0 +1,89 @@
+// the physics tier (SPEC Departures 2): the world's mujoco scene with the
+// low-level student in the loop. one 10 hz command is 5 low-level steps
+// (50 hz, the controller) and 20 pd steps (200 hz). falls end the episode;
+// collisions are contacts of a robot geom other than a foot with the world.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "hipan/body/nav_tier.h"
+#include "hipan/core/config.h"
+#include "hipan/deploy/low_level_controller.h"
+#include "hipan/sim/sim_batch.h"
+#include "hipan/world/world.h"
+
+namespace hipan {
+
+class PolicyFile;
+
+struct PhysicsTierConfig {
+  std::filesystem::path policy;   // the low-level student (default models/lowlevel/student.safetensors)
+  std::filesystem::path motion;   // its motion estimator (default beside it; "" for none)
+  std::string dr{"none"};         // the randomisation preset (configs/sim/domain_randomization.yaml)
+  bool pushes{false};             // the preset's pushes (off unless asked for)
+  double settle_s{0.5};           // s of standing in the start posture before the episode's clock starts
+  int low_level_steps{5};         // per high-level step: 50 hz under 10 hz
+  /// The shipped low level, no randomisation.
+  static PhysicsTierConfig defaults();
+};
+
+/// What every physics-tier episode in one world shares, built once: the compiled scene, the
+/// simulation's settings and the low-level student's weights (read-only across threads).
+class PhysicsWorld {
+ public:
+  /// Refuses a low-level policy file of the wrong kind or shape, and an unknown preset, by name.
+  PhysicsWorld(const World& world, const PhysicsTierConfig& config);
+  ~PhysicsWorld();
+  const World& world() const { return world_; }
+  const SimModel& model() const { return *model_; }
+  const SimConfig& sim() const { return sim_; }
+  const DomainRandomization& dr() const { return dr_; }
+  const PhysicsTierConfig& config() const { return config_; }
+  /// A fresh controller for one robot, sharing the loaded weights.
+  LowLevelController controller() const;
+
+ private:
+  const World& world_;
+  PhysicsTierConfig config_;
+  std::unique_ptr<SimModel> model_;
+  SimConfig sim_;
+  DomainRandomization dr_;
+  std::shared_ptr<const PolicyFile> policy_, motion_;
+  ActionMap map_;
+};
+
+/// One robot in mujoco, driven at 10 hz through the low-level controller.
+class PhysicsTier : public NavTier {
+ public:
+  explicit PhysicsTier(const PhysicsWorld& world);
+  ~PhysicsTier() override;
+  std::string name() const override { return "physics"; }
+  /// Spawns at rest (q0) above the ground at (x, y), then stands in `posture` for settle_s.
+  void reset(double x, double y, double yaw, const Posture& posture, uint64_t seed) override;
+  TierStep step(const Command& command) override;
+  const TierState& state() const override { return state_; }
+  double dt() const override;
+  double ground_at(double x, double y) const override;
+  /// An impulse on the trunk (SimBatch::add_base_velocity): a shove, or a knock-over in tests.
+  void kick(const Vec3& linear, const Vec3& angular) { sim_->add_base_velocity(0, linear, angular); }
+  /// Numerical instabilities (the robot reset and counted as a fall) since construction.
+  int64_t instabilities() const;
+  const SimBatch& sim() const { return *sim_; }
+  const LowLevelController& controller() const { return controller_; }
+
+ private:
+  /// One low-level step under `command`; false if the robot fell.
+  bool low_level_step(const Command& command, bool* collided);
+  void sync();
+  const PhysicsWorld& world_;
+  std::unique_ptr<SimBatch> sim_;
+  LowLevelController controller_;
+  TierState state_;
+  std::vector<float> o_p_;       // (57)
+  std::vector<float> offsets_;  // (1 x 12)
+  int64_t instabilities_{0};
+};
+
+}  // namespace hipan

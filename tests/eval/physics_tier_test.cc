@@ -1,0 +1,165 @@
+#include "hipan/eval/physics_tier.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "../test_dirs.h"
+#include "hipan/core/error.h"
+#include "hipan/core/parallel.h"
+#include "hipan/eval/evaluation.h"
+#include "hipan/nav/navigator.h"
+
+namespace hipan {
+namespace {
+
+// a flat 10 x 6 m world with tasks along its middle: start at x = 2, goals 3 m ahead (and one
+// that needs a turn)
+std::unique_ptr<NavWorld> flat_world(int tasks = 1) {
+  World w = make_flat_world({10, 6});
+  w.family = "flat";
+  w.seed = 3;
+  TaskSet ts;
+  ts.world_family = "flat", ts.world_seed = 3;
+  for (int i = 0; i < tasks; ++i) {
+    NavTask t;
+    t.id = i;
+    t.band = {2, 10};
+    t.start = {2.0, 3.0 + 0.3 * i, 0.0};
+    t.goal = {5.0, 3.0 - 0.3 * i, 0.0};
+    t.shortest_path_m = std::hypot(t.goal.x() - t.start.x(), t.goal.y() - t.start.y());
+    ts.tasks.push_back(t);
+  }
+  return NavWorld::from(std::move(w), std::move(ts));
+}
+
+EvalConfig physics_config() {
+  EvalConfig c = EvalConfig::load_default();
+  c.tier = "physics";
+  return c;
+}
+
+std::unique_ptr<Navigator> oracle(const NavWorld& w) {
+  NavContext ctx;
+  ctx.planner = w.planner.get();
+  ctx.nominal = w.planner->shape().nominal();
+  return make_navigator("oracle", ctx);
+}
+
+TEST(PhysicsTier, AnOracleEpisodeOnFlatGroundReachesAGoal3mAhead) {
+  auto w = flat_world();
+  const EvalConfig config = physics_config();
+  w->ensure_physics(config.physics);
+  auto nav = oracle(*w);
+  const EpisodeRecord r = run_episode(*w, *nav, w->tasks.tasks[0], 0, config);
+  std::printf("[ result ] physics tier, oracle, 3 m on flat ground: %s in %.1f s, path %.2f m, %d collisions\n",
+              outcome_name(r.outcome()), r.time_s, r.path_length_m, r.collisions);
+  EXPECT_EQ(r.tier, "physics");
+  EXPECT_TRUE(r.success) << outcome_name(r.outcome());
+  EXPECT_EQ(r.outcome(), Outcome::kReached);
+  EXPECT_GT(r.path_length_m, 2.7);
+  EXPECT_LT(r.time_s, 30.0);
+  EXPECT_GT(r.trajectory.size(), 3u);
+}
+
+// the tier's state after a reset: standing at the start, at the commanded posture, at rest
+TEST(PhysicsTier, StartsStandingAtRestWhereAsked) {
+  auto w = flat_world();
+  const EvalConfig config = physics_config();
+  w->ensure_physics(config.physics);
+  PhysicsTier tier(*w->physics);
+  EXPECT_EQ(tier.name(), "physics");
+  EXPECT_NEAR(tier.dt(), 0.1, 1e-12);
+  tier.reset(2.0, 3.0, 0.5, {0.30, 0.0}, 7);
+  const TierState& s = tier.state();
+  EXPECT_NEAR(s.x, 2.0, 0.1);
+  EXPECT_NEAR(s.y, 3.0, 0.1);
+  // the v7 student creeps round to the left while it stands (~0.2 rad/s, models/lowlevel/README.md)
+  EXPECT_NEAR(std::remainder(s.yaw - 0.5, 2 * kPi), 0.0, 0.25);
+  EXPECT_NEAR(s.height, 0.29, 0.04);
+  EXPECT_LT(std::hypot(s.vx, s.vy), 0.2);
+  EXPECT_LT(std::abs(s.roll) + std::abs(s.pitch), 0.1);
+}
+
+// a navigator that commands a stand and, at its third step, knocks the robot over
+class Knocker : public Navigator {
+ public:
+  explicit Knocker(PhysicsTier* tier) : tier_(tier) {}
+  std::string name() const override { return "knocker"; }
+  NavNeeds needs() const override { return {}; }
+  void reset(const EpisodeStart&) override { steps_ = 0; }
+  Command act(const NavObservation&) override {
+    if (++steps_ == 3) tier_->kick({0, 2.0, 0}, {25.0, 0, 0});  // a hard shove and a roll of 25 rad/s
+    return {0, 0, 0, 0.30, 0};
+  }
+
+ private:
+  PhysicsTier* tier_;
+  int steps_{0};
+};
+
+TEST(PhysicsTier, AKnockOverIsDetectedAndRecordedAsAFall) {
+  auto w = flat_world();
+  const EvalConfig config = physics_config();
+  w->ensure_physics(config.physics);
+  PhysicsTier tier(*w->physics);
+  Knocker nav(&tier);
+  const EpisodeRecord r = run_episode(*w, nav, tier, w->tasks.tasks[0], 0, config);
+  EXPECT_TRUE(r.fell);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome(), Outcome::kFall);
+  EXPECT_LT(r.time_s, 2.0);  // it ends the episode at once
+  testing::TempDir dir("fall");
+  write_evaluation({r}, dir.path(), "test");
+  const auto back = read_episodes(dir.path());
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_TRUE(back[0].fell);
+  EXPECT_EQ(back[0].tier, "physics");
+  std::ifstream in(dir.path() / "episodes.csv");
+  std::string header, row;
+  std::getline(in, header), std::getline(in, row);
+  EXPECT_NE(header.find(",tier,outcome"), std::string::npos) << header;
+  EXPECT_NE(row.find(",physics,fall"), std::string::npos) << row;
+}
+
+TEST(PhysicsTier, EpisodesAreTheSameAtOneAndTwoThreads) {
+  auto w = flat_world(2);
+  const EvalConfig config = physics_config();
+  w->ensure_physics(config.physics);
+  auto run_all = [&](int threads) {
+    ThreadLimit limit(threads);
+    std::vector<EpisodeRecord> out(w->tasks.tasks.size());
+    parallel_for(static_cast<int64_t>(out.size()), [&](int64_t i) {
+      auto nav = oracle(*w);
+      out[i] = run_episode(*w, *nav, w->tasks.tasks[i], 4, config);
+    });
+    return out;
+  };
+  const auto one = run_all(1), two = run_all(2);
+  for (size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one[i].success, two[i].success);
+    EXPECT_EQ(one[i].time_s, two[i].time_s);
+    EXPECT_EQ(one[i].path_length_m, two[i].path_length_m) << "task " << i;
+    ASSERT_EQ(one[i].trajectory.size(), two[i].trajectory.size());
+    for (size_t k = 0; k < one[i].trajectory.size(); ++k) EXPECT_EQ(one[i].trajectory[k].x, two[i].trajectory[k].x);
+  }
+}
+
+TEST(PhysicsTier, RefusesUnknownTiersPresetsAndWrongLowLevels) {
+  auto w = flat_world();
+  EvalConfig config = physics_config();
+  config.tier = "warp";
+  EXPECT_THROW(make_tier(*w, config), UsageError);
+  config.tier = "physics";
+  EXPECT_THROW(make_tier(*w, config), Error);  // no physics world built yet
+  PhysicsTierConfig bad = config.physics;
+  bad.dr = "storm";
+  EXPECT_THROW(PhysicsWorld(w->world, bad), Error);
+  bad = config.physics;
+  bad.policy = bad.policy.parent_path() / "teacher.safetensors";
+  EXPECT_THROW(PhysicsWorld(w->world, bad), UsageError);
+}
+
+}  // namespace
+}  // namespace hipan
