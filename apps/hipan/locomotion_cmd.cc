@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct LocoArgs {
-  std::string policy, dr{"test"}, out, cmd{"0.5,0,0,0.28,0"};
+  std::string policy, dr{"test"}, out, cmd{"0.5,0,0,0.28,0"}, posture_into;
   int episodes{32};
   int64_t seed{12345};
   double seconds{10};
@@ -39,11 +39,22 @@ void run_eval(const LocoArgs& a) {
   c.episodes = a.episodes;
   c.seed = static_cast<uint64_t>(a.seed);
   const auto& names = command_channel_names();
+  if (!a.posture_into.empty()) {
+    // the posture sweep alone, written into an existing response file (its channels kept)
+    if (a.calibrate) throw UsageError("--calibrate-posture and --calibrate: one at a time (--calibrate runs both)");
+    ResponseModel m = ResponseModel::load(a.posture_into);
+    require_writable_output(a.posture_into);
+    m.posture = calibrate_posture(policy, c);
+    m.save(a.posture_into);
+    std::cout << fmt::format("wrote the posture table of {} into {}\n", a.policy, a.posture_into);
+    return;
+  }
   if (a.calibrate) {
     if (a.out.empty()) throw UsageError("--calibrate needs --out FILE.yaml");
     require_writable_output(a.out);
     CalibrationCurves curves;
-    const ResponseModel m = calibrate_locomotion(policy, c, &curves);
+    ResponseModel m = calibrate_locomotion(policy, c, &curves);
+    m.posture = calibrate_posture(policy, c);
     m.save(a.out);
     std::vector<Panel> panels;
     for (int k = 0; k < kCommandDim; ++k) {
@@ -189,7 +200,10 @@ void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action) {
   ev->add_option("--seed", ea->seed, "evaluation seed")->check(CLI::NonNegativeNumber);
   ev->add_option("--out", ea->out, "output directory (with --calibrate: the response yaml)");
   ev->add_flag("--json", ea->json, "print one json object");
-  ev->add_flag("--calibrate", ea->calibrate, "measure the step responses and write the body tier's response model");
+  ev->add_flag("--calibrate", ea->calibrate,
+               "measure the step responses and the posture sweep and write the body tier's response model");
+  ev->add_option("--calibrate-posture", ea->posture_into,
+                 "measure the posture sweep only (r8's ||q - q0||^2, the fall hazard, the reach) into this response file");
   ev->callback([ea, &action] { action = [ea] { run_eval(*ea); }; });
   CLI::App* play = app.add_subcommand("play", "run a policy and draw what it did");
   play->require_subcommand(1);

@@ -42,14 +42,17 @@ env:
   family: train          # six 20 x 20 m worlds (SPEC §2): the family's training_seeds
   bands: [2, 10, 10, 20, 20, 30]   # m, euclidean start-goal distance (the task sampler's rules, up to 30 m)
   problems_per_band: 60
-  body: {dt: 0.1, substeps: 2, noise: true, margin: 0.0}   # 10 hz (SPEC §5)
+  body: {dt: 0.1, substeps: 2, noise: true, margin: 0.0, falls: true}   # 10 hz (SPEC §5); falls: the measured hazard
   response_randomisation: 0.25   # delay, lag, gain, noise, reach each x U(0.75, 1.25) per episode
   time_base: 30.0        # s, + time_per_m per metre of the problem's path (SPEC Departures 4)
   time_per_m: 4.0
   desired_speed: [0.3, 1.2]      # r3's v_des ~ U (SPEC §5)
   count_cell: 0.5        # m, the state count's cell
   count_scope: episode
-  # r8's surrogate ||q - q0||^2 ~ a_h (h - 0.30)^2 + a_r roll^2 (docs/navigation-teacher.md)
+  # r8's surrogate ||q - q0||^2: the low level's measured steady deviation at the achieved (h, roll)
+  # (response.yaml's posture table, `hipan eval locomotion --calibrate-posture`); without a table,
+  # the estimate a_h (h - 0.30)^2 + a_r roll^2 (docs/navigation-teacher.md)
+  posture_cost_measured: true
   posture_cost_height: 180.0
   posture_cost_roll: 4.0
   curriculum:            # pgcl (SPEC §5)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "../test_worlds.h"
+#include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "../test_dirs.h"
 
@@ -144,6 +145,92 @@ TEST(Response, InterpolatesAndRoundTripsItsFile) {
   write_file_atomic(file, "format: other\n");
   EXPECT_THROW(ResponseModel::load(file), std::exception);
   std::filesystem::remove(file);
+}
+
+// a 2 x 3 posture table: deviation rising as the body crouches and rolls, falls only when rolled
+PostureTable small_table(double falls_per_s) {
+  PostureTable t;
+  t.heights = {0.15, 0.30};
+  t.rolls = {-1.0, 0.0, 1.0};
+  t.joint_deviation = {5.0, 3.0, 5.0,   // h 0.15
+                       2.0, 0.0, 2.0};  // h 0.30
+  t.fall_rate = {falls_per_s, falls_per_s, falls_per_s, falls_per_s, falls_per_s, falls_per_s};
+  t.height_reach = {0.16, 0.33};
+  t.roll_reach = {-0.8, 0.9};
+  return t;
+}
+
+TEST(Response, ThePostureTableInterpolatesClampsAndRoundTrips) {
+  const PostureTable t = small_table(0.5);
+  EXPECT_DOUBLE_EQ(t.deviation(0.30, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(t.deviation(0.15, -1.0), 5.0);
+  EXPECT_NEAR(t.deviation(0.225, 0.5), 0.5 * (4.0 + 1.0), 1e-12);  // the middle of four corners 3, 5, 0, 2
+  EXPECT_DOUBLE_EQ(t.deviation(0.05, 2.0), 5.0);                   // clamped to the grid
+  EXPECT_DOUBLE_EQ(t.falls_per_s(0.2, 0.3), 0.5);
+  EXPECT_DOUBLE_EQ(PostureTable{}.deviation(0.2, 0.1), 0.0);        // none measured
+  ResponseModel m = ResponseModel::provisional();
+  m.posture = t;
+  const testing::TempDir dir("posture");
+  const auto file = dir / "response.yaml";
+  m.save(file);
+  const ResponseModel r = ResponseModel::load(file);
+  EXPECT_EQ(r.posture.heights, t.heights);
+  EXPECT_EQ(r.posture.joint_deviation, t.joint_deviation);
+  EXPECT_EQ(r.posture.fall_rate, t.fall_rate);
+  EXPECT_DOUBLE_EQ(r.posture.roll_reach[1], 0.9);
+  // a table of the wrong size is refused by field
+  std::string text = read_file(file);
+  const size_t open = text.find("[", text.find("joint_deviation:")), close = text.find("]", open);
+  write_file_atomic(file, text.replace(open, close - open + 1, "[1, 2]"));
+  try {
+    ResponseModel::load(file);
+    FAIL() << "a short table was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("joint_deviation"), std::string::npos) << e.what();
+  }
+}
+
+// the hazard is a rate: over 400 seeded episodes of 5 s at 0.2 falls per second, the share that
+// fell is 1 - exp(-1) = 0.63; with the hazard off, or no table, none falls
+TEST(BodyModel, TheFallHazardStrikesAtItsMeasuredRate) {
+  Fixture f(make_flat_world({10, 10}));
+  ResponseModel m = ideal();
+  m.posture = small_table(0.2);
+  auto share = [&](const ResponseModel& model, bool on) {
+    BodyConfig c;
+    c.falls = on;
+    int fell = 0;
+    for (int e = 0; e < 400; ++e) {
+      BodyModel body(f.body, model, c);
+      body.reset(5, 5, 0, f.shape.nominal());
+      Rng rng(static_cast<uint64_t>(e), 3);
+      for (int i = 0; i < 50 && !body.fell(); ++i) body.step({0, 0, 0, 0.3, 0}, rng);
+      fell += body.fell();
+    }
+    return fell / 400.0;
+  };
+  EXPECT_NEAR(share(m, true), 1 - std::exp(-1.0), 0.06);
+  EXPECT_EQ(share(m, false), 0.0);
+  EXPECT_EQ(share(ideal(), true), 0.0);
+}
+
+// on a ramp rising along +x by 0.2 m per metre, a body facing uphill pitches nose up by atan(0.2)
+// (negative in the xyz convention), one facing across it not at all
+TEST(BodyModel, PitchFollowsTheGroundsSlope) {
+  World w = make_flat_world({10, 10}, 0.1);
+  for (int iy = 0; iy < w.ground.ny; ++iy) {
+    for (int ix = 0; ix < w.ground.nx; ++ix) w.ground.heights[static_cast<size_t>(iy) * w.ground.nx + ix] = 0.02f * ix;
+  }
+  Fixture f(std::move(w));
+  BodyModel body(f.body, ideal());
+  body.reset(5, 5, 0, f.shape.nominal());
+  EXPECT_NEAR(body.state().pitch, -std::atan(0.2), 0.03);
+  body.reset(5, 5, kPi / 2, f.shape.nominal());
+  EXPECT_NEAR(body.state().pitch, 0.0, 1e-9);
+  body.reset(5, 5, kPi, f.shape.nominal());
+  Rng rng(1);
+  body.step({0.3, 0, 0, 0.3, 0}, rng);
+  EXPECT_NEAR(body.state().pitch, std::atan(0.2), 0.03);  // facing downhill: nose down
 }
 
 }  // namespace

@@ -107,6 +107,18 @@ TEST(Sim, ACommandedLowBodyIsNotAFall) {
   sim.set_posture_command(0, 0.2, 0.8);  // the same roll, commanded: fine
   sim.set_state(0, s);
   EXPECT_FALSE(sim.fell(0));
+  // a body still upright under a new roll command of 1 rad is on its way, not fallen; one rolled
+  // the other way beyond the margin has fallen
+  sim.set_posture_command(0, 0.3, 1.0);
+  s.roll = 0.0;
+  sim.set_state(0, s);
+  EXPECT_FALSE(sim.fell(0));
+  s.roll = -0.9;
+  sim.set_state(0, s);
+  EXPECT_TRUE(sim.fell(0));
+  s.roll = 1.9;
+  sim.set_state(0, s);
+  EXPECT_TRUE(sim.fell(0));
 }
 
 TEST(Sim, TorqueLimitsHold) {

@@ -15,6 +15,8 @@ BodyConfig BodyConfig::from_config(const ConfigReader& c) {
   if (b.substeps < 1) c.fail("substeps", "a positive integer");
   b.noise = c.get_bool("noise", b.noise);
   b.margin = c.get_nonnegative("margin", b.margin);
+  b.falls = c.get_bool("falls", b.falls);
+  b.pitch_base = c.get_positive("pitch_base", b.pitch_base);
   return b;
 }
 
@@ -62,6 +64,8 @@ void BodyModel::reset(double x, double y, double yaw, const Posture& posture) {
   state_.x = x, state_.y = y, state_.yaw = yaw;
   state_.height = posture.height, state_.roll = posture.roll;
   state_.z = ground_at(x, y) + posture.height;
+  state_.pitch = pitch_at(x, y, yaw);
+  fell_ = false;
   mean_ = {0, 0, 0, posture.height, posture.roll};
   noise_.fill(0);
   // before the episode the body was at rest in this posture: that is what the delays replay first
@@ -199,7 +203,33 @@ bool BodyModel::step(const Command& raw, Rng& rng) {
     s.height = h, s.roll = roll;
     s.z = ground_at(s.x, s.y) + h;
   }
+  state_.pitch = pitch_at(state_.x, state_.y, state_.yaw);
+  // the fall hazard of the commanded posture (drawn only where it is on: other streams unchanged)
+  if (config_.falls && !response_.posture.empty() && !fell_) {
+    const double rate = response_.posture.falls_per_s(cmd[3], cmd[4]);
+    if (rate > 0 && rng.uniform() < 1.0 - std::exp(-rate * config_.dt)) fell_ = true;
+  }
   return hit;
+}
+
+double BodyModel::pitch_at(double x, double y, double yaw) const {
+  // the ground bilinear between cell centres (a cell lookup over a 0.376 m base is off by up to 27 %)
+  auto smooth = [&](double px, double py) {
+    const double r = maps_.resolution;
+    const double fx = px / r - 0.5, fy = py / r - 0.5;
+    const int ix = static_cast<int>(std::floor(fx)), iy = static_cast<int>(std::floor(fy));
+    const double tx = fx - ix, ty = fy - iy;
+    auto g = [&](int cx, int cy) {
+      cx = std::clamp(cx, 0, maps_.nx - 1), cy = std::clamp(cy, 0, maps_.ny - 1);
+      return static_cast<double>(maps_.ground[maps_.index(cx, cy)]);
+    };
+    const double lo = g(ix, iy) + tx * (g(ix + 1, iy) - g(ix, iy));
+    const double hi = g(ix, iy + 1) + tx * (g(ix + 1, iy + 1) - g(ix, iy + 1));
+    return lo + ty * (hi - lo);
+  };
+  const double half = 0.5 * config_.pitch_base, c = std::cos(yaw), s = std::sin(yaw);
+  const double front = smooth(x + half * c, y + half * s), back = smooth(x - half * c, y - half * s);
+  return -std::atan2(front - back, config_.pitch_base);
 }
 
 }  // namespace hipan

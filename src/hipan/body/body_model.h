@@ -24,6 +24,9 @@ struct BodyConfig {
   int substeps{2};     // 0.05 s each: fine enough for 0.1 m cells at 1.5 m/s
   bool noise{true};    // tracking noise from the response model
   double margin{0.0};  // m added around the body volume in the collision check
+  bool falls{true};    // the fall hazard, where the response model has a posture table
+  double pitch_base{0.376};  // m between the front and rear hips (reference/unitree-go1.md): the
+                             // body's pitch follows the ground's slope over this base
   static BodyConfig from_config(const ConfigReader& c);
 };
 
@@ -31,6 +34,7 @@ struct BodyState {
   double x{0}, y{0}, yaw{0};
   double vx{0}, vy{0}, wz{0};  // achieved, body frame (what actually moved the body)
   double height{0.30}, roll{0};  // achieved posture
+  double pitch{0};               // the ground's slope under the body along its heading (nose up < 0)
   double z{0.30};                // base height in the world: ground + height
 };
 
@@ -53,6 +57,9 @@ class BodyModel {
   /// One high-level step under command c; true if the body met an obstacle during it.
   bool step(const Command& command, Rng& rng);
   const BodyState& state() const { return state_; }
+  /// True once the fall hazard struck this episode (config.falls and a measured posture table:
+  /// per step, probability 1 - exp(-rate(h, roll) dt) at the commanded posture).
+  bool fell() const { return fell_; }
   /// True if the body volume at this pose and posture meets the world (or leaves the map).
   bool collides(double x, double y, double yaw, double height, double roll) const;
   const BodyConfig& config() const { return config_; }
@@ -70,6 +77,9 @@ class BodyModel {
   std::array<double, kNumChannels> noise_{};  // ar(1) tracking noise per channel
   std::deque<Command> history_;               // commands per sub-step, newest last (the delays)
   int max_delay_steps_{0};
+  bool fell_{false};
+  /// The ground's slope along the heading, as a pitch.
+  double pitch_at(double x, double y, double yaw) const;
 };
 
 }  // namespace hipan

@@ -20,6 +20,7 @@ void BodyTier::reset(double x, double y, double yaw, const Posture& posture, uin
 TierStep BodyTier::step(const Command& command) {
   TierStep out;
   out.collided = body_.step(command, rng_);
+  out.fell = body_.fell();
   sync(false);
   return out;
 }
@@ -30,10 +31,10 @@ void BodyTier::sync(bool at_rest) {
   // the rates over the step: differences of the achieved base height and roll (0 at rest)
   state_.vz = at_rest ? 0.0 : (b.z - state_.z) / dt;
   state_.wx = at_rest ? 0.0 : (b.roll - state_.roll) / dt;
-  state_.wy = 0.0;
+  state_.wy = at_rest ? 0.0 : (b.pitch - state_.pitch) / dt;
   state_.x = b.x, state_.y = b.y, state_.z = b.z, state_.yaw = b.yaw;
   state_.vx = b.vx, state_.vy = b.vy, state_.wz = b.wz;
-  state_.height = b.height, state_.roll = b.roll, state_.pitch = 0.0;
+  state_.height = b.height, state_.roll = b.roll, state_.pitch = b.pitch;
 }
 
 }  // namespace hipan

@@ -50,8 +50,9 @@ class NavTier {
 /// the body's angular velocity (3), the previous command c_{t-1} (5).
 void high_level_proprioception(const TierState& s, const Command& previous, float* out);
 
-/// The body tier: BodyModel at 10 hz. It has no pitch (a flat body) and no falls; the roll rate
-/// and the vertical speed are differences of the achieved roll and base height over the step.
+/// The body tier: BodyModel at 10 hz. Its pitch is the ground's slope under it, its falls the
+/// measured hazard of the commanded posture (BodyModel::fell); the roll and pitch rates and the
+/// vertical speed are differences over the step.
 class BodyTier : public NavTier {
  public:
   BodyTier(const BodyWorld& world, const ResponseModel& response, const BodyConfig& config = {});

@@ -34,6 +34,34 @@ ResponsePoint ChannelResponse::at(double command) const {
   return points.back();
 }
 
+double PostureTable::lookup(const std::vector<double>& table, double height, double roll) const {
+  if (empty() || table.size() != heights.size() * rolls.size()) return 0.0;
+  // the cell and the fraction along each axis, clamped at the edges
+  auto locate = [](const std::vector<double>& axis, double v, size_t* i, double* t) {
+    *i = 0, *t = 0.0;
+    if (axis.size() == 1 || v <= axis.front()) return;
+    if (v >= axis.back()) {
+      *i = axis.size() - 2, *t = 1.0;
+      return;
+    }
+    size_t k = 1;
+    while (axis[k] < v) ++k;
+    *i = k - 1, *t = (v - axis[k - 1]) / (axis[k] - axis[k - 1]);
+  };
+  size_t ih = 0, ir = 0;
+  double th = 0, tr = 0;
+  locate(heights, height, &ih, &th);
+  locate(rolls, roll, &ir, &tr);
+  const size_t nr = rolls.size();
+  auto at = [&](size_t h, size_t r) { return table[std::min(h, heights.size() - 1) * nr + std::min(r, nr - 1)]; };
+  const double lo = at(ih, ir) + tr * (at(ih, ir + 1) - at(ih, ir));
+  const double hi = at(ih + 1, ir) + tr * (at(ih + 1, ir + 1) - at(ih + 1, ir));
+  return lo + th * (hi - lo);
+}
+
+double PostureTable::deviation(double height, double roll) const { return lookup(joint_deviation, height, roll); }
+double PostureTable::falls_per_s(double height, double roll) const { return lookup(fall_rate, height, roll); }
+
 ResponseModel ResponseModel::provisional() {
   // provisional: typical of legged_gym-style policies at 50 hz (one or two policy steps of delay,
   // 0.1-0.3 s lags), until `hipan eval locomotion --calibrate` measures ours (docs/body.md)
@@ -90,6 +118,27 @@ ResponseModel ResponseModel::load(const fs::path& file) {
     }
     if (ch.points.empty()) c.fail("points", "at least one response point");
   }
+  if (root.has("posture")) {
+    const ConfigReader p = root.child("posture");
+    PostureTable& t = m.posture;
+    t.heights = p.get_doubles("heights", {});
+    t.rolls = p.get_doubles("rolls", {});
+    t.joint_deviation = p.get_doubles("joint_deviation", {});
+    t.fall_rate = p.get_doubles("fall_rate", {});
+    t.height_reach = p.get_range("height_reach", t.height_reach);
+    t.roll_reach = p.get_range("roll_reach", t.roll_reach);
+    const size_t cells = t.heights.size() * t.rolls.size();
+    if (cells == 0) p.fail("heights", "non-empty lists heights and rolls");
+    for (const auto* axis : {&t.heights, &t.rolls}) {
+      for (size_t i = 1; i < axis->size(); ++i) {
+        if ((*axis)[i] <= (*axis)[i - 1]) p.fail(axis == &t.heights ? "heights" : "rolls", "increasing values");
+      }
+    }
+    if (t.joint_deviation.size() != cells) {
+      p.fail("joint_deviation", fmt::format("{} values (heights x rolls, by height)", cells));
+    }
+    if (t.fall_rate.size() != cells) p.fail("fall_rate", fmt::format("{} values (heights x rolls, by height)", cells));
+  }
   return m;
 }
 
@@ -110,7 +159,21 @@ void ResponseModel::save(const fs::path& file) const {
     }
     e << YAML::EndSeq << YAML::EndMap;
   }
-  e << YAML::EndMap << YAML::EndMap;
+  e << YAML::EndMap;
+  if (!posture.empty()) {
+    const PostureTable& t = posture;
+    e << YAML::Key << "posture" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "heights" << YAML::Value << YAML::Flow << t.heights;
+    e << YAML::Key << "rolls" << YAML::Value << YAML::Flow << t.rolls;
+    e << YAML::Key << "joint_deviation" << YAML::Value
+      << YAML::Flow << t.joint_deviation;
+    e << YAML::Key << "fall_rate" << YAML::Value << YAML::Flow
+      << t.fall_rate;
+    e << YAML::Key << "height_reach" << YAML::Value << YAML::Flow << std::vector<double>{t.height_reach[0], t.height_reach[1]};
+    e << YAML::Key << "roll_reach" << YAML::Value << YAML::Flow << std::vector<double>{t.roll_reach[0], t.roll_reach[1]};
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
   write_file_atomic(file, std::string(e.c_str()) + "\n");
 }
 

@@ -35,9 +35,28 @@ struct ChannelResponse {
   ResponsePoint at(double command) const;
 };
 
+/// The low level holding a posture (`hipan eval locomotion --calibrate`, its posture sweep): per
+/// commanded (h, roll) on a grid, while it walks and turns at random moderate speeds, the steady
+/// joint deviation ||q - q0||^2 (the high level's r8 on the body tier), the falls per second (the
+/// body tier's fall hazard), and the posture it reached. Empty until measured.
+struct PostureTable {
+  std::vector<double> heights, rolls;   // the commanded grid, increasing (m, rad)
+  std::vector<double> joint_deviation;  // (heights x rolls) rad^2, row-major by height
+  std::vector<double> fall_rate;        // (heights x rolls) falls per second
+  std::array<double, 2> height_reach{0.10, 0.40};  // the achieved range over the grid, m
+  std::array<double, 2> roll_reach{-1.0, 1.0};     // rad
+  bool empty() const { return heights.empty(); }
+  /// Bilinear in (h, roll), clamped to the grid.
+  double deviation(double height, double roll) const;
+  double falls_per_s(double height, double roll) const;
+  /// The interpolation of one (heights x rolls) table.
+  double lookup(const std::vector<double>& table, double height, double roll) const;
+};
+
 struct ResponseModel {
   std::string source;  // "provisional", or the policy file it was measured from
   std::array<ChannelResponse, kNumChannels> channels;
+  PostureTable posture;  // empty: not measured (r8 falls back to its config estimate, no falls)
 
   /// The documented provisional defaults (used until the low level is calibrated).
   static ResponseModel provisional();

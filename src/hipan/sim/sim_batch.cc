@@ -267,8 +267,12 @@ void SimBatch::update_flags(int id) {
   }
   const Vec3 e = euler(id);
   const FallLimits& f = config_.falls;
-  r.fell = base_height(id) < f.min_height || std::abs(e.x() - r.command_roll) > f.roll_margin ||
-           std::abs(e.y()) > f.max_pitch || (f.trunk_contact && trunk_contact);
+  // roll: a fall beyond the band from upright to the commanded roll, widened by the margin, so a body
+  // still rolling towards a new command is not one (a step from 0 to 1 rad was a "fall" at once)
+  const double roll_lo = std::min(0.0, r.command_roll) - f.roll_margin;
+  const double roll_hi = std::max(0.0, r.command_roll) + f.roll_margin;
+  r.fell = base_height(id) < f.min_height || e.x() < roll_lo || e.x() > roll_hi || std::abs(e.y()) > f.max_pitch ||
+           (f.trunk_contact && trunk_contact);
 }
 
 Vec3 SimBatch::base_position(int id) const {

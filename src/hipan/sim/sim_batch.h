@@ -41,7 +41,7 @@ struct DrawnParameters {
 
 struct FallLimits {
   double min_height{0.05};   // m: trunk below this above the ground is a fall
-  double roll_margin{0.8};   // rad beyond the commanded roll
+  double roll_margin{0.8};   // rad beyond the band from upright to the commanded roll
   double max_pitch{1.0};     // rad
   bool trunk_contact{true};  // the trunk touching the world is a fall
 };

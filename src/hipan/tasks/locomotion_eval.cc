@@ -244,6 +244,60 @@ ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   return m;
 }
 
+PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& c, int robots, double hold_s) {
+  const double dt = 0.02, settle_s = 2.0;
+  PostureTable t;
+  t.heights = {0.10, 0.16, 0.22, 0.28, 0.34, 0.40};
+  t.rolls = {-1.0, -2.0 / 3, -1.0 / 3, 0.0, 1.0 / 3, 2.0 / 3, 1.0};
+  const int cells = static_cast<int>(t.heights.size() * t.rolls.size()), n = cells * robots;
+  LocomotionEnv env(eval_env_config(policy, "none", hold_s), n, c.seed + 7);
+  policy.require_layout(env.obs_layout());
+  Rng rng(c.seed, 0x905e);
+  for (int i = 0; i < n; ++i) {
+    const int cell = i / robots;
+    const bool stand = rng.uniform() < 0.25;
+    const double vx = stand ? 0.0 : rng.uniform(-0.3, 0.8), wz = stand ? 0.0 : rng.uniform(-1.0, 1.0);
+    env.hold_command(i, std::array<double, kCommandDim>{vx, 0.0, wz, t.heights[cell / t.rolls.size()],
+                                                        t.rolls[cell % t.rolls.size()]});
+  }
+  const int d = env.obs_layout().size(), steps = static_cast<int>(std::lround(hold_s / dt));
+  const int settle = static_cast<int>(std::lround(settle_s / dt));
+  std::vector<float> obs(static_cast<size_t>(n) * d), act(static_cast<size_t>(n) * kNumJoints);
+  std::vector<int> since(n, 0);  // steps since the robot's (re)start
+  std::vector<double> dev(cells, 0), h(cells, 0), roll(cells, 0), falls(cells, 0), count(cells, 0);
+  const auto& spec = RobotSpec::go1();
+  const auto& ix = env.sim().model().index();
+  StepResult res;
+  Progress line("calibrate posture", steps, "steps");
+  for (int s = 0; s < steps; ++s) {
+    policy_step(env, policy, obs, act, res);
+    for (int i = 0; i < n; ++i) {
+      const int cell = i / robots;
+      if (res.terminated[i]) {
+        falls[cell] += 1, since[i] = 0;  // reset by the env: it steps to the posture again
+        continue;
+      }
+      if (++since[i] < settle) continue;
+      const mjData* md = env.sim().data(i);
+      double q2 = 0;
+      for (int j = 0; j < kNumJoints; ++j) q2 += (md->qpos[ix.qpos[j]] - spec.q0[j]) * (md->qpos[ix.qpos[j]] - spec.q0[j]);
+      const auto a = env.achieved(i);
+      dev[cell] += q2, h[cell] += a[kCmdHeight], roll[cell] += a[kCmdRoll], count[cell] += 1;
+    }
+    line.advance(1);
+  }
+  line.finish();
+  t.height_reach = {1e9, -1e9}, t.roll_reach = {1e9, -1e9};
+  for (int k = 0; k < cells; ++k) {
+    t.fall_rate.push_back(falls[k] / (robots * hold_s));
+    t.joint_deviation.push_back(count[k] > 0 ? dev[k] / count[k] : 0.0);
+    if (count[k] == 0) continue;
+    t.height_reach = {std::min(t.height_reach[0], h[k] / count[k]), std::max(t.height_reach[1], h[k] / count[k])};
+    t.roll_reach = {std::min(t.roll_reach[0], roll[k] / count[k]), std::max(t.roll_reach[1], roll[k] / count[k])};
+  }
+  return t;
+}
+
 std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, const std::array<double, kCommandDim>& command,
                                                     double seconds, const std::string& dr, uint64_t seed) {
   LocomotionEnv env(eval_env_config(policy, dr, seconds), 1, seed);

@@ -62,6 +62,14 @@ struct CalibrationCurves {
 };
 ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfig& config, CalibrationCurves* curves);
 
+/// The posture sweep (SPEC Departures 8: r8's and the fall hazard's source on the body tier): per
+/// commanded (h, roll) of a grid, `robots` robots step to it from standing and hold it for
+/// `hold_s` while walking and turning at random moderate speeds (vx ~ U[-0.3, 0.8] m/s, wz ~
+/// U[-1, 1] rad/s, a quarter standing), no randomisation, no pushes. Measures the steady
+/// ||q - q0||^2, the falls per second and the posture reached.
+PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& config, int robots = 8,
+                               double hold_s = 6.0);
+
 /// One robot holding `command` for `seconds` on flat ground (or a world file at `at`); rows of
 /// t, x, y, z, roll, pitch, yaw, h, vx, vy, wz.
 std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, const std::array<double, kCommandDim>& command,

@@ -82,6 +82,7 @@ NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
   const std::string scope = c.get_string("count_scope", n.count_per_problem ? "problem" : "episode");
   if (scope != "episode" && scope != "problem") c.fail("count_scope", "episode or problem");
   n.count_per_problem = scope == "problem";
+  n.posture_cost_measured = c.get_bool("posture_cost_measured", n.posture_cost_measured);
   n.posture_cost_height = c.get_nonnegative("posture_cost_height", n.posture_cost_height);
   n.posture_cost_roll = c.get_nonnegative("posture_cost_roll", n.posture_cost_roll);
   return n;
@@ -103,6 +104,11 @@ ResponseModel randomize_response(const ResponseModel& base, double r, double nom
       const double shrink = 1 - rng.uniform(0, r);
       ch.range = {ch.range[0] * shrink, ch.range[1] * shrink};
     }
+  }
+  // the fall hazard, when measured (drawn only then: older response files keep their streams)
+  if (!m.posture.empty()) {
+    const double f_falls = rng.uniform(1 - r, 1 + r);
+    for (double& rate : m.posture.fall_rate) rate *= f_falls;
   }
   return m;
 }
@@ -188,7 +194,7 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
   level_episodes_.assign(kLevelBuckets, 0);
   log_.terms.resize(num_envs);
   log_.hits.assign(num_envs, 0), log_.ended.assign(num_envs, 0), log_.succeeded.assign(num_envs, 0);
-  log_.fresh_problem.assign(num_envs, 0), log_.ended_level.assign(num_envs, 0);
+  log_.fresh_problem.assign(num_envs, 0), log_.ended_level.assign(num_envs, 0), log_.fell.assign(num_envs, 0);
 }
 
 const ObsLayout& NavigationEnv::obs_layout() const { return navigation_teacher_layout(); }
@@ -243,8 +249,8 @@ void NavigationEnv::start_episode(Robot& r) {
   r.step = 0;
   r.max_steps = std::max(1, static_cast<int>(std::ceil((config_.time_base + config_.time_per_m * p.length) /
                                                         config_.body.dt)));
-  r.prev_z = r.body->state().z, r.prev_roll = r.body->state().roll;
-  r.vz = r.roll_rate = 0;
+  r.prev_z = r.body->state().z, r.prev_roll = r.body->state().roll, r.prev_pitch = r.body->state().pitch;
+  r.vz = r.roll_rate = r.pitch_rate = 0;
   if (!config_.count_per_problem) clear_counts(r);
 }
 
@@ -257,9 +263,9 @@ void NavigationEnv::write_obs(const Robot& r, float* out) const {
   const BodyState& s = r.body->state();
   const NavTrainingWorld& w = worlds_[r.world];
   crop_local_maps(w.planner->maps(), config_.maps, PlanarPose{s.x, s.y, s.yaw}, out + sl.map3d, out + sl.map25d);
-  // the body tier has no pitch (flat body): its slots read 0 (SPEC Departures 7)
-  out[sl.roll_pitch] = static_cast<float>(s.roll), out[sl.roll_pitch + 1] = 0.0f;
-  out[sl.angular] = static_cast<float>(r.roll_rate), out[sl.angular + 1] = 0.0f;
+  // the body tier's pitch is the ground's slope under it (SPEC Departures 7)
+  out[sl.roll_pitch] = static_cast<float>(s.roll), out[sl.roll_pitch + 1] = static_cast<float>(s.pitch);
+  out[sl.angular] = static_cast<float>(r.roll_rate), out[sl.angular + 1] = static_cast<float>(r.pitch_rate);
   out[sl.angular + 2] = static_cast<float>(s.wz);
   for (int k = 0; k < kNumChannels; ++k) out[sl.previous + k] = static_cast<float>(r.c1[k]);
   out[sl.velocity] = static_cast<float>(s.vx), out[sl.velocity + 1] = static_cast<float>(s.vy);
@@ -307,7 +313,8 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     const BodyState& s = r.body->state();
     r.vz = (s.z - r.prev_z) / dt;
     r.roll_rate = (s.roll - r.prev_roll) / dt;
-    r.prev_z = s.z, r.prev_roll = s.roll;
+    r.pitch_rate = (s.pitch - r.prev_pitch) / dt;
+    r.prev_z = s.z, r.prev_roll = s.roll, r.prev_pitch = s.pitch;
     const Vec2 p{s.x, s.y};
     const bool reached = reach_subgoal(config_.curriculum, p, r.pgcl);
     // the state count (SPEC §5 IR): this step's visit included
@@ -323,9 +330,13 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     st.v_des = r.v_des;
     st.cmd = c, st.cmd_prev = r.c1, st.cmd_prev2 = r.c2;
     st.achieved = {s.vx, s.vy, s.wz, s.height, s.roll};
-    st.vz = r.vz, st.roll_rate = r.roll_rate, st.pitch_rate = 0.0;
-    const double dh = s.height - worlds_[r.world].planner->shape().nominal().height;
-    st.joint_deviation_sq = config_.posture_cost_height * dh * dh + config_.posture_cost_roll * s.roll * s.roll;
+    st.vz = r.vz, st.roll_rate = r.roll_rate, st.pitch_rate = r.pitch_rate;
+    if (config_.posture_cost_measured && !response_.posture.empty()) {
+      st.joint_deviation_sq = response_.posture.deviation(s.height, s.roll);
+    } else {
+      const double dh = s.height - worlds_[r.world].planner->shape().nominal().height;
+      st.joint_deviation_sq = config_.posture_cost_height * dh * dh + config_.posture_cost_roll * s.roll * s.roll;
+    }
     st.beyond_limit = beyond, st.collision = hit;
     const NavReward rw = navigation_reward(st, config_.rewards);
     out.rewards[i] = static_cast<float>(rw.total);
@@ -334,9 +345,13 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     r.c2 = r.c1, r.c1 = c;
     ++r.step;
     const bool success = reached_goal(r.pgcl);
-    const bool timeout = !success && r.step >= r.max_steps;
+    // a fall (the body tier's measured hazard) ends the episode as a failure, like a time-out for
+    // the curriculum but terminal for the return
+    const bool fell = !success && r.body->fell();
+    const bool timeout = !success && !fell && r.step >= r.max_steps;
     fresh_problem[i] = 0;
-    if (!success && !timeout) return;
+    log.fell[i] = fell;
+    if (!success && !timeout && !fell) return;
     if (timeout) {
       out.truncated[i] = 1;
       write_obs(r, out.final_critic_obs.data() + i * d);
@@ -359,9 +374,10 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     for (int i = 0; i < N; ++i) m += terms[i][k];
     ema(std::string("reward/") + names[k], m / N);
   }
-  double coll = 0;
-  for (int i = 0; i < N; ++i) coll += hits[i];
+  double coll = 0, falls = 0;
+  for (int i = 0; i < N; ++i) coll += hits[i], falls += log.fell[i];
   ema("nav/collision_rate", coll / N);
+  ema("nav/fall_rate", falls / N);  // falls per robot-step
   for (int b = 0; b < kLevelBuckets; ++b) level_success_[b] *= kLogDecay, level_episodes_[b] *= kLogDecay;
   double ends = 0, wins = 0;
   for (int i = 0; i < N; ++i) {

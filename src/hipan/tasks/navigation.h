@@ -43,8 +43,10 @@ struct NavigationConfig {
   double count_cell{0.5};             // m: the state count's xy cell
   bool count_per_problem{false};      // the count's scope: per robot and episode (false) or problem
   LocalMapsConfig maps;
-  // r8's surrogate: ||q - q0||^2 ~ a_h (h - h0)^2 + a_r roll^2, from the response file's
-  // posture_cost when it has one
+  // r8's surrogate ||q - q0||^2: the response file's measured posture table (its steady joint
+  // deviation at the achieved h and roll) when it has one and posture_cost_measured; else the
+  // estimate a_h (h - h0)^2 + a_r roll^2
+  bool posture_cost_measured{true};
   double posture_cost_height{0}, posture_cost_roll{0};
 
   static NavigationConfig from_config(const ConfigReader& c);
@@ -107,8 +109,8 @@ class NavigationEnv : public VecEnv {
     NavCommand c1{}, c2{};  // c_{t-1}, c_{t-2}
     double v_des{0.5};
     int step{0}, max_steps{1};
-    double prev_z{0}, prev_roll{0};
-    double vz{0}, roll_rate{0};
+    double prev_z{0}, prev_roll{0}, prev_pitch{0};
+    double vz{0}, roll_rate{0}, pitch_rate{0};
     std::vector<uint16_t> visits;  // (cells) the state count over the world
     std::vector<int> touched;      // cells with a count, to clear them
   };
@@ -127,7 +129,7 @@ class NavigationEnv : public VecEnv {
   std::map<std::string, double> stats_;
   struct StepLog {
     std::vector<std::array<double, kNumNavTerms>> terms;  // (num_envs) weighted reward terms
-    std::vector<uint8_t> hits, ended, succeeded, fresh_problem;
+    std::vector<uint8_t> hits, ended, succeeded, fresh_problem, fell;
     std::vector<int> ended_level;
   } log_;
   std::vector<double> level_success_, level_episodes_;  // per level bucket, decayed counts
