@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../test_dirs.h"
 #include "../test_worlds.h"
 #include "hipan/core/error.h"
 #include "hipan/core/parallel.h"
@@ -262,6 +263,57 @@ TEST(NavigationEnv, RefusesAFamilyWithoutStandingSpaceAndAMissingResponseFile) {
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/response.yaml"), std::string::npos) << e.what();
   }
+}
+
+// a response file with a measured posture table: a uniform fall hazard and joint deviation
+std::string posture_response(const testing::TempDir& dir, double falls_per_s, double deviation) {
+  ResponseModel m = default_response();
+  PostureTable& t = m.posture;
+  t.heights = {0.1, 0.4};
+  t.rolls = {-1, 1};
+  t.joint_deviation.assign(4, deviation);
+  t.fall_rate.assign(4, falls_per_s);
+  const auto file = dir / "response.yaml";
+  m.save(file);
+  return file.string();
+}
+
+// the body tier's measured hazard ends episodes as failures (terminal, not bootstrapped) and is
+// logged; r8 reads the table's deviation
+TEST(NavigationEnv, FallsEndEpisodesAndR8ReadsTheMeasuredTable) {
+  const testing::TempDir dir("nav_falls");
+  NavigationConfig c = open_world_config();
+  c.response_randomisation = 0;
+  c.response_file = posture_response(dir, 50.0, 2.0);  // p = 1 - exp(-5) a step
+  const int n = 16;
+  NavigationEnv env(c, n, 5);
+  const std::vector<float> stand(static_cast<size_t>(n) * 5, 0.0f);
+  StepResult res;
+  env.step(stand.data(), res);
+  int ended = 0, truncated = 0;
+  for (int i = 0; i < n; ++i) ended += res.terminated[i], truncated += res.truncated[i];
+  EXPECT_GE(ended, 14);
+  EXPECT_EQ(truncated, 0);
+  EXPECT_GT(res.extras.at("nav/fall_rate"), 0.8);
+  EXPECT_EQ(res.extras.at("nav/success_rate"), 0.0);
+  // no hazard: no falls; r8 = weight x deviation x dt on every robot
+  c.response_file = posture_response(dir, 0.0, 2.0);
+  NavigationEnv calm(c, n, 5);
+  calm.step(stand.data(), res);
+  for (int i = 0; i < n; ++i) EXPECT_FALSE(res.terminated[i]);
+  EXPECT_EQ(res.extras.at("nav/fall_rate"), 0.0);
+  EXPECT_NEAR(res.extras.at("reward/r8_nominal_posture"), -0.04 * 2.0 * 0.1, 1e-12);
+  // the estimate when asked for: at the nominal posture it is ~0
+  c.posture_cost_measured = false;
+  c.posture_cost_height = 180, c.posture_cost_roll = 4;
+  NavigationEnv estimate(c, n, 5);
+  const std::vector<float> nominal_stand = [&] {
+    std::vector<float> a(static_cast<size_t>(n) * 5, 0.0f);
+    for (int i = 0; i < n; ++i) a[i * 5 + 3] = 1.0f / 3;  // h = 0.25 + 0.15 / 3 = 0.30
+    return a;
+  }();
+  estimate.step(nominal_stand.data(), res);
+  EXPECT_GT(res.extras.at("reward/r8_nominal_posture"), -0.04 * 0.05 * 0.1);
 }
 
 TEST(NavigationEnv, StepsDoNotDependOnTheThreadCount) {
