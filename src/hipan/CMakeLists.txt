@@ -35,7 +35,7 @@ target_link_libraries(hipan_sim PUBLIC hipan_world hipan_robot ${MUJOCO_LIBRARY}
 
 add_library(hipan_rl_io STATIC rl/safetensors.cc rl/policy_file.cc rl/blas_check.cc rl/metrics_log.cc)
 target_link_libraries(hipan_rl_io PUBLIC hipan_core)
-add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/trainer.cc rl/dagger.cc rl/student.cc)
+add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/runner.cc rl/trainer.cc rl/dagger.cc rl/student.cc)
 target_link_libraries(hipan_rl PUBLIC hipan_rl_io ${TORCH_LIBRARIES})
 target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 

@@ -167,6 +167,7 @@ StudentTrainer::StudentTrainer(VecEnv& env, const StudentTrainConfig& config, fs
       out_(std::move(out_dir)),
       gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)),
       teacher_(teacher_for(env, config.teacher)),
+      episodes_(env.num_envs()),
       metrics_("iteration,samples,wall_s,mean_return,loss_action,loss_latent,loss_motion,samples_per_s,collect_s,fit_s") {
   warn_if_reference_blas();
   keep_freed_memory();
@@ -207,15 +208,9 @@ StudentTrainer::StudentTrainer(VecEnv& env, const StudentTrainConfig& config, fs
   d_action_ = torch::zeros({D, env.action_dim()});
   d_latent_ = torch::zeros({D, teacher_.latent});
   d_motion_ = torch::zeros({D, teacher_.motion.size});
-  cur_return_.assign(env.num_envs(), 0);
 }
 
-double StudentTrainer::recent_return() const {
-  if (finished_.empty()) return 0;
-  double s = 0;
-  for (float r : finished_) s += r;
-  return s / finished_.size();
-}
+double StudentTrainer::recent_return() const { return episodes_.mean_return(); }
 
 void StudentTrainer::collect() {
   const int N = env_.num_envs();
@@ -242,14 +237,7 @@ void StudentTrainer::collect() {
     d_next_ = (d_next_ + N) % config_.dataset_size;
     d_count_ = std::min<int64_t>(config_.dataset_size, d_count_ + N);
     env_.step(act.data_ptr<float>(), res);
-    for (int i = 0; i < N; ++i) {
-      cur_return_[i] += res.rewards[i];
-      if (res.terminated[i] || res.truncated[i]) {
-        finished_.push_back(cur_return_[i]);
-        if (finished_.size() > 100) finished_.pop_front();
-        cur_return_[i] = 0;
-      }
-    }
+    episodes_.record(res);
     for (const auto& [k, v] : res.extras) extras_[k] = v;
   }
   samples_ += static_cast<int64_t>(config_.steps_per_env) * N;
@@ -292,42 +280,27 @@ void StudentTrainer::fit() {
 
 void StudentTrainer::write_logs() const { metrics_.write(out_ / "metrics.csv"); }
 
-void StudentTrainer::train(bool progress) {
-  write_file_atomic(out_ / "config.yaml", config_.source_yaml);
-  Progress line("dagger " + config_.task, config_.iterations, "it", !progress);
-  line.skip(iteration_);
-  auto last_save = std::chrono::steady_clock::now();
-  while (iteration_ < config_.iterations && !PpoTrainer::stop_requested() &&
-         wall_s_ < 3600.0 * config_.max_wall_hours) {
-    const auto start = std::chrono::steady_clock::now();
-    collect();
-    const auto mid = std::chrono::steady_clock::now();
-    fit();
-    const auto end = std::chrono::steady_clock::now();
-    const double collect_s = std::chrono::duration<double>(mid - start).count();
-    const double fit_s = std::chrono::duration<double>(end - mid).count();
-    wall_s_ += collect_s + fit_s;
-    ++iteration_;
-    const double rate = static_cast<double>(config_.steps_per_env) * env_.num_envs() / (collect_s + fit_s);
-    const std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.6g},{:.6g},{:.6g},{:.1f},{:.3f},{:.3f}", iteration_,
-                                        samples_, wall_s_, recent_return(), losses_[0], losses_[1], losses_[2], rate,
-                                        collect_s, fit_s);
-    metrics_.add(row, extras_);
-    write_logs();
-    line.advance(1, fmt::format("return {:.1f}, loss a {:.3f} z {:.3f} m {:.3f}, beta {:.2f}, {:.0f} samples/s{}",
-                                recent_return(), losses_[0], losses_[1], losses_[2], extras_["beta"], rate,
-                                wall_cap_note(wall_s_, config_.max_wall_hours)));
-    const double since_save = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save).count() / 60.0;
-    if (iteration_ % config_.save_interval == 0 || since_save >= config_.save_minutes) {
-      save_checkpoint(out_ / "checkpoint.pt");
-      export_policy(out_ / "student.safetensors", out_ / "motion_estimator.safetensors");
-      last_save = std::chrono::steady_clock::now();
-    }
-  }
-  line.finish(fmt::format("return {:.1f}", recent_return()));
+void StudentTrainer::train(bool progress) { run_training(*this, config_, "dagger " + config_.task, out_, progress); }
+
+std::string StudentTrainer::close_iteration(const IterationTime& time) {
+  wall_s_ += time.total();
+  ++iteration_;
+  const double rate = static_cast<double>(config_.steps_per_env) * env_.num_envs() / time.total();
+  const std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.6g},{:.6g},{:.6g},{:.1f},{:.3f},{:.3f}", iteration_,
+                                      samples_, wall_s_, recent_return(), losses_[0], losses_[1], losses_[2], rate,
+                                      time.collect_s, time.learn_s);
+  metrics_.add(row, extras_);
+  write_logs();
+  return fmt::format("return {:.1f}, loss a {:.3f} z {:.3f} m {:.3f}, beta {:.2f}, {:.0f} samples/s", recent_return(),
+                     losses_[0], losses_[1], losses_[2], extras_["beta"], rate);
+}
+
+void StudentTrainer::save() {
   save_checkpoint(out_ / "checkpoint.pt");
   export_policy(out_ / "student.safetensors", out_ / "motion_estimator.safetensors");
 }
+
+std::string StudentTrainer::summary() const { return fmt::format("return {:.1f}", recent_return()); }
 
 void StudentTrainer::save_checkpoint(const fs::path& path) const {
   torch::serialize::OutputArchive ar, model, opt;
@@ -340,7 +313,9 @@ void StudentTrainer::save_checkpoint(const fs::path& path) const {
                                      torch::kFloat64));
   ar.write("env_state", bytes_tensor(env_.save_state()));
   ar.write("metrics", bytes_tensor(metrics_.serialize()));
-  ar.write("finished", torch::tensor(std::vector<float>(finished_.begin(), finished_.end()), torch::kFloat32));
+  std::vector<float> returns;  // the student's checkpoint keeps the finished returns only
+  for (const auto& [r, l] : episodes_.finished()) returns.push_back(r);
+  ar.write("finished", torch::tensor(returns, torch::kFloat32));
   const fs::path tmp = temp_path_for(path);
   ar.save_to(tmp.string());
   commit_temp_file(tmp, path);
@@ -367,7 +342,8 @@ void StudentTrainer::load_checkpoint(const fs::path& path) {
     wall_s_ = counters[2].item<double>();
     env_.load_state(tensor_bytes(env_state));
     metrics_.restore(tensor_bytes(metrics), out_ / "metrics.csv");
-    finished_.assign(finished.data_ptr<float>(), finished.data_ptr<float>() + finished.numel());
+    const auto f = finished.contiguous();
+    episodes_.restore(std::vector<float>(f.data_ptr<float>(), f.data_ptr<float>() + f.numel()), {});
     // the dataset is not checkpointed (a gigabyte): it refills from the resumed student's roll-outs
   } catch (const c10::Error& e) {
     throw Error(path.string() + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) +

@@ -83,7 +83,7 @@ struct StudentTrainConfig : RunSettings {
   static StudentTrainConfig from_config(const ConfigReader& c);
 };
 
-class StudentTrainer {
+class StudentTrainer : public TrainingAlgorithm {
  public:
   StudentTrainer(VecEnv& env, const StudentTrainConfig& config, std::filesystem::path out_dir);
   void train(bool progress = true);
@@ -94,7 +94,8 @@ class StudentTrainer {
   /// its output in x_m's units (m/s, m, rad): motion_estimator.safetensors.
   void export_policy(const std::filesystem::path& student, const std::filesystem::path& motion) const;
 
-  int iteration() const { return iteration_; }
+  int iteration() const override { return iteration_; }
+  double wall_s() const override { return wall_s_; }
   int64_t samples() const { return samples_; }
   double recent_return() const;
   /// The last fit's mean loss terms: action, latent, motion.
@@ -103,8 +104,14 @@ class StudentTrainer {
   TorchTeacher& teacher() { return teacher_; }
   torch::Tensor normalize(const torch::Tensor& obs) const { return (obs - mean_) / std_; }
 
-  void collect();
+  void collect() override;
   void fit();
+
+  // --- the runner's algorithm (rl/runner.h) ---
+  void learn() override { fit(); }
+  std::string close_iteration(const IterationTime& time) override;
+  void save() override;
+  std::string summary() const override;
 
  private:
   void write_logs() const;
@@ -123,8 +130,7 @@ class StudentTrainer {
   int iteration_{0};
   int64_t samples_{0};
   double wall_s_{0};
-  std::vector<float> cur_return_;
-  std::deque<float> finished_;
+  EpisodeTracker episodes_;
   std::array<double, 3> losses_{};
   std::map<std::string, double> extras_;
   MetricsLog metrics_;

@@ -19,32 +19,12 @@ namespace hipan {
 
 namespace fs = std::filesystem;
 
-void RunSettings::read_run_settings(const ConfigReader& c) {
-  task = c.require_string("task");
-  num_envs = static_cast<int>(c.get_int("num_envs", num_envs));
-  iterations = static_cast<int>(c.get_int("iterations", iterations));
-  seed = static_cast<uint64_t>(c.get_int("seed", 0));
-  save_interval = static_cast<int>(c.get_int("save_interval", save_interval));
-  save_minutes = c.get_positive("save_minutes", save_minutes);
-  torch_threads = static_cast<int>(c.get_int("torch_threads", torch_threads));
-  max_wall_hours = c.get_positive("max_wall_hours", max_wall_hours);
-  if (num_envs < 1 || iterations < 0 || save_interval < 1 || torch_threads < 1) {
-    c.fail("num_envs", "positive num_envs, save_interval and torch_threads, and iterations >= 0");
-  }
-  source_yaml = YAML::Dump(c.node());
-}
-
 TrainConfig TrainConfig::from_config(const ConfigReader& c) {
   TrainConfig t;
   t.read_run_settings(c);
   t.ppo = PpoConfig::from_config(c.child("ppo"));
   if (c.has("env")) t.env_yaml = YAML::Dump(c.node()["env"]);
   return t;
-}
-
-std::atomic<bool>& PpoTrainer::stop_requested() {
-  static std::atomic<bool> flag{false};
-  return flag;
 }
 
 namespace {
@@ -86,6 +66,7 @@ PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir)
       config_(config),
       out_(std::move(out_dir)),
       gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)),
+      episodes_(env.num_envs()),
       metrics_("iteration,samples,wall_s,mean_return,mean_episode_length,surrogate_loss,value_loss,entropy,kl,"
                "learning_rate,action_std,samples_per_s,curriculum,rollout_s,update_s") {
   warn_if_reference_blas();
@@ -109,16 +90,9 @@ PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir)
   identity_critic_ = identity(env.critic_layout(), config.ppo.unnormalized_slices);
   lr_ = config.ppo.learning_rate;
   optimizer_ = std::make_unique<torch::optim::Adam>(policy_->parameters(), torch::optim::AdamOptions(lr_));
-  cur_return_.assign(env.num_envs(), 0);
-  cur_length_.assign(env.num_envs(), 0);
 }
 
-double PpoTrainer::recent_return() const {
-  if (finished_.empty()) return 0;
-  double s = 0;
-  for (const auto& [r, l] : finished_) s += r;
-  return s / finished_.size();
-}
+double PpoTrainer::recent_return() const { return episodes_.mean_return(); }
 
 void PpoTrainer::rollout() {
   const PpoConfig& p = config_.ppo;
@@ -172,16 +146,7 @@ void PpoTrainer::rollout() {
       s_val[t] = policy_->value(c);
       s_logp[t] = gaussian_log_prob(a, mu, sigma);
       s_mu[t] = mu;
-      // episode bookkeeping
-      for (int i = 0; i < N; ++i) {
-        cur_return_[i] += res.rewards[i];
-        cur_length_[i] += 1;
-        if (res.terminated[i] || res.truncated[i]) {
-          finished_.emplace_back(cur_return_[i], cur_length_[i]);
-          if (finished_.size() > 100) finished_.pop_front();
-          cur_return_[i] = cur_length_[i] = 0;
-        }
-      }
+      episodes_.record(res);
       for (const auto& [k, v] : res.extras) extras[k] = v;
     }
   }
@@ -268,53 +233,38 @@ void PpoTrainer::update() {
 
 void PpoTrainer::write_logs() const { metrics_.write(out_ / "metrics.csv"); }
 
-void PpoTrainer::train(bool progress) {
-  write_file_atomic(out_ / "config.yaml", config_.source_yaml);
-  // a quiet run silences its own line only, not every later one in the process
-  Progress line("train " + config_.task, config_.iterations, "it", !progress);
-  line.skip(iteration_);
-  auto last_save = std::chrono::steady_clock::now();
-  while (iteration_ < config_.iterations && !stop_requested() && wall_s_ < 3600.0 * config_.max_wall_hours) {
-    const auto start = std::chrono::steady_clock::now();
-    rollout();
-    const auto mid = std::chrono::steady_clock::now();
-    update();
-    last_.rollout_s = std::chrono::duration<double>(mid - start).count();
-    last_.update_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - mid).count();
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    wall_s_ += dt;
-    ++iteration_;
-    last_.iteration = iteration_;
-    last_.samples = samples_;
-    last_.wall_s = wall_s_;
-    last_.mean_return = recent_return();
-    double len = 0;
-    for (const auto& [r, l] : finished_) len += l;
-    last_.mean_length = finished_.empty() ? 0 : len / finished_.size();
-    last_.samples_per_s = static_cast<double>(config_.ppo.steps_per_env) * env_.num_envs() / dt;
-    double level = 0;
-    if (last_.extras.count("curriculum")) level = last_.extras.at("curriculum");
-    // the env's logged means follow as columns (MetricsLog: first-seen order, new keys last)
-    const std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.2f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.5g},{:.1f},{:.4g},{:.3f},{:.3f}",
-                                        iteration_, samples_, wall_s_, last_.mean_return, last_.mean_length,
-                                        last_.surrogate, last_.value, last_.entropy, last_.kl, last_.learning_rate,
-                                        last_.action_std, last_.samples_per_s, level, last_.rollout_s, last_.update_s);
-    metrics_.add(row, last_.extras, "curriculum");
-    write_logs();
-    line.advance(1, fmt::format("return {:.1f}, length {:.0f}, {:.0f} samples/s{}", last_.mean_return,
-                                last_.mean_length, last_.samples_per_s, wall_cap_note(wall_s_, config_.max_wall_hours)));
-    const double since_save =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save).count() / 60.0;
-    if (iteration_ % config_.save_interval == 0 || since_save >= config_.save_minutes) {
-      save_checkpoint(out_ / "checkpoint.pt");
-      export_policy(out_ / "policy.safetensors");  // a run in progress can be evaluated as it goes
-      last_save = std::chrono::steady_clock::now();
-    }
-  }
-  line.finish(fmt::format("return {:.1f}", last_.mean_return));
+void PpoTrainer::train(bool progress) { run_training(*this, config_, "train " + config_.task, out_, progress); }
+
+std::string PpoTrainer::close_iteration(const IterationTime& time) {
+  last_.rollout_s = time.collect_s;
+  last_.update_s = time.learn_s;
+  wall_s_ += time.total();
+  ++iteration_;
+  last_.iteration = iteration_;
+  last_.samples = samples_;
+  last_.wall_s = wall_s_;
+  last_.mean_return = episodes_.mean_return();
+  last_.mean_length = episodes_.mean_length();
+  last_.samples_per_s = static_cast<double>(config_.ppo.steps_per_env) * env_.num_envs() / time.total();
+  double level = 0;
+  if (last_.extras.count("curriculum")) level = last_.extras.at("curriculum");
+  // the env's logged means follow as columns (MetricsLog: first-seen order, new keys last)
+  const std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.2f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.5g},{:.1f},{:.4g},{:.3f},{:.3f}",
+                                      iteration_, samples_, wall_s_, last_.mean_return, last_.mean_length,
+                                      last_.surrogate, last_.value, last_.entropy, last_.kl, last_.learning_rate,
+                                      last_.action_std, last_.samples_per_s, level, last_.rollout_s, last_.update_s);
+  metrics_.add(row, last_.extras, "curriculum");
+  write_logs();
+  return fmt::format("return {:.1f}, length {:.0f}, {:.0f} samples/s", last_.mean_return, last_.mean_length,
+                     last_.samples_per_s);
+}
+
+void PpoTrainer::save() {
   save_checkpoint(out_ / "checkpoint.pt");
   export_policy(out_ / "policy.safetensors");
 }
+
+std::string PpoTrainer::summary() const { return fmt::format("return {:.1f}", last_.mean_return); }
 
 void PpoTrainer::save_checkpoint(const fs::path& path) const {
   torch::serialize::OutputArchive ar, model, on, cn, opt;
@@ -332,9 +282,9 @@ void PpoTrainer::save_checkpoint(const fs::path& path) const {
   ar.write("env_state", bytes_tensor(env_.save_state()));
   ar.write("metrics", bytes_tensor(metrics_.serialize()));
   std::vector<float> ep;
-  for (const auto& [r, l] : finished_) ep.push_back(r), ep.push_back(l);
+  for (const auto& [r, l] : episodes_.finished()) ep.push_back(r), ep.push_back(l);
   ar.write("finished", torch::tensor(ep, torch::kFloat32));
-  ar.write("current", torch::cat({torch::tensor(cur_return_), torch::tensor(cur_length_)}));
+  ar.write("current", torch::cat({torch::tensor(episodes_.current_returns()), torch::tensor(episodes_.current_lengths())}));
   const fs::path tmp = temp_path_for(path);
   ar.save_to(tmp.string());
   commit_temp_file(tmp, path);
@@ -368,14 +318,17 @@ void PpoTrainer::load_checkpoint(const fs::path& path) {
     for (auto& group : optimizer_->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
     env_.load_state(tensor_bytes(env_state));
     metrics_.restore(tensor_bytes(metrics), out_ / "metrics.csv");
-    finished_.clear();
+    std::vector<float> returns, lengths;
     for (int64_t i = 0; i + 1 < finished.numel(); i += 2) {
-      finished_.emplace_back(finished[i].item<float>(), finished[i + 1].item<float>());
+      returns.push_back(finished[i].item<float>()), lengths.push_back(finished[i + 1].item<float>());
     }
+    episodes_.restore(returns, lengths);
     const int N = env_.num_envs();
     if (current.numel() != 2 * N) throw Error("the checkpoint was written for another number of envs");
-    for (int i = 0; i < N; ++i) cur_return_[i] = current[i].item<float>(), cur_length_[i] = current[N + i].item<float>();
-    if (!env_.resumes_episodes()) std::fill(cur_return_.begin(), cur_return_.end(), 0.0f), std::fill(cur_length_.begin(), cur_length_.end(), 0.0f);
+    const auto cur = current.contiguous();
+    const float* c = cur.data_ptr<float>();
+    episodes_.restore_current(std::vector<float>(c, c + N), std::vector<float>(c + N, c + 2 * N));
+    if (!env_.resumes_episodes()) episodes_.clear_current();
   } catch (const c10::Error& e) {
     throw Error(path.string() + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) +
                 ")");

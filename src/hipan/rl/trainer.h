@@ -12,25 +12,10 @@
 #include "hipan/core/config.h"
 #include "hipan/rl/metrics_log.h"
 #include "hipan/rl/ppo.h"
+#include "hipan/rl/runner.h"
 #include "hipan/rl/vec_env.h"
 
 namespace hipan {
-
-/// What every training run has, ppo's and dagger's: the task, the batch, the budget, the saves.
-struct RunSettings {
-  std::string task;
-  int num_envs{16};
-  int iterations{100};
-  uint64_t seed{0};
-  int save_interval{50};   // iterations between checkpoints
-  double save_minutes{10};  // and at least this often in wall time
-  int torch_threads{1};    // libtorch's intra-op threads (the env pool takes the rest)
-  double max_wall_hours{1e9};  // the run stops (checkpointed and exported) after this much training wall time
-  std::string source_yaml;  // the fully resolved config, written to DIR/config.yaml
-
-  /// Reads the keys above from the run's yaml (the top level), over the current values.
-  void read_run_settings(const ConfigReader& c);
-};
 
 struct TrainConfig : RunSettings {
   PpoConfig ppo;
@@ -53,7 +38,7 @@ struct IterationStats {
 /// The span of the encoder's slices in `layout` (contiguous, in order); empty without an encoder.
 EncodedSpan encoded_span(const ObsLayout& layout, const ActorCriticConfig& network);
 
-class PpoTrainer {
+class PpoTrainer : public TrainingAlgorithm {
  public:
   PpoTrainer(VecEnv& env, const TrainConfig& config, std::filesystem::path out_dir);
 
@@ -67,7 +52,8 @@ class PpoTrainer {
   /// The deployment file (safetensors): actor, log-std, normaliser, layout and config metadata.
   void export_policy(const std::filesystem::path& path) const;
 
-  int iteration() const { return iteration_; }
+  int iteration() const override { return iteration_; }
+  double wall_s() const override { return wall_s_; }
   const IterationStats& last() const { return last_; }
   /// Mean return of the most recent finished episodes (up to 100).
   double recent_return() const;
@@ -80,8 +66,15 @@ class PpoTrainer {
   /// The ppo update on the last rollout's batch.
   void update();
 
-  /// Set from a signal handler: the trainer checkpoints and returns.
-  static std::atomic<bool>& stop_requested();
+  // --- the runner's algorithm (rl/runner.h) ---
+  void collect() override { rollout(); }
+  void learn() override { update(); }
+  std::string close_iteration(const IterationTime& time) override;
+  void save() override;
+  std::string summary() const override;
+
+  /// Set from a signal handler: the trainer checkpoints and returns (training_stop_requested()).
+  static std::atomic<bool>& stop_requested() { return training_stop_requested(); }
 
  private:
   struct Batch {
@@ -101,8 +94,7 @@ class PpoTrainer {
   int iteration_{0};
   int64_t samples_{0};
   double wall_s_{0};
-  std::vector<float> cur_return_, cur_length_;
-  std::deque<std::pair<float, float>> finished_;  // recent (return, length)
+  EpisodeTracker episodes_;
   MetricsLog metrics_;
   IterationStats last_;
   Batch batch_;

@@ -1,0 +1,102 @@
+#include "hipan/rl/runner.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "hipan/core/files.h"
+#include "hipan/core/progress.h"
+
+namespace hipan {
+
+void RunSettings::read_run_settings(const ConfigReader& c) {
+  task = c.require_string("task");
+  num_envs = static_cast<int>(c.get_int("num_envs", num_envs));
+  iterations = static_cast<int>(c.get_int("iterations", iterations));
+  seed = static_cast<uint64_t>(c.get_int("seed", 0));
+  save_interval = static_cast<int>(c.get_int("save_interval", save_interval));
+  save_minutes = c.get_positive("save_minutes", save_minutes);
+  torch_threads = static_cast<int>(c.get_int("torch_threads", torch_threads));
+  max_wall_hours = c.get_positive("max_wall_hours", max_wall_hours);
+  if (num_envs < 1 || iterations < 0 || save_interval < 1 || torch_threads < 1) {
+    c.fail("num_envs", "positive num_envs, save_interval and torch_threads, and iterations >= 0");
+  }
+  source_yaml = YAML::Dump(c.node());
+}
+
+std::atomic<bool>& training_stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+void run_training(TrainingAlgorithm& algo, const RunSettings& s, const std::string& label,
+                  const std::filesystem::path& out, bool progress) {
+  using clock = std::chrono::steady_clock;
+  auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  write_file_atomic(out / "config.yaml", s.source_yaml);
+  // a quiet run silences its own line only, not every later one in the process
+  Progress line(label, s.iterations, "it", !progress);
+  line.skip(algo.iteration());
+  auto last_save = clock::now();
+  while (algo.iteration() < s.iterations && !training_stop_requested() && algo.wall_s() < 3600.0 * s.max_wall_hours) {
+    const auto start = clock::now();
+    algo.collect();
+    const auto mid = clock::now();
+    algo.learn();
+    const IterationTime time{seconds(start, mid), seconds(mid, clock::now())};
+    const std::string note = algo.close_iteration(time);
+    line.advance(1, note + wall_cap_note(algo.wall_s(), s.max_wall_hours));
+    if (algo.iteration() % s.save_interval == 0 || seconds(last_save, clock::now()) / 60.0 >= s.save_minutes) {
+      algo.save();  // a run in progress can be evaluated as it goes
+      last_save = clock::now();
+    }
+  }
+  line.finish(algo.summary());
+  algo.save();
+}
+
+EpisodeTracker::EpisodeTracker(int num_envs, size_t keep) : keep_(keep), return_(num_envs, 0), length_(num_envs, 0) {}
+
+void EpisodeTracker::record(const StepResult& step) {
+  for (size_t i = 0; i < return_.size(); ++i) {
+    return_[i] += step.rewards[i];
+    length_[i] += 1;
+    if (step.terminated[i] || step.truncated[i]) {
+      finished_.emplace_back(return_[i], length_[i]);
+      if (finished_.size() > keep_) finished_.pop_front();
+      return_[i] = length_[i] = 0;
+    }
+  }
+}
+
+double EpisodeTracker::mean_return() const {
+  if (finished_.empty()) return 0;
+  double s = 0;
+  for (const auto& [r, l] : finished_) s += r;
+  return s / finished_.size();
+}
+
+double EpisodeTracker::mean_length() const {
+  if (finished_.empty()) return 0;
+  double s = 0;
+  for (const auto& [r, l] : finished_) s += l;
+  return s / finished_.size();
+}
+
+void EpisodeTracker::restore(const std::vector<float>& returns, const std::vector<float>& lengths) {
+  finished_.clear();
+  for (size_t i = 0; i < returns.size(); ++i) finished_.emplace_back(returns[i], i < lengths.size() ? lengths[i] : 0.0f);
+}
+
+void EpisodeTracker::restore_current(const std::vector<float>& returns, const std::vector<float>& lengths) {
+  std::copy_n(returns.begin(), std::min(returns.size(), return_.size()), return_.begin());
+  std::copy_n(lengths.begin(), std::min(lengths.size(), length_.size()), length_.begin());
+}
+
+void EpisodeTracker::clear_current() {
+  std::fill(return_.begin(), return_.end(), 0.0f);
+  std::fill(length_.begin(), length_.end(), 0.0f);
+}
+
+}  // namespace hipan
