@@ -130,6 +130,7 @@ void run_eval_nav(const NavArgs& a) {
     ctx.nominal = j.world->planner->shape().nominal();
     ctx.camera = config.camera;
     ctx.policy = policy;
+    ctx.posture_table = &config.response.posture;
     auto nav = make_navigator(a.method, ctx);
     records[i] = run_episode(*j.world, *nav, *j.task, j.run_seed, config);
     const int d = ++done, s = ok += records[i].success, f = falls += records[i].fell;

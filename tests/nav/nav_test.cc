@@ -7,6 +7,8 @@
 #include "hipan/eval/evaluation.h"
 #include "hipan/core/error.h"
 #include "hipan/plan/task_sampler.h"
+#include "hipan/world/family.h"
+#include <algorithm>
 
 namespace hipan {
 namespace {
@@ -73,6 +75,31 @@ TEST_P(EveryBaseline, ReachesEveryGoalInAnOpenWorld) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Nav, EveryBaseline, ::testing::Values("oracle", "bug", "wall-following"));
+
+// with the low level's measured hazard, the oracle tilts at the height with the fewest falls: on
+// the corridor benchmark's first 30 tasks (body tier, the shipped student's table) it falls less
+// often than when it tilts at the planner's height
+TEST(Oracle, TheMeasuredHazardLowersItsTiltsAndItsFalls) {
+  EvalConfig config = EvalConfig::load_default();
+  ASSERT_FALSE(config.response.posture.empty()) << "models/lowlevel/response.yaml has no posture table";
+  auto w = NavWorld::build("corridor", load_family("corridor").benchmark_seed, 10);
+  auto falls = [&](const PostureTable* table) {
+    std::vector<uint8_t> fell(w->tasks.tasks.size());
+    parallel_for(static_cast<int64_t>(fell.size()), [&](int64_t i) {
+      NavContext ctx;
+      ctx.planner = w->planner.get();
+      ctx.nominal = w->planner->shape().nominal();
+      ctx.posture_table = table;
+      auto nav = make_navigator("oracle", ctx);
+      fell[i] = run_episode(*w, *nav, w->tasks.tasks[i], 0, config).fell;
+    });
+    return std::count(fell.begin(), fell.end(), 1);
+  };
+  const auto blind = falls(nullptr), aware = falls(&config.response.posture);
+  std::printf("[ result ] oracle falls on 30 corridor tasks: %d at the planner's tilt height, %d hazard-aware\n",
+              static_cast<int>(blind), static_cast<int>(aware));
+  EXPECT_LT(aware, blind);
+}
 
 TEST(NavHarness, EpisodesAreTheSameWhateverTheThreadCount) {
   auto w = open_world();

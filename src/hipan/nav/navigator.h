@@ -62,6 +62,9 @@ struct NavContext {
   std::shared_ptr<const PolicyFile> policy;  // a learned navigator's weights, shared read-only
   Posture nominal{0.30, 0.0};
   CameraConfig camera;
+  // the low level's measured posture table (falls per second by commanded posture), for navigators
+  // that choose postures (the oracle); null or empty: not known
+  const PostureTable* posture_table{nullptr};
 };
 
 /// The registered methods: "oracle", "bug", "wall-following", "hipan-teacher".

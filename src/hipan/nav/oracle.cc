@@ -82,6 +82,18 @@ Command OracleNavigator::act(const NavObservation& obs) {
     if (!tilted || ps.posture.height < posture.height) posture = ps.posture;
     tilted = true;
   }
+  // with the low level's measured hazard: a tilt at the height with the fewest falls between the
+  // lowest its roll allows and the planner's (a lower body fits wherever a higher one does)
+  const PostureTable* table = context_.posture_table;
+  if (tilted && table != nullptr && !table->empty() && std::abs(posture.roll) > 1e-6) {
+    const double lowest = context_.planner->shape().height_range(posture.roll)[0];
+    double best_h = posture.height, best = table->falls_per_s(posture.height, posture.roll);
+    for (double h = posture.height - 0.02; h >= lowest - 1e-9; h -= 0.02) {
+      const double rate = table->falls_per_s(h, posture.roll);
+      if (rate < best - 1e-9) best = rate, best_h = h;
+    }
+    posture.height = best_h;
+  }
   const double heading = std::atan2(target.y() - s.y, target.x() - s.x);
   const double err = std::remainder(heading - s.yaw, 2 * kPi);
   const double wz = std::clamp(config_.heading_gain * err, -config_.turn_rate, config_.turn_rate);
