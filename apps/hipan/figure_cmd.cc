@@ -72,7 +72,8 @@ void run_trajectories(const FigureArgs& a) {
     worlds[f] = generate_world(load_family(families[f]), world_seed);
     TrajectoryPanel p;
     p.world = &worlds[f];
-    p.title = fmt::format("{} (world {}), task {}: l = {:.1f} m", families[f], world_seed, task, ref->shortest_path_m);
+    p.title = fmt::format("{} (world {}), task {}, {} tier: l = {:.1f} m", families[f], world_seed, task, ref->tier,
+                          ref->shortest_path_m);
     for (size_t r = 0; r < runs.size(); ++r) {
       for (const auto& e : runs[r]) {
         if (e.family != families[f] || e.task_id != task || e.run_seed != run_seed) continue;

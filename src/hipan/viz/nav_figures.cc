@@ -141,7 +141,15 @@ void render_collisions_png(const std::vector<EpisodeRecord>& episodes, const std
   const double y_top = std::max(2.0, std::ceil(all.empty() ? 1.0 : 1.15 * all[static_cast<size_t>(0.98 * (all.size() - 1))]));
   auto ypx = [&](double v) { return top + (H - top - bottom) * (1 - std::min(v, y_top) / y_top); };
   c.set_color({0, 0, 0});
-  c.text(left, 30, "collisions per episode (box: quartiles, line: median, whiskers: 1.5 IQR, label: mean)", 15, true);
+  std::vector<std::string> tiers;
+  for (const auto& e : episodes) {
+    if (std::find(tiers.begin(), tiers.end(), e.tier) == tiers.end()) tiers.push_back(e.tier);
+  }
+  std::string tier_names;
+  for (const auto& t : tiers) tier_names += (tier_names.empty() ? "" : " + ") + t;
+  c.text(left, 30,
+         "collisions per episode, " + tier_names + " tier (box: quartiles, line: median, whiskers: 1.5 IQR, label: mean)",
+         15, true);
   cairo_set_line_width(cr, 1);
   for (int t = 0; t <= 5; ++t) {
     const double v = y_top * t / 5, y = ypx(v);
