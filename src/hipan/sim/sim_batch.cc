@@ -249,6 +249,8 @@ void SimBatch::update_flags(int id) {
   const mjModel* m = models_[id];
   const mjData* d = data_[id];
   const RobotIndex& ix = model_.index();
+  r.height = measure_base_height(id);
+  r.foot_force = measure_foot_forces(id);
   r.collision = false;
   bool trunk_contact = false;
   for (int c = 0; c < d->ncon; ++c) {
@@ -282,7 +284,7 @@ Vec3 SimBatch::base_position(int id) const {
 
 Vec3 SimBatch::euler(int id) const { return quat_to_euler(data_[id]->qpos + model_.index().root_qpos + 3); }
 
-double SimBatch::base_height(int id) const {
+double SimBatch::measure_base_height(int id) const {
   // above the ground under the trunk: the first surface a downward ray from the trunk meets
   const mjData* d = data_[id];
   const mjModel* m = models_[id];
@@ -295,7 +297,7 @@ double SimBatch::base_height(int id) const {
   return dist < 0 ? p.z() : dist;
 }
 
-std::array<double, kNumFeet> SimBatch::foot_forces(int id) const {
+std::array<double, kNumFeet> SimBatch::measure_foot_forces(int id) const {
   const mjModel* m = models_[id];
   const mjData* d = data_[id];
   const RobotIndex& ix = model_.index();

@@ -97,10 +97,12 @@ class SimBatch {
   /// The randomised parameters as the teacher's x_d sees them (18): payload, com offset (3),
   /// friction, restitution, torque scale (12). The height scan, the rest of x_d, comes from sense/.
   void domain_parameters(int id, float* out) const;
-  double base_height(int id) const;
+  /// The trunk above the first world surface under it (measured once per step).
+  double base_height(int id) const { return robots_[id].height; }
   Vec3 base_position(int id) const;
   Vec3 euler(int id) const;  // roll, pitch, yaw
-  std::array<double, kNumFeet> foot_forces(int id) const;
+  /// Each foot's normal contact force, N (measured once per step).
+  std::array<double, kNumFeet> foot_forces(int id) const { return robots_[id].foot_force; }
   std::array<double, kNumJoints> torques(int id) const;
   bool collided(int id) const { return robots_[id].collision; }
   bool joint_limit(int id) const { return robots_[id].joint_limit; }
@@ -121,11 +123,17 @@ class SimBatch {
     double command_roll{0}, command_height{0.3};
     double time_since_push{0};
     bool collision{false}, joint_limit{false}, fell{false};
+    // measured once per state (update_flags): the ground ray and the feet's contact forces
+    double height{0};
+    std::array<double, kNumFeet> foot_force{};
   };
   void reset_one(int id);
   void physics_step(int id);
+  /// After every change of state: the contacts' flags, the ground ray, the foot forces, the fall.
   void update_flags(int id);
   bool unstable(int id) const;
+  double measure_base_height(int id) const;
+  std::array<double, kNumFeet> measure_foot_forces(int id) const;
 
   const SimModel& model_;
   SimConfig config_;
