@@ -37,13 +37,14 @@ env:
   family: train
   bands: [2, 10, 10, 20, 20, 30]
   problems_per_band: 60
-  body: {dt: 0.1, substeps: 2, noise: true, margin: 0.0}
+  body: {dt: 0.1, substeps: 2, noise: true, margin: 0.0, falls: true}
   response_randomisation: 0.25
   time_base: 30.0
   time_per_m: 4.0
   desired_speed: [0.3, 1.2]
   count_cell: 0.5
   count_scope: episode
+  posture_cost_measured: true
   posture_cost_height: 180.0
   posture_cost_roll: 4.0
   curriculum:
