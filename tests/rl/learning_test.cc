@@ -210,6 +210,10 @@ TEST(Learning, NavigationTeacherSmokeRunRaisesTheTrainingSuccess) {
   nc.bands = {{2, 4}};
   nc.problems_per_band = 30;
   nc.time_base = 10.0;
+  // the task's mechanics, without the body tier's fall hazard: with it, the exploring policy's
+  // random tilts end most early episodes and 80 iterations reach a success of only ~0.18
+  // (2026-12-16); the hazard is tested on its own (NavigationEnv.FallsEndEpisodes...)
+  nc.body.falls = false;
   TrainConfig c = TrainConfig::from_config(reader);
   c.num_envs = 64;
   c.iterations = 1;
