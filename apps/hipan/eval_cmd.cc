@@ -43,10 +43,7 @@ void run_eval_nav(const NavArgs& a) {
   if (std::find(tiers.begin(), tiers.end(), a.tier) == tiers.end()) {
     throw UsageError(fmt::format("--tier: unknown tier '{}' (known: {})", a.tier, fmt::join(tiers, ", ")));
   }
-  const std::vector<std::string> presets{"none", "train", "test"};
-  if (std::find(presets.begin(), presets.end(), a.dr) == presets.end()) {
-    throw UsageError(fmt::format("--dr: unknown preset '{}' (known: {})", a.dr, fmt::join(presets, ", ")));
-  }
+  check_dr(a.dr);
   if (a.tier == "body" && (a.dr != "none" || a.pushes || !a.low_level.empty())) {
     throw UsageError("--dr, --pushes and --low-level set the physics tier (add --tier physics)");
   }

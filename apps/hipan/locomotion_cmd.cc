@@ -27,9 +27,6 @@ struct LocoArgs {
 
 const std::array<const char*, kCommandDim> kUnits{"m/s", "m/s", "rad/s", "m", "rad"};
 
-void check_dr(const std::string& dr) {
-  if (dr != "train" && dr != "test" && dr != "none") throw UsageError("--dr: train, test or none, not '" + dr + "'");
-}
 
 void run_eval(const LocoArgs& a) {
   check_dr(a.dr);
@@ -190,6 +187,12 @@ void run_play(const LocoArgs& a) {
 }
 
 }  // namespace
+
+void check_dr(const std::string& dr) {
+  if (dr != "train" && dr != "test" && dr != "none") {
+    throw UsageError("--dr: unknown preset '" + dr + "' (known: none, train, test)");
+  }
+}
 
 void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action) {
   auto ea = std::make_shared<LocoArgs>();

@@ -76,19 +76,16 @@ GaitPrior GaitPrior::from_config(const ConfigReader& c) {
 
 int student_obs_size(int history) { return history * proprioception_layout().size() + kNumCommands; }
 
-namespace {
-// H of a low-level student's layout (its history slice's frames); 0 for any other layout
-int student_history_of(const ObsLayout& layout) {
+int student_history(const ObsLayout& layout) {
   if (layout.name != "locomotion_student") return 0;
   return layout.at("proprioception_history").size / proprioception_layout().size();
 }
-}  // namespace
 
 LowLevelController::LowLevelController(int n, const ActionMap& map, std::shared_ptr<const PolicyFile> policy,
                                        std::shared_ptr<const PolicyFile> motion, int history)
     : map_(map), policy_(std::move(policy)), motion_(std::move(motion)), history_(history) {
   require(n > 0, "LowLevelController", "the robot count must be positive");
-  if (policy_) history_ = student_history_of(policy_->layout());
+  if (policy_) history_ = student_history(policy_->layout());
   require(history_ >= 0, "LowLevelController", "the history must be >= 0 frames");
   const size_t frames = static_cast<size_t>(history_) * proprioception_layout().size();
   robots_.resize(n);
@@ -103,7 +100,7 @@ LowLevelController LowLevelController::load(int n, const std::string& policy_fil
     if (!f.empty() && !std::filesystem::exists(f)) throw UsageError(fmt::format("{}: no such low-level policy file", f));
   }
   auto policy = std::make_shared<PolicyFile>(PolicyFile::load(policy_file));
-  const int h = student_history_of(policy->layout());
+  const int h = student_history(policy->layout());
   if (h == 0 || policy->action_dim() != kNumJoints) {
     throw UsageError(fmt::format("{}: not a low-level student (layout '{}' with {} actions; expected "
                                  "'locomotion_student' with {} joint actions)",

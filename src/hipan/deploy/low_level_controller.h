@@ -56,6 +56,8 @@ struct ActionMap {
 /// The student's observation o = [o_p^H (newest first), c] (SPEC §4): H frames of o_p (57) and the
 /// command (5). H = 0 is the teacher's layout, whose state the caller builds.
 int student_obs_size(int history);
+/// H of a low-level student's layout ("locomotion_student": its history slice's frames); 0 for any other.
+int student_history(const ObsLayout& layout);
 
 class LowLevelController {
  public:

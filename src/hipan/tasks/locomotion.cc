@@ -70,10 +70,7 @@ ObsLayout locomotion_student_layout(int history) {
                                {{"proprioception_history", history * proprioception_layout().size()}, {"command", kCommandDim}});
 }
 
-int locomotion_student_history(const ObsLayout& layout) {
-  if (layout.name != "locomotion_student") return 0;
-  return layout.at("proprioception_history").size / proprioception_layout().size();
-}
+int locomotion_student_history(const ObsLayout& layout) { return student_history(layout); }
 
 namespace {
 constexpr double kOutsideMargin = 0.5;  // m: a robot this close to the world's edge ends its episode
