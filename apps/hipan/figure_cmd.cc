@@ -6,6 +6,7 @@
 #include <set>
 
 #include "commands.h"
+#include "hipan/body/response.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/plan/planner.h"
@@ -88,7 +89,7 @@ void run_trajectories(const FigureArgs& a) {
       }
     }
     // the goal from the benchmark tasks (the trajectories carry only the path)
-    const Planner planner(worlds[f]);
+    const Planner planner(worlds[f], robot_planner_config());
     const TaskSet ts = sample_tasks(planner, TaskSamplerConfig{}, world_seed);
     for (const auto& t : ts.tasks) {
       if (t.id == task) p.goal = {t.goal.x(), t.goal.y()}, p.start = {t.start.x(), t.start.y()}, p.start_yaw = t.start.z();

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "hipan/body/response.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/plan/planner.h"
@@ -52,7 +53,7 @@ void run_plan(const PlanArgs& a) {
   require_writable_output(a.out);
   const World w = load_world(a.world);
   if (by_task) std::tie(from, to) = task_endpoints(a, w);
-  const Planner planner(w);
+  const Planner planner(w, robot_planner_config());
   planner.check_endpoint(from, "--from");
   planner.check_endpoint(to, "--to");
   PlannedPath path = a.gvd ? planner.gvd_path(from, to) : planner.shortest_path(from, to);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "hipan/body/response.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/plan/path.h"
@@ -57,7 +58,7 @@ struct TasksArgs {
 void run_tasks(const TasksArgs& a) {
   require_writable_output(a.out);
   const World w = load_world(a.world);
-  const Planner planner(w);
+  const Planner planner(w, robot_planner_config());
   TaskSamplerConfig config;
   config.per_band = a.per_band;
   const TaskSet tasks = sample_tasks(planner, config, static_cast<uint64_t>(a.seed));
@@ -96,7 +97,7 @@ void run_render(const RenderArgs& a) {
   for (const auto& p : paths) o.paths.push_back(&p);
   std::unique_ptr<Planner> planner;
   if (a.gvd) {
-    planner = std::make_unique<Planner>(w);
+    planner = std::make_unique<Planner>(w, robot_planner_config());
     o.gvd = &planner->gvd();
   }
   render_world_png(w, o, a.out);
@@ -107,7 +108,7 @@ void run_info(const std::string& path) {
   const World w = load_world(path);
   std::map<std::string, int> kinds;
   for (const Box& b : w.boxes) kinds[box_kind_name(b.kind)]++;
-  const Planner planner(w);
+  const Planner planner(w, robot_planner_config());
   const Traversability& t = planner.traversability();
   size_t standing = 0, any = 0, posture = 0;
   for (int iy = 0; iy < t.ny; ++iy) {

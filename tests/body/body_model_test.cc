@@ -233,5 +233,41 @@ TEST(BodyModel, PitchFollowsTheGroundsSlope) {
   EXPECT_NEAR(body.state().pitch, std::atan(0.2), 0.03);  // facing downhill: nose down
 }
 
+// one source for the posture reach (issue #17): the shape the planner and the body tier use takes
+// its limits from the measured table, and a body commanded below its reach stops at the reach
+TEST(Response, TheRobotShapeTakesItsReachFromTheCalibration) {
+  const PostureTable t = small_table(0.0);
+  const RobotShapeConfig s = reach_shape(t);
+  EXPECT_DOUBLE_EQ(s.height_limits[0], 0.16);
+  EXPECT_DOUBLE_EQ(s.height_limits[1], 0.33);
+  EXPECT_DOUBLE_EQ(s.max_roll, 0.8);  // the smaller side of [-0.8, 0.9]
+  const RobotShapeConfig base;
+  EXPECT_EQ(reach_shape(PostureTable{}).height_limits, base.height_limits);  // nothing measured
+  PostureTable wide = t;
+  wide.height_reach = {0.05, 0.50}, wide.roll_reach = {-1.5, 1.5};  // beyond the command ranges
+  EXPECT_EQ(reach_shape(wide).height_limits, base.height_limits);
+  EXPECT_DOUBLE_EQ(reach_shape(wide).max_roll, base.max_roll);
+  PostureTable low = t;
+  low.height_reach = {0.12, 0.25};  // never stands at its nominal height
+  EXPECT_THROW(reach_shape(low), Error);
+  // the shipped calibration's shape: what the benchmark tasks and the body tier use
+  const ResponseModel shipped = default_response();
+  if (!shipped.posture.empty()) {
+    const RobotShapeConfig r = reach_shape(shipped.posture);
+    EXPECT_GT(r.height_limits[0], base.height_limits[0]);
+    EXPECT_LE(r.max_roll, base.max_roll);
+  }
+  // the body tier with that shape crouches only to its reach
+  World w = make_flat_world({10, 10});
+  const WorldMaps maps = WorldMaps::build(w);
+  const RobotShape shape(s);
+  const BodyWorld world(maps, shape);
+  BodyModel body(world, ideal());
+  body.reset(5, 5, 0, shape.nominal());
+  Rng rng(2);
+  for (int i = 0; i < 30; ++i) body.step({0, 0, 0, 0.10, 0}, rng);
+  EXPECT_NEAR(body.state().height, 0.16, 1e-9);
+}
+
 }  // namespace
 }  // namespace hipan

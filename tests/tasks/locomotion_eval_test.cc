@@ -91,7 +91,9 @@ TEST(LocomotionEval, EveryFallIsRecordedWithTheHoldItFellUnder) {
     EXPECT_GE(f.command[f.channel], r.ranges[f.channel][0]);
     EXPECT_LE(f.command[f.channel], r.ranges[f.channel][1]);
     for (int k = 0; k < kCommandDim; ++k) {
-      if (k != f.channel) EXPECT_EQ(f.command[k], CurriculumConfig{}.start[k]) << k;
+      if (k != f.channel) {
+        EXPECT_EQ(f.command[k], CurriculumConfig{}.start[k]) << k;
+      }
     }
   }
 }

@@ -191,4 +191,24 @@ ResponseModel default_response() {
   return ResponseModel::provisional();
 }
 
+RobotShapeConfig reach_shape(const PostureTable& posture, RobotShapeConfig base) {
+  if (posture.empty()) return base;
+  const auto& h = posture.height_reach;
+  const auto& r = posture.roll_reach;
+  const double lo = std::max(base.height_limits[0], h[0]), hi = std::min(base.height_limits[1], h[1]);
+  if (!(lo < base.nominal_height && base.nominal_height < hi)) {
+    throw Error(fmt::format("the measured posture reach [{:.3f}, {:.3f}] m excludes the nominal height {:.2f} m",
+                            h[0], h[1], base.nominal_height));
+  }
+  base.height_limits = {lo, hi};
+  base.max_roll = std::min(base.max_roll, std::max(0.0, std::min(-r[0], r[1])));
+  return base;
+}
+
+PlannerConfig robot_planner_config() {
+  PlannerConfig c;
+  c.shape = reach_shape(default_response().posture);
+  return c;
+}
+
 }  // namespace hipan

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "hipan/plan/planner.h"
+
 namespace hipan {
 
 inline constexpr const char* kResponseFormat = "hipan-response/1";
@@ -68,5 +70,14 @@ struct ResponseModel {
 
 /// models/lowlevel/response.yaml when it exists, else the provisional model.
 ResponseModel default_response();
+
+/// The robot shape whose posture limits are what this low level reaches (issue #17: one source for
+/// the reach): the height limits are the command range of `base` narrowed to the measured
+/// height_reach, and max_roll the smaller of |roll_reach| on either side (the shape is symmetric),
+/// within base's. An unmeasured table leaves base as it is. The planner, the task sampler and the
+/// body tier all take their shape from here, so that l is a path this robot can follow.
+RobotShapeConfig reach_shape(const PostureTable& posture, RobotShapeConfig base = {});
+/// The planner's configuration for the shipped low level: reach_shape(default_response().posture).
+PlannerConfig robot_planner_config();
 
 }  // namespace hipan

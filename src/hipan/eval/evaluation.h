@@ -38,6 +38,8 @@ struct EvalConfig {
   std::string tier{"body"};    // "body" | "physics" (tier_names())
   PhysicsTierConfig physics;   // the physics tier's low level and randomisation
   static EvalConfig from_config(const ConfigReader& c);
+  /// The robot shape of this low level's reach (reach_shape of the response's posture table).
+  RobotShapeConfig shape() const { return reach_shape(response.posture); }
   /// configs/nav/eval.yaml, with the camera's optics from configs/sense.yaml.
   static EvalConfig load_default();
 };
@@ -53,10 +55,13 @@ struct NavWorld {
   std::unique_ptr<DepthRenderer> renderer;  // built when a navigator needs depth
   std::unique_ptr<PhysicsWorld> physics;    // built when episodes run on the physics tier
 
-  /// The family's world for `world_seed` and the first per_band tasks of each band of its benchmark set.
-  static std::unique_ptr<NavWorld> build(const std::string& family, uint64_t world_seed, int per_band);
+  /// The family's world for `world_seed` and the first per_band tasks of each band of its benchmark
+  /// set. `shape` is the robot the planner plans for: the low level's reach (reach_shape), so the
+  /// tasks and their l follow it.
+  static std::unique_ptr<NavWorld> build(const std::string& family, uint64_t world_seed, int per_band,
+                                         const RobotShapeConfig& shape);
   /// A given world and task set; refuses tasks made for another world.
-  static std::unique_ptr<NavWorld> from(World world, TaskSet tasks);
+  static std::unique_ptr<NavWorld> from(World world, TaskSet tasks, const RobotShapeConfig& shape);
   void ensure_renderer(const CameraConfig& camera);
   void ensure_physics(const PhysicsTierConfig& config);
 };

@@ -36,10 +36,8 @@ std::shared_ptr<const PolicyFile> load_teacher_policy(const std::filesystem::pat
 
 HipanTeacherNavigator::HipanTeacherNavigator(std::shared_ptr<const PolicyFile> policy) : policy_(std::move(policy)) {
   require(policy_ != nullptr, "HipanTeacherNavigator", "no policy");
-  try {
-    // the command mapping and the step it was trained at; the tier supplies the rates
-    (void)nlohmann::json::parse(policy_->metadata("navigation", "{}"));
-  } catch (const nlohmann::json::exception&) {
+  // the command mapping and the step it was trained at; the tier supplies the rates
+  if (!nlohmann::json::accept(policy_->metadata("navigation", "{}"))) {
     throw Error("the teacher's 'navigation' metadata is not json");
   }
   state_.assign(navigation_teacher_layout().size(), 0.0f);

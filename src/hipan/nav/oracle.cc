@@ -88,10 +88,12 @@ Command OracleNavigator::act(const NavObservation& obs) {
   if (tilted && table != nullptr && !table->empty() && std::abs(posture.roll) > 1e-6) {
     const double lowest = context_.planner->shape().height_range(posture.roll)[0];
     double best_h = posture.height, best = table->falls_per_s(posture.height, posture.roll);
-    for (double h = posture.height - 0.02; h >= lowest - 1e-9; h -= 0.02) {
+    auto consider = [&](double h) {
       const double rate = table->falls_per_s(h, posture.roll);
       if (rate < best - 1e-9) best = rate, best_h = h;
-    }
+    };
+    for (double h = posture.height - 0.02; h > lowest; h -= 0.02) consider(h);
+    if (lowest < posture.height) consider(lowest);  // the deepest crouch, however close
     posture.height = best_h;
   }
   const double heading = std::atan2(target.y() - s.y, target.x() - s.x);

@@ -147,12 +147,15 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
   }
   worlds_.resize(seeds.size());
   std::vector<std::string> errors(seeds.size());
+  // the robot the problems are planned for: this low level's measured reach (issue #17)
+  PlannerConfig planner_config;
+  planner_config.shape = reach_shape(response_.posture);
   parallel_for(static_cast<int64_t>(seeds.size()), [&](int64_t w) {
     NavTrainingWorld& tw = worlds_[w];
     tw.seed = seeds[w];
     try {
       tw.world = given ? config_.worlds[w] : generate_world(family, tw.seed);
-      tw.planner = std::make_unique<Planner>(tw.world);
+      tw.planner = std::make_unique<Planner>(tw.world, planner_config);
       tw.body = std::make_unique<BodyWorld>(tw.planner->maps(), tw.planner->shape());
       if (tw.planner->standing_cells().empty()) {
         errors[w] = fmt::format("world seed {} has no standing space for a start or goal", tw.seed);
