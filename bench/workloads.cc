@@ -264,7 +264,7 @@ json bench_physics(int repeats) {
           {"flat_target_steps_per_s", 35000.0}};
 }
 
-std::vector<std::string> bench_names() { return {"world", "depth", "physics", "rl", "body", "navigation"}; }
+std::vector<std::string> bench_names() { return {"world", "depth", "physics", "rl", "body", "navigation", "tier"}; }
 
 json run_bench(const std::string& name, int repeats) {
   if (name == "world") return bench_world(repeats);
@@ -273,6 +273,7 @@ json run_bench(const std::string& name, int repeats) {
   if (name == "rl") return bench_rl(repeats);
   if (name == "body") return bench_body(repeats);
   if (name == "navigation") return bench_navigation(repeats);
+  if (name == "tier") return bench_tier(repeats);
   std::string known;
   for (const auto& n : bench_names()) known += (known.empty() ? "" : ", ") + n;
   throw UsageError("unknown benchmark '" + name + "' (known: " + known + ")");

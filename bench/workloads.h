@@ -61,6 +61,10 @@ nlohmann::json bench_body(int repeats);
 /// The `navigation` benchmark: the high-level teacher's roll-out and update, and where the time goes.
 nlohmann::json bench_navigation(int repeats);
 
+/// The `tier` benchmark: the oracle's episodes on the physics tier against the body tier, and where
+/// the physics tier's time goes.
+nlohmann::json bench_tier(int repeats);
+
 /// Names of the benchmarks `hipan bench` runs.
 std::vector<std::string> bench_names();
 nlohmann::json run_bench(const std::string& name, int repeats);

@@ -1,5 +1,6 @@
 #include "hipan/eval/physics_tier.h"
 
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -67,9 +68,16 @@ void PhysicsTier::reset(double x, double y, double yaw, const Posture& posture, 
 }
 
 bool PhysicsTier::low_level_step(const Command& command, bool* collided) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   sim_->proprioception(0, o_p_.data());
   controller_.act(0, o_p_.data(), command, offsets_.data());
+  const auto t1 = Clock::now();
   sim_->step(offsets_);
+  const auto t2 = Clock::now();
+  times_.controller_s += std::chrono::duration<double>(t1 - t0).count();
+  times_.physics_s += std::chrono::duration<double>(t2 - t1).count();
+  ++times_.low_level_steps;
   *collided = *collided || sim_->collided(0);
   return !sim_->fell(0);
 }

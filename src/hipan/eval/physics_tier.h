@@ -54,6 +54,13 @@ class PhysicsWorld {
   ActionMap map_;
 };
 
+/// Where a physics-tier robot's time went, since construction (wall seconds, steady clock).
+struct PhysicsTierTimes {
+  double physics_s{0};     // SimBatch::step: the pd loop and mj_step
+  double controller_s{0};  // the proprioception and the low-level controller's act
+  int64_t low_level_steps{0};
+};
+
 /// One robot in mujoco, driven at 10 hz through the low-level controller.
 class PhysicsTier : public NavTier {
  public:
@@ -72,6 +79,7 @@ class PhysicsTier : public NavTier {
   int64_t instabilities() const;
   const SimBatch& sim() const { return *sim_; }
   const LowLevelController& controller() const { return controller_; }
+  const PhysicsTierTimes& times() const { return times_; }
 
  private:
   /// One low-level step under `command`; false if the robot fell.
@@ -84,6 +92,7 @@ class PhysicsTier : public NavTier {
   std::vector<float> o_p_;       // (57)
   std::vector<float> offsets_;  // (1 x 12)
   int64_t instabilities_{0};
+  PhysicsTierTimes times_;
 };
 
 }  // namespace hipan

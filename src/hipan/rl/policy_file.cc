@@ -1,5 +1,6 @@
 #include "hipan/rl/policy_file.h"
 
+#include <Eigen/Core>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -182,15 +183,18 @@ namespace {
 // linear layers with elu between them and none after the last
 std::vector<float> run_mlp(const std::vector<const NamedTensor*>& ws, const std::vector<const NamedTensor*>& bs,
                            std::vector<float> x) {
+  // y = W x + b in float through eigen's vectorised matrix-vector product (as libtorch computes
+  // it: float, not double; the same on every run and thread count)
+  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   for (size_t k = 0; k < ws.size(); ++k) {
     const NamedTensor& W = *ws[k];
     const int out = static_cast<int>(W.shape[0]), in = static_cast<int>(W.shape[1]);
     std::vector<float> y(out);
-    for (int o = 0; o < out; ++o) {
-      double acc = bs[k]->data[o];
-      const float* row = W.data.data() + static_cast<size_t>(o) * in;
-      for (int i = 0; i < in; ++i) acc += static_cast<double>(row[i]) * x[i];
-      y[o] = static_cast<float>(k + 1 < ws.size() ? (acc > 0 ? acc : std::expm1(acc)) : acc);
+    Eigen::Map<Eigen::VectorXf> yv(y.data(), out);
+    yv.noalias() = Eigen::Map<const RowMajor>(W.data.data(), out, in) * Eigen::Map<const Eigen::VectorXf>(x.data(), in);
+    yv += Eigen::Map<const Eigen::VectorXf>(bs[k]->data.data(), out);
+    if (k + 1 < ws.size()) {
+      for (float& v : y) v = v > 0 ? v : std::expm1(v);
     }
     x = std::move(y);
   }
@@ -223,27 +227,32 @@ std::vector<float> PolicyFile::run_conv_net(const ConvNet& net, const float* x) 
     const int kh = static_cast<int>(sh[sh.size() - 2]), kw = static_cast<int>(sh[sh.size() - 1]);
     const int s = L.stride;
     const int od = (d - kd) / s + 1, oh = (h - kh) / s + 1, ow = (w - kw) / s + 1;
-    std::vector<float> out(static_cast<size_t>(oc) * od * oh * ow);
-    const float* W = L.weight->data.data();
-    for (int o = 0; o < oc; ++o) {
-      for (int z = 0; z < od; ++z) {
-        for (int y = 0; y < oh; ++y) {
-          for (int xx = 0; xx < ow; ++xx) {
-            double acc = L.bias->data[o];
-            for (int ci = 0; ci < c; ++ci) {
-              for (int a = 0; a < kd; ++a) {
-                for (int b = 0; b < kh; ++b) {
-                  const float* in_row = cur.data() + ((static_cast<size_t>(ci) * d + z * s + a) * h + y * s + b) * w + xx * s;
-                  const float* w_row = W + (((static_cast<size_t>(o) * c + ci) * kd + a) * kh + b) * kw;
-                  for (int e = 0; e < kw; ++e) acc += static_cast<double>(w_row[e]) * in_row[e];
-                }
+    // im2col: one column per output position, one row per (input channel, kernel offset); then
+    // the layer is one matrix product, W (oc x patch) times the columns (patch x positions)
+    const int patch = c * kd * kh * kw, positions = od * oh * ow;
+    std::vector<float> cols(static_cast<size_t>(patch) * positions);
+    size_t row = 0;
+    for (int ci = 0; ci < c; ++ci) {
+      for (int a = 0; a < kd; ++a) {
+        for (int b = 0; b < kh; ++b) {
+          for (int e = 0; e < kw; ++e, ++row) {
+            float* dst = cols.data() + row * positions;
+            for (int z = 0; z < od; ++z) {
+              for (int y = 0; y < oh; ++y) {
+                const float* src = cur.data() + ((static_cast<size_t>(ci) * d + z * s + a) * h + y * s + b) * w + e;
+                for (int xx = 0; xx < ow; ++xx) *dst++ = src[xx * s];
               }
             }
-            out[((static_cast<size_t>(o) * od + z) * oh + y) * ow + xx] = static_cast<float>(acc > 0 ? acc : std::expm1(acc));
           }
         }
       }
     }
+    using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    std::vector<float> out(static_cast<size_t>(oc) * positions);
+    Eigen::Map<RowMajor> o(out.data(), oc, positions);
+    o.noalias() = Eigen::Map<const RowMajor>(L.weight->data.data(), oc, patch) * Eigen::Map<const RowMajor>(cols.data(), patch, positions);
+    o.colwise() += Eigen::Map<const Eigen::VectorXf>(L.bias->data.data(), oc);
+    for (float& v : out) v = v > 0 ? v : std::expm1(v);
     cur = std::move(out);
     c = oc, d = od, h = oh, w = ow;
   }
