@@ -3,6 +3,8 @@
 // complex-2 benchmark world: real-time factors, where the physics tier's time goes (physics,
 // controller, the rest: navigator, sensing, harness), and what that makes of issue #17's
 // target, the oracle on 4 x 300 physics-tier tasks within 60 minutes on 2 cores.
+#include <mujoco/mujoco.h>
+
 #include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
@@ -16,6 +18,12 @@ namespace hipan::bench {
 
 namespace {
 
+// mujoco's own timers (mjData::timer) run only with a clock installed: microseconds
+mjtNum clock_us() {
+  return static_cast<mjtNum>(
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count());
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
@@ -25,6 +33,7 @@ double median(std::vector<double> v) {
 
 nlohmann::json bench_tier(int repeats) {
   const ThreadLimit one(1);
+  mjcb_time = clock_us;
   EvalConfig config = EvalConfig::load_default();
   const int per_band = std::clamp(repeats / 3, 1, 3);  // 9 repeats: 3 tasks of each band
   auto w = NavWorld::build("complex-2", load_family("complex-2").benchmark_seed, per_band, config.shape());
@@ -34,6 +43,7 @@ nlohmann::json bench_tier(int repeats) {
   double wall = 0, sim = 0, physics = 0, controller = 0;
   int64_t low_level_steps = 0;
   int reached = 0;
+  double mj_step_us = 0, mj_collision_us = 0, mj_solver_us = 0;
   for (const NavTask& t : w->tasks.tasks) {
     NavContext ctx;
     ctx.planner = w->planner.get();
@@ -57,7 +67,12 @@ nlohmann::json bench_tier(int repeats) {
     wall += s, sim += simulated, reached += r.success;
     physics += tier.times().physics_s, controller += tier.times().controller_s;
     low_level_steps += tier.times().low_level_steps;
+    const mjData* d = tier.sim().data(0);  // this episode's robot (a fresh one per episode)
+    mj_step_us += d->timer[mjTIMER_STEP].duration;
+    mj_collision_us += d->timer[mjTIMER_POS_COLLISION].duration;
+    mj_solver_us += d->timer[mjTIMER_CONSTRAINT].duration;
   }
+  mjcb_time = nullptr;
   const int n = static_cast<int>(w->tasks.tasks.size());
   const double per_episode = wall / n;
   return {{"benchmark", "tier"},
@@ -74,6 +89,9 @@ nlohmann::json bench_tier(int repeats) {
           {"share_physics", physics / wall},
           {"share_controller", controller / wall},
           {"share_rest", 1.0 - (physics + controller) / wall},
+          // inside mj_step (mujoco's timers): collision detection, and the constraint solver
+          {"mj_step_share_collision", mj_collision_us / std::max(1e-12, mj_step_us)},
+          {"mj_step_share_solver", mj_solver_us / std::max(1e-12, mj_step_us)},
           {"pd_steps_per_s", 4.0 * static_cast<double>(low_level_steps) / std::max(1e-12, physics)},
           {"controller_us_per_step", 1e6 * controller / std::max<int64_t>(1, low_level_steps)},
           // these tasks' mean episode, 1,200 times over 2 cores

@@ -307,6 +307,56 @@ TEST(Sim, ConfigFileSetsTheSolverAndFallLimits) {
   EXPECT_DOUBLE_EQ(model->model()->opt.impratio, 100.0);
 }
 
+// collision classes (issue #18): a calf lying on the terrain touches nothing, while the same calf
+// against a wall, and a foot on the terrain, do; "all" keeps the compiled filter; with the boxes in
+// static bodies of their own the robot is the same, and it stands on rough ground
+TEST(Sim, CollisionClassesKeepTheFeetOnTheGroundAndTheLegsOffIt) {
+  World w = rough_world();
+  w.boxes.push_back(testing::make_box(BoxKind::kWall, 5.0, 3.0, -0.05, 1.0, 0.2, 1.0));
+  SolverConfig classes;
+  classes.collisions = "classes";
+  const auto all = SimModel::build(&w), cls = SimModel::build(&w, classes);
+  const mjModel* m = cls->model();
+  const RobotIndex& ix = cls->index();
+  auto touches = [&](const mjModel* model, int a, int b) {
+    return (model->geom_contype[a] & model->geom_conaffinity[b]) || (model->geom_contype[b] & model->geom_conaffinity[a]);
+  };
+  const int terrain = mj_name2id(m, mjOBJ_GEOM, "terrain"), wall = mj_name2id(m, mjOBJ_GEOM, "wall_0");
+  const int calf = mj_name2id(m, mjOBJ_GEOM, "FL_calf"), hip = mj_name2id(m, mjOBJ_GEOM, "FL_hip");
+  const int trunk = mj_name2id(m, mjOBJ_GEOM, "trunk");
+  ASSERT_GE(terrain, 0);
+  ASSERT_GE(wall, 0);
+  EXPECT_FALSE(touches(m, calf, terrain));
+  EXPECT_FALSE(touches(m, hip, terrain));
+  EXPECT_TRUE(touches(m, calf, wall));
+  EXPECT_TRUE(touches(m, trunk, terrain));
+  for (int f : ix.foot_geom) {
+    EXPECT_TRUE(touches(m, f, terrain));
+    EXPECT_TRUE(touches(m, f, wall));
+  }
+  EXPECT_FALSE(touches(m, calf, mj_name2id(m, mjOBJ_GEOM, "FR_calf")));  // no self-collision
+  EXPECT_FALSE(touches(m, terrain, wall));
+  // under "all" every robot geom meets the terrain, as compiled
+  EXPECT_TRUE(touches(all->model(), calf, terrain));
+  EXPECT_EQ(all->model()->geom_contype[calf], 1);
+  // boxes in static bodies of their own: the same robot geoms, the wall off the world body
+  SolverConfig bodies = classes;
+  bodies.box_bodies = true;
+  const auto boxed = SimModel::build(&w, bodies);
+  EXPECT_EQ(boxed->index().robot_geoms, ix.robot_geoms);
+  const int boxed_wall = mj_name2id(boxed->model(), mjOBJ_GEOM, "wall_0");
+  EXPECT_NE(boxed->model()->geom_bodyid[boxed_wall], 0);
+  EXPECT_EQ(boxed->model()->body_dofnum[boxed->model()->geom_bodyid[boxed_wall]], 0);  // static
+  EXPECT_TRUE(touches(boxed->model(), calf, boxed_wall));
+  SimBatch sim(*boxed, 1, 1);
+  sim.set_spawn(0, {2.0, 3.0, w.ground_height(2.0, 3.0) + 0.32}, 0.0);
+  sim.reset({0});
+  for (const auto& [settled, lo, hi] : stand(sim, 5.0)) {
+    EXPECT_GT(settled, 0.22);
+    EXPECT_LT(hi - lo, 0.02);
+  }
+}
+
 TEST(Sim, UnstableRobotsAreResetAndCounted) {
   const auto model = SimModel::build(nullptr);
   SimBatch sim(*model, 2, 10);

@@ -19,6 +19,12 @@ SolverConfig SolverConfig::from_config(const ConfigReader& c) {
   s.iterations = static_cast<int>(c.get_int("iterations", s.iterations));
   if (s.iterations < 1) c.fail("iterations", "a positive integer");
   s.impratio = c.get_positive("impratio", s.impratio);
+  s.solver = c.get_string("solver", s.solver);
+  if (s.solver != "Newton" && s.solver != "CG" && s.solver != "PGS") c.fail("solver", "Newton, CG or PGS");
+  s.tolerance = c.get_nonnegative("tolerance", s.tolerance);
+  s.collisions = c.get_string("collisions", s.collisions);
+  if (s.collisions != "all" && s.collisions != "classes") c.fail("collisions", "all or classes");
+  s.box_bodies = c.get_bool("box_bodies", s.box_bodies);
   return s;
 }
 
@@ -35,6 +41,29 @@ void replace_marker(std::string& text, const std::string& marker, const std::str
   text.replace(at, marker.size(), with);
 }
 
+// the collision classes: a world geom's contype says what it is, a robot geom's conaffinity what
+// it touches (robot geoms have contype 0, world geoms conaffinity 0: no self-collision, and the
+// world's geoms never collide with each other)
+constexpr int kGround = 2, kObstacle = 4;
+
+void apply_collision_classes(mjModel* m, const RobotIndex& ix) {
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (ix.is_robot_geom[g]) {
+      const bool trunk = m->geom_bodyid[g] == ix.trunk_body;
+      m->geom_contype[g] = 0;
+      m->geom_conaffinity[g] = (ix.is_foot_geom[g] || trunk) ? (kGround | kObstacle) : kObstacle;
+      continue;
+    }
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    const std::string n = name ? name : "";
+    int cls = kObstacle;
+    if (m->geom_type[g] == mjGEOM_HFIELD || m->geom_type[g] == mjGEOM_PLANE || n.rfind("tile_", 0) == 0) cls = kGround;
+    if (n.rfind("block_", 0) == 0) cls = kGround | kObstacle;  // stood on and run into
+    m->geom_contype[g] = cls;
+    m->geom_conaffinity[g] = 0;
+  }
+}
+
 }  // namespace
 
 SceneXml build_scene_xml(const World* world, const SolverConfig& solver, const fs::path& robot_xml) {
@@ -45,8 +74,10 @@ SceneXml build_scene_xml(const World* world, const SolverConfig& solver, const f
   if (opt == std::string::npos) throw Error(robot_xml.string() + ": expected an <option .../> element");
   const size_t opt_end = xml.find("/>", opt);
   xml.replace(opt, opt_end + 2 - opt,
-              fmt::format("<option timestep=\"{}\" cone=\"{}\" impratio=\"{}\" iterations=\"{}\"/>",
-                          solver.timestep, solver.cone, solver.impratio, solver.iterations));
+              fmt::format("<option timestep=\"{}\" cone=\"{}\" impratio=\"{}\" iterations=\"{}\" solver=\"{}\" "
+                          "tolerance=\"{}\"/>",
+                          solver.timestep, solver.cone, solver.impratio, solver.iterations, solver.solver,
+                          solver.tolerance));
   if (!world) {
     out.xml = xml;
     return out;
@@ -75,6 +106,14 @@ SceneXml build_scene_xml(const World* world, const SolverConfig& solver, const f
   }
   for (size_t i = 0; i < world->boxes.size(); ++i) {
     const Box& b = world->boxes[i];
+    if (solver.box_bodies) {
+      geoms += fmt::format(
+          "    <body name=\"{0}_{1}_body\" pos=\"{2} {3} {4}\" euler=\"0 0 {8}\"><geom name=\"{0}_{1}\" class=\"world\" "
+          "type=\"box\" size=\"{5} {6} {7}\"/></body>\n",
+          box_kind_name(b.kind), i, b.center.x(), b.center.y(), b.center.z(), b.half_extents.x(), b.half_extents.y(),
+          b.half_extents.z(), b.yaw);
+      continue;
+    }
     geoms += fmt::format(
         "    <geom name=\"{}_{}\" class=\"world\" type=\"box\" pos=\"{} {} {}\" size=\"{} {} {}\" euler=\"0 0 {}\"/>\n",
         box_kind_name(b.kind), i, b.center.x(), b.center.y(), b.center.z(), b.half_extents.x(), b.half_extents.y(),
@@ -133,8 +172,9 @@ std::unique_ptr<SimModel> SimModel::build(const World* world, const SolverConfig
   ix.is_robot_geom.assign(m->ngeom, 0);
   ix.is_foot_geom.assign(m->ngeom, 0);
   for (int g = 0; g < m->ngeom; ++g) {
-    // robot geoms belong to the trunk's subtree (every body but the world)
-    if (m->geom_bodyid[g] == 0) continue;
+    // robot geoms belong to the trunk's subtree (the world's geoms to the world body or to static
+    // bodies of their own)
+    if (m->body_rootid[m->geom_bodyid[g]] != m->body_rootid[ix.trunk_body]) continue;
     ix.is_robot_geom[g] = 1;
     ix.robot_geoms.push_back(g);
     if (m->geom_bodyid[g] == ix.trunk_body) ix.trunk_geoms.push_back(g);
@@ -144,6 +184,7 @@ std::unique_ptr<SimModel> SimModel::build(const World* world, const SolverConfig
     if (ix.foot_geom[f] < 0) throw Error(go1_asset_path().string() + ": missing geom " + spec.foot_geoms[f]);
     ix.is_foot_geom[ix.foot_geom[f]] = 1;
   }
+  if (solver.collisions == "classes") apply_collision_classes(sim->model_, ix);
   return sim;
 }
 

@@ -22,6 +22,18 @@ struct SolverConfig {
   std::string cone{"elliptic"};  // pyramidal | elliptic (docs/PERFORMANCE.md: the measured choice)
   int iterations{20};
   double impratio{100.0};
+  std::string solver{"Newton"};  // Newton | CG | PGS (mujoco's <option solver>)
+  double tolerance{1e-8};        // mujoco's default
+  /// Which robot geoms collide with what (issue #18; docs/simulation.md, "Collision classes"):
+  ///  - all: every robot geom with every world geom (no self-collision);
+  ///  - classes: the feet and the trunk with the ground and the obstacles; the hips, thighs and
+  ///    calves with the obstacles only (walls, tables, floating boxes, blocks), not with the
+  ///    heightfield, the plane or the tiles.
+  std::string collisions{"all"};
+  /// Each world box in a static body of its own, so that mujoco's broadphase (by body) prunes the
+  /// boxes far from the robot; false: every box a geom of the world body, each checked against
+  /// every robot body on every step.
+  bool box_bodies{false};
   static SolverConfig from_config(const ConfigReader& c);
 };
 
