@@ -6,6 +6,7 @@
 #include "hipan/core/parallel.h"
 #include "hipan/eval/evaluation.h"
 #include "hipan/core/error.h"
+#include "hipan/nav/hipan_teacher.h"
 #include "hipan/plan/task_sampler.h"
 #include "hipan/world/family.h"
 #include <algorithm>
@@ -121,6 +122,30 @@ TEST(Oracle, TheMeasuredHazardLowersItsTiltsAndItsFalls) {
               "hazard-aware\n",
               static_cast<int>(tilted.size()), static_cast<int>(blind), static_cast<int>(aware));
   EXPECT_LT(aware, blind);
+}
+
+// the shipped high-level teacher (models/highlevel/README.md) on the complex-1 benchmark's first 20
+// tasks per band, body tier, run seed 0: its card says 68 % there (Bug: 27 %); a threshold with
+// margin, not this machine's trajectory
+TEST(ShippedTeacher, BeatsBugsRateOnComplex1) {
+  const auto file = default_teacher_policy();
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is not shipped";
+  const EvalConfig config = EvalConfig::load_default();
+  auto w = NavWorld::build("complex-1", load_family("complex-1").benchmark_seed, 20, config.shape());
+  const auto policy = load_teacher_policy(file);
+  std::vector<uint8_t> reached(w->tasks.tasks.size());
+  parallel_for(static_cast<int64_t>(reached.size()), [&](int64_t i) {
+    NavContext ctx;
+    ctx.planner = w->planner.get();
+    ctx.nominal = w->planner->shape().nominal();
+    ctx.policy = policy;
+    ctx.posture_table = &config.response.posture;
+    auto nav = make_navigator("hipan-teacher", ctx);
+    reached[i] = run_episode(*w, *nav, w->tasks.tasks[i], 0, config).success;
+  });
+  const double sr = std::count(reached.begin(), reached.end(), 1) / static_cast<double>(reached.size());
+  std::printf("[ result ] shipped teacher, complex-1, %zu tasks: SR %.1f %%\n", reached.size(), 100 * sr);
+  EXPECT_GE(sr, 0.50);
 }
 
 TEST(NavHarness, EpisodesAreTheSameWhateverTheThreadCount) {
