@@ -13,7 +13,7 @@ namespace {
 void run_oracle(benchmark::State& state, bool physics) {
   const ThreadLimit one(1);
   const EvalConfig config = EvalConfig::load_default();
-  auto w = NavWorld::build("complex-2", load_family("complex-2").benchmark_seed, 1, config.shape());
+  auto w = NavWorld::build("complex-2", load_family("complex-2").benchmark_seed, 1, config.planner());
   if (physics) w->ensure_physics(config.physics);
   const NavTask& task = w->tasks.tasks.front();
   NavContext ctx;

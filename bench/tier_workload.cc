@@ -24,6 +24,14 @@ mjtNum clock_us() {
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count());
 }
 
+// installs the clock for one benchmark, and takes it out again however the benchmark ends
+struct MujocoTimers {
+  MujocoTimers() { mjcb_time = clock_us; }
+  ~MujocoTimers() { mjcb_time = nullptr; }
+  MujocoTimers(const MujocoTimers&) = delete;
+  MujocoTimers& operator=(const MujocoTimers&) = delete;
+};
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
@@ -33,10 +41,10 @@ double median(std::vector<double> v) {
 
 nlohmann::json bench_tier(int repeats) {
   const ThreadLimit one(1);
-  mjcb_time = clock_us;
+  const MujocoTimers timers;
   EvalConfig config = EvalConfig::load_default();
   const int per_band = std::clamp(repeats / 3, 1, 3);  // 9 repeats: 3 tasks of each band
-  auto w = NavWorld::build("complex-2", load_family("complex-2").benchmark_seed, per_band, config.shape());
+  auto w = NavWorld::build("complex-2", load_family("complex-2").benchmark_seed, per_band, config.planner());
   w->ensure_physics(config.physics);
   using Clock = std::chrono::steady_clock;
   std::vector<double> body_rtf, physics_rtf;
@@ -72,7 +80,6 @@ nlohmann::json bench_tier(int repeats) {
     mj_collision_us += d->timer[mjTIMER_POS_COLLISION].duration;
     mj_solver_us += d->timer[mjTIMER_CONSTRAINT].duration;
   }
-  mjcb_time = nullptr;
   const int n = static_cast<int>(w->tasks.tasks.size());
   const double per_episode = wall / n;
   return {{"benchmark", "tier"},
@@ -92,7 +99,8 @@ nlohmann::json bench_tier(int repeats) {
           // inside mj_step (mujoco's timers): collision detection, and the constraint solver
           {"mj_step_share_collision", mj_collision_us / std::max(1e-12, mj_step_us)},
           {"mj_step_share_solver", mj_solver_us / std::max(1e-12, mj_step_us)},
-          {"pd_steps_per_s", 4.0 * static_cast<double>(low_level_steps) / std::max(1e-12, physics)},
+          {"pd_steps_per_s", static_cast<double>(w->physics->sim().decimation) * static_cast<double>(low_level_steps) /
+                                 std::max(1e-12, physics)},
           {"controller_us_per_step", 1e6 * controller / std::max<int64_t>(1, low_level_steps)},
           // these tasks' mean episode, 1,200 times over 2 cores
           {"projected_oracle_4x300_minutes_2_cores", 1200.0 * per_episode / 2.0 / 60.0},

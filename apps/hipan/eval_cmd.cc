@@ -81,12 +81,12 @@ void run_eval_nav(const NavArgs& a) {
   std::vector<std::unique_ptr<NavWorld>> worlds;
   if (!a.world_file.empty() || !a.tasks_file.empty()) {
     if (a.world_file.empty() || a.tasks_file.empty()) throw UsageError("--world and --tasks go together");
-    worlds.push_back(NavWorld::from(load_world(a.world_file), load_tasks(a.tasks_file), config.shape()));
+    worlds.push_back(NavWorld::from(load_world(a.world_file), load_tasks(a.tasks_file), config.planner()));
   } else {
     for (const auto& f : families) {
       const FamilyConfig fc = load_family(f);
       for (int w = 0; w < a.worlds; ++w) {
-        worlds.push_back(NavWorld::build(f, fc.benchmark_seed + static_cast<uint64_t>(w), a.tasks_per_band, config.shape()));
+        worlds.push_back(NavWorld::build(f, fc.benchmark_seed + static_cast<uint64_t>(w), a.tasks_per_band, config.planner()));
       }
     }
   }

@@ -31,7 +31,7 @@ std::unique_ptr<NavWorld> flat_world(int tasks = 1) {
     t.shortest_path_m = std::hypot(t.goal.x() - t.start.x(), t.goal.y() - t.start.y());
     ts.tasks.push_back(t);
   }
-  return NavWorld::from(std::move(w), std::move(ts), RobotShapeConfig{});
+  return NavWorld::from(std::move(w), std::move(ts), PlannerConfig{});
 }
 
 EvalConfig physics_config() {

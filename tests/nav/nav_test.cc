@@ -51,7 +51,7 @@ std::unique_ptr<NavWorld> open_world() {
   tc.per_band = 6;
   ts = sample_tasks(planner, tc, 3);
   ts.world_family = "open", ts.world_seed = 5;
-  return NavWorld::from(std::move(w), std::move(ts), RobotShapeConfig{});
+  return NavWorld::from(std::move(w), std::move(ts), PlannerConfig{});
 }
 
 class EveryBaseline : public ::testing::TestWithParam<std::string> {};
@@ -85,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(Nav, EveryBaseline, ::testing::Values("oracle", "bug", 
 // (body tier)
 TEST(Oracle, TheMeasuredHazardLowersItsTiltsAndItsFalls) {
   EvalConfig config = EvalConfig::load_default();
-  auto w = NavWorld::build("complex-2", load_family("complex-2").benchmark_seed, 100, config.shape());
+  auto w = NavWorld::build("complex-2", load_family("complex-2").benchmark_seed, 100, config.planner());
   std::vector<NavTask> tilted;
   for (const NavTask& t : w->tasks.tasks) {
     const PlannedPath p = w->planner->shortest_path({t.start.x(), t.start.y()}, {t.goal.x(), t.goal.y()});
@@ -131,7 +131,7 @@ TEST(ShippedTeacher, BeatsBugsRateOnComplex1) {
   const auto file = default_teacher_policy();
   if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is not shipped";
   const EvalConfig config = EvalConfig::load_default();
-  auto w = NavWorld::build("complex-1", load_family("complex-1").benchmark_seed, 20, config.shape());
+  auto w = NavWorld::build("complex-1", load_family("complex-1").benchmark_seed, 20, config.planner());
   const auto policy = load_teacher_policy(file);
   std::vector<uint8_t> reached(w->tasks.tasks.size());
   parallel_for(static_cast<int64_t>(reached.size()), [&](int64_t i) {
@@ -177,7 +177,7 @@ TEST(NavHarness, RefusesTasksOfAnotherWorldAndUnknownMethods) {
   w.family = "open", w.seed = 1;
   TaskSet ts;
   ts.world_family = "open", ts.world_seed = 2;
-  EXPECT_THROW(NavWorld::from(w, ts, RobotShapeConfig{}), UsageError);
+  EXPECT_THROW(NavWorld::from(w, ts, PlannerConfig{}), UsageError);
   EXPECT_THROW(make_navigator("teleport", NavContext{}), UsageError);
 }
 

@@ -205,10 +205,12 @@ RobotShapeConfig reach_shape(const PostureTable& posture, RobotShapeConfig base)
   return base;
 }
 
-PlannerConfig robot_planner_config() {
+PlannerConfig reach_planner_config(const PostureTable& posture) {
   PlannerConfig c;
-  c.shape = reach_shape(default_response().posture);
+  c.shape = reach_shape(posture);
   return c;
 }
+
+PlannerConfig robot_planner_config() { return reach_planner_config(default_response().posture); }
 
 }  // namespace hipan

@@ -50,15 +50,13 @@ EvalConfig EvalConfig::load_default() {
 }
 
 std::unique_ptr<NavWorld> NavWorld::build(const std::string& family, uint64_t world_seed, int per_band,
-                                          const RobotShapeConfig& shape) {
+                                          const PlannerConfig& planner) {
   const FamilyConfig f = load_family(family);
   auto w = std::make_unique<NavWorld>();
   w->family = family;
   w->world_seed = world_seed;
   w->world = generate_world(f, world_seed);
-  PlannerConfig pc;
-  pc.shape = shape;
-  w->planner = std::make_unique<Planner>(w->world, pc);
+  w->planner = std::make_unique<Planner>(w->world, planner);
   w->body = std::make_unique<BodyWorld>(w->planner->maps(), w->planner->shape());
   // always the full benchmark set (SPEC §2: 100 per band), then its first per_band of each band,
   // so a smaller run is a subset with the same task ids
@@ -72,7 +70,7 @@ std::unique_ptr<NavWorld> NavWorld::build(const std::string& family, uint64_t wo
   return w;
 }
 
-std::unique_ptr<NavWorld> NavWorld::from(World world, TaskSet tasks, const RobotShapeConfig& shape) {
+std::unique_ptr<NavWorld> NavWorld::from(World world, TaskSet tasks, const PlannerConfig& planner) {
   if (tasks.world_family != world.family || tasks.world_seed != world.seed) {
     throw UsageError(fmt::format("the tasks belong to world '{}' seed {}, not to this world ('{}' seed {})",
                                  tasks.world_family, tasks.world_seed, world.family, world.seed));
@@ -81,9 +79,7 @@ std::unique_ptr<NavWorld> NavWorld::from(World world, TaskSet tasks, const Robot
   w->family = world.family;
   w->world_seed = world.seed;
   w->world = std::move(world);
-  PlannerConfig pc;
-  pc.shape = shape;
-  w->planner = std::make_unique<Planner>(w->world, pc);
+  w->planner = std::make_unique<Planner>(w->world, planner);
   w->body = std::make_unique<BodyWorld>(w->planner->maps(), w->planner->shape());
   w->tasks = std::move(tasks);
   return w;

@@ -38,8 +38,8 @@ struct EvalConfig {
   std::string tier{"body"};    // "body" | "physics" (tier_names())
   PhysicsTierConfig physics;   // the physics tier's low level and randomisation
   static EvalConfig from_config(const ConfigReader& c);
-  /// The robot shape of this low level's reach (reach_shape of the response's posture table).
-  RobotShapeConfig shape() const { return reach_shape(response.posture); }
+  /// The planner for this low level's reach (reach_planner_config of the response's posture table).
+  PlannerConfig planner() const { return reach_planner_config(response.posture); }
   /// configs/nav/eval.yaml, with the camera's optics from configs/sense.yaml.
   static EvalConfig load_default();
 };
@@ -56,12 +56,12 @@ struct NavWorld {
   std::unique_ptr<PhysicsWorld> physics;    // built when episodes run on the physics tier
 
   /// The family's world for `world_seed` and the first per_band tasks of each band of its benchmark
-  /// set. `shape` is the robot the planner plans for: the low level's reach (reach_shape), so the
-  /// tasks and their l follow it.
+  /// set. `planner` plans for the low level's reach (EvalConfig::planner()), so the tasks and their
+  /// l follow it.
   static std::unique_ptr<NavWorld> build(const std::string& family, uint64_t world_seed, int per_band,
-                                         const RobotShapeConfig& shape);
+                                         const PlannerConfig& planner);
   /// A given world and task set; refuses tasks made for another world.
-  static std::unique_ptr<NavWorld> from(World world, TaskSet tasks, const RobotShapeConfig& shape);
+  static std::unique_ptr<NavWorld> from(World world, TaskSet tasks, const PlannerConfig& planner);
   void ensure_renderer(const CameraConfig& camera);
   void ensure_physics(const PhysicsTierConfig& config);
 };

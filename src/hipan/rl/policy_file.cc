@@ -10,6 +10,13 @@ namespace hipan {
 
 using nlohmann::json;
 
+namespace {
+// a weight tensor (out x in, row-major as safetensors stores it) seen by eigen; the layers run in
+// float through eigen's vectorised products (as libtorch computes them: float, not double; the
+// same on every run and thread count)
+using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+}  // namespace
+
 PolicyFile PolicyFile::load(const std::filesystem::path& path) {
   PolicyFile p;
   p.origin_ = path.string();
@@ -183,9 +190,7 @@ namespace {
 // linear layers with elu between them and none after the last
 std::vector<float> run_mlp(const std::vector<const NamedTensor*>& ws, const std::vector<const NamedTensor*>& bs,
                            std::vector<float> x) {
-  // y = W x + b in float through eigen's vectorised matrix-vector product (as libtorch computes
-  // it: float, not double; the same on every run and thread count)
-  using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // y = W x + b
   for (size_t k = 0; k < ws.size(); ++k) {
     const NamedTensor& W = *ws[k];
     const int out = static_cast<int>(W.shape[0]), in = static_cast<int>(W.shape[1]);
@@ -247,7 +252,6 @@ std::vector<float> PolicyFile::run_conv_net(const ConvNet& net, const float* x) 
         }
       }
     }
-    using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     std::vector<float> out(static_cast<size_t>(oc) * positions);
     Eigen::Map<RowMajor> o(out.data(), oc, positions);
     o.noalias() = Eigen::Map<const RowMajor>(L.weight->data.data(), oc, patch) * Eigen::Map<const RowMajor>(cols.data(), patch, positions);

@@ -148,8 +148,7 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
   worlds_.resize(seeds.size());
   std::vector<std::string> errors(seeds.size());
   // the robot the problems are planned for: this low level's measured reach (issue #17)
-  PlannerConfig planner_config;
-  planner_config.shape = reach_shape(response_.posture);
+  const PlannerConfig planner_config = reach_planner_config(response_.posture);
   parallel_for(static_cast<int64_t>(seeds.size()), [&](int64_t w) {
     NavTrainingWorld& tw = worlds_[w];
     tw.seed = seeds[w];
