@@ -26,7 +26,7 @@ hipan_test(test_sim SOURCES sim/sim_test.cc LIBS hipan_sim)
 hipan_test(test_tasks SOURCES tasks/locomotion_rewards_test.cc tasks/command_curriculum_test.cc
   tasks/locomotion_env_test.cc tasks/locomotion_eval_test.cc tasks/navigation_test.cc LIBS hipan_tasks)
 hipan_test(test_metrics_log SOURCES rl/metrics_log_test.cc LIBS hipan_rl_io)
-hipan_test(test_rl SOURCES rl/rl_test.cc LIBS hipan_rl hipan_tasks hipan_nav)
+hipan_test(test_rl SOURCES rl/rl_test.cc rl/nav_student_test.cc LIBS hipan_rl hipan_tasks hipan_nav)
 target_precompile_headers(test_rl REUSE_FROM hipan_rl)
 hipan_test(test_learning SOURCES rl/learning_test.cc LIBS hipan_rl hipan_tasks hipan_world LABEL slow)
 target_precompile_headers(test_learning REUSE_FROM hipan_rl)

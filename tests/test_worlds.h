@@ -41,4 +41,16 @@ inline World open_world() {
   return w;
 }
 
+/// A small world where seeing matters: 8 x 8 m cut by a wall at x = 4 from the bottom edge to
+/// y = 6.5 (the way round is the 1.5 m gap at the top), and a low table; a problem from one side to
+/// the other must find the gap.
+inline World walled_world() {
+  World w = make_flat_world({8.0, 8.0}, 0.1);
+  w.family = "walled";
+  w.seed = 6;
+  w.boxes.push_back(make_box(BoxKind::kWall, 4.0, 3.25, 0.0, 1.0, 0.1, 3.25));
+  w.boxes.push_back(make_box(BoxKind::kTable, 1.5, 6.8, 0.22, 0.27, 0.5, 0.5));
+  return w;
+}
+
 }  // namespace hipan::testing

@@ -12,6 +12,7 @@
 #include "hipan/core/parallel.h"
 #include "hipan/core/progress.h"
 #include "hipan/eval/evaluation.h"
+#include "hipan/nav/hipan_student.h"
 #include "hipan/nav/hipan_teacher.h"
 #include "hipan/world/family.h"
 #include "hipan/world/tasks.h"
@@ -61,6 +62,8 @@ void run_eval_nav(const NavArgs& a) {
   std::shared_ptr<const PolicyFile> policy;
   if (a.method == "hipan-teacher") {
     policy = load_teacher_policy(a.policy.empty() ? default_teacher_policy() : std::filesystem::path(a.policy));
+  } else if (a.method == "hipan") {
+    policy = load_student_policy(a.policy.empty() ? default_student_policy() : std::filesystem::path(a.policy));
   } else if (!a.policy.empty()) {
     throw UsageError(fmt::format("--policy: method '{}' takes no policy file", a.method));
   }
@@ -194,7 +197,8 @@ void add_eval_commands(CLI::App& app, Action& action) {
   nav->add_option("--low-level", na->low_level,
                   "physics tier: the low-level student (default models/lowlevel/student.safetensors)");
   nav->add_option("--policy", na->policy,
-                  "a learned method's policy file (hipan-teacher: default models/highlevel/teacher.safetensors)");
+                  "a learned method's policy file (hipan: default models/highlevel/student.safetensors; hipan-teacher: "
+                  "models/highlevel/teacher.safetensors)");
   nav->add_option("--world", na->world_file, "evaluate on this world file instead (with --tasks)");
   nav->add_option("--tasks", na->tasks_file, "the tasks file of --world");
   nav->add_option("--out", na->out, "output directory")->required();

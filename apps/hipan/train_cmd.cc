@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "hipan/rl/nav_student.h"
 #include "hipan/rl/policy_file.h"
 #include "hipan/rl/student.h"
 #include "hipan/rl/trainer.h"
@@ -66,6 +67,25 @@ void run_train(const TrainArgs& a) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const std::string algorithm = reader.get_string("algorithm", "ppo");
+  if (algorithm == "dagger" && reader.get_string("task", "") == "navigation") {
+    // the high-level student (issue #21): depth, a recurrent perception estimator, dagger on the teacher
+    NavStudentTrainConfig config = NavStudentTrainConfig::from_config(reader);
+    apply_overrides(a, config);
+    // a relative teacher path reads from the working directory, else from the repository (models/...)
+    if (config.teacher.is_relative() && !std::filesystem::exists(config.teacher)) {
+      config.teacher = config_dir().parent_path() / config.teacher;
+    }
+    auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed);
+    NavStudentTrainer trainer(*env, config, a.out);
+    reader.check_unknown();
+    resume_and_train(a, trainer);
+    std::cout << fmt::format("{}: {} iterations, {} samples, losses c {:.4f} z {:.4f}, success {:.2f}; student in "
+                             "{}/student.safetensors\n",
+                             a.out, trainer.iteration(), trainer.samples(), trainer.last_losses()[0],
+                             trainer.last_losses()[1], trainer.recent_success(), a.out);
+    if (PpoTrainer::stop_requested()) throw Error("stopped by a signal; checkpoint saved, continue with --resume");
+    return;
+  }
   if (algorithm == "dagger") {
     StudentTrainConfig config = StudentTrainConfig::from_config(reader);
     apply_overrides(a, config);

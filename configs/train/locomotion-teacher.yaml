@@ -36,6 +36,8 @@ ppo:                     # rsl_rl's legged_gym defaults unless noted
     encoder_hidden: [128, 64]
     latent: 32                             # z_d in R^32 (paper §IV-A)
 env:
+  sim_config: sim/reference.yaml   # v8e: v7's physics (elliptic, 20 iterations); it stopped walking too, more
+                                   # slowly (docs/TRAINING.md: the next run is v7's own config on today's code)
   domain_randomization: train      # SPEC §6 train preset, pushes every 10 s
   episode_s: 20.0
   resample_s: 10.0
@@ -65,12 +67,12 @@ env:
   gait:                            # ours: the action is a residual on an open-loop trot steered by c
     enabled: true                  # (docs/TRAINING.md, "v6": without it no run found a gait in 1-4 M samples)
     frequency: 2.0                 # hz (docs/simulation.md, "The open-loop trot")
-    calf: 1.3                      # rad of calf fold at mid-swing (v7: 1.1)
+    calf: 1.1                      # rad of calf fold at mid-swing (v8 first run: 1.3, its walk went: docs/TRAINING.md)
     stride: 1.0                    # rad of thigh swing per m/s
     lateral: 0.0                   # sideways is left to the policy
     turn: 0.13                     # m
-    max_swing: 0.9                 # rad (v7: 0.6, which capped its speed near 0.6 m/s; open loop at
-                                   # 1 m/s this prior reaches 1.1 m/s: docs/TRAINING.md, "v8")
+    max_swing: 0.6                 # rad, v7's: v8 and v8b had 0.9 (1.1 m/s open loop at 1 m/s) and their walk
+                                   # went (docs/TRAINING.md, "v8"); v8d restarts from v7's prior
     full_speed: 0.2                # m/s: full foot lift from here; none when standing still
     full_yaw: 0.4                  # rad/s
   commands:                        # SPEC §3 ranges; the grid of the grid-adaptive curriculum

@@ -35,7 +35,8 @@ target_link_libraries(hipan_sim PUBLIC hipan_world hipan_robot ${MUJOCO_LIBRARY}
 
 add_library(hipan_rl_io STATIC rl/safetensors.cc rl/policy_file.cc rl/blas_check.cc rl/metrics_log.cc)
 target_link_libraries(hipan_rl_io PUBLIC hipan_core)
-add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/runner.cc rl/trainer.cc rl/dagger.cc rl/student.cc)
+add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/runner.cc rl/trainer.cc rl/dagger.cc rl/student.cc
+            rl/nav_student.cc)
 target_link_libraries(hipan_rl PUBLIC hipan_rl_io ${TORCH_LIBRARIES})
 target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 
@@ -51,7 +52,8 @@ target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense hipan_
 add_library(hipan_body STATIC body/response.cc body/body_model.cc body/nav_tier.cc)
 target_link_libraries(hipan_body PUBLIC hipan_world hipan_robot hipan_plan)
 
-add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc nav/oracle.cc nav/hipan_teacher.cc)
+add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc nav/oracle.cc nav/hipan_teacher.cc
+            nav/hipan_student.cc)
 target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense hipan_rl_io)
 
 # the benchmark harness, with the tier as a parameter (body: body/nav_tier.h; physics: here)

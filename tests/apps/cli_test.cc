@@ -221,6 +221,15 @@ TEST_F(Cli, EvalNavRefusesBadInputClearly) {
           " --out " + out);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no such low-level policy file"), std::string::npos) << r.err;
+  // the student's method with the teacher's file, and with none where it should be (issue #21)
+  const std::string high = (fs::path(HIPAN_SOURCE_DIR) / "models" / "highlevel" / "teacher.safetensors").string();
+  r = run("eval nav --method hipan --policy " + high + " --family corridor --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("a high-level teacher"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--method hipan-teacher"), std::string::npos) << r.err;
+  r = run("eval nav --method hipan --policy " + (kTmp / "none.safetensors").string() + " --family corridor --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
   // a tasks file sampled on another world
   const std::string other = (kTmp / "other.json").string(), tasks = (kTmp / "tasks.json").string();
@@ -323,6 +332,9 @@ TEST(Kill, ATrainingRunKilledAtRandomMomentsResumesEveryTime) {
       }
       _exit(127);
     }
+    // the moment counts from the run's first new row: on a loaded machine (a training run beside the
+    // suite) starting libtorch alone took longer than the delays, and no attempt reached a checkpoint
+    for (int waited = 0; waited < 600 && iterations_in_metrics() <= done; ++waited) usleep(100 * 1000);
     usleep(delay_ms * 1000);
     kill(pid, SIGKILL);
     int status = 0;

@@ -2,6 +2,7 @@
 // curriculum's rules, the state count, the observation's slices, refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "../test_dirs.h"
@@ -350,4 +351,57 @@ TEST(NavigationEnv, SaveAndLoadKeepTheLevelsAndProblems) {
 }
 
 }  // namespace
+}  // namespace hipan
+
+namespace hipan {
+
+// the student's observation (issue #21): the depth image normalised in [0, 1] and resized, the
+// teacher's non-map slices with noise on x_m only, the final goal; the teacher's state beside it
+TEST(NavigationEnv, TheStudentObservesDepthProprioceptionAndTheFinalGoalDeterministically) {
+  NavigationConfig c;
+  c.worlds = {testing::walled_world()};
+  c.bands = {{2, 4}};
+  c.problems_per_band = 10;
+  c.curriculum.enabled = false;
+  c.student.enabled = true;
+  const int N = 3;
+  auto run = [&](std::vector<float>& obs, std::vector<float>& crit) {
+    NavigationEnv env(c, N, 5);
+    obs.assign(static_cast<size_t>(N) * env.obs_layout().size(), 0.0f);
+    crit.assign(static_cast<size_t>(N) * env.critic_layout().size(), 0.0f);
+    StepResult res;
+    const std::vector<float> act(N * kNumCommands, 0.3f);
+    for (int t = 0; t < 12; ++t) env.step(act.data(), res);
+    env.observe(obs.data(), crit.data());
+  };
+  std::vector<float> obs, crit, obs2, crit2;
+  run(obs, crit);
+  run(obs2, crit2);
+  EXPECT_EQ(obs, obs2);  // the same seed, the same numbers (the env's threads notwithstanding)
+  EXPECT_EQ(crit, crit2);
+  const ObsLayout sl = navigation_student_layout(c.student.depth_height, c.student.depth_width);
+  const ObsLayout& tl = navigation_teacher_layout();
+  const ObsSlice& d = sl.at("depth");
+  for (int i = 0; i < N; ++i) {
+    const float* o = obs.data() + i * sl.size();
+    const float* s = crit.data() + i * tl.size();
+    const auto [lo, hi] = std::minmax_element(o + d.offset, o + d.offset + d.size);
+    EXPECT_GE(*lo, 0.0f);
+    EXPECT_LE(*hi, 1.0f);
+    EXPECT_LT(*lo, *hi);  // the walls and the ground make an image, not a constant
+    for (const char* name : {"roll_pitch", "angular_velocity_body", "previous_command"}) {
+      for (int k = 0; k < sl.at(name).size; ++k) EXPECT_EQ(o[sl.at(name).offset + k], s[tl.at(name).offset + k]) << name;
+    }
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(o[sl.at("goal_body").offset + k], s[tl.at("subgoal_body").offset + k]);
+    // x_m_hat: x_m within five standard deviations of the configured noise, and not equal to it
+    const float dv = o[sl.at("linear_velocity_body").offset] - s[tl.at("linear_velocity_body").offset];
+    EXPECT_LT(std::abs(dv), 5 * c.student.motion_noise[0]);
+    EXPECT_NE(dv, 0.0f);
+  }
+  // the teacher sees the final goal: no sub-goals without the curriculum
+  NavigationConfig bad = c;
+  bad.curriculum.enabled = true;
+  EXPECT_THROW(NavigationEnv(bad, 1, 5), UsageError);
+}
+
 }  // namespace hipan

@@ -9,10 +9,11 @@ void high_level_proprioception(const TierState& s, const Command& previous, floa
 }
 
 BodyTier::BodyTier(const BodyWorld& world, const ResponseModel& response, const BodyConfig& config)
-    : body_(world, response, config), rng_(0, 0xb0d7) {}
+    : body_(world, response, config), rng_(0, 0xb0d7), noise_rng_(0, 0x6d6f74) {}
 
 void BodyTier::reset(double x, double y, double yaw, const Posture& posture, uint64_t seed) {
   rng_ = Rng(seed, 0xb0d7);
+  noise_rng_ = Rng(seed, 0x6d6f74);
   body_.reset(x, y, yaw, posture);
   sync(true);
 }
@@ -35,6 +36,8 @@ void BodyTier::sync(bool at_rest) {
   state_.x = b.x, state_.y = b.y, state_.z = b.z, state_.yaw = b.yaw;
   state_.vx = b.vx, state_.vy = b.vy, state_.wz = b.wz;
   state_.height = b.height, state_.roll = b.roll, state_.pitch = b.pitch;
+  const double x_m[5] = {state_.vx, state_.vy, state_.vz, state_.height, state_.roll};
+  for (int k = 0; k < 5; ++k) estimate_[k] = static_cast<float>(x_m[k] + motion_noise[k] * noise_rng_.normal());
 }
 
 }  // namespace hipan

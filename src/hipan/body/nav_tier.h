@@ -6,6 +6,7 @@
 // only this interface, so they run on either tier unchanged.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -44,7 +45,15 @@ class NavTier {
   virtual double dt() const = 0;
   /// The ground height under a point (for the goal's relative height).
   virtual double ground_at(double x, double y) const = 0;
+  /// x_m_hat, what the robot estimates of its motion state x_m (vx, vy, vz in the body frame, h,
+  /// roll; motion_state_layout): the high-level student's input (SPEC §5).
+  virtual std::array<float, 5> motion_estimate() const = 0;
 };
+
+/// The low-level student's motion estimator's measured error (rmse of vx, vy, vz m/s, h m, roll
+/// rad): the v7 student's last dagger iteration (models/lowlevel/student-metrics.csv). The body
+/// tier, which has no estimator to run, adds noise of this size to x_m (SPEC Departures).
+inline constexpr std::array<double, 5> kMotionEstimateError{0.073, 0.065, 0.055, 0.021, 0.022};
 
 /// The high level's proprioception o_p^H (10, high_level_proprioception_layout): roll, pitch,
 /// the body's angular velocity (3), the previous command c_{t-1} (5).
@@ -62,13 +71,18 @@ class BodyTier : public NavTier {
   const TierState& state() const override { return state_; }
   double dt() const override { return body_.config().dt; }
   double ground_at(double x, double y) const override { return body_.ground_at(x, y); }
+  /// x_m plus gaussian noise of `motion_noise` per channel, drawn each step from a stream of its
+  /// own (the body's stream, and every body-tier result before issue #21, are unchanged).
+  std::array<float, 5> motion_estimate() const override { return estimate_; }
   const BodyModel& body() const { return body_; }
+  std::array<double, 5> motion_noise = kMotionEstimateError;
 
  private:
   void sync(bool at_rest);
   BodyModel body_;
-  Rng rng_;
+  Rng rng_, noise_rng_;
   TierState state_;
+  std::array<float, 5> estimate_{};
 };
 
 }  // namespace hipan

@@ -226,6 +226,8 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
     obs.proprioception = {static_cast<float>(s.vx), static_cast<float>(s.vy), static_cast<float>(s.wz),
                           static_cast<float>(s.height), static_cast<float>(s.roll), static_cast<float>(s.pitch)};
     for (double c : last) obs.proprioception.push_back(static_cast<float>(c));
+    obs.angular_velocity = {static_cast<float>(s.wx), static_cast<float>(s.wy), static_cast<float>(s.wz)};
+    obs.motion_estimate = tier.motion_estimate();
     const double gx = task.goal.x() - s.x, gy = task.goal.y() - s.y;
     const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
     obs.goal_body = {c * gx + sn * gy, -sn * gx + c * gy, task.goal.z() - s.z};

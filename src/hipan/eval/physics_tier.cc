@@ -46,6 +46,12 @@ double PhysicsTier::dt() const {
 
 double PhysicsTier::ground_at(double x, double y) const { return world_.world().ground_height(x, y); }
 
+std::array<float, 5> PhysicsTier::motion_estimate() const {
+  if (controller_.motion() != nullptr) return controller_.motion_estimate(0);
+  return {static_cast<float>(state_.vx), static_cast<float>(state_.vy), static_cast<float>(state_.vz),
+          static_cast<float>(state_.height), static_cast<float>(state_.roll)};
+}
+
 int64_t PhysicsTier::instabilities() const { return instabilities_ + (sim_ ? sim_->instabilities() : 0); }
 
 void PhysicsTier::reset(double x, double y, double yaw, const Posture& posture, uint64_t seed) {

@@ -73,6 +73,9 @@ class PhysicsTier : public NavTier {
   const TierState& state() const override { return state_; }
   double dt() const override;
   double ground_at(double x, double y) const override;
+  /// The low-level student's motion estimator's x_m_hat after the last low-level step (the true
+  /// x_m when the tier runs without an estimator).
+  std::array<float, 5> motion_estimate() const override;
   /// An impulse on the trunk (SimBatch::add_base_velocity): a shove, or a knock-over in tests.
   void kick(const Vec3& linear, const Vec3& angular) { sim_->add_base_velocity(0, linear, angular); }
   /// Numerical instabilities (the robot reset and counted as a fall) since construction.

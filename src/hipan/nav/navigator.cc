@@ -4,13 +4,14 @@
 
 #include "hipan/core/error.h"
 #include "hipan/nav/classical.h"
+#include "hipan/nav/hipan_student.h"
 #include "hipan/nav/hipan_teacher.h"
 #include "hipan/nav/oracle.h"
 #include "hipan/world/family.h"
 
 namespace hipan {
 
-std::vector<std::string> navigator_names() { return {"oracle", "bug", "wall-following", "goal-wall-following", "hipan-teacher"}; }
+std::vector<std::string> navigator_names() { return {"oracle", "bug", "wall-following", "goal-wall-following", "hipan-teacher", "hipan"}; }
 
 std::unique_ptr<Navigator> make_navigator(const std::string& name, const NavContext& context) {
   const auto file = config_dir() / "nav" / "navigators.yaml";
@@ -34,6 +35,10 @@ std::unique_ptr<Navigator> make_navigator(const std::string& name, const NavCont
   if (name == "bug") return classical(ClassicalNavigator::Kind::kBug);
   if (name == "wall-following") return classical(ClassicalNavigator::Kind::kWallFollowing);
   if (name == "goal-wall-following") return classical(ClassicalNavigator::Kind::kGoalWallFollowing);
+  if (name == "hipan") {
+    return std::make_unique<HipanStudentNavigator>(context.policy ? context.policy
+                                                                  : load_student_policy(default_student_policy()));
+  }
   if (name == "hipan-teacher") {
     return std::make_unique<HipanTeacherNavigator>(context.policy ? context.policy
                                                                   : load_teacher_policy(default_teacher_policy()));

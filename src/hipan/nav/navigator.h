@@ -3,6 +3,7 @@
 // HiPAN's students, its ablations and the classical baselines all sit behind it.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ struct NavObservation {
   const CameraConfig* camera{nullptr};
   // proprioception of the tier: [vx, vy, wz, h, roll, pitch, last command (5)] (both tiers)
   std::vector<float> proprioception;
+  // the imu's body angular velocity (wx, wy, wz) and the low level's motion estimate x_m_hat (vx,
+  // vy, vz, h, roll; NavTier::motion_estimate): the student's o_p^H and x_m_hat (both tiers)
+  std::array<float, 3> angular_velocity{};
+  std::array<float, 5> motion_estimate{};
   Vec3 goal_body{Vec3::Zero()};  // the goal relative to the base, in the body frame
   // odometry: the pose in the episode's start frame (dead reckoning; exact in the body tier)
   double odom_x{0}, odom_y{0}, odom_yaw{0};
@@ -67,7 +72,8 @@ struct NavContext {
   const PostureTable* posture_table{nullptr};
 };
 
-/// The registered methods: "oracle", "bug", "wall-following", "goal-wall-following", "hipan-teacher".
+/// The registered methods: "oracle", "bug", "wall-following", "goal-wall-following", "hipan-teacher",
+/// "hipan" (the student).
 std::vector<std::string> navigator_names();
 /// Makes a fresh navigator; an unknown name is a UsageError listing the known ones. A learned
 /// method without context.policy loads its default file.

@@ -217,6 +217,12 @@ void init_linear_layers(torch::nn::Module& module, torch::Generator& gen) {
       w.uniform_(-bound, bound, gen);
       b.uniform_(-bound, bound, gen);
     }
+    // a gru's weights and biases: pytorch's default, U(+-1/sqrt(hidden)) (it drew them from the
+    // global rng, so two students of one seed started apart)
+    if (auto* gru = m->as<torch::nn::GRU>()) {
+      const double bound = 1.0 / std::sqrt(static_cast<double>(gru->options.hidden_size()));
+      for (auto& p : gru->parameters()) p.uniform_(-bound, bound, gen);
+    }
   }
 }
 
@@ -260,6 +266,10 @@ void append_convs(SafetensorsFile& file, const std::string& prefix, const torch:
 }
 
 }  // namespace
+
+void append_conv_encoder(SafetensorsFile& file, const std::string& prefix, const ConvEncoder2d& encoder) {
+  append_convs(file, prefix, encoder->convs, encoder->project);
+}
 
 void append_spatial(SafetensorsFile& file, const std::string& prefix, const SpatialEncoder& encoder) {
   append_convs(file, prefix + ".map3d", encoder->map3d->convs, encoder->map3d->project);

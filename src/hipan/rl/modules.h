@@ -150,8 +150,8 @@ torch::Tensor gaussian_log_prob(const torch::Tensor& x, const torch::Tensor& mea
 /// Entropy of a diagonal gaussian per sample, summed over the action dimension.
 torch::Tensor gaussian_entropy(const torch::Tensor& std, int64_t batch);
 
-/// Re-initialises every linear and conv layer from `gen` (pytorch's default bound: U(+-1/sqrt(fan_in))),
-/// so that weights depend on the run's seed and no global rng.
+/// Re-initialises every linear, conv and gru layer from `gen` (pytorch's default bounds: U(+-1/sqrt(fan_in)),
+/// a gru's U(+-1/sqrt(hidden))), so that weights depend on the run's seed and no global rng.
 void init_linear_layers(torch::nn::Module& module, torch::Generator& gen);
 
 /// Appends a tensor (as float32) to a safetensors file under `name`.
@@ -161,6 +161,8 @@ int append_mlp(SafetensorsFile& file, const std::string& prefix, const Mlp& mlp)
 /// Appends a spatial encoder as prefix.conv3d.k.{weight,bias} (then .project), prefix.conv2d...,
 /// prefix.fuse (the torch-free PolicyFile runs them).
 void append_spatial(SafetensorsFile& file, const std::string& prefix, const SpatialEncoder& encoder);
+/// Appends a 2d conv encoder as prefix.k.{weight,bias} per conv layer, then prefix.project.
+void append_conv_encoder(SafetensorsFile& file, const std::string& prefix, const ConvEncoder2d& encoder);
 /// The bytes of a string as a uint8 tensor (for checkpoint archives), and back.
 torch::Tensor bytes_tensor(const std::string& s);
 std::string tensor_bytes(const torch::Tensor& t);

@@ -134,8 +134,52 @@ PolicyFile PolicyFile::load(const std::filesystem::path& path) {
     span(e.offset + e.size, p.obs_dim_ - e.offset - e.size);
     p.inputs_.push_back({0, 0, 0});
     p.latent_ = 0;
-  } else if (arch.contains("estimators")) {
-    for (const auto& e : arch["estimators"]) add_estimator(e.value("name", ""), "estimator." + e.value("name", ""), e);
+  } else if (arch.contains("estimators") || arch.contains("recurrent")) {
+    if (arch.contains("recurrent")) {
+      // the depth image through a conv stack, a gru over [elu(its features), spans], a linear head
+      const json rc = arch["recurrent"];
+      const json dp = rc.value("depth", json::object());
+      Estimator est;
+      est.name = rc.value("name", "");
+      const std::string pre = est.name + ".";
+      const int h = dp.value("height", 0), w = dp.value("width", 0);
+      est.offset = dp.value("offset", -1);
+      est.size = h * w;
+      if (est.name.empty() || h < 1 || w < 1 || est.offset < 0 || est.offset + est.size > p.obs_dim_) {
+        fail("the recurrent estimator's depth image lies outside obs_dim");
+      }
+      auto r = std::make_shared<Recurrent>();
+      r->input = conv_net(pre + "cnn", dp, {1, 1, h, w}, r->cnn);
+      for (const auto& in : rc.value("inputs", json::array())) {
+        const int off = in.value("offset", -1), size = in.value("size", 0);
+        if (off < 0 || size <= 0 || off + size > p.obs_dim_) fail("a recurrent input span lies outside obs_dim");
+        r->spans.push_back({off, size});
+        r->input += size;
+      }
+      r->memory = rc.value("memory", 0);
+      auto tensor = [&](const std::string& name, std::vector<int64_t> shape) {
+        if (!p.file_.has(pre + name)) fail("missing tensor " + pre + name);
+        const NamedTensor& t = p.file_.at(pre + name);
+        if (t.shape != shape) fail("tensor " + pre + name + " has a shape mismatching the recurrent estimator");
+        return &t;
+      };
+      const int64_t m = r->memory, gates = 3 * m;
+      if (m < 1) fail("the recurrent estimator needs a memory of at least 1");
+      r->w_ih = tensor("gru.weight_ih", {gates, r->input});
+      r->w_hh = tensor("gru.weight_hh", {gates, m});
+      r->b_ih = tensor("gru.bias_ih", {gates});
+      r->b_hh = tensor("gru.bias_hh", {gates});
+      if (!p.file_.has(pre + "head.weight")) fail("missing tensor " + pre + "head.weight");
+      est.out = static_cast<int>(p.file_.at(pre + "head.weight").shape.at(0));
+      r->head_w = tensor("head.weight", {est.out, m});
+      r->head_b = tensor("head.bias", {est.out});
+      p.recurrent_ = std::move(r);
+      p.recurrent_estimator_ = static_cast<int>(p.estimators_.size());
+      p.estimators_.push_back(std::move(est));
+    }
+    for (const auto& e : arch.value("estimators", json::array())) {
+      add_estimator(e.value("name", ""), "estimator." + e.value("name", ""), e);
+    }
     for (const auto& in : arch.value("backbone_inputs", json::array())) {
       if (in.contains("estimator")) {
         const std::string name = in["estimator"].get<std::string>();
@@ -280,7 +324,49 @@ std::vector<float> PolicyFile::run_spatial(const Spatial& s, const float* maps) 
   return run_mlp({s.fuse_w}, {s.fuse_b}, std::move(f));
 }
 
+std::vector<float> PolicyFile::run_recurrent(const std::vector<float>& x, std::vector<float>& memory) const {
+  const Recurrent& r = *recurrent_;
+  if (static_cast<int>(memory.size()) != r.memory) {
+    throw Error(origin_ + ": expected a memory of " + std::to_string(r.memory) + " values, got " +
+                std::to_string(memory.size()));
+  }
+  std::vector<float> in = run_conv_net(r.cnn, x.data() + estimators_[recurrent_estimator_].offset);
+  for (float& v : in) v = v > 0 ? v : std::expm1(v);
+  for (const auto& s : r.spans) in.insert(in.end(), x.begin() + s[0], x.begin() + s[0] + s[1]);
+  // pytorch's gru, gates in the order (r, z, n): r = sigmoid(W_ir x + b_ir + W_hr h + b_hr),
+  // z likewise, n = tanh(W_in x + b_in + r * (W_hn h + b_hn)), h' = (1 - z) n + z h
+  const int m = r.memory;
+  Eigen::VectorXf gi = Eigen::Map<const RowMajor>(r.w_ih->data.data(), 3 * m, r.input) *
+                           Eigen::Map<const Eigen::VectorXf>(in.data(), r.input) +
+                       Eigen::Map<const Eigen::VectorXf>(r.b_ih->data.data(), 3 * m);
+  Eigen::VectorXf gh = Eigen::Map<const RowMajor>(r.w_hh->data.data(), 3 * m, m) *
+                           Eigen::Map<const Eigen::VectorXf>(memory.data(), m) +
+                       Eigen::Map<const Eigen::VectorXf>(r.b_hh->data.data(), 3 * m);
+  auto sigmoid = [](float v) { return 1.0f / (1.0f + std::exp(-v)); };
+  for (int k = 0; k < m; ++k) {
+    const float rg = sigmoid(gi[k] + gh[k]), zg = sigmoid(gi[m + k] + gh[m + k]);
+    const float n = std::tanh(gi[2 * m + k] + rg * gh[2 * m + k]);
+    memory[k] = (1 - zg) * n + zg * memory[k];
+  }
+  return run_mlp({r.head_w}, {r.head_b}, memory);
+}
+
+int PolicyFile::memory_dim() const { return recurrent_ ? recurrent_->memory : 0; }
+
+int PolicyFile::depth_offset() const {
+  if (!recurrent_) throw Error(origin_ + ": not a recurrent policy: it reads no depth image");
+  return estimators_[recurrent_estimator_].offset;
+}
+
+std::array<int, 2> PolicyFile::depth_shape() const {
+  if (!recurrent_) throw Error(origin_ + ": not a recurrent policy: it reads no depth image");
+  return {recurrent_->cnn.input[2], recurrent_->cnn.input[3]};
+}
+
 std::vector<float> PolicyFile::run_estimator(const Estimator& e, const std::vector<float>& x) const {
+  if (recurrent_ && &e == &estimators_[recurrent_estimator_]) {
+    throw Error(origin_ + ": the recurrent estimator '" + e.name + "' needs the memory: call act(obs, memory)");
+  }
   if (e.spatial) return run_spatial(*e.spatial, x.data() + e.offset);
   return run_mlp(e.chain.weights, e.chain.biases, std::vector<float>(x.begin() + e.offset, x.begin() + e.offset + e.size));
 }
@@ -304,11 +390,12 @@ std::vector<float> PolicyFile::estimate(const std::string& name, const std::vect
   throw Error(origin_ + ": the policy has no estimator '" + name + "'");
 }
 
-std::vector<float> PolicyFile::act(const std::vector<float>& obs) const {
-  const std::vector<float> x = normalized(obs);
+std::vector<float> PolicyFile::backbone(const std::vector<float>& x, const std::vector<float>* estimate) const {
   std::vector<float> in;
   for (const Input& i : inputs_) {
-    if (i.estimator >= 0) {
+    if (i.estimator >= 0 && i.estimator == recurrent_estimator_) {
+      in.insert(in.end(), estimate->begin(), estimate->end());
+    } else if (i.estimator >= 0) {
       const std::vector<float> z = run_estimator(estimators_[i.estimator], x);
       in.insert(in.end(), z.begin(), z.end());
     } else {
@@ -316,6 +403,20 @@ std::vector<float> PolicyFile::act(const std::vector<float>& obs) const {
     }
   }
   return run_mlp(actor_.weights, actor_.biases, std::move(in));
+}
+
+std::vector<float> PolicyFile::act(const std::vector<float>& obs) const {
+  if (recurrent_) throw Error(origin_ + ": a recurrent policy: call act(obs, memory) with the episode's memory");
+  return backbone(normalized(obs), nullptr);
+}
+
+std::vector<float> PolicyFile::act(const std::vector<float>& obs, std::vector<float>& memory,
+                                   std::vector<float>* latent) const {
+  if (!recurrent_) throw Error(origin_ + ": not a recurrent policy: it keeps no memory");
+  const std::vector<float> x = normalized(obs);
+  const std::vector<float> z = run_recurrent(x, memory);
+  if (latent != nullptr) *latent = z;
+  return backbone(x, &z);
 }
 
 std::string PolicyFile::metadata(const std::string& key, const std::string& fallback) const {

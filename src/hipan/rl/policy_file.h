@@ -8,7 +8,10 @@
 // span of the normalised observation or an estimator's output. a file with
 // only an "encoder" entry reads as [the other slices, encoder(span)]; a "spatial" entry (the high
 // level's encoder: convolutions over M_3D, its height as channels, and over M_2.5D, fused) reads
-// the same way.
+// the same way. a "recurrent" entry (the high-level student's spatial-perception estimator) is a
+// convolution stack over a depth image, then a gru over [elu(the stack's features), further spans],
+// then a linear head: it carries a memory from step to step, which the caller owns (one per
+// episode) and passes to act().
 #pragma once
 
 #include <array>
@@ -32,8 +35,19 @@ class PolicyFile {
   int action_dim() const { return action_dim_; }
   const ObsLayout& layout() const { return layout_; }
   const SafetensorsFile& file() const { return file_; }
-  /// The mean action for one observation (normalised inside), deterministic.
+  /// The mean action for one observation (normalised inside), deterministic. A recurrent policy
+  /// refuses it: it needs the memory below.
   std::vector<float> act(const std::vector<float>& obs) const;
+  /// A recurrent policy's step: reads and updates `memory` (memory_dim() values, zeros at an
+  /// episode's start); writes the recurrent estimator's output into `latent` when given.
+  std::vector<float> act(const std::vector<float>& obs, std::vector<float>& memory,
+                         std::vector<float>* latent = nullptr) const;
+  bool recurrent() const { return recurrent_ != nullptr; }
+  /// The memory's size (0 for a feed-forward policy).
+  int memory_dim() const;
+  /// A recurrent policy's depth image: its span of the observation and its shape (h, w).
+  int depth_offset() const;
+  std::array<int, 2> depth_shape() const;
   /// The latent for one observation: the teacher's encoder z_d, the student's estimate of it
   /// (empty without one).
   std::vector<float> latent(const std::vector<float>& obs) const;
@@ -70,12 +84,24 @@ class PolicyFile {
     const NamedTensor* fuse_w{nullptr};
     const NamedTensor* fuse_b{nullptr};
   };
+  // the recurrent estimator: cnn over the depth span, gru over [elu(cnn), spans], linear head
+  struct Recurrent {
+    ConvNet cnn;
+    std::vector<std::array<int, 2>> spans;  // (offset, size) of the gru's further inputs
+    int memory{0}, input{0};
+    const NamedTensor *w_ih{nullptr}, *w_hh{nullptr}, *b_ih{nullptr}, *b_hh{nullptr};
+    const NamedTensor *head_w{nullptr}, *head_b{nullptr};
+  };
   struct Estimator {
     std::string name;
     int offset{0}, size{0}, out{0};
     Chain chain;
     std::shared_ptr<const Spatial> spatial;  // set: the spatial encoder instead of the chain
   };
+  std::vector<float> run_recurrent(const std::vector<float>& normalized, std::vector<float>& memory) const;
+  std::vector<float> backbone(const std::vector<float>& normalized, const std::vector<float>* estimate) const;
+  std::shared_ptr<const Recurrent> recurrent_;
+  int recurrent_estimator_{-1};
   static std::vector<float> run_conv_net(const ConvNet& net, const float* x);
   std::vector<float> run_spatial(const Spatial& s, const float* maps) const;
   struct Input {

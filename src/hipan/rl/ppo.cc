@@ -51,9 +51,7 @@ PpoConfig PpoConfig::from_config(const ConfigReader& c) {
   return p;
 }
 
-namespace {
-
-ConvEncoderConfig conv_config(const ConfigReader& c, ConvEncoderConfig e) {
+ConvEncoderConfig conv_encoder_config(const ConfigReader& c, ConvEncoderConfig e) {
   e.channels = layer_sizes(c, "channels", e.channels);
   e.kernels = layer_sizes(c, "kernels", e.kernels);
   e.strides = layer_sizes(c, "strides", e.strides);
@@ -64,8 +62,6 @@ ConvEncoderConfig conv_config(const ConfigReader& c, ConvEncoderConfig e) {
   if (e.latent < 1) c.fail("features", "a positive feature size");
   return e;
 }
-
-}  // namespace
 
 SpatialEncoderConfig spatial_encoder_config(const ConfigReader& c) {
   SpatialEncoderConfig s;
@@ -78,8 +74,8 @@ SpatialEncoderConfig spatial_encoder_config(const ConfigReader& c) {
   if (b.size() != 2) c.fail("shape2d", "two sizes (x, y)");
   std::copy(a.begin(), a.end(), s.shape3d.begin());
   std::copy(b.begin(), b.end(), s.shape2d.begin());
-  if (c.has("map3d")) s.map3d = conv_config(c.child("map3d"), s.map3d);
-  if (c.has("map25d")) s.map25d = conv_config(c.child("map25d"), s.map25d);
+  if (c.has("map3d")) s.map3d = conv_encoder_config(c.child("map3d"), s.map3d);
+  if (c.has("map25d")) s.map25d = conv_encoder_config(c.child("map25d"), s.map25d);
   s.latent = static_cast<int>(c.get_int("latent", s.latent));
   if (s.latent < 1) c.fail("latent", "a positive latent size");
   return s;

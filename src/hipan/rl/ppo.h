@@ -45,6 +45,9 @@ struct PpoConfig {
 SpatialEncoderConfig spatial_encoder_config(const ConfigReader& c);
 /// A yaml list of hidden-layer sizes (positive integers); `fallback` when the key is absent.
 std::vector<int> layer_sizes(const ConfigReader& c, const std::string& key, const std::vector<int>& fallback);
+/// A conv stack's channels, kernels, strides (one entry per layer) and its output size `features`,
+/// over `fallback`.
+ConvEncoderConfig conv_encoder_config(const ConfigReader& c, ConvEncoderConfig fallback);
 
 /// The clipped surrogate loss, averaged: mean(max(-A r, -A clip(r, 1-e, 1+e))).
 torch::Tensor surrogate_loss(const torch::Tensor& ratio, const torch::Tensor& advantages, double clip);

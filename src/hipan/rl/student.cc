@@ -317,53 +317,79 @@ void StudentTrainer::save() {
 
 std::string StudentTrainer::summary() const { return fmt::format("return {:.1f}", recent_return()); }
 
-void StudentTrainer::save_checkpoint(const fs::path& path) const {
-  torch::serialize::OutputArchive ar, model, opt;
-  student_->save(model);
-  optimizer_->save(opt);
-  ar.write("model", model);
+void save_distillation_checkpoint(const fs::path& path, const torch::nn::Module& model,
+                                  const torch::optim::Optimizer& optimizer, const torch::Generator& gen,
+                                  const DistillationCheckpoint& parts) {
+  torch::serialize::OutputArchive ar, m, opt;
+  model.save(m);
+  optimizer.save(opt);
+  ar.write("model", m);
   ar.write("optimizer", opt);
-  ar.write("generator", gen_.get_state());
-  ar.write("counters", torch::tensor({static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_},
-                                     torch::kFloat64));
-  ar.write("env_state", bytes_tensor(env_.save_state()));
-  ar.write("metrics", bytes_tensor(metrics_.serialize()));
-  std::vector<float> returns;  // the student's checkpoint keeps the finished returns only
-  for (const auto& [r, l] : episodes_.finished()) returns.push_back(r);
-  ar.write("finished", torch::tensor(returns, torch::kFloat32));
+  ar.write("generator", gen.get_state());
+  ar.write("counters", torch::tensor(parts.counters, torch::kFloat64));
+  ar.write("env_state", bytes_tensor(parts.env_state));
+  ar.write("metrics", bytes_tensor(parts.metrics));
+  for (const auto& [name, t] : parts.extra) ar.write(name, t);
   const fs::path tmp = temp_path_for(path);
   ar.save_to(tmp.string());
   commit_temp_file(tmp, path);
 }
 
-void StudentTrainer::load_checkpoint(const fs::path& path) {
+DistillationCheckpoint load_distillation_checkpoint(const fs::path& path, torch::nn::Module& model,
+                                                    torch::optim::Optimizer& optimizer, torch::Generator& gen,
+                                                    const std::vector<std::string>& extra_names) {
   if (!fs::exists(path)) throw Error(path.string() + ": no such checkpoint");
-  torch::serialize::InputArchive ar, model, opt;
+  torch::serialize::InputArchive ar, m, opt;
+  DistillationCheckpoint parts;
   try {
     ar.load_from(path.string());
-    ar.read("model", model);
+    ar.read("model", m);
     ar.read("optimizer", opt);
-    student_->load(model);
-    optimizer_->load(opt);
-    torch::Tensor g, counters, env_state, metrics, finished;
+    model.load(m);
+    optimizer.load(opt);
+    torch::Tensor g, counters, env_state, metrics;
     ar.read("generator", g);
     ar.read("counters", counters);
     ar.read("env_state", env_state);
     ar.read("metrics", metrics);
-    ar.read("finished", finished);
-    gen_.set_state(g);
-    iteration_ = static_cast<int>(counters[0].item<double>());
-    samples_ = static_cast<int64_t>(counters[1].item<double>());
-    wall_s_ = counters[2].item<double>();
-    env_.load_state(tensor_bytes(env_state));
-    metrics_.restore(tensor_bytes(metrics), out_ / "metrics.csv");
-    const auto f = finished.contiguous();
-    episodes_.restore(std::vector<float>(f.data_ptr<float>(), f.data_ptr<float>() + f.numel()), {});
-    // the dataset is not checkpointed (a gigabyte): it refills from the resumed student's roll-outs
+    gen.set_state(g);
+    const auto c = counters.contiguous();
+    parts.counters.assign(c.data_ptr<double>(), c.data_ptr<double>() + c.numel());
+    parts.env_state = tensor_bytes(env_state);
+    parts.metrics = tensor_bytes(metrics);
+    for (const std::string& name : extra_names) {
+      torch::Tensor t;
+      ar.read(name, t);
+      parts.extra[name] = t;
+    }
   } catch (const c10::Error& e) {
     throw Error(path.string() + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) +
                 ")");
   }
+  return parts;
+}
+
+void StudentTrainer::save_checkpoint(const fs::path& path) const {
+  std::vector<float> returns;  // the student's checkpoint keeps the finished returns only
+  for (const auto& [r, l] : episodes_.finished()) returns.push_back(r);
+  save_distillation_checkpoint(path, *student_, *optimizer_, gen_,
+                               {{static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_},
+                                env_.save_state(),
+                                metrics_.serialize(),
+                                {{"finished", torch::tensor(returns, torch::kFloat32)}}});
+}
+
+void StudentTrainer::load_checkpoint(const fs::path& path) {
+  const DistillationCheckpoint c = load_distillation_checkpoint(path, *student_, *optimizer_, gen_, {"finished"});
+  if (c.counters.size() < 3) throw Error(path.string() + ": a checkpoint without the student's counters");
+  iteration_ = static_cast<int>(c.counters[0]);
+  samples_ = static_cast<int64_t>(c.counters[1]);
+  wall_s_ = c.counters[2];
+  env_.load_state(c.env_state);
+  metrics_.restore(c.metrics, out_ / "metrics.csv");
+  const auto f = c.extra.at("finished").contiguous();
+  episodes_.restore(std::vector<float>(f.data_ptr<float>(), f.data_ptr<float>() + f.numel()), {});
+  // the dataset is not checkpointed (a gigabyte): it refills from the resumed student's roll-outs
 }
 
 void StudentTrainer::resume() { load_checkpoint(out_ / "checkpoint.pt"); }

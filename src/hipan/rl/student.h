@@ -15,6 +15,7 @@
 #include <torch/torch.h>
 
 #include <deque>
+#include <map>
 #include <filesystem>
 #include <string>
 
@@ -69,6 +70,23 @@ TORCH_MODULE(HistoryStudent);
 /// The variance-scaled distillation term: mean over channels and batch of (a - b)^2 / var, var one
 /// value per channel (StudentTrainConfig::loss_scale "variance").
 torch::Tensor unexplained_share(const torch::Tensor& a, const torch::Tensor& b, const torch::Tensor& var);
+
+/// A distillation run's checkpoint, the students' shared format: the model, the optimiser and the
+/// generator (archived), the counters, the env's state, the metrics, and named extra tensors.
+struct DistillationCheckpoint {
+  std::vector<double> counters;
+  std::string env_state, metrics;
+  std::map<std::string, torch::Tensor> extra;
+};
+/// Writes atomically (a temporary file, then a rename).
+void save_distillation_checkpoint(const std::filesystem::path& path, const torch::nn::Module& model,
+                                  const torch::optim::Optimizer& optimizer, const torch::Generator& gen,
+                                  const DistillationCheckpoint& parts);
+/// Loads the model, the optimiser and the generator in place and returns the rest (`extra_names`
+/// into extra); a missing, corrupted or incompatible file is an Error naming it.
+DistillationCheckpoint load_distillation_checkpoint(const std::filesystem::path& path, torch::nn::Module& model,
+                                                    torch::optim::Optimizer& optimizer, torch::Generator& gen,
+                                                    const std::vector<std::string>& extra_names = {});
 
 struct StudentTrainConfig : RunSettings {
   std::filesystem::path teacher;  // the teacher's exported policy

@@ -48,17 +48,32 @@ const ObsLayout& high_level_proprioception_layout() {
   return l;
 }
 
+namespace {
+// the high level's state after its perception: o_p^H, x_m and the goal (`goal` names it: the
+// teacher's next sub-goal, the student's final goal), preceded by `perception`
+ObsLayout high_level_layout(std::string name, std::vector<std::pair<std::string, int>> perception,
+                            const std::string& goal) {
+  for (const auto& part : std::vector<std::pair<std::string, int>>{{"roll_pitch", 2},
+                                                                   {"angular_velocity_body", 3},
+                                                                   {"previous_command", kNumCommands},
+                                                                   {"linear_velocity_body", 3},
+                                                                   {"height", 1},
+                                                                   {"roll", 1},
+                                                                   {goal, 3}}) {
+    perception.push_back(part);
+  }
+  return ObsLayout::sequential(std::move(name), perception);
+}
+}  // namespace
+
 const ObsLayout& navigation_teacher_layout() {
-  static const ObsLayout l = ObsLayout::sequential("s_high_teacher", {{"map3d", 14 * 11 * 11},
-                                                                      {"map25d", 31 * 21},
-                                                                      {"roll_pitch", 2},
-                                                                      {"angular_velocity_body", 3},
-                                                                      {"previous_command", kNumCommands},
-                                                                      {"linear_velocity_body", 3},
-                                                                      {"height", 1},
-                                                                      {"roll", 1},
-                                                                      {"subgoal_body", 3}});
+  static const ObsLayout l =
+      high_level_layout("s_high_teacher", {{"map3d", 14 * 11 * 11}, {"map25d", 31 * 21}}, "subgoal_body");
   return l;
+}
+
+ObsLayout navigation_student_layout(int depth_height, int depth_width) {
+  return high_level_layout("o_high_student", {{"depth", depth_height * depth_width}}, "goal_body");
 }
 
 }  // namespace hipan

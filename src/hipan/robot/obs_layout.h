@@ -32,5 +32,9 @@ const ObsLayout& high_level_proprioception_layout();
 /// The high-level teacher's state s = (x_M, o_p^H, x_m, p_gs^B) (SPEC §5): M_3D (14 x 11 x 11,
 /// x-major), M_2.5D (31 x 21), o_p^H (10), x_m (5), the next sub-goal in the body frame (3).
 const ObsLayout& navigation_teacher_layout();
+/// The high-level student's observation o = (o_D, o_p^H, x_m_hat, p_g^B) (SPEC §5): the normalised
+/// depth image (height x width, row-major), then the teacher's o_p^H and x_m slices, then the
+/// final goal in the body frame (goal_body): the non-map part in the teacher's order.
+ObsLayout navigation_student_layout(int depth_height, int depth_width);
 
 }  // namespace hipan

@@ -85,7 +85,26 @@ NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
   n.posture_cost_measured = c.get_bool("posture_cost_measured", n.posture_cost_measured);
   n.posture_cost_height = c.get_nonnegative("posture_cost_height", n.posture_cost_height);
   n.posture_cost_roll = c.get_nonnegative("posture_cost_roll", n.posture_cost_roll);
+  if (c.has("student")) n.student = NavStudentObsConfig::from_config(c.child("student"));
   return n;
+}
+
+NavStudentObsConfig NavStudentObsConfig::from_config(const ConfigReader& c) {
+  NavStudentObsConfig s;
+  s.enabled = c.get_bool("enabled", s.enabled);
+  const std::vector<double> d = c.get_doubles("depth", {static_cast<double>(s.depth_height), static_cast<double>(s.depth_width)});
+  if (d.size() != 2 || d[0] < 8 || d[1] < 8 || d[0] != std::floor(d[0]) || d[1] != std::floor(d[1])) {
+    c.fail("depth", "[height, width] of the policy's depth input in pixels, each at least 8");
+  }
+  s.depth_height = static_cast<int>(d[0]), s.depth_width = static_cast<int>(d[1]);
+  s.augment = c.get_bool("augment", s.augment);
+  const std::vector<double> m = c.get_doubles("motion_noise", {s.motion_noise.begin(), s.motion_noise.end()});
+  if (m.size() != 5 || *std::min_element(m.begin(), m.end()) < 0) {
+    c.fail("motion_noise", "five non-negative standard deviations: vx, vy, vz (m/s), h (m), roll (rad)");
+  }
+  std::copy(m.begin(), m.end(), s.motion_noise.begin());
+  s.sense_file = c.get_string("sense_file", s.sense_file);
+  return s;
 }
 
 ResponseModel randomize_response(const ResponseModel& base, double r, double nominal_height, Rng& rng) {
@@ -178,6 +197,22 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
   for (const std::string& e : errors) {
     if (!e.empty()) throw UsageError(fmt::format("navigation: family '{}': {}", config_.family, e));
   }
+  if (config_.student.enabled) {
+    // the student's roll-outs: the teacher labels them from the maps and the final goal, as in its
+    // evaluation (issue #21), so no sub-goals
+    if (config_.curriculum.enabled) {
+      throw UsageError("navigation: student.enabled needs curriculum.enabled: false (the teacher labels the "
+                       "student's roll-outs from the final goal, without sub-goals)");
+    }
+    const std::filesystem::path file =
+        config_.student.sense_file.empty() ? config_dir() / "sense.yaml" : std::filesystem::path(config_.student.sense_file);
+    sense_ = SenseConfig::load(file);
+    sense_.preprocess.clip = sense_.camera.clip;
+    sense_.preprocess.out_height = config_.student.depth_height;
+    sense_.preprocess.out_width = config_.student.depth_width;
+    student_layout_ = navigation_student_layout(config_.student.depth_height, config_.student.depth_width);
+    for (const NavTrainingWorld& w : worlds_) renderers_.push_back(std::make_unique<DepthRenderer>(w.world, sense_.camera));
+  }
   const Vec2 size = worlds_.front().world.size;
   count_nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / config_.count_cell)));
   count_ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / config_.count_cell)));
@@ -199,7 +234,11 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
   log_.fresh_problem.assign(num_envs, 0), log_.ended_level.assign(num_envs, 0), log_.fell.assign(num_envs, 0);
 }
 
-const ObsLayout& NavigationEnv::obs_layout() const { return navigation_teacher_layout(); }
+const ObsLayout& NavigationEnv::obs_layout() const {
+  return config_.student.enabled ? student_layout_ : navigation_teacher_layout();
+}
+
+const ObsLayout& NavigationEnv::critic_layout() const { return navigation_teacher_layout(); }
 
 const NavProblem& NavigationEnv::problem(int i) const {
   return worlds_[robots_[i].world].problems[robots_[i].problem];
@@ -254,6 +293,10 @@ void NavigationEnv::start_episode(Robot& r) {
   r.prev_z = r.body->state().z, r.prev_roll = r.body->state().roll, r.prev_pitch = r.body->state().pitch;
   r.vz = r.roll_rate = r.pitch_rate = 0;
   if (!config_.count_per_problem) clear_counts(r);
+  if (config_.student.enabled) {
+    r.jitter = config_.student.augment ? draw_camera_jitter(sense_.augment, r.rng) : CameraJitter{};
+    r.noise_seed = r.rng.next_u64();
+  }
 }
 
 void NavigationEnv::reset(const std::vector<int>& ids) {
@@ -280,8 +323,42 @@ void NavigationEnv::write_obs(const Robot& r, float* out) const {
   out[sl.subgoal + 2] = static_cast<float>(r.body->ground_at(g.x(), g.y()) - r.body->ground_at(s.x, s.y));
 }
 
+void NavigationEnv::write_student_obs(const Robot& r, const float* teacher_state, float* out) const {
+  const NavStudentObsConfig& sc = config_.student;
+  const BodyState& s = r.body->state();
+  // the depth image from the camera on the trunk (the episode's mount offset), normalised and resized
+  BasePose base;
+  base.position = {s.x, s.y, s.z};
+  base.roll = s.roll, base.pitch = s.pitch, base.yaw = s.yaw;
+  const DepthRenderer& renderer = *renderers_[r.world];
+  std::vector<float> metres(static_cast<size_t>(renderer.pixels())), image;
+  renderer.render(camera_pose(sense_.camera, base, r.jitter.offset, r.jitter.pitch), metres.data());
+  preprocess_depth(sense_.preprocess, metres.data(), sense_.camera.width, sense_.camera.height, image);
+  // this step's noise stream: the episode's seed and the step (observe stays a pure read)
+  Rng rng(derive_seed(r.noise_seed, static_cast<uint64_t>(r.step)), 0x6f6273);
+  if (sc.augment) augment_depth(sense_.augment, sc.depth_width, sc.depth_height, image.data(), rng);
+  std::copy(image.begin(), image.end(), out);
+  // o_p^H, x_m and the goal: the teacher's values after its maps, in its order
+  const TeacherSlices& sl = slices();
+  const int pixels = sc.depth_height * sc.depth_width;
+  std::copy(teacher_state + sl.roll_pitch, teacher_state + sl.size, out + pixels);
+  // x_m_hat = x_m + the estimator's error (body tier)
+  float* m = out + pixels + (sl.velocity - sl.roll_pitch);
+  for (int k = 0; k < 3; ++k) m[k] += static_cast<float>(sc.motion_noise[k] * rng.normal());
+  out[pixels + (sl.height - sl.roll_pitch)] += static_cast<float>(sc.motion_noise[3] * rng.normal());
+  out[pixels + (sl.roll - sl.roll_pitch)] += static_cast<float>(sc.motion_noise[4] * rng.normal());
+}
+
 void NavigationEnv::observe(float* obs, float* critic) const {
   const int d = slices().size;
+  if (config_.student.enabled) {
+    const int ds = student_layout_.size();
+    parallel_for(num_envs(), [&](int64_t i) {
+      write_obs(robots_[i], critic + i * d);
+      write_student_obs(robots_[i], critic + i * d, obs + i * ds);
+    });
+    return;
+  }
   parallel_for(num_envs(), [&](int64_t i) {
     write_obs(robots_[i], obs + i * d);
   }, 8);
@@ -476,12 +553,23 @@ std::map<std::string, std::string> NavigationEnv::metadata() const {
   for (const auto& r : kCommandRanges) centre.push_back(0.5 * (r[0] + r[1])), half.push_back(0.5 * (r[1] - r[0]));
   std::vector<uint64_t> seeds;
   for (const auto& w : worlds_) seeds.push_back(w.seed);
-  return {{"navigation", nlohmann::json({{"family", config_.family},
+  std::map<std::string, std::string> md = {{"navigation", nlohmann::json({{"family", config_.family},
                                          {"world_seeds", seeds},
                                          {"response", response_.source},
                                          {"action", {{"centre", centre}, {"half_width", half}}},
                                          {"dt", config_.body.dt}})
                              .dump()}};
+  if (config_.student.enabled) {
+    md["depth"] = nlohmann::json({{"height", config_.student.depth_height},
+                                  {"width", config_.student.depth_width},
+                                  {"camera", {{"width", sense_.camera.width},
+                                              {"height", sense_.camera.height},
+                                              {"hfov_deg", sense_.camera.hfov_deg},
+                                              {"vfov_deg", sense_.camera.vfov_deg},
+                                              {"clip", sense_.camera.clip}}}})
+                      .dump();
+  }
+  return md;
 }
 
 std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed) {

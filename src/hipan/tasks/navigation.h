@@ -20,11 +20,26 @@
 #include "hipan/plan/planner.h"
 #include "hipan/plan/task_sampler.h"
 #include "hipan/rl/vec_env.h"
+#include "hipan/sense/depth_renderer.h"
 #include "hipan/sense/local_maps.h"
+#include "hipan/sense/sense_config.h"
 #include "hipan/tasks/navigation_rewards.h"
 #include "hipan/tasks/path_curriculum.h"
 
 namespace hipan {
+
+/// The high-level student's observation (SPEC §5; issue #21): with it the env's actor observation is
+/// navigation_student_layout and its critic observation the teacher's state, for dagger.
+struct NavStudentObsConfig {
+  bool enabled{false};
+  int depth_height{45}, depth_width{80};  // the policy's depth input; rendered at the camera's size, then resized
+  bool augment{true};                     // the §5 augmentation and the per-episode mount randomisation
+  // x_m_hat on the body tier: x_m plus gaussian noise of the low-level estimator's measured per-channel
+  // error (vx, vy, vz m/s, h m, roll rad; SPEC Departures: the body tier has no estimator to run)
+  std::array<double, 5> motion_noise{0.073, 0.065, 0.055, 0.021, 0.022};  // the v7 student's last dagger rmse
+  std::string sense_file;  // empty: configs/sense.yaml (the camera, the augmentation, the preprocessing)
+  static NavStudentObsConfig from_config(const ConfigReader& c);
+};
 
 struct NavigationConfig {
   std::string family{"train"};
@@ -48,6 +63,7 @@ struct NavigationConfig {
   // estimate a_h (h - h0)^2 + a_r roll^2
   bool posture_cost_measured{true};
   double posture_cost_height{0}, posture_cost_roll{0};
+  NavStudentObsConfig student;
 
   static NavigationConfig from_config(const ConfigReader& c);
 };
@@ -81,6 +97,7 @@ class NavigationEnv : public VecEnv {
   int num_envs() const override { return static_cast<int>(robots_.size()); }
   int action_dim() const override { return kNumChannels; }
   const ObsLayout& obs_layout() const override;
+  const ObsLayout& critic_layout() const override;
   void reset(const std::vector<int>& ids) override;
   void observe(float* obs, float* critic) const override;
   void step(const float* actions, StepResult& out) override;
@@ -113,7 +130,11 @@ class NavigationEnv : public VecEnv {
     double vz{0}, roll_rate{0}, pitch_rate{0};
     std::vector<uint16_t> visits;  // (cells) the state count over the world
     std::vector<int> touched;      // cells with a count, to clear them
+    // the student's observation: the episode's camera mount offset and its noise stream's seed
+    CameraJitter jitter;
+    uint64_t noise_seed{0};
   };
+  void write_student_obs(const Robot& r, const float* teacher_state, float* out) const;
   void draw_problem(Robot& r);
   void start_episode(Robot& r);
   void write_obs(const Robot& r, float* out) const;
@@ -122,6 +143,9 @@ class NavigationEnv : public VecEnv {
 
   NavigationConfig config_;
   ResponseModel response_;
+  SenseConfig sense_;                                     // the student's camera and augmentation
+  std::vector<std::unique_ptr<DepthRenderer>> renderers_;  // per world, with the student
+  ObsLayout student_layout_;
   std::vector<NavTrainingWorld> worlds_;
   std::vector<Robot> robots_;
   int count_nx_{1}, count_ny_{1};
