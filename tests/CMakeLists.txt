@@ -34,6 +34,18 @@ hipan_test(test_body SOURCES body/body_model_test.cc LIBS hipan_body)
 hipan_test(test_nav SOURCES nav/nav_test.cc LIBS hipan_eval)
 hipan_test(test_deploy SOURCES deploy/low_level_controller_test.cc LIBS hipan_deploy hipan_world)
 hipan_test(test_eval SOURCES eval/physics_tier_test.cc LIBS hipan_eval)
-hipan_test(test_viz SOURCES viz/world_render_test.cc viz/plot_test.cc LIBS hipan_viz)
+hipan_test(test_viz SOURCES viz/world_render_test.cc viz/plot_test.cc viz/replay_test.cc LIBS hipan_viz)
 hipan_test(test_cli SOURCES apps/cli_test.cc LIBS hipan_core)
 add_dependencies(test_cli hipan)
+
+# hipan view in a real browser (issue #22): headless chromium driven by playwright-core (node);
+# exits 77, a skip, only when chromium cannot start
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  add_test(NAME Viewer.ReplaysATaskInARealBrowser
+           COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/viewer/viewer_test.mjs $<TARGET_FILE:hipan>
+                   ${CMAKE_BINARY_DIR}/test-output/viewer)
+  set_tests_properties(Viewer.ReplaysATaskInARealBrowser PROPERTIES LABELS fast SKIP_RETURN_CODE 77 TIMEOUT 600)
+else()
+  message(WARNING "node not found: the viewer's browser test is not registered (scripts/setup installs it)")
+endif()

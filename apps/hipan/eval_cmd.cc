@@ -24,8 +24,8 @@ namespace {
 
 struct NavArgs {
   std::string method, family{"all"}, tier{"body"}, out, world_file, tasks_file, policy, dr{"none"}, low_level;
-  bool pushes{false};
-  int seeds{1}, tasks_per_band{100}, worlds{1}, task{-1};
+  bool pushes{false}, record_joints{false};
+  int seeds{0}, tasks_per_band{100}, worlds{1}, task{-1};  // seeds 0: 10 for --family all, else 1
   int64_t seed{0};
   bool json{false};
 };
@@ -35,7 +35,9 @@ const std::vector<std::string>& benchmark_families() {
   return f;
 }
 
-void run_eval_nav(const NavArgs& a) {
+void run_eval_nav(NavArgs a) {
+  // the paper's protocol for a whole benchmark: 10 run seeds, mean ± std (SPEC §7, issue #24)
+  if (a.seeds == 0) a.seeds = a.family == "all" ? 10 : 1;
   const auto names = navigator_names();
   if (std::find(names.begin(), names.end(), a.method) == names.end()) {
     throw UsageError(fmt::format("--method: unknown method '{}' (known: {})", a.method, fmt::join(names, ", ")));
@@ -45,8 +47,8 @@ void run_eval_nav(const NavArgs& a) {
     throw UsageError(fmt::format("--tier: unknown tier '{}' (known: {})", a.tier, fmt::join(tiers, ", ")));
   }
   check_dr(a.dr);
-  if (a.tier == "body" && (a.dr != "none" || a.pushes || !a.low_level.empty())) {
-    throw UsageError("--dr, --pushes and --low-level set the physics tier (add --tier physics)");
+  if (a.tier == "body" && (a.dr != "none" || a.pushes || !a.low_level.empty() || a.record_joints)) {
+    throw UsageError("--dr, --pushes, --low-level and --record-joints set the physics tier (add --tier physics)");
   }
   std::vector<std::string> families;
   if (a.family == "all") {
@@ -71,6 +73,7 @@ void run_eval_nav(const NavArgs& a) {
   config.tier = a.tier;
   config.physics.dr = a.dr;
   config.physics.pushes = a.pushes;
+  config.record_joints = config.record_joints || a.record_joints;
   if (!a.low_level.empty()) {
     // a student given by hand: its motion estimator beside it, if there is one
     config.physics.policy = a.low_level;
@@ -79,7 +82,7 @@ void run_eval_nav(const NavArgs& a) {
   }
   // the low level is checked before anything is written
   if (a.tier == "physics") (void)LowLevelController::load(1, config.physics.policy.string(), config.physics.motion.string());
-  require_writable_output(std::filesystem::path(a.out) / "episodes.csv");
+  require_evaluation_output(a.out);
   // the worlds: the family's benchmark world, then further instances by seed
   std::vector<std::unique_ptr<NavWorld>> worlds;
   if (!a.world_file.empty() || !a.tasks_file.empty()) {
@@ -137,7 +140,28 @@ void run_eval_nav(const NavArgs& a) {
     line.advance(1, fmt::format("SR {:.1f} %, falls {:.1f} %", 100.0 * s / d, 100.0 * f / d));
   });
   line.finish();
-  write_evaluation(records, a.out, config.response.source);
+  // what ran, resolved: re-running this command on these inputs gives the same episodes
+  const nlohmann::json run{
+      {"command", "eval nav"},
+      {"method", a.method},
+      {"families", families},
+      {"tier", a.tier},
+      {"seeds", a.seeds},
+      {"seed", a.seed},
+      {"tasks_per_band", a.tasks_per_band},
+      {"worlds", a.worlds},
+      {"task", a.task},
+      {"world_file", a.world_file},
+      {"tasks_file", a.tasks_file},
+      {"policy", policy ? (a.policy.empty() ? (a.method == "hipan" ? default_student_policy() : default_teacher_policy())
+                                                  .string()
+                                            : a.policy)
+                        : ""},
+      {"low_level", a.tier == "physics" ? config.physics.policy.string() : ""},
+      {"dr", a.dr},
+      {"pushes", a.pushes},
+      {"record_joints", config.record_joints}};
+  write_evaluation(records, a.out, config.response.source, run);
   const auto sums = summarize(records);
   if (a.json) {
     std::cout << read_json(std::filesystem::path(a.out) / "summary.json").dump() << "\n";
@@ -184,7 +208,7 @@ void add_eval_commands(CLI::App& app, Action& action) {
   nav->add_option("--method", na->method, "navigator: " + fmt::format("{}", fmt::join(navigator_names(), ", ")))
       ->required();
   nav->add_option("--family", na->family, "corridor, room, complex-1, complex-2 or all (default all)");
-  nav->add_option("--seeds", na->seeds, "run seeds (mean and std over them, SPEC §7)")->check(CLI::PositiveNumber);
+  nav->add_option("--seeds", na->seeds, "run seeds, in parallel (mean and std over them, SPEC §7; default 10 with --family all, else 1)")->check(CLI::PositiveNumber);
   nav->add_option("--seed", na->seed, "the first run seed")->check(CLI::NonNegativeNumber);
   nav->add_option("--tasks-per-band", na->tasks_per_band, "tasks per distance band (default 100, SPEC §2)")
       ->check(CLI::PositiveNumber);
@@ -194,6 +218,8 @@ void add_eval_commands(CLI::App& app, Action& action) {
   nav->add_option("--tier", na->tier, "dynamics tier: body (default) or physics (mujoco with the low-level student)");
   nav->add_option("--dr", na->dr, "physics tier: domain randomisation preset none (default), train or test");
   nav->add_flag("--pushes", na->pushes, "physics tier: the preset's pushes (off by default)");
+  nav->add_flag("--record-joints", na->record_joints,
+                "physics tier: every step's pitch and joint positions in trajectories/ (for hipan view's legs)");
   nav->add_option("--low-level", na->low_level,
                   "physics tier: the low-level student (default models/lowlevel/student.safetensors)");
   nav->add_option("--policy", na->policy,

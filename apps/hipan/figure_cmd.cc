@@ -1,4 +1,4 @@
-// hipan figure trajectories | hipan figure collisions
+// hipan figure trajectories | hipan figure collisions | hipan view
 #include <fmt/format.h>
 
 #include <iostream>
@@ -12,6 +12,8 @@
 #include "hipan/plan/planner.h"
 #include "hipan/plan/task_sampler.h"
 #include "hipan/viz/nav_figures.h"
+#include "hipan/viz/replay.h"
+#include "hipan/world/world_io.h"
 #include "hipan/world/family.h"
 
 namespace hipan::cli {
@@ -20,7 +22,7 @@ namespace {
 
 struct FigureArgs {
   std::vector<std::string> dirs;
-  std::string out;
+  std::string out, family, world_file, tasks_file;
   int task{-1};
   int64_t run_seed{-1};
 };
@@ -90,7 +92,7 @@ void run_trajectories(const FigureArgs& a) {
     }
     // the goal from the benchmark tasks (the trajectories carry only the path)
     const Planner planner(worlds[f], robot_planner_config());
-    const TaskSet ts = sample_tasks(planner, TaskSamplerConfig{}, world_seed);
+    const TaskSet ts = sample_tasks(planner, TaskSamplerConfig::benchmark(), world_seed);
     for (const auto& t : ts.tasks) {
       if (t.id == task) p.goal = {t.goal.x(), t.goal.y()}, p.start = {t.start.x(), t.start.y()}, p.start_yaw = t.start.z();
     }
@@ -112,6 +114,80 @@ void run_collisions(const FigureArgs& a) {
   std::cout << "wrote " << a.out << "\n";
 }
 
+void run_view(const FigureArgs& a) {
+  if (a.world_file.empty() != a.tasks_file.empty()) throw UsageError("view: --world and --tasks go together");
+  std::vector<std::vector<EpisodeRecord>> runs;
+  for (const auto& d : a.dirs) {
+    runs.push_back(read_episodes(d));
+    if (runs.back().empty()) throw UsageError(fmt::format("view: {} has no episodes", d));
+    if (!std::filesystem::is_directory(std::filesystem::path(d) / "trajectories")) {
+      throw UsageError(fmt::format("view: {} has no trajectories/ (shipped evaluations keep only their tables: "
+                                   "run hipan eval nav again to replay one)",
+                                   d));
+    }
+  }
+  const std::string family = a.family.empty() ? runs[0].front().family : a.family;
+  const uint64_t run_seed = a.run_seed >= 0 ? static_cast<uint64_t>(a.run_seed) : runs[0].front().run_seed;
+  const int task = a.task >= 0 ? a.task : pick_task(runs, family, run_seed);
+  // every run's episodes of this task: one world for all of them
+  ReplayScene scene;
+  scene.family = family, scene.run_seed = run_seed, scene.task_id = task;
+  std::vector<std::pair<size_t, const EpisodeRecord*>> chosen;
+  for (size_t r = 0; r < runs.size(); ++r) {
+    const size_t before = chosen.size();
+    for (const auto& e : runs[r]) {
+      if (e.family == family && e.task_id == task && e.run_seed == run_seed) chosen.emplace_back(r, &e);
+    }
+    if (chosen.size() == before) {
+      throw UsageError(fmt::format("view: task {} of {} (run seed {}) is not in {}", task, family, run_seed, a.dirs[r]));
+    }
+  }
+  scene.world_seed = chosen.front().second->world_seed;
+  for (const auto& [r, e] : chosen) {
+    if (e->world_seed != scene.world_seed) {
+      throw UsageError(fmt::format("view: the methods ran different worlds: {} in {} ran {} world {}, {} ran world {}",
+                                   e->method, a.dirs[r], family, e->world_seed, chosen.front().second->method,
+                                   scene.world_seed));
+    }
+  }
+  World world;
+  TaskSet tasks;
+  if (!a.world_file.empty()) {
+    world = load_world(a.world_file);
+    tasks = load_tasks(a.tasks_file);
+  } else {
+    world = generate_world(load_family(family), scene.world_seed);
+  }
+  const Planner planner(world, robot_planner_config());
+  if (a.world_file.empty()) tasks = sample_tasks(planner, TaskSamplerConfig::benchmark(), scene.world_seed);
+  const NavTask* t = nullptr;
+  for (const auto& x : tasks.tasks) {
+    if (x.id == task) t = &x;
+  }
+  if (t == nullptr) throw UsageError(fmt::format("view: task {} is not in the world's task set", task));
+  scene.world = &world;
+  scene.start = t->start;
+  scene.goal = {t->goal.x(), t->goal.y()};
+  scene.shortest_path_m = t->shortest_path_m;
+  const PlannedPath path = planner.shortest_path({t->start.x(), t->start.y()}, scene.goal);
+  if (path.found) scene.path = path.points;
+  scene.camera = EvalConfig::load_default().camera;
+  for (const auto& [r, e] : chosen) {
+    ReplayScene::Run run;
+    run.method = e->method, run.tier = e->tier, run.outcome = outcome_name(e->outcome());
+    run.success = e->success, run.time_s = e->time_s, run.spl = e->spl, run.collisions = e->collisions;
+    run.samples = read_trajectory(a.dirs[r], family, task, run_seed, e->method);
+    if (run.samples.empty()) {
+      throw UsageError(fmt::format("view: {} has no trajectory of task {} for {}", a.dirs[r], task, e->method));
+    }
+    scene.runs.push_back(std::move(run));
+  }
+  write_replay(scene, a.out);
+  std::cout << fmt::format("wrote {}: {} (world {}), task {}, {} run(s); open {}/index.html from a static server "
+                           "(python3 -m http.server -d {})\n",
+                           a.out, family, scene.world_seed, task, scene.runs.size(), a.out, a.out);
+}
+
 }  // namespace
 
 void add_figure_commands(CLI::App& app, Action& action) {
@@ -129,6 +205,18 @@ void add_figure_commands(CLI::App& app, Action& action) {
   co->add_option("dirs", ca->dirs, "run directories of hipan eval nav")->required();
   co->add_option("--out", ca->out, "png file")->required();
   co->callback([ca, &action] { action = [ca] { run_collisions(*ca); }; });
+  auto va = std::make_shared<FigureArgs>();
+  CLI::App* view = app.add_subcommand("view", "a 3D replay of one task in the browser (three.js; works offline)");
+  view->add_option("dirs", va->dirs, "run directories of hipan eval nav, one world (each method in its colour)")
+      ->required();
+  view->add_option("--task", va->task, "task id (default: a far task the first run solved and another did not)")
+      ->check(CLI::NonNegativeNumber);
+  view->add_option("--family", va->family, "which family's task (default: the first run's first)");
+  view->add_option("--run-seed", va->run_seed, "which run seed (default: the first run's first)");
+  view->add_option("--world", va->world_file, "the world file the runs were evaluated on (eval nav --world; with --tasks)");
+  view->add_option("--tasks", va->tasks_file, "the tasks file of --world");
+  view->add_option("--out", va->out, "the viewer folder to write (index.html inside)")->required();
+  view->callback([va, &action] { action = [va] { run_view(*va); }; });
 }
 
 }  // namespace hipan::cli

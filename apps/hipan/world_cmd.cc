@@ -51,7 +51,7 @@ void run_generate(const GenerateArgs& a) {
 
 struct TasksArgs {
   std::string world, out;
-  int per_band{100};
+  int per_band{0};  // 0: configs/nav/tasks.yaml's
   int64_t seed{0};
 };
 
@@ -59,8 +59,8 @@ void run_tasks(const TasksArgs& a) {
   require_writable_output(a.out);
   const World w = load_world(a.world);
   const Planner planner(w, robot_planner_config());
-  TaskSamplerConfig config;
-  config.per_band = a.per_band;
+  TaskSamplerConfig config = TaskSamplerConfig::benchmark();
+  if (a.per_band > 0) config.per_band = a.per_band;
   const TaskSet tasks = sample_tasks(planner, config, static_cast<uint64_t>(a.seed));
   save_tasks(tasks, a.out);
   double mean_ratio = 0;
@@ -68,7 +68,7 @@ void run_tasks(const TasksArgs& a) {
     mean_ratio += t.shortest_path_m / (t.goal.head<2>() - t.start.head<2>()).norm();
   }
   std::cout << fmt::format("{}: {} tasks ({} per band), mean l / euclidean = {:.3f}\n", a.out,
-                           tasks.tasks.size(), a.per_band, mean_ratio / tasks.tasks.size());
+                           tasks.tasks.size(), config.per_band, mean_ratio / tasks.tasks.size());
 }
 
 struct RenderArgs {
@@ -156,7 +156,7 @@ void add_world_commands(CLI::App& app, Action& action) {
   auto ta = std::make_shared<TasksArgs>();
   tasks->add_option("world", ta->world, "world file")->required();
   tasks->add_option("--out", ta->out, "output tasks file (json)")->required();
-  tasks->add_option("--per-band", ta->per_band, "tasks per distance band (default 100)")
+  tasks->add_option("--per-band", ta->per_band, "tasks per distance band (default configs/nav/tasks.yaml's 100)")
       ->check(CLI::PositiveNumber);
   tasks->add_option("--seed", ta->seed, "sampling seed (default 0)")->check(CLI::NonNegativeNumber);
   tasks->callback([&action, ta] { action = [ta] { run_tasks(*ta); }; });

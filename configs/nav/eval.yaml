@@ -3,6 +3,7 @@ time_base: 30.0        # s
 time_per_m: 4.0        # s per metre of the shortest feasible path l
 success_radius: 0.2    # m, xy (SPEC §7)
 trajectory_hz: 5.0     # samples kept per second in trajectories/
+record_joints: false   # physics tier: every step's pitch and joints too (hipan view's legs; --record-joints)
 body:                  # the body tier (SPEC Departures 2; docs/body.md)
   dt: 0.1              # s, the high level's 10 hz (SPEC §5)
   substeps: 2          # 0.05 s each (docs/navigation.md: speed against fidelity)

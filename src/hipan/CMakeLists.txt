@@ -60,5 +60,6 @@ target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense hipan_r
 add_library(hipan_eval STATIC eval/evaluation.cc eval/physics_tier.cc)
 target_link_libraries(hipan_eval PUBLIC hipan_nav hipan_sim hipan_deploy hipan_body)
 
-add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc viz/plot.cc viz/nav_figures.cc)
+add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc viz/plot.cc viz/nav_figures.cc
+            viz/replay.cc)
 target_link_libraries(hipan_viz PUBLIC hipan_world hipan_plan hipan_sense hipan_eval PkgConfig::CAIRO)

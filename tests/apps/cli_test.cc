@@ -42,6 +42,14 @@ void write(const fs::path& p, const std::string& text) {
   out << text;
 }
 
+// the first field of a csv file's row `row` (0: the header)
+std::string read_first_field(const fs::path& file, int row) {
+  std::ifstream in(file);
+  std::string line;
+  for (int k = 0; k <= row; ++k) std::getline(in, line);
+  return line.substr(0, line.find(','));
+}
+
 class Cli : public ::testing::Test {
  protected:
   static void TearDownTestSuite() { fs::remove_all(kTmp); }
@@ -57,7 +65,7 @@ TEST_F(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "world", "world generate", "world tasks", "world render", "world info",
                           "plan", "sense", "sense depth", "sense maps", "sense preprocess", "sim",
                           "sim stand", "sim trot", "world export-mjcf", "bench", "eval", "eval nav", "eval compare", "figure",
-                          "figure trajectories", "figure collisions"}) {
+                          "figure trajectories", "figure collisions", "view"}) {
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0) << sub;
   }
 }
@@ -258,7 +266,26 @@ TEST_F(Cli, EvalNavWritesItsOutputs) {
     const nlohmann::json summary = nlohmann::json::parse(in);
     ASSERT_TRUE(summary.contains("response")) << summary.dump();
     EXPECT_FALSE(summary["response"].get<std::string>().empty());
+    // and what ran (issue #23): the resolved arguments and every config file read, as it was
+    EXPECT_EQ(summary["run"]["method"], "oracle");
+    EXPECT_EQ(summary["run"]["world_file"], world_);
+    bool eval_yaml = false;
+    for (const auto& [path, text] : summary["inputs"].items()) eval_yaml = eval_yaml || path.find("eval.yaml") != std::string::npos;
+    EXPECT_TRUE(eval_yaml) << summary["inputs"].dump();
   }
+  // an evaluation folder is replaced whole; a folder of something else is refused before any episode
+  fs::create_directories(kTmp / "not_eval");
+  write(kTmp / "not_eval" / "notes.txt", "mine");
+  const Result refused = run("eval nav --method oracle --world " + world_ + " --tasks " + tasks + " --out " +
+                             (kTmp / "not_eval").string());
+  EXPECT_EQ(refused.code, 2) << refused.err;
+  EXPECT_TRUE(fs::exists(kTmp / "not_eval" / "notes.txt"));
+  ASSERT_EQ(run("eval nav --method bug --world " + world_ + " --tasks " + tasks + " --out " + out).code, 0);
+  EXPECT_EQ(read_first_field(fs::path(out) / "episodes.csv", 1), "bug");
+  for (const auto& e : fs::directory_iterator(kTmp.path())) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+  ASSERT_EQ(run("eval nav --method oracle --world " + world_ + " --tasks " + tasks + " --out " + out).code, 0);
   EXPECT_EQ(run("figure collisions " + out + " --out " + (kTmp / "c.png").string()).code, 0);
   EXPECT_TRUE(fs::exists(kTmp / "c.png"));
   const std::string merged = (kTmp / "merged").string();
@@ -267,6 +294,63 @@ TEST_F(Cli, EvalNavWritesItsOutputs) {
   std::string text((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("| oracle (body) | 100.0 ± 0.0"), std::string::npos) << text;
   EXPECT_EQ(run("eval compare " + (kTmp / "nowhere").string() + " --out " + merged).code, 1);
+  // the 3D viewer's folder (issue #22; the browser test is tests/viewer/viewer_test.mjs)
+  const fs::path view = kTmp / "view";
+  const Result v = run("view " + out + " --world " + world_ + " --tasks " + tasks + " --out " + view.string());
+  ASSERT_EQ(v.code, 0) << v.err;
+  for (const char* f : {"index.html", "viewer.js", "world.json", "replay.json", "vendor/three.module.js",
+                        "vendor/three.core.js", "vendor/OrbitControls.js"}) {
+    EXPECT_TRUE(fs::exists(view / f)) << f;
+  }
+  std::ifstream rin(view / "replay.json");
+  const nlohmann::json replay = nlohmann::json::parse(rin);
+  EXPECT_EQ(replay["format"], "hipan-replay/1");
+  ASSERT_EQ(replay["runs"].size(), 1u);
+  EXPECT_EQ(replay["runs"][0]["method"], "oracle");
+  EXPECT_GT(replay["runs"][0]["samples"]["t"].size(), 2u);
+  EXPECT_FALSE(replay["runs"][0]["samples"].contains("joints"));  // the body tier records none
+  // written again over its own earlier folder
+  EXPECT_EQ(run("view " + out + " --world " + world_ + " --tasks " + tasks + " --out " + view.string()).code, 0);
+}
+
+// hipan view's bad input: a clear error, exit 2, and no output folder
+TEST_F(Cli, ViewRefusesRunsWithoutTrajectoriesUnknownTasksAndMixedWorlds) {
+  const std::string tasks = (kTmp / "v_tasks.json").string(), a = (kTmp / "v_a").string();
+  ASSERT_EQ(run("world tasks " + world_ + " --per-band 1 --out " + tasks).code, 0);
+  ASSERT_EQ(run("eval nav --method oracle --world " + world_ + " --tasks " + tasks + " --out " + a).code, 0);
+  const fs::path out = kTmp / "v_out";
+  const std::string where = " --world " + world_ + " --tasks " + tasks + " --out " + out.string();
+  // a shipped evaluation keeps no trajectories
+  const fs::path bare = kTmp / "v_bare";
+  fs::create_directories(bare);
+  fs::copy_file(fs::path(a) / "episodes.csv", bare / "episodes.csv");
+  Result r = run("view " + bare.string() + where);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("no trajectories"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  r = run("view " + a + " --task 9999" + where);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("task 9999"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // another world of the same family: its episodes carry its seed
+  const std::string other = (kTmp / "v_w5.json").string(), other_tasks = (kTmp / "v_t5.json").string();
+  const std::string b = (kTmp / "v_b").string();
+  ASSERT_EQ(run("world generate --family complex-1 --seed 5 --out " + other).code, 0);
+  ASSERT_EQ(run("world tasks " + other + " --per-band 1 --out " + other_tasks).code, 0);
+  ASSERT_EQ(run("eval nav --method bug --world " + other + " --tasks " + other_tasks + " --out " + b).code, 0);
+  r = run("view " + a + " " + b + " --task 0" + where);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("different worlds"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // an existing folder that is not a viewer's is not replaced
+  fs::create_directories(out);
+  write(out / "mine.txt", "keep");
+  r = run("view " + a + where);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_TRUE(fs::exists(out / "mine.txt"));
+  // joints are the physics tier's
+  r = run("eval nav --method oracle --family corridor --tasks-per-band 1 --record-joints --out " + (kTmp / "v_j").string());
+  EXPECT_EQ(r.code, 2) << r.err;
 }
 
 

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "hipan/core/error.h"
 #include "../test_dirs.h"
@@ -38,6 +40,33 @@ TEST(Files, MalformedJsonNamesTheFile) {
 
 TEST(Files, UnwritableOutputIsAUsageError) {
   EXPECT_THROW(require_writable_output("/proc/hipan/nope/out.json"), UsageError);
+}
+
+// a folder written whole or not at all (hipan eval nav, hipan view): an unfinished one vanishes and
+// leaves the old folder as it was; a committed one replaces it, with nothing left beside it
+TEST(Files, AFolderTransactionReplacesTheOldFolderWholeOrNotAtAll) {
+  const hipan::testing::TempDir dir("folder");
+  const std::filesystem::path target = dir / "out";
+  hipan::write_file_atomic(target / "a.txt", "old");
+  try {
+    hipan::FolderTransaction f(target);
+    hipan::write_file_atomic(f.path() / "a.txt", "half");
+    throw std::runtime_error("killed");
+  } catch (const std::runtime_error&) {
+  }
+  std::ifstream a(target / "a.txt");
+  std::string text((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "old");
+  {
+    hipan::FolderTransaction f(target);
+    hipan::write_file_atomic(f.path() / "b.txt", "new");
+    f.commit();
+  }
+  EXPECT_FALSE(std::filesystem::exists(target / "a.txt"));
+  EXPECT_TRUE(std::filesystem::exists(target / "b.txt"));
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) ++entries, (void)e;
+  EXPECT_EQ(entries, 1);  // no .tmp- or .old- folder beside it
 }
 
 }  // namespace hipan

@@ -10,6 +10,7 @@
 #include "hipan/core/parallel.h"
 #include "hipan/eval/evaluation.h"
 #include "hipan/nav/navigator.h"
+#include "hipan/robot/robot_spec.h"
 
 namespace hipan {
 namespace {
@@ -61,6 +62,48 @@ TEST(PhysicsTier, AnOracleEpisodeOnFlatGroundReachesAGoal3mAhead) {
   EXPECT_GT(r.path_length_m, 2.7);
   EXPECT_LT(r.time_s, 30.0);
   EXPECT_GT(r.trajectory.size(), 3u);
+}
+
+// with the joints recorded (the viewer's legs, issue #22): every step sampled, its pitch and the
+// 12 joint positions within the joint range; written and read back through trajectories/
+TEST(PhysicsTier, RecordedJointsGoThroughTheTrajectoriesFile) {
+  auto w = flat_world();
+  EvalConfig config = physics_config();
+  config.record_joints = true;
+  w->ensure_physics(config.physics);
+  auto nav = oracle(*w);
+  const EpisodeRecord r = run_episode(*w, *nav, w->tasks.tasks[0], 0, config);
+  ASSERT_GT(r.trajectory.size(), 10u);
+  // every 10 hz step is kept
+  EXPECT_NEAR(r.trajectory[2].t - r.trajectory[1].t, 0.1, 1e-4);
+  const RobotSpec& spec = RobotSpec::go1();
+  for (const TrajectorySample& s : r.trajectory) {
+    ASSERT_TRUE(s.has_joints);
+    for (int j = 0; j < kNumJoints; ++j) {
+      EXPECT_GE(s.joints[j], spec.q_min[j] - 0.05) << j;
+      EXPECT_LE(s.joints[j], spec.q_max[j] + 0.05) << j;
+    }
+  }
+  // the legs move while it walks
+  double moved = 0;
+  for (size_t k = 1; k < r.trajectory.size(); ++k) moved += std::abs(r.trajectory[k].joints[1] - r.trajectory[k - 1].joints[1]);
+  EXPECT_GT(moved, 0.5);
+  const testing::TempDir dir("joints");
+  EpisodeRecord body = r;  // a second method without joints shares the file
+  body.method = "oracle-body";
+  for (auto& s : body.trajectory) s.has_joints = false;
+  write_evaluation({r, body}, dir, "test");
+  const auto back = read_trajectory(dir, "flat", 0, 0, "oracle");
+  ASSERT_EQ(back.size(), r.trajectory.size());
+  for (size_t k = 0; k < back.size(); k += 7) {
+    EXPECT_TRUE(back[k].has_joints);
+    EXPECT_NEAR(back[k].pitch, r.trajectory[k].pitch, 1e-3);
+    for (int j = 0; j < kNumJoints; ++j) EXPECT_NEAR(back[k].joints[j], r.trajectory[k].joints[j], 1e-3);
+  }
+  const auto plain = read_trajectory(dir, "flat", 0, 0, "oracle-body");
+  ASSERT_EQ(plain.size(), r.trajectory.size());
+  EXPECT_FALSE(plain[0].has_joints);
+  EXPECT_NEAR(plain.back().x, r.trajectory.back().x, 1e-3);
 }
 
 // the tier's state after a reset: standing at the start, at the commanded posture, at rest

@@ -92,6 +92,25 @@ TEST(Planner, SampledTasksAreReachableAndNoShorterThanStraight) {
   }
 }
 
+// issue #23: the benchmark's bands and count live in configs/nav/tasks.yaml (SPEC §2); the code's
+// defaults are the same numbers, and a malformed file is refused naming the field
+TEST(Planner, TheBenchmarkTaskConfigIsTheSpecsAndMalformedOnesAreRefused) {
+  const TaskSamplerConfig file = TaskSamplerConfig::benchmark(), code;
+  EXPECT_EQ(file.bands, code.bands);
+  EXPECT_EQ(file.per_band, code.per_band);
+  EXPECT_EQ(file.max_tries, code.max_tries);
+  ASSERT_EQ(file.bands.size(), 3u);
+  EXPECT_EQ(file.bands[1], (std::array<double, 2>{10, 20}));
+  for (const char* bad : {"band_edges: [5, 3]\n", "band_edges: [5]\n", "per_band: 0\n", "bands: [5, 10]\n"}) {
+    EXPECT_THROW(TaskSamplerConfig::from_config(ConfigReader::parse(bad, "tasks.yaml")), Error) << bad;
+  }
+  try {
+    TaskSamplerConfig::from_config(ConfigReader::parse("band_edges: [5, 3]\n", "tasks.yaml"));
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("band_edges"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Planner, TaskSamplingIsDeterministic) {
   const World w = generate_world(load_family("complex-1"), 3);
   const Planner planner(w);

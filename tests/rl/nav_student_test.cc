@@ -13,6 +13,7 @@
 #include "hipan/nav/hipan_teacher.h"
 #include "hipan/rl/nav_student.h"
 #include "hipan/rl/policy_file.h"
+#include "hipan/rl/student.h"
 #include "hipan/robot/obs_layout.h"
 #include "../test_dirs.h"
 
@@ -139,6 +140,34 @@ TEST(NavStudent, TheNormaliserPassesTheDepthThroughAndReadsTheTeachersStatistics
   EXPECT_NO_THROW(copy_actor_from_file(teacher, backbone));
   Mlp other(18 + teacher.latent_dim(), std::vector<int>{64, 64}, 5);
   EXPECT_THROW(copy_actor_from_file(teacher, other), Error);
+}
+
+TEST(NavStudent, BothStudentsReadTheirDaggerSectionThroughOneCheckedReader) {
+  const auto read_nav = [](const std::string& dagger) {
+    return NavStudentTrainConfig::from_config(ConfigReader::parse("task: navigation\ndagger:\n" + dagger, "nav.yaml"));
+  };
+  const auto read_low = [](const std::string& dagger) {
+    return StudentTrainConfig::from_config(ConfigReader::parse("task: locomotion\ndagger:\n" + dagger, "low.yaml"));
+  };
+  // each student keeps its own defaults
+  const NavStudentTrainConfig nav = read_nav("  teacher: t.safetensors\n");
+  EXPECT_EQ(nav.steps_per_env, 32);
+  EXPECT_DOUBLE_EQ(nav.beta_decay, 0.9);
+  const StudentTrainConfig low = read_low("  teacher: t.safetensors\n  beta_decay: 0.5\n");
+  EXPECT_EQ(low.steps_per_env, 24);
+  EXPECT_DOUBLE_EQ(low.beta_decay, 0.5);
+  // a decay above 1 would make beta grow: both refuse it, naming the key
+  for (const auto& bad : {"  teacher: t\n  beta_decay: 1.5\n", "  teacher: t\n  beta_start: 2\n",
+                          "  teacher: t\n  steps_per_env: 0\n", "  beta_decay: 0.5\n"}) {
+    EXPECT_THROW(read_nav(bad), Error) << bad;
+    EXPECT_THROW(read_low(bad), Error) << bad;
+  }
+  try {
+    read_nav("  teacher: t\n  beta_decay: 1.5\n");
+    ADD_FAILURE() << "a decay of 1.5 was taken";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("beta_decay"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace hipan

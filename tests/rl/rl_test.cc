@@ -380,6 +380,11 @@ TEST(Trainer, ASpatialPolicyExportsAndRunsWithoutTorch) {
   const std::vector<float> z = p.latent(obs);
   const torch::Tensor zref = t.policy()->latent(x);
   for (int k = 0; k < 32; ++k) EXPECT_NEAR(z[k], zref[0][k].item<float>(), 2e-4) << "z " << k;
+  // act with the latent from one pass gives the same action and latent as the two calls
+  std::vector<float> z1;
+  const auto a1 = p.act(obs, &z1);
+  EXPECT_EQ(a1, mine);
+  EXPECT_EQ(z1, z);
   // the navigator loads it; a policy of another kind or layout is refused with the file's name
   EXPECT_NO_THROW(load_teacher_policy(dir / "policy.safetensors"));
   ClassicConfig ec;

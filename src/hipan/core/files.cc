@@ -41,6 +41,31 @@ void commit_temp_file(const fs::path& tmp, const fs::path& path) {
   }
 }
 
+FolderTransaction::FolderTransaction(fs::path target)
+    : target_(std::move(target)), tmp_(target_.string() + ".tmp-" + std::to_string(getpid())) {
+  fs::remove_all(tmp_);
+  fs::create_directories(tmp_);
+}
+
+FolderTransaction::~FolderTransaction() {
+  std::error_code ec;
+  if (!done_) fs::remove_all(tmp_, ec);
+}
+
+void FolderTransaction::commit() {
+  const fs::path old = target_.string() + ".old-" + std::to_string(getpid());
+  std::error_code ec;
+  fs::remove_all(old, ec);
+  if (fs::exists(target_)) fs::rename(target_, old);
+  fs::rename(tmp_, target_, ec);
+  if (ec) {
+    if (fs::exists(old)) fs::rename(old, target_, ec);
+    throw Error(target_.string() + ": cannot move the finished folder into place");
+  }
+  done_ = true;
+  fs::remove_all(old, ec);
+}
+
 void write_file_atomic(const fs::path& path, const std::string& content) {
   const fs::path tmp = temp_path_for(path);
   {

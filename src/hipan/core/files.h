@@ -17,6 +17,24 @@ std::filesystem::path temp_path_for(const std::filesystem::path& path);
 /// Moves a finished temporary file onto `path`; removes it and throws on failure.
 void commit_temp_file(const std::filesystem::path& tmp, const std::filesystem::path& path);
 
+/// A folder being written beside `target` (`target.tmp-PID`, emptied) and removed again unless
+/// commit() moves it onto `target`: the old folder, if any, is renamed aside first and removed
+/// last, so a kill at any moment leaves the old folder (maybe under `target.old-PID`) or the new
+/// one, never a half-written folder under the real name.
+class FolderTransaction {
+ public:
+  explicit FolderTransaction(std::filesystem::path target);
+  ~FolderTransaction();
+  FolderTransaction(const FolderTransaction&) = delete;
+  FolderTransaction& operator=(const FolderTransaction&) = delete;
+  const std::filesystem::path& path() const { return tmp_; }
+  void commit();
+
+ private:
+  std::filesystem::path target_, tmp_;
+  bool done_{false};
+};
+
 /// Writes content to path atomically; creates missing parent directories.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 

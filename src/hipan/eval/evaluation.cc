@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "hipan/core/config.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/core/rng.h"
@@ -26,6 +27,7 @@ EvalConfig EvalConfig::from_config(const ConfigReader& c) {
   e.success_radius = c.get_positive("success_radius", e.success_radius);
   e.body = BodyConfig::from_config(c.child("body"));
   e.trajectory_hz = c.get_positive("trajectory_hz", e.trajectory_hz);
+  e.record_joints = c.get_bool("record_joints", e.record_joints);
   e.physics = PhysicsTierConfig::defaults();
   const ConfigReader p = c.child("physics");
   e.physics.settle_s = p.get_nonnegative("settle_s", e.physics.settle_s);
@@ -61,7 +63,7 @@ std::unique_ptr<NavWorld> NavWorld::build(const std::string& family, uint64_t wo
   w->body = std::make_unique<BodyWorld>(w->planner->maps(), w->planner->shape());
   // always the full benchmark set (SPEC §2: 100 per band), then its first per_band of each band,
   // so a smaller run is a subset with the same task ids
-  w->tasks = sample_tasks(*w->planner, TaskSamplerConfig{}, world_seed);
+  w->tasks = sample_tasks(*w->planner, TaskSamplerConfig::benchmark(), world_seed);
   std::map<std::pair<double, double>, int> kept;
   std::vector<NavTask> subset;
   for (const NavTask& t : w->tasks.tasks) {
@@ -189,7 +191,10 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   const double dt = tier.dt();
   const double limit = config.time_base + config.time_per_m * task.shortest_path_m;
   const int steps = static_cast<int>(std::ceil(limit / dt));
-  const int keep_every = std::max(1, static_cast<int>(std::lround(1.0 / (config.trajectory_hz * dt))));
+  // recording the joints keeps every step: the legs move too fast for 5 hz
+  const auto* physics = config.record_joints ? dynamic_cast<const PhysicsTier*>(&tier) : nullptr;
+  const int keep_every =
+      physics != nullptr ? 1 : std::max(1, static_cast<int>(std::lround(1.0 / (config.trajectory_hz * dt))));
   std::vector<float> depth, map3d, map25d;
   if (needs.depth) depth.resize(static_cast<size_t>(config.camera.width) * config.camera.height);
   if (needs.local_maps) map3d.resize(config.maps.map3d_size()), map25d.resize(config.maps.map25d_size());
@@ -201,6 +206,13 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
     r.trajectory.push_back({static_cast<float>(t), static_cast<float>(s.x), static_cast<float>(s.y),
                             static_cast<float>(s.yaw), static_cast<float>(s.height), static_cast<float>(s.roll),
                             static_cast<uint8_t>(hit)});
+    if (physics != nullptr) {
+      TrajectorySample& p = r.trajectory.back();
+      p.has_joints = true;
+      p.pitch = static_cast<float>(s.pitch);
+      const std::array<double, kNumJoints> q = physics->joint_positions();
+      for (int j = 0; j < kNumJoints; ++j) p.joints[j] = static_cast<float>(q[j]);
+    }
   };
   sample(0, false);
   int step = 0;
@@ -267,11 +279,17 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, const NavTask& task
 
 namespace {
 
+const std::string kTrajectoryHeader =
+    "method,world_seed,run_seed,task_id,t,x,y,yaw,h,roll,collision,pitch,"
+    "q0,q1,q2,q3,q4,q5,q6,q7,q8,q9,q10,q11\n";
+const std::string kOldTrajectoryHeader = "method,world_seed,run_seed,task_id,t,x,y,yaw,h,roll,collision";
+
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> f;
   std::stringstream ss(line);
   std::string cell;
   while (std::getline(ss, cell, ',')) f.push_back(cell);
+  if (!line.empty() && line.back() == ',') f.emplace_back();  // a trailing empty cell
   return f;
 }
 
@@ -323,7 +341,19 @@ std::string summary_table(const std::vector<FamilySummary>& summaries) {
   return md;
 }
 
-void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path& dir, const std::string& response) {
+void require_evaluation_output(const fs::path& out) {
+  if (fs::exists(out) && !(fs::is_directory(out) && (fs::is_empty(out) || fs::exists(out / "episodes.csv")))) {
+    throw UsageError(fmt::format("{}: exists and is not an evaluation folder (no episodes.csv); not replaced",
+                                 out.string()));
+  }
+  require_writable_output(out);
+}
+
+void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path& out, const std::string& response,
+                      const nlohmann::json& run) {
+  require_evaluation_output(out);
+  FolderTransaction folder(out);  // a failure on the way removes the unfinished folder
+  const fs::path dir = folder.path();
   fs::create_directories(dir / "trajectories");
   std::string csv =
       "method,family,world_seed,run_seed,task_id,band_lo,band_hi,success,timeout,fell,time_s,path_length_m,"
@@ -335,10 +365,18 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
                        int(e.fell), e.time_s, e.path_length_m, e.shortest_path_m, e.spl, e.collisions, e.tier,
                        outcome_name(e.outcome()));
     std::string& t = traj[e.family];
-    if (t.empty()) t = "method,world_seed,run_seed,task_id,t,x,y,yaw,h,roll,collision\n";
+    if (t.empty()) t = kTrajectoryHeader;
     for (const auto& s : e.trajectory) {
-      t += fmt::format("{},{},{},{},{:.1f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{}\n", e.method, e.world_seed, e.run_seed,
+      t += fmt::format("{},{},{},{},{:.1f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{}", e.method, e.world_seed, e.run_seed,
                        e.task_id, s.t, s.x, s.y, s.yaw, s.height, s.roll, int(s.collision));
+      // recorded joints: the pitch and the 12 positions follow; other rows leave them empty
+      if (s.has_joints) {
+        t += fmt::format(",{:.3f}", s.pitch);
+        for (float q : s.joints) t += fmt::format(",{:.3f}", q);
+      } else {
+        t += std::string(13, ',');
+      }
+      t += "\n";
     }
   }
   write_file_atomic(dir / "episodes.csv", csv);
@@ -359,10 +397,15 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
     j["methods"][s.method][s.family] = f;
   }
   if (j.contains("methods") && j["methods"].size() == 1) j["families"] = j["methods"].begin().value();
+  j["run"] = run;
+  nlohmann::json inputs = nlohmann::json::object();
+  for (const auto& [path, text] : ConfigReader::loaded_files()) inputs[path] = text;
+  j["inputs"] = inputs;
   write_json_atomic(dir / "summary.json", j);
   write_file_atomic(dir / "table.md", fmt::format("SR (%) / SPL (x 100), mean ± std over run seeds; tier: {}; "
                                                   "body-tier response: {}\n\n{}",
                                                   j["tier"].get<std::string>(), response, summary_table(sums)));
+  folder.commit();  // the finished folder replaces the old one
 }
 
 std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
@@ -403,19 +446,39 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
 }
 
 std::vector<TrajectorySample> read_trajectory(const fs::path& dir, const std::string& family, int task_id,
-                                              uint64_t run_seed) {
+                                              uint64_t run_seed, const std::string& method) {
   const fs::path file = dir / "trajectories" / (family + ".csv");
   std::ifstream in(file);
   if (!in) throw Error(file.string() + ": cannot open");
   std::string line;
   std::getline(in, line);
+  // 11 columns before the joints were recorded, 24 since (the last 13 empty unless recorded)
+  if (line != kTrajectoryHeader.substr(0, kTrajectoryHeader.size() - 1) && line != kOldTrajectoryHeader) {
+    throw Error(file.string() + ": not a trajectories file (header)");
+  }
   std::vector<TrajectorySample> out;
+  int row = 1;
   while (std::getline(in, line)) {
+    ++row;
+    if (line.empty()) continue;
     const std::vector<std::string> f = split_csv(line);
-    if (f.size() != 11) continue;
-    if (std::stoi(f[3]) != task_id || std::stoull(f[2]) != run_seed) continue;
-    out.push_back({std::stof(f[4]), std::stof(f[5]), std::stof(f[6]), std::stof(f[7]), std::stof(f[8]), std::stof(f[9]),
-                   static_cast<uint8_t>(f[10] == "1")});
+    if (f.size() != 11 && f.size() != 24) {
+      throw Error(fmt::format("{}: row {} has {} fields, expected 24 (or 11 from before the joints)", file.string(),
+                              row, f.size()));
+    }
+    try {
+      if (std::stoi(f[3]) != task_id || std::stoull(f[2]) != run_seed || (!method.empty() && f[0] != method)) continue;
+      TrajectorySample s{std::stof(f[4]), std::stof(f[5]), std::stof(f[6]), std::stof(f[7]),
+                         std::stof(f[8]), std::stof(f[9]), static_cast<uint8_t>(f[10] == "1")};
+      if (f.size() == 24 && !f[11].empty()) {
+        s.has_joints = true;
+        s.pitch = std::stof(f[11]);
+        for (int j = 0; j < kNumJoints; ++j) s.joints[j] = std::stof(f[12 + j]);
+      }
+      out.push_back(s);
+    } catch (const std::exception&) {
+      throw Error(fmt::format("{}: row {} has a malformed number", file.string(), row));
+    }
   }
   return out;
 }

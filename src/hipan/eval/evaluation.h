@@ -6,11 +6,14 @@
 // stream, so results do not depend on the thread count.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "hipan/body/body_model.h"
 #include "hipan/body/nav_tier.h"
@@ -34,6 +37,7 @@ struct EvalConfig {
   CameraConfig camera;         // the depth camera the navigators see
   LocalMapsConfig maps;
   double trajectory_hz{5.0};   // samples kept per second in trajectories/
+  bool record_joints{false};   // physics tier: every step's pitch and joint positions in trajectories/
   ResponseModel response{ResponseModel::provisional()};  // the body tier's dynamics
   std::string tier{"body"};    // "body" | "physics" (tier_names())
   PhysicsTierConfig physics;   // the physics tier's low level and randomisation
@@ -79,6 +83,11 @@ const char* outcome_name(Outcome o);  // "reached", "timeout", "fall"
 struct TrajectorySample {
   float t{0}, x{0}, y{0}, yaw{0}, height{0}, roll{0};
   uint8_t collision{0};
+  // with EvalConfig::record_joints on the physics tier: the trunk's pitch and the 12 joint
+  // positions (legged_gym's order, RobotSpec::joint_names), for the 3D viewer's legs
+  bool has_joints{false};
+  float pitch{0};
+  std::array<float, 12> joints{};
 };
 
 struct EpisodeRecord {
@@ -117,16 +126,24 @@ EpisodeRecord run_episode(const NavWorld& world, Navigator& navigator, NavTier& 
 EpisodeRecord run_episode(const NavWorld& world, Navigator& navigator, const NavTask& task, uint64_t run_seed,
                           const EvalConfig& config);
 
-/// Writes episodes.csv, summary.json, table.md and trajectories/ into dir (atomically per file).
-/// `response`: the source of the body tier's response model ("provisional", or the calibrated file's), recorded.
+/// Writes episodes.csv, summary.json, table.md and trajectories/ into dir: all of them into a
+/// folder beside it, then renamed into place, so a killed run leaves the old folder or the new
+/// one, never half of one. `dir` must not exist, be empty, or be an earlier evaluation (holding
+/// episodes.csv; replaced); anything else is a UsageError. `response`: the source of the body
+/// tier's response model ("provisional", or the calibrated file's). summary.json also records
+/// `run` (the command and its resolved arguments) and `inputs`: every config file read, as it
+/// was (ConfigReader::loaded_files; issue #23).
 void write_evaluation(const std::vector<EpisodeRecord>& episodes, const std::filesystem::path& dir,
-                      const std::string& response);
+                      const std::string& response, const nlohmann::json& run = nlohmann::json::object());
+/// The check write_evaluation makes of its folder, for a caller to make before the episodes run.
+void require_evaluation_output(const std::filesystem::path& dir);
 /// Reads a directory's episodes.csv back (trajectories are not read).
 std::vector<EpisodeRecord> read_episodes(const std::filesystem::path& dir);
 /// Table I's layout: methods (with their tier) x families, "SR / SPL" as mean ± std.
 std::string summary_table(const std::vector<FamilySummary>& summaries);
-/// Reads trajectories/<family>.csv of a run for one task (and run seed).
+/// Reads trajectories/<family>.csv of a run for one task (and run seed), and one method's rows
+/// when `method` is given; a malformed file is an Error naming it and the row.
 std::vector<TrajectorySample> read_trajectory(const std::filesystem::path& dir, const std::string& family,
-                                              int task_id, uint64_t run_seed);
+                                              int task_id, uint64_t run_seed, const std::string& method = "");
 
 }  // namespace hipan

@@ -117,4 +117,11 @@ void PhysicsTier::sync() {
   state_.height = m[3], state_.roll = e.x(), state_.pitch = e.y();
 }
 
+std::array<double, kNumJoints> PhysicsTier::joint_positions() const {
+  std::array<double, kNumJoints> q{};
+  const mjData* d = sim_->data(0);
+  for (int j = 0; j < kNumJoints; ++j) q[j] = d->qpos[sim_->model().index().qpos[j]];
+  return q;
+}
+
 }  // namespace hipan

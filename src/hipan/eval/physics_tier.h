@@ -80,6 +80,8 @@ class PhysicsTier : public NavTier {
   void kick(const Vec3& linear, const Vec3& angular) { sim_->add_base_velocity(0, linear, angular); }
   /// Numerical instabilities (the robot reset and counted as a fall) since construction.
   int64_t instabilities() const;
+  /// The 12 joint positions now (rad, legged_gym's order): the 3D viewer's legs.
+  std::array<double, kNumJoints> joint_positions() const;
   const SimBatch& sim() const { return *sim_; }
   const LowLevelController& controller() const { return controller_; }
   const PhysicsTierTimes& times() const { return times_; }

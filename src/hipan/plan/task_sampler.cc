@@ -6,8 +6,31 @@
 #include "hipan/core/error.h"
 #include "hipan/core/parallel.h"
 #include "hipan/core/rng.h"
+#include "hipan/world/family.h"
 
 namespace hipan {
+
+TaskSamplerConfig TaskSamplerConfig::from_config(const ConfigReader& c) {
+  TaskSamplerConfig t;
+  std::vector<double> fallback{t.bands.front()[0]};
+  for (const auto& b : t.bands) fallback.push_back(b[1]);
+  const std::vector<double> edges = c.get_doubles("band_edges", fallback);
+  bool increasing = edges.size() >= 2 && edges[0] > 0;
+  for (size_t k = 1; k < edges.size(); ++k) increasing = increasing && edges[k] > edges[k - 1];
+  if (!increasing) c.fail("band_edges", "two or more increasing positive distances in metres");
+  t.bands.clear();
+  for (size_t k = 1; k < edges.size(); ++k) t.bands.push_back({edges[k - 1], edges[k]});
+  t.per_band = static_cast<int>(c.get_int("per_band", t.per_band));
+  if (t.per_band < 1) c.fail("per_band", "a positive count of tasks per band");
+  t.max_tries = static_cast<int>(c.get_int("max_tries", t.max_tries));
+  if (t.max_tries < 1) c.fail("max_tries", "a positive count of draws");
+  c.check_unknown();
+  return t;
+}
+
+TaskSamplerConfig TaskSamplerConfig::benchmark() {
+  return from_config(ConfigReader::load(config_dir() / "nav" / "tasks.yaml"));
+}
 
 TaskSet sample_tasks(const Planner& planner, const TaskSamplerConfig& config, uint64_t seed) {
   const Traversability& trav = planner.traversability();

@@ -144,22 +144,14 @@ NavStudentTrainConfig NavStudentTrainConfig::from_config(const ConfigReader& c) 
   NavStudentTrainConfig t;
   t.read_run_settings(c);
   const ConfigReader d = c.child("dagger");
-  t.teacher = d.require_string("teacher");
-  t.steps_per_env = static_cast<int>(d.get_int("steps_per_env", t.steps_per_env));
-  t.beta_start = d.get_nonnegative("beta_start", t.beta_start);
-  t.beta_decay = d.get_nonnegative("beta_decay", t.beta_decay);
+  t.read_dagger_settings(d);
   t.dataset_chunks = static_cast<int>(d.get_int("dataset_chunks", t.dataset_chunks));
   t.updates_per_iteration = static_cast<int>(d.get_int("updates_per_iteration", t.updates_per_iteration));
   t.chunks_per_batch = static_cast<int>(d.get_int("chunks_per_batch", t.chunks_per_batch));
-  t.learning_rate = d.get_positive("learning_rate", t.learning_rate);
   t.backbone_lr_scale = d.get_nonnegative("backbone_lr_scale", t.backbone_lr_scale);
-  t.max_grad_norm = d.get_positive("max_grad_norm", t.max_grad_norm);
-  t.latent_weight = d.get_nonnegative("latent_weight", t.latent_weight);
-  if (t.steps_per_env < 1) d.fail("steps_per_env", "a positive chunk length");
   if (t.dataset_chunks < 1) d.fail("dataset_chunks", "a positive chunk count");
   if (t.updates_per_iteration < 1) d.fail("updates_per_iteration", "a positive count");
   if (t.chunks_per_batch < 1) d.fail("chunks_per_batch", "a positive count");
-  if (t.beta_start > 1) d.fail("beta_start", "a probability in [0, 1]");
   const ConfigReader n = d.child("network");
   if (n.has("cnn")) t.network.cnn = conv_encoder_config(n.child("cnn"), t.network.cnn);
   t.network.memory = static_cast<int>(n.get_int("memory", t.network.memory));
@@ -272,7 +264,8 @@ void NavStudentTrainer::collect() {
     // the teacher's labels from the privileged state (the maps and the final goal), torch-free per robot
     parallel_for(N, [&](int64_t i) {
       const std::vector<float> s(crit.begin() + i * cd, crit.begin() + (i + 1) * cd);
-      const std::vector<float> a = teacher_->act(s), z = teacher_->latent(s);
+      std::vector<float> z;
+      const std::vector<float> a = teacher_->act(s, &z);
       std::copy(a.begin(), a.end(), label_a.begin() + i * A);
       std::copy(z.begin(), z.end(), label_z.begin() + i * L);
     });

@@ -27,6 +27,7 @@
 #include "hipan/rl/modules.h"
 #include "hipan/rl/policy_file.h"
 #include "hipan/rl/runner.h"
+#include "hipan/rl/student.h"
 #include "hipan/rl/vec_env.h"
 
 namespace hipan {
@@ -72,18 +73,18 @@ void copy_actor_from_file(const PolicyFile& file, Mlp& mlp);
 std::pair<torch::Tensor, torch::Tensor> student_normalizer_from_teacher(const PolicyFile& teacher,
                                                                         const ObsLayout& student);
 
-struct NavStudentTrainConfig : RunSettings {
-  std::filesystem::path teacher;  // the teacher's exported policy (models/highlevel/teacher.safetensors)
-  int steps_per_env{32};          // one chunk per iteration: also the truncated-bptt length
-  double beta_start{1.0};         // the probability that the teacher's command is executed
-  double beta_decay{0.9};         // beta_k = beta_start * decay^k
+/// The teacher is models/highlevel/teacher.safetensors' kind; steps_per_env is one chunk, also the
+/// truncated-bptt length; the loss is ||c - c_hat||^2 + latent_weight ||z_s - z_s_hat||^2 (SPEC §5).
+struct NavStudentTrainConfig : DaggerSettings {
+  NavStudentTrainConfig() {
+    steps_per_env = 32;
+    beta_decay = 0.9;
+    learning_rate = 5e-4;
+  }
   int dataset_chunks{32};         // the aggregated dataset keeps the newest chunks
   int updates_per_iteration{4};   // gradient steps per iteration, each on chunks_per_batch random chunks
   int chunks_per_batch{2};        // chunks stacked along the batch in one gradient step
-  double learning_rate{5e-4};
   double backbone_lr_scale{1.0};  // the backbone's learning rate over the perception's (it starts as the teacher's)
-  double max_grad_norm{1.0};
-  double latent_weight{1.0};      // the loss's second term (SPEC §5: ||c - c_hat||^2 + ||z_s - z_s_hat||^2)
   NavStudentNetworkConfig network;
 
   static NavStudentTrainConfig from_config(const ConfigReader& c);

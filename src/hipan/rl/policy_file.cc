@@ -390,13 +390,15 @@ std::vector<float> PolicyFile::estimate(const std::string& name, const std::vect
   throw Error(origin_ + ": the policy has no estimator '" + name + "'");
 }
 
-std::vector<float> PolicyFile::backbone(const std::vector<float>& x, const std::vector<float>* estimate) const {
+std::vector<float> PolicyFile::backbone(const std::vector<float>& x, const std::vector<float>* estimate,
+                                        std::vector<float>* latent) const {
   std::vector<float> in;
   for (const Input& i : inputs_) {
     if (i.estimator >= 0 && i.estimator == recurrent_estimator_) {
       in.insert(in.end(), estimate->begin(), estimate->end());
     } else if (i.estimator >= 0) {
       const std::vector<float> z = run_estimator(estimators_[i.estimator], x);
+      if (latent != nullptr && i.estimator == latent_) *latent = z;
       in.insert(in.end(), z.begin(), z.end());
     } else {
       in.insert(in.end(), x.begin() + i.offset, x.begin() + i.offset + i.size);
@@ -408,6 +410,17 @@ std::vector<float> PolicyFile::backbone(const std::vector<float>& x, const std::
 std::vector<float> PolicyFile::act(const std::vector<float>& obs) const {
   if (recurrent_) throw Error(origin_ + ": a recurrent policy: call act(obs, memory) with the episode's memory");
   return backbone(normalized(obs), nullptr);
+}
+
+std::vector<float> PolicyFile::act(const std::vector<float>& obs, std::vector<float>* latent) const {
+  if (recurrent_) throw Error(origin_ + ": a recurrent policy: call act(obs, memory) with the episode's memory");
+  if (latent == nullptr) return backbone(normalized(obs), nullptr);
+  latent->clear();
+  const std::vector<float> x = normalized(obs);
+  std::vector<float> a = backbone(x, nullptr, latent);
+  // a latent estimator the backbone does not read (none today) still gives its output
+  if (latent->empty() && latent_ >= 0) *latent = run_estimator(estimators_[latent_], x);
+  return a;
 }
 
 std::vector<float> PolicyFile::act(const std::vector<float>& obs, std::vector<float>& memory,

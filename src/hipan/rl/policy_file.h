@@ -38,6 +38,9 @@ class PolicyFile {
   /// The mean action for one observation (normalised inside), deterministic. A recurrent policy
   /// refuses it: it needs the memory below.
   std::vector<float> act(const std::vector<float>& obs) const;
+  /// The same action, and the encoder's latent (as latent() gives it) from the same pass: the
+  /// encoder runs once.
+  std::vector<float> act(const std::vector<float>& obs, std::vector<float>* latent) const;
   /// A recurrent policy's step: reads and updates `memory` (memory_dim() values, zeros at an
   /// episode's start); writes the recurrent estimator's output into `latent` when given.
   std::vector<float> act(const std::vector<float>& obs, std::vector<float>& memory,
@@ -99,7 +102,10 @@ class PolicyFile {
     std::shared_ptr<const Spatial> spatial;  // set: the spatial encoder instead of the chain
   };
   std::vector<float> run_recurrent(const std::vector<float>& normalized, std::vector<float>& memory) const;
-  std::vector<float> backbone(const std::vector<float>& normalized, const std::vector<float>* estimate) const;
+  /// `estimate`: the recurrent estimator's output; `latent`, when given, receives the latent
+  /// estimator's output.
+  std::vector<float> backbone(const std::vector<float>& normalized, const std::vector<float>* estimate,
+                              std::vector<float>* latent = nullptr) const;
   std::shared_ptr<const Recurrent> recurrent_;
   int recurrent_estimator_{-1};
   static std::vector<float> run_conv_net(const ConvNet& net, const float* x);

@@ -122,24 +122,30 @@ HistoryStudentImpl::Output HistoryStudentImpl::forward(const torch::Tensor& obs)
   return o;
 }
 
+void DaggerSettings::read_dagger_settings(const ConfigReader& d) {
+  teacher = d.require_string("teacher");
+  steps_per_env = static_cast<int>(d.get_int("steps_per_env", steps_per_env));
+  if (steps_per_env < 1) d.fail("steps_per_env", "a positive number of steps per iteration");
+  beta_start = d.get_nonnegative("beta_start", beta_start);
+  if (beta_start > 1) d.fail("beta_start", "a probability in [0, 1]");
+  beta_decay = d.get_nonnegative("beta_decay", beta_decay);
+  if (beta_decay > 1) d.fail("beta_decay", "a factor in [0, 1]");
+  learning_rate = d.get_positive("learning_rate", learning_rate);
+  max_grad_norm = d.get_positive("max_grad_norm", max_grad_norm);
+  latent_weight = d.get_nonnegative("latent_weight", latent_weight);
+}
+
 StudentTrainConfig StudentTrainConfig::from_config(const ConfigReader& c) {
   StudentTrainConfig t;
   t.read_run_settings(c);
   const ConfigReader d = c.child("dagger");
-  t.teacher = d.require_string("teacher");
-  t.steps_per_env = static_cast<int>(d.get_int("steps_per_env", t.steps_per_env));
-  t.beta_start = d.get_nonnegative("beta_start", t.beta_start);
-  t.beta_decay = d.get_nonnegative("beta_decay", t.beta_decay);
-  if (t.beta_start > 1 || t.beta_decay > 1) d.fail("beta_start", "beta_start and beta_decay in [0, 1]");
+  t.read_dagger_settings(d);
   t.dataset_size = d.get_int("dataset_size", t.dataset_size);
   t.updates_per_iteration = static_cast<int>(d.get_int("updates_per_iteration", t.updates_per_iteration));
   t.minibatch = static_cast<int>(d.get_int("minibatch", t.minibatch));
-  if (t.steps_per_env < 1 || t.dataset_size < 1 || t.updates_per_iteration < 0 || t.minibatch < 1) {
-    d.fail("steps_per_env", "positive steps_per_env, dataset_size and minibatch, and updates_per_iteration >= 0");
+  if (t.dataset_size < 1 || t.updates_per_iteration < 0 || t.minibatch < 1) {
+    d.fail("dataset_size", "positive dataset_size and minibatch, and updates_per_iteration >= 0");
   }
-  t.learning_rate = d.get_positive("learning_rate", t.learning_rate);
-  t.max_grad_norm = d.get_positive("max_grad_norm", t.max_grad_norm);
-  t.latent_weight = d.get_nonnegative("latent_weight", t.latent_weight);
   t.motion_weight = d.get_nonnegative("motion_weight", t.motion_weight);
   t.loss_scale = d.get_string("loss_scale", t.loss_scale);
   if (t.loss_scale != "raw" && t.loss_scale != "variance") d.fail("loss_scale", "raw or variance");

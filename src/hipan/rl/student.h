@@ -88,17 +88,25 @@ DistillationCheckpoint load_distillation_checkpoint(const std::filesystem::path&
                                                     torch::optim::Optimizer& optimizer, torch::Generator& gen,
                                                     const std::vector<std::string>& extra_names = {});
 
-struct StudentTrainConfig : RunSettings {
+/// What every DAgger run reads from its `dagger` section, the low level's and the high level's
+/// students alike. Each student's config sets its own defaults.
+struct DaggerSettings : RunSettings {
   std::filesystem::path teacher;  // the teacher's exported policy
-  int steps_per_env{24};           // one roll-out per iteration
-  double beta_start{1.0};          // the probability that the teacher's action is executed
-  double beta_decay{0.8};          // beta_k = beta_start * decay^k
+  int steps_per_env{24};          // one roll-out (the high level: one chunk) per iteration
+  double beta_start{1.0};         // the probability that the teacher's action is executed
+  double beta_decay{0.8};         // beta_k = beta_start * decay^k
+  double learning_rate{1e-3};
+  double max_grad_norm{1.0};
+  double latent_weight{1.0};      // the loss's latent term (SPEC §4, §5: 1)
+  /// Reads these keys of `d` (the dagger section), each checked; a bad one is an Error naming it.
+  void read_dagger_settings(const ConfigReader& d);
+};
+
+struct StudentTrainConfig : DaggerSettings {
   int64_t dataset_size{100000};    // the aggregated dataset keeps the newest samples
   int updates_per_iteration{8};
   int minibatch{4096};
-  double learning_rate{1e-3};
-  double max_grad_norm{1.0};
-  double latent_weight{1.0}, motion_weight{1.0};  // the loss's second and third terms (SPEC §4: 1, 1)
+  double motion_weight{1.0};       // the loss's third term (SPEC §4: 1)
   /// How the three terms are put in one unit (issue #19):
   ///  - raw: each the squared error summed over its channels, in the label's own units (the
   ///    network's raw action, z_d, the teacher-normalised x_m): v1-v7;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hipan/body/body_model.h"
+#include "hipan/body/nav_tier.h"
 #include "hipan/core/config.h"
 #include "hipan/core/rng.h"
 #include "hipan/plan/planner.h"
@@ -36,7 +37,7 @@ struct NavStudentObsConfig {
   bool augment{true};                     // the §5 augmentation and the per-episode mount randomisation
   // x_m_hat on the body tier: x_m plus gaussian noise of the low-level estimator's measured per-channel
   // error (vx, vy, vz m/s, h m, roll rad; SPEC Departures: the body tier has no estimator to run)
-  std::array<double, 5> motion_noise{0.073, 0.065, 0.055, 0.021, 0.022};  // the v7 student's last dagger rmse
+  std::array<double, 5> motion_noise = kMotionEstimateError;  // the low-level student's measured error
   std::string sense_file;  // empty: configs/sense.yaml (the camera, the augmentation, the preprocessing)
   static NavStudentObsConfig from_config(const ConfigReader& c);
 };

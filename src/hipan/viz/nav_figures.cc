@@ -15,12 +15,6 @@ namespace {
 const Rgb kMethodColors[] = {{0.85, 0.10, 0.10}, {0.10, 0.35, 0.90}, {0.10, 0.60, 0.25}, {0.95, 0.55, 0.05},
                              {0.55, 0.20, 0.75}, {0.10, 0.65, 0.70}, {0.50, 0.50, 0.50}};
 
-Rgb method_color(const std::vector<std::string>& methods, const std::string& m) {
-  const auto it = std::find(methods.begin(), methods.end(), m);
-  const size_t i = it == methods.end() ? 0 : static_cast<size_t>(it - methods.begin());
-  return kMethodColors[i % (sizeof(kMethodColors) / sizeof(kMethodColors[0]))];
-}
-
 std::vector<std::string> methods_of_panels(const std::vector<TrajectoryPanel>& panels) {
   std::vector<std::string> m;
   for (const auto& p : panels) {
@@ -32,6 +26,13 @@ std::vector<std::string> methods_of_panels(const std::vector<TrajectoryPanel>& p
 }
 
 }  // namespace
+
+Rgb method_color(const std::vector<std::string>& methods, const std::string& m) {
+  const auto it = std::find(methods.begin(), methods.end(), m);
+  const size_t i = it == methods.end() ? 0 : static_cast<size_t>(it - methods.begin());
+  return kMethodColors[i % (sizeof(kMethodColors) / sizeof(kMethodColors[0]))];
+}
+
 
 void render_trajectories_png(const std::vector<TrajectoryPanel>& panels, const std::filesystem::path& out) {
   const int side = 700, pad = 20, head = 40, legend = 50;

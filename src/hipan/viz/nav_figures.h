@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hipan/eval/evaluation.h"
+#include "hipan/viz/canvas.h"
 #include "hipan/world/world.h"
 
 namespace hipan {
@@ -24,6 +25,9 @@ struct TrajectoryPanel {
   };
   std::vector<Run> runs;
 };
+
+/// A method's colour in every figure (and the 3D viewer): by its place in `methods`.
+Rgb method_color(const std::vector<std::string>& methods, const std::string& m);
 
 /// One panel per family side by side; heading arrows every 0.5 m, start and goal marked.
 void render_trajectories_png(const std::vector<TrajectoryPanel>& panels, const std::filesystem::path& out);

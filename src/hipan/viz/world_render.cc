@@ -15,22 +15,9 @@ constexpr Rgb kTileColor{0.42, 0.36, 0.30};
 constexpr Rgb kBlockColor{0.55, 0.35, 0.20};
 constexpr Rgb kTableColor{0.95, 0.55, 0.10};
 constexpr Rgb kFloatingColor{0.60, 0.25, 0.80};
-constexpr Rgb kPathColors[3] = {{0.05, 0.45, 0.95}, {0.05, 0.60, 0.45}, {0.95, 0.60, 0.05}};
-constexpr Rgb kPathColor = kPathColors[0];
+constexpr Rgb kPathColors[3] = {kPathColor, {0.05, 0.60, 0.45}, {0.95, 0.60, 0.05}};
 constexpr Rgb kPostureColor{0.90, 0.10, 0.45};
-constexpr Rgb kStartColor{0.10, 0.65, 0.20};
-constexpr Rgb kGoalColor{0.85, 0.10, 0.10};
 
-Rgb kind_color(BoxKind k) {
-  switch (k) {
-    case BoxKind::kWall: return kWallColor;
-    case BoxKind::kTile: return kTileColor;
-    case BoxKind::kBlock: return kBlockColor;
-    case BoxKind::kTable: return kTableColor;
-    case BoxKind::kFloating: return kFloatingColor;
-  }
-  return kBlockColor;
-}
 
 // an overhang: something a robot can pass under (its bottom above the ground)
 bool is_overhang(const World& w, const Box& b) {
@@ -68,6 +55,17 @@ void hatch(Canvas& c, const Box& b, double spacing_px, bool cross) {
 }
 
 }  // namespace
+
+Rgb kind_color(BoxKind k) {
+  switch (k) {
+    case BoxKind::kWall: return kWallColor;
+    case BoxKind::kTile: return kTileColor;
+    case BoxKind::kBlock: return kBlockColor;
+    case BoxKind::kTable: return kTableColor;
+    case BoxKind::kFloating: return kFloatingColor;
+  }
+  return kBlockColor;
+}
 
 void star(cairo_t* cr, Vec2 c, double r) {
   for (int i = 0; i < 10; ++i) {

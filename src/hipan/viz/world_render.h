@@ -11,12 +11,18 @@
 
 #include "hipan/plan/gvd.h"
 #include "hipan/plan/path.h"
+#include "hipan/viz/canvas.h"
 #include "hipan/world/tasks.h"
 #include "hipan/world/world.h"
 
 namespace hipan {
 
-class Canvas;
+/// The colours every figure (and the 3D viewer, hipan view) gives a box's kind, the start, the
+/// goal and a planned path.
+Rgb kind_color(BoxKind k);
+inline constexpr Rgb kStartColor{0.10, 0.65, 0.20};
+inline constexpr Rgb kGoalColor{0.85, 0.10, 0.10};
+inline constexpr Rgb kPathColor{0.05, 0.45, 0.95};
 
 struct RenderOptions {
   int map_pixels{1000};  // the map's side in pixels
