@@ -1,10 +1,12 @@
 // the cli from the outside: exit codes (2 usage, 1 runtime), messages, and
 // no output file when a command fails.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -441,6 +443,58 @@ TEST(Kill, ATrainingRunKilledAtRandomMomentsResumesEveryTime) {
   }
   EXPECT_EQ(kills, 5);
   EXPECT_GT(iterations_in_metrics(), 4);
+}
+
+// issue #23: an evaluation killed (SIGKILL) at moments spread over its run leaves its folder as it
+// was (an earlier complete evaluation) or complete, never half-written
+TEST(Kill, AnEvaluationKilledAtAnyMomentLeavesItsFolderWhole) {
+  const fs::path dir = kTmp / "eval_killed";
+  const std::string hipan = std::string(HIPAN_BINARY_DIR) + "/bin/hipan";
+  const std::vector<std::string> args = {"hipan",    "eval", "nav", "--method", "bug", "--family", "corridor",
+                                         "--tasks-per-band", "20", "--out", dir.string()};
+  // a complete evaluation first, timed
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run("eval nav --method bug --family corridor --tasks-per-band 20 --out " + dir.string()).code, 0);
+  const double full_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  auto whole = [&](const std::string& when) {
+    // every file there, readable: the episodes, the summary with its record, the table
+    EXPECT_EQ(run("eval compare " + dir.string() + " --out " + (kTmp / "eval_killed_cmp").string()).code, 0) << when;
+    std::ifstream in(dir / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    EXPECT_FALSE(j.is_discarded()) << when;
+    EXPECT_TRUE(j.contains("run")) << when;
+    EXPECT_TRUE(fs::exists(dir / "table.md")) << when;
+    EXPECT_TRUE(fs::exists(dir / "trajectories" / "corridor.csv")) << when;
+  };
+  whole("before any kill");
+  int kills = 0;
+  for (double at : {0.1, 0.3, 0.5, 0.7, 0.9, 0.97}) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const std::string log = (kTmp / "eval_kill.log").string();
+      freopen(log.c_str(), "a", stdout);
+      freopen(log.c_str(), "a", stderr);
+      std::vector<char*> argv;
+      for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+      argv.push_back(nullptr);
+      execv(hipan.c_str(), argv.data());
+      _exit(127);
+    }
+    usleep(static_cast<useconds_t>(at * full_ms * 1000));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    kills += WIFSIGNALED(status);
+    whole(fmt::format("after a kill at {:.0f} % of a run", 100 * at));
+  }
+  EXPECT_GE(kills, 3);  // the late moments may come after a run ended on its own (timings vary)
+  // strays beside it (a killed run's .tmp- folder) do not stop the next run
+  ASSERT_EQ(run("eval nav --method oracle --family corridor --tasks-per-band 20 --out " + dir.string()).code, 0);
+  std::ifstream e(dir / "episodes.csv");
+  std::string header, row;
+  std::getline(e, header), std::getline(e, row);
+  EXPECT_EQ(row.substr(0, row.find(',')), "oracle");
 }
 
 }  // namespace
