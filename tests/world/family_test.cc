@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <nlohmann/json.hpp>
+
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/world/world_io.h"
@@ -93,6 +96,60 @@ TEST(Family, GeneratedBoxesStayInsideTheWorld) {
       }
     }
   }
+}
+
+// issue #24: barriers are long walls across the world, each flush with one edge and open at the
+// other, the open ends alternating, with pockets standing on them; a family without them draws
+// nothing for them, so its worlds stay as they were
+TEST(Family, BarriersCrossTheWorldFromAlternateEdgesWithPocketsOnThem) {
+  FamilyConfig f = load_family("corridor");
+  ASSERT_EQ(f.placement.barriers, 0);
+  const World before = generate_world(f, 7);
+  f.placement.barriers = 2;
+  f.placement.barrier_pockets = 2;
+  f.placement.segments = f.placement.dead_ends = 0;
+  for (uint64_t seed : {1, 2, 3, 4}) {
+    const World w = generate_world(f, seed);
+    std::vector<const Box*> long_walls;
+    for (const Box& b : w.boxes) {
+      if (b.kind == BoxKind::kWall && 2 * b.half_extents.x() > 0.6 * w.size.x()) long_walls.push_back(&b);
+    }
+    ASSERT_EQ(long_walls.size(), 2u) << "seed " << seed;
+    // parallel, each touching one edge of the world, the two from opposite edges
+    const double yaw = long_walls[0]->yaw;
+    EXPECT_NEAR(std::abs(std::sin(yaw - long_walls[1]->yaw)), 0.0, 1e-9);
+    const bool along_x = std::abs(std::cos(yaw)) > 0.5;
+    auto lo = [&](const Box* b) {
+      double m = 1e9;
+      for (const Vec2& c : b->corners()) m = std::min(m, along_x ? c.x() : c.y());
+      return m;
+    };
+    auto hi = [&](const Box* b) {
+      double m = -1e9;
+      for (const Vec2& c : b->corners()) m = std::max(m, along_x ? c.x() : c.y());
+      return m;
+    };
+    const double side = along_x ? w.size.x() : w.size.y();
+    const bool first_low = lo(long_walls[0]) < 1e-6, second_low = lo(long_walls[1]) < 1e-6;
+    EXPECT_NE(first_low, second_low) << "seed " << seed;
+    for (const Box* b : long_walls) EXPECT_TRUE(lo(b) < 1e-6 || hi(b) > side - 1e-6) << "seed " << seed;
+    // the pockets: short walls perpendicular to the barriers
+    int pockets = 0;
+    for (const Box& b : w.boxes) {
+      if (b.kind == BoxKind::kWall && &b != long_walls[0] && &b != long_walls[1] &&
+          std::abs(std::cos(b.yaw - yaw)) < 1e-6) {
+        ++pockets;
+      }
+    }
+    EXPECT_EQ(pockets, 2 * 2 * 2) << "seed " << seed;  // two walls a pocket, two pockets a barrier
+  }
+  // without barriers their settings draw nothing: the world is the family's own
+  f = load_family("corridor");
+  f.placement.barrier_pockets = 5;
+  f.placement.barrier_coverage = {0.3, 0.4};
+  EXPECT_EQ(world_to_json(generate_world(f, 7)).dump(), world_to_json(before).dump());
+  f.placement.barriers = 1;
+  EXPECT_NE(world_to_json(generate_world(f, 7)).dump(), world_to_json(before).dump());
 }
 
 }  // namespace hipan

@@ -17,6 +17,14 @@ PlacementConfig PlacementConfig::from_config(const ConfigReader& c) {
   p.dead_ends = static_cast<int>(de.get_int("count", p.dead_ends));
   p.dead_end_width = de.get_range("width", p.dead_end_width);
   p.dead_end_depth = de.get_range("depth", p.dead_end_depth);
+  const ConfigReader ba = c.child("barriers");
+  p.barriers = static_cast<int>(ba.get_int("count", p.barriers));
+  p.barrier_coverage = ba.get_range("coverage", p.barrier_coverage);
+  if (p.barrier_coverage[0] <= 0 || p.barrier_coverage[1] >= 1) ba.fail("coverage", "shares of the side in (0, 1)");
+  p.barrier_jitter = ba.get_nonnegative("jitter", p.barrier_jitter);
+  p.barrier_pockets = static_cast<int>(ba.get_int("pockets", p.barrier_pockets));
+  p.pocket_width = ba.get_range("pocket_width", p.pocket_width);
+  p.pocket_depth = ba.get_range("pocket_depth", p.pocket_depth);
   const ConfigReader rm = c.child("rooms");
   p.rooms = static_cast<int>(rm.get_int("count", p.rooms));
   p.room_size = rm.get_range("size", p.room_size);
@@ -43,7 +51,7 @@ PlacementConfig PlacementConfig::from_config(const ConfigReader& c) {
   p.border_margin = c.get_nonnegative("border_margin", p.border_margin);
   p.overhang_spacing = c.get_nonnegative("overhang_spacing", p.overhang_spacing);
   p.wall_spacing = c.get_nonnegative("wall_spacing", p.wall_spacing);
-  for (int n : {p.segments, p.dead_ends, p.rooms, p.tables, p.floating}) {
+  for (int n : {p.segments, p.dead_ends, p.rooms, p.tables, p.floating, p.barriers, p.barrier_pockets}) {
     if (n < 0) c.fail("count", "non-negative obstacle counts");
   }
   if (p.room_doors_min < 0 || p.room_doors_max < p.room_doors_min || p.room_doors_max > 4) {
@@ -178,6 +186,30 @@ bool add_walls_if_clear(World& w, const std::vector<Box>& walls, double margin, 
 
 void place_obstacles(World& w, const PlacementConfig& p, Rng& rng) {
   const double t = p.wall_thickness;
+  // barriers first, so every later structure keeps its spacing from them; none: no draw, so
+  // families without barriers keep their worlds byte for byte
+  if (p.barriers > 0) {
+    const bool along_x = rng.bernoulli(0.5);  // each barrier runs along x (at a fixed y), or along y
+    const double across = along_x ? w.size.y() : w.size.x(), span = along_x ? w.size.x() : w.size.y();
+    const bool first_from_low = rng.bernoulli(0.5);
+    auto pt = [&](double u, double v) { return along_x ? Vec2(u, v) : Vec2(v, u); };
+    for (int i = 0; i < p.barriers; ++i) {
+      const double v = across * (i + 1) / (p.barriers + 1) + rng.uniform(-p.barrier_jitter, p.barrier_jitter);
+      const double len = draw(rng, p.barrier_coverage) * span;
+      const double height = draw(rng, p.wall_height);
+      // closed at the world's edge (the wall's end flush with it), open at the other end
+      const bool from_low = (i % 2 == 0) == first_from_low;
+      const double u0 = from_low ? 0.5 * t : span - 0.5 * t - len, u1 = u0 + len;
+      std::vector<Box> walls{make_wall(w, pt(u0, v), pt(u1, v), t, height)};
+      for (int k = 0; k < p.barrier_pockets; ++k) {
+        const double width = draw(rng, p.pocket_width) + t, depth = draw(rng, p.pocket_depth);
+        const double c = rng.uniform(u0 + 1.0 + 0.5 * width, u1 - 1.0 - 0.5 * width);
+        const double side = rng.bernoulli(0.5) ? 1.0 : -1.0;
+        for (double e : {-0.5 * width, 0.5 * width}) walls.push_back(make_wall(w, pt(c + e, v), pt(c + e, v + side * depth), t, height));
+      }
+      w.boxes.insert(w.boxes.end(), walls.begin(), walls.end());
+    }
+  }
   // dead-end corridors: side walls of length `depth`, an end wall, opening one way
   for (int i = 0; i < p.dead_ends; ++i) {
     for (int tries = 0; tries < p.max_tries; ++tries) {

@@ -26,6 +26,16 @@ struct PlacementConfig {
   int dead_ends{0};
   Range dead_end_width{1.0, 1.6};  // inner width, m
   Range dead_end_depth{2.5, 5.0};  // m
+  // barriers (issue #24): long walls across the world, evenly spaced along one axis (drawn per
+  // world), each closed at one edge of the world and open at the other, the open ends alternating
+  // (a serpentine), with pockets on their sides: dead ends whose closed end is the barrier, opening
+  // away from it, which a greedy agent walks into
+  int barriers{0};
+  Range barrier_coverage{0.65, 0.8};  // the share of the world's side each barrier spans
+  double barrier_jitter{0.8};         // m, around the even spacing
+  int barrier_pockets{0};             // per barrier
+  Range pocket_width{1.2, 1.8};       // inner, m
+  Range pocket_depth{1.5, 3.0};       // m
   // semi-enclosed rooms: a rectangle of walls with door gaps
   int rooms{0};
   Range room_size{4.0, 7.0};
