@@ -159,7 +159,15 @@ void run_view(const FigureArgs& a) {
     world = generate_world(load_family(family), scene.world_seed);
   }
   const Planner planner(world, robot_planner_config());
-  if (a.world_file.empty()) tasks = sample_tasks(planner, TaskSamplerConfig::benchmark(), scene.world_seed);
+  if (a.world_file.empty()) {
+    try {
+      tasks = sample_tasks(planner, TaskSamplerConfig::benchmark(), scene.world_seed);
+    } catch (const Error& e) {
+      throw UsageError(fmt::format("view: the benchmark tasks of {} world {} cannot be rebuilt ({}); runs on a world "
+                                   "and tasks of their own replay with the evaluation's --world and --tasks",
+                                   family, scene.world_seed, e.what()));
+    }
+  }
   const NavTask* t = nullptr;
   for (const auto& x : tasks.tasks) {
     if (x.id == task) t = &x;
@@ -179,6 +187,13 @@ void run_view(const FigureArgs& a) {
     run.samples = read_trajectory(a.dirs[r], family, task, run_seed, e->method);
     if (run.samples.empty()) {
       throw UsageError(fmt::format("view: {} has no trajectory of task {} for {}", a.dirs[r], task, e->method));
+    }
+    // a run on a world and tasks of its own (eval nav --world --tasks) replays only with them
+    const double off = std::hypot(run.samples[0].x - t->start.x(), run.samples[0].y - t->start.y());
+    if (off > 0.5) {
+      throw UsageError(fmt::format("view: {}'s run of task {} starts {:.1f} m from the task's start: it ran other "
+                                   "tasks (pass the evaluation's --world and --tasks)",
+                                   e->method, task, off));
     }
     scene.runs.push_back(std::move(run));
   }

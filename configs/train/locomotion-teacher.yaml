@@ -45,7 +45,7 @@ env:
   action_clip: 10.0
   target_margin: 0.1               # rad: pd targets kept inside the joint range (ours; docs/TRAINING.md, "v6")
   spawn_jitter: 0.5
-  random_initial_age: false        # rsl_rl's init_at_random_ep_len: off since v8f (every run with it stopped walking; docs/TRAINING.md)
+  random_initial_age: false        # rsl_rl's init_at_random_ep_len: off since v8f (every run with it lost its terrain level; docs/TRAINING.md)
   terrain:
     flat: false
     seed: 1

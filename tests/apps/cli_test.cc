@@ -344,6 +344,26 @@ TEST_F(Cli, ViewRefusesRunsWithoutTrajectoriesUnknownTasksAndMixedWorlds) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("different worlds"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+  // runs on a world and tasks of their own replay only with them: the benchmark's task 0 is elsewhere
+  const std::string own = (kTmp / "v_own").string(), own_tasks = (kTmp / "v_own_tasks.json").string();
+  ASSERT_EQ(run("world tasks " + world_ + " --per-band 1 --seed 7 --out " + own_tasks).code, 0);
+  ASSERT_EQ(run("eval nav --method oracle --world " + world_ + " --tasks " + own_tasks + " --out " + own).code, 0);
+  r = run("view " + own + " --task 0 --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--world and --tasks"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  // and on the benchmark's own world, other tasks than the benchmark's are noticed by their start
+  const std::string bw = (kTmp / "v_bw.json").string(), bt = (kTmp / "v_bt.json").string();
+  const std::string be = (kTmp / "v_be").string();
+  ASSERT_EQ(run("world generate --family corridor --benchmark --out " + bw).code, 0);
+  ASSERT_EQ(run("world tasks " + bw + " --per-band 1 --seed 7 --out " + bt).code, 0);
+  ASSERT_EQ(run("eval nav --method oracle --world " + bw + " --tasks " + bt + " --out " + be).code, 0);
+  r = run("view " + be + " --task 0 --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("starts"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run("view " + be + " --task 0 --world " + bw + " --tasks " + bt + " --out " + out.string()).code, 0);
+  fs::remove_all(out);
   // an existing folder that is not a viewer's is not replaced
   fs::create_directories(out);
   write(out / "mine.txt", "keep");
