@@ -19,6 +19,28 @@ LocomotionConfig flat_config() {
   return c;
 }
 
+// the terrain promotion's "along_command" progress: a step along the command counts whole, sway
+// across it nothing, a step backwards against it; the command is in the body frame
+TEST(LocomotionEnv, ProgressAlongTheCommandLeavesSwayOut) {
+  EXPECT_NEAR(progress_along_command({0.01, 0.0}, 0.0, 0.5, 0.0), 0.01, 1e-12);
+  EXPECT_NEAR(progress_along_command({0.0, 0.01}, 0.0, 0.5, 0.0), 0.0, 1e-12);  // sway
+  EXPECT_NEAR(progress_along_command({-0.01, 0.0}, 0.0, 0.5, 0.0), -0.01, 1e-12);
+  // facing +y, a forward command points along +y in the world; a lateral one (vy > 0) along -x
+  EXPECT_NEAR(progress_along_command({0.0, 0.02}, kPi / 2, 0.3, 0.0), 0.02, 1e-12);
+  EXPECT_NEAR(progress_along_command({-0.02, 0.0}, kPi / 2, 0.0, 0.3), 0.02, 1e-12);
+  EXPECT_EQ(progress_along_command({0.02, 0.02}, 0.0, 0.0, 0.0), 0.0);  // standing: nothing to walk
+  // a trot in place: sway back and forth across, and a little along, sums to the little along
+  double path = 0, along = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const Vec2 d{0.0002, (k % 2 ? 1 : -1) * 0.004};
+    path += d.norm(), along += progress_along_command(d, 0.0, 0.2, 0.0);
+  }
+  EXPECT_GT(path, 4.0);
+  EXPECT_NEAR(along, 0.2, 1e-9);
+  // the default is v1-v8f's rule, so that their runs resume unchanged
+  EXPECT_EQ(LocomotionConfig{}.terrain_progress, "path");
+}
+
 TEST(LocomotionEnv, TeacherLayoutIsTheStateOfSpec4) {
   const ObsLayout l = locomotion_teacher_layout();
   EXPECT_EQ(l.size(), 57 + 5 + 5 + 18 + 17 * 11);

@@ -28,6 +28,10 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
   l.resample_s = c.get_positive("resample_s", l.resample_s);
   l.min_period_s = c.get_nonnegative("min_period_s", l.min_period_s);
   l.terrain_curriculum = c.child("terrain").get_bool("curriculum", l.terrain_curriculum);
+  l.terrain_progress = c.child("terrain").get_string("progress", l.terrain_progress);
+  if (l.terrain_progress != "path" && l.terrain_progress != "along_command") {
+    c.child("terrain").fail("progress", "path or along_command");
+  }
   l.max_init_level = static_cast<int>(c.child("terrain").get_int("max_init_level", l.max_init_level));
   l.spawn_jitter = c.get_nonnegative("spawn_jitter", l.spawn_jitter);
   l.action_clip = c.get_positive("action_clip", l.action_clip);
@@ -220,6 +224,14 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
   for (int i = 0; i < n; ++i) all[i] = i;
   reset(all);
   age_randomly();
+}
+
+double progress_along_command(Vec2 delta, double yaw, double vx, double vy) {
+  const double speed = std::hypot(vx, vy);
+  if (speed < 1e-9) return 0.0;
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Vec2 dir{(c * vx - s * vy) / speed, (s * vx + c * vy) / speed};
+  return delta.dot(dir);
 }
 
 void LocomotionEnv::age_randomly() {
@@ -440,7 +452,10 @@ LocoStep LocomotionEnv::step_state(int i, const float* offsets) {
   ++r.steps;
   r.speed_sum += std::hypot(r.cmd[kCmdVx], r.cmd[kCmdVy]);
   const Vec3 pos = sim_->base_position(i);
-  r.travelled += std::hypot(pos.x() - r.last_xy.x(), pos.y() - r.last_xy.y());
+  const Vec2 delta{pos.x() - r.last_xy.x(), pos.y() - r.last_xy.y()};
+  r.travelled += config_.terrain_progress == "path"
+                     ? delta.norm()
+                     : progress_along_command(delta, sim_->euler(i).z(), r.cmd[kCmdVx], r.cmd[kCmdVy]);
   r.last_xy = {pos.x(), pos.y()};
   return s;
 }

@@ -24,6 +24,11 @@
 
 namespace hipan {
 
+/// One step's walked distance along the commanded planar direction: the xy displacement `delta`
+/// (world) projected on the command (vx, vy, body frame) turned by the base's yaw; 0 for a
+/// standing command.
+double progress_along_command(Vec2 delta, double yaw, double vx, double vy);
+
 struct LocomotionConfig {
   TerrainConfig terrain;
   bool flat{false};                 // a flat 30 x 30 m ground instead of the terrain grid
@@ -37,6 +42,12 @@ struct LocomotionConfig {
   double resample_s{10.0};          // commands are redrawn this often
   double min_period_s{2.0};         // shorter command periods are not scored by the curriculum
   bool terrain_curriculum{true};
+  /// What the terrain promotion counts as walked (env.terrain.progress):
+  ///  - "path" (v1-v8f): the base's xy path length, every step's displacement, sway included, so
+  ///    a robot trotting in place under a slow command can be promoted;
+  ///  - "along_command": each step's displacement along the commanded planar direction (in the
+  ///    world, by the base's yaw): sway and walking the wrong way count nothing or less.
+  std::string terrain_progress{"path"};
   int max_init_level{1};
   double spawn_jitter{0.5};         // m, uniform around the tile centre
   double action_clip{10.0};         // |a| bound before the pd targets (legged_gym clips at 100)
@@ -124,7 +135,7 @@ class LocomotionEnv : public VecEnv {
     int steps{0}, period_steps{0};
     std::array<double, kCommandDim> err_sum{};
     double speed_sum{0};  // commanded planar speed, summed over the episode's steps
-    double travelled{0};  // m of base path this episode
+    double travelled{0};  // m walked this episode, as terrain_progress counts it
     Vec2 last_xy{0, 0};
     int level{0}, column{0};
     Vec2 spawn{0, 0};
