@@ -111,6 +111,30 @@ TEST(Planner, TheBenchmarkTaskConfigIsTheSpecsAndMalformedOnesAreRefused) {
   }
 }
 
+// issue #23: the planner's settings, the robot's body among them, come from configs/nav/planner.yaml,
+// whose numbers are the code's defaults; a field there reaches the planner
+TEST(Planner, ItsConfigFileHoldsTheDefaultsAndSetsTheBody) {
+  const PlannerConfig file = PlannerConfig::load_default(), code;
+  EXPECT_EQ(file.maps.resolution, code.maps.resolution);
+  EXPECT_EQ(file.maps.z_top, code.maps.z_top);
+  EXPECT_EQ(file.shape.half_length, code.shape.half_length);
+  EXPECT_EQ(file.shape.half_width, code.shape.half_width);
+  EXPECT_EQ(file.shape.half_thickness, code.shape.half_thickness);
+  EXPECT_EQ(file.shape.nominal_height, code.shape.nominal_height);
+  EXPECT_EQ(file.shape.height_limits, code.shape.height_limits);
+  EXPECT_EQ(file.shape.max_roll, code.shape.max_roll);
+  EXPECT_EQ(file.shape.min_belly, code.shape.min_belly);
+  EXPECT_EQ(file.shape.margin, code.shape.margin);
+  EXPECT_EQ(file.shape.max_step, code.shape.max_step);
+  EXPECT_EQ(file.traversability.headings, code.traversability.headings);
+  EXPECT_EQ(file.traversability.rolls, code.traversability.rolls);
+  EXPECT_EQ(file.gvd.min_clearance, code.gvd.min_clearance);
+  EXPECT_EQ(file.off_gvd_weight, code.off_gvd_weight);
+  const PlannerConfig wide = PlannerConfig::from_config(ConfigReader::parse("shape:\n  half_width: 0.2\n", "p.yaml"));
+  EXPECT_EQ(wide.shape.half_width, 0.2);
+  EXPECT_EQ(Planner(make_flat_world({4, 4}), wide).shape().config().half_width, 0.2);
+}
+
 TEST(Planner, TaskSamplingIsDeterministic) {
   const World w = generate_world(load_family("complex-1"), 3);
   const Planner planner(w);

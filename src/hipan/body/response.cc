@@ -207,8 +207,10 @@ RobotShapeConfig reach_shape(const PostureTable& posture, RobotShapeConfig base)
 }
 
 PlannerConfig reach_planner_config(const PostureTable& posture) {
-  PlannerConfig c;
-  c.shape = reach_shape(posture);
+  // the file's planner, its body's height and roll then narrowed to the reach (cached: read once)
+  static const PlannerConfig file = PlannerConfig::load_default();
+  PlannerConfig c = file;
+  c.shape = reach_shape(posture, file.shape);
   return c;
 }
 

@@ -77,7 +77,8 @@ ResponseModel default_response();
 /// within base's. An unmeasured table leaves base as it is. The planner, the task sampler and the
 /// body tier all take their shape from here, so that l is a path this robot can follow.
 RobotShapeConfig reach_shape(const PostureTable& posture, RobotShapeConfig base = {});
-/// The planner's configuration (its defaults) with reach_shape(posture) as the robot.
+/// The planner's configuration (configs/nav/planner.yaml) with reach_shape(posture) of its body
+/// as the robot.
 PlannerConfig reach_planner_config(const PostureTable& posture);
 /// reach_planner_config for the shipped low level (default_response()).
 PlannerConfig robot_planner_config();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hipan/core/error.h"
+#include "hipan/world/family.h"
 
 namespace hipan {
 
@@ -18,6 +19,13 @@ PlannerConfig PlannerConfig::from_config(const ConfigReader& c) {
   p.traversability.rolls = t.get_doubles("rolls", p.traversability.rolls);
   p.gvd.min_clearance = c.child("gvd").get_nonnegative("min_clearance", p.gvd.min_clearance);
   p.off_gvd_weight = c.child("gvd").get_positive("off_gvd_weight", p.off_gvd_weight);
+  return p;
+}
+
+PlannerConfig PlannerConfig::load_default() {
+  const ConfigReader c = ConfigReader::load(config_dir() / "nav" / "planner.yaml");
+  PlannerConfig p = from_config(c);
+  c.check_unknown();
   return p;
 }
 

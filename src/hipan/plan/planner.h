@@ -21,6 +21,8 @@ struct PlannerConfig {
   double off_gvd_weight{4.0};  // cost factor for cells off the diagram in gvd_path
 
   static PlannerConfig from_config(const ConfigReader& c);
+  /// configs/nav/planner.yaml (its numbers are the defaults above; a test holds them equal).
+  static PlannerConfig load_default();
 };
 
 class Planner {
