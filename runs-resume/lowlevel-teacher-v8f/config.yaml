@@ -1,11 +1,11 @@
 task: locomotion
 num_envs: 256
-iterations: 6000
+iterations: 20000
 seed: 0
 save_interval: 50
 save_minutes: 10
 torch_threads: 1
-max_wall_hours: 3.0
+max_wall_hours: 6.0
 ppo:
   steps_per_env: 24
   epochs: 5
@@ -19,6 +19,10 @@ ppo:
   schedule: adaptive
   desired_kl: 0.01
   max_grad_norm: 1.0
+  update_threads: 1
+  symmetry:
+    augmentation: true
+    mirror_loss: 0.0
   network:
     actor_hidden: [256, 128, 64]
     critic_hidden: [256, 128, 64]
@@ -35,6 +39,7 @@ env:
   action_clip: 10.0
   target_margin: 0.1
   spawn_jitter: 0.5
+  random_initial_age: false
   terrain:
     flat: false
     seed: 1

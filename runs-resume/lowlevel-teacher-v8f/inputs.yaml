@@ -1,0 +1,171 @@
+/work/main/configs/sim/domain_randomization.yaml: |
+  # domain-randomisation presets (SPEC §6, the paper's Table of randomised parameters).
+  # each parameter is drawn per episode ~ U(lo, hi); the torque scale per motor.
+  # restitution is mapped to the contact damping ratio zeta = -ln(e) / sqrt(pi^2 + ln(e)^2)
+  # (mujoco has no restitution coefficient); pushes are planar velocity kicks of the trunk.
+  none:
+    payload: [0.0, 0.0]
+    com_offset: [0.0, 0.0]
+    friction: [0.8, 0.8]
+    restitution: [0.0, 0.0]
+    torque_scale: [1.0, 1.0]
+    push_interval: 0        # no pushes
+  train:
+    payload: [0.0, 3.0]         # kg, SPEC §6 train
+    com_offset: [-0.1, 0.1]     # m, each axis
+    friction: [0.7, 1.2]
+    restitution: [0.0, 0.1]
+    torque_scale: [0.9, 1.1]
+    push_interval: 10.0         # s, paper §IV-D: random body-force impulses every 10 s
+    push_velocity: 0.5          # m/s per planar axis (our choice; the paper gives no magnitude)
+  test:
+    payload: [0.0, 5.0]         # kg, SPEC §6 test
+    com_offset: [-0.15, 0.15]
+    friction: [0.4, 1.5]
+    restitution: [0.0, 0.3]
+    torque_scale: [0.8, 1.3]
+    push_interval: 10.0
+    push_velocity: 0.5
+
+/work/main/configs/sim/reference.yaml: |
+  # the reference for `hipan bench physics` (issue #18): sim.yaml's settings as they were up to
+  # 2026-12-17, under which low-level v1-v7 trained. not used for training or evaluation.
+  solver:
+    timestep: 0.005      # s; legged_gym's dt (reference/unitree-go1.md)
+    cone: elliptic
+    impratio: 100
+    iterations: 20
+    solver: Newton       # every key spelled out: the code's defaults are sim.yaml's now
+    tolerance: 1.0e-8
+    collisions: all
+    box_bodies: false
+  decimation: 4          # 50 hz policy (SPEC §4)
+  max_joint_velocity: 100.0   # beyond this the state counts as unstable
+  falls:
+    min_height: 0.05     # m, trunk above the ground
+    roll_margin: 0.8     # rad beyond the band from upright (0) to the commanded roll
+    max_pitch: 1.0       # rad
+    trunk_contact: true
+
+configs/train/locomotion-teacher.yaml: |
+  # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
+  # command curriculum. sized for 2 cpu cores (docs/TRAINING.md, "low-level teacher"); the paper
+  # trained 12 h with 4096 robots on an rtx 4090. this is v8 (issue #19; v7's: models/lowlevel/
+  # teacher-config.yaml): the mirror in every update, random first episode ages, a faster gait prior,
+  # and the physics of issue #18 (configs/sim/sim.yaml)
+  task: locomotion
+  num_envs: 256
+  iterations: 20000
+  seed: 0
+  save_interval: 50
+  save_minutes: 10
+  torch_threads: 1          # 2 threads measured slower (contention with the env pool)
+  max_wall_hours: 6.0     # issue #19's budget for the teacher on 2 cores (resumable across sessions)
+  ppo:                     # rsl_rl's legged_gym defaults unless noted
+    steps_per_env: 24
+    epochs: 5
+    minibatches: 4
+    clip: 0.2
+    value_coef: 1.0
+    gamma: 0.99
+    lambda: 0.95
+    entropy_coef: 0.01
+    learning_rate: 1.0e-3
+    schedule: adaptive
+    desired_kl: 0.01
+    max_grad_norm: 1.0
+    update_threads: 1        # ours: 2 measured 2.2x slower in the update (2026-12-17, 4 iterations each)
+    symmetry:                # rsl_rl's symmetry_cfg (v8): left-right mirrored samples in every update
+      augmentation: true     # (v7 turned left at +0.13 to +0.27 rad/s: docs/TRAINING.md)
+      mirror_loss: 0.0
+    network:
+      actor_hidden: [256, 128, 64]     # the backbone: (o_p, c, x_m, z_d) -> a
+      critic_hidden: [256, 128, 64]
+      init_std: 1.0
+      encoder_slices: [domain, height_scan]  # x_d -> z_d
+      encoder_hidden: [128, 64]
+      latent: 32                             # z_d in R^32 (paper §IV-A)
+  env:
+    sim_config: sim/reference.yaml   # v8e: v7's physics (elliptic, 20 iterations); it stopped walking too, more
+                                     # slowly (docs/TRAINING.md: the next run is v7's own config on today's code)
+    domain_randomization: train      # SPEC §6 train preset, pushes every 10 s
+    episode_s: 20.0
+    resample_s: 10.0
+    min_period_s: 2.0
+    action_clip: 10.0
+    target_margin: 0.1               # rad: pd targets kept inside the joint range (ours; docs/TRAINING.md, "v6")
+    spawn_jitter: 0.5
+    random_initial_age: false        # rsl_rl's init_at_random_ep_len: off since v8f (every run with it stopped walking; docs/TRAINING.md)
+    terrain:
+      flat: false
+      seed: 1
+      levels: 6
+      types: [flat, slope, stairs_up, stairs_down, holes]   # paper §IV-D: stairs, holes, slopes, flat
+      tile_size: 5.0
+      border: 3.0
+      resolution: 0.05
+      platform: 1.6
+      roughness_max: 0.04
+      slope_max: 0.35
+      step_height: [0.04, 0.16]
+      step_width: 0.30
+      hole_fraction: [0.05, 0.35]
+      hole_size: 0.30
+      hole_depth: 0.30
+      curriculum: true
+      max_init_level: 1
+    gait:                            # ours: the action is a residual on an open-loop trot steered by c
+      enabled: true                  # (docs/TRAINING.md, "v6": without it no run found a gait in 1-4 M samples)
+      frequency: 2.0                 # hz (docs/simulation.md, "The open-loop trot")
+      calf: 1.1                      # rad of calf fold at mid-swing (v8 first run: 1.3, its walk went: docs/TRAINING.md)
+      stride: 1.0                    # rad of thigh swing per m/s
+      lateral: 0.0                   # sideways is left to the policy
+      turn: 0.13                     # m
+      max_swing: 0.6                 # rad, v7's: v8 and v8b had 0.9 (1.1 m/s open loop at 1 m/s) and their walk
+                                     # went (docs/TRAINING.md, "v8"); v8d restarts from v7's prior
+      full_speed: 0.2                # m/s: full foot lift from here; none when standing still
+      full_yaw: 0.4                  # rad/s
+    commands:                        # SPEC §3 ranges; the grid of the grid-adaptive curriculum
+      curriculum: true
+      standing_share: 0.1            # ours (Isaac Lab's rel_standing_envs): 10 % of commands stand,
+                                     # planar zero, posture drawn; v7 from iteration 1437 (docs/TRAINING.md)
+      weight_step: 0.2
+      posture_gate: 0.25             # higher planar speeds open once 25 % of the posture cells are mastered
+      initial_planar_bins: 1         # the planar cells next to the start (|vx| < 0.64, |vy| < 0.6, |wz| < 0.64)
+                                     # are open from the beginning (docs/TRAINING.md: the first run never walked)
+      vx:   {range: [-1.5, 1.5], bins: 7, start: 0.0,  tolerance: 0.2}
+      vy:   {range: [-1.0, 1.0], bins: 5, start: 0.0,  tolerance: 0.2}
+      wz:   {range: [-1.5, 1.5], bins: 7, start: 0.0,  tolerance: 0.3}
+      h:    {range: [0.1, 0.4],  bins: 6, start: 0.28, tolerance: 0.03}
+      roll: {range: [-1.0, 1.0], bins: 9, start: 0.0,  tolerance: 0.1}
+    rewards:                         # SPEC §4, the paper's low-level reward table
+      # the four tracking terms are the table's weights x 2.5 (0.4, 0.2, 0.2, 0.2), so their ratios are
+      # the paper's and only tracking against the penalties changed. v6 raised r3 alone from iteration
+      # 1776 (standing crouches held 5 cm high) and its forward speed fell from 0.47 to 0.36 m/s at a
+      # 0.5 m/s command; v7 scales all four (docs/TRAINING.md, "v7")
+      r1_velocity: 1.0
+      r2_yaw_rate: 0.5
+      r3_height: 0.5
+      r4_roll: 0.5
+      r5_action_rate: -1.0e-2
+      r6_smooth_action: -0.1
+      r7_orientation: -0.5
+      r8_body_velocity: 1.0          # carries w8, w9
+      w8: -0.2
+      w9: -1.0e-3
+      r9_smooth_joint: 1.0           # carries w10, w11
+      w10: -1.0e-4
+      w11: -2.0e-7
+      r10_torque: -1.0e-4
+      r11_joint_limit: -10.0
+      r12_collision: -10.0
+      r13_feet_air_time: 0.0         # ours, legged_gym's feet_air_time: not in the table, off since the gait
+                                     # prior (its 0.5 s target pays a 2 hz trot's touch-downs negatively)
+      sigma: [0.25, 0.25, 0.0025, 0.05]
+      squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
+                                     # gives no signal beyond ~1 cm (docs/TRAINING.md)
+      scale_by_dt: true              # legged_gym: every term times dt
+      only_positive: true            # legged_gym: the sum is clipped at 0
+      penalty_start: 0.05            # penalty curriculum (Hwangbo et al. 2019): r5..r12 scaled by k,
+      penalty_decay: 0.997           # k <- k^0.997 per 24 steps; our addition (docs/TRAINING.md)
+
