@@ -62,10 +62,13 @@ void run_eval_nav(NavArgs a) {
   }
   // a learned method's weights: loaded (and checked) once, shared read-only by every episode
   std::shared_ptr<const PolicyFile> policy;
+  std::filesystem::path policy_path;  // the file loaded (recorded in summary.json)
   if (a.method == "hipan-teacher") {
-    policy = load_teacher_policy(a.policy.empty() ? default_teacher_policy() : std::filesystem::path(a.policy));
+    policy_path = a.policy.empty() ? default_teacher_policy() : std::filesystem::path(a.policy);
+    policy = load_teacher_policy(policy_path);
   } else if (a.method == "hipan") {
-    policy = load_student_policy(a.policy.empty() ? default_student_policy() : std::filesystem::path(a.policy));
+    policy_path = a.policy.empty() ? default_student_policy() : std::filesystem::path(a.policy);
+    policy = load_student_policy(policy_path);
   } else if (!a.policy.empty()) {
     throw UsageError(fmt::format("--policy: method '{}' takes no policy file", a.method));
   }
@@ -153,10 +156,7 @@ void run_eval_nav(NavArgs a) {
       {"task", a.task},
       {"world_file", a.world_file},
       {"tasks_file", a.tasks_file},
-      {"policy", policy ? (a.policy.empty() ? (a.method == "hipan" ? default_student_policy() : default_teacher_policy())
-                                                  .string()
-                                            : a.policy)
-                        : ""},
+      {"policy", policy_path.string()},
       {"low_level", a.tier == "physics" ? config.physics.policy.string() : ""},
       {"dr", a.dr},
       {"pushes", a.pushes},

@@ -38,7 +38,7 @@ TEST(LocomotionEnv, ProgressAlongTheCommandLeavesSwayOut) {
   EXPECT_GT(path, 4.0);
   EXPECT_NEAR(along, 0.2, 1e-9);
   // the default is v1-v8f's rule, so that their runs resume unchanged
-  EXPECT_EQ(LocomotionConfig{}.terrain_progress, "path");
+  EXPECT_EQ(LocomotionConfig{}.terrain_progress, LocomotionConfig::Progress::kPath);
 }
 
 TEST(LocomotionEnv, TeacherLayoutIsTheStateOfSpec4) {

@@ -28,10 +28,9 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
   l.resample_s = c.get_positive("resample_s", l.resample_s);
   l.min_period_s = c.get_nonnegative("min_period_s", l.min_period_s);
   l.terrain_curriculum = c.child("terrain").get_bool("curriculum", l.terrain_curriculum);
-  l.terrain_progress = c.child("terrain").get_string("progress", l.terrain_progress);
-  if (l.terrain_progress != "path" && l.terrain_progress != "along_command") {
-    c.child("terrain").fail("progress", "path or along_command");
-  }
+  const std::string progress = c.child("terrain").get_string("progress", "path");
+  if (progress != "path" && progress != "along_command") c.child("terrain").fail("progress", "path or along_command");
+  l.terrain_progress = progress == "path" ? LocomotionConfig::Progress::kPath : LocomotionConfig::Progress::kAlongCommand;
   l.max_init_level = static_cast<int>(c.child("terrain").get_int("max_init_level", l.max_init_level));
   l.spawn_jitter = c.get_nonnegative("spawn_jitter", l.spawn_jitter);
   l.action_clip = c.get_positive("action_clip", l.action_clip);
@@ -453,7 +452,7 @@ LocoStep LocomotionEnv::step_state(int i, const float* offsets) {
   r.speed_sum += std::hypot(r.cmd[kCmdVx], r.cmd[kCmdVy]);
   const Vec3 pos = sim_->base_position(i);
   const Vec2 delta{pos.x() - r.last_xy.x(), pos.y() - r.last_xy.y()};
-  r.travelled += config_.terrain_progress == "path"
+  r.travelled += config_.terrain_progress == LocomotionConfig::Progress::kPath
                      ? delta.norm()
                      : progress_along_command(delta, sim_->euler(i).z(), r.cmd[kCmdVx], r.cmd[kCmdVy]);
   r.last_xy = {pos.x(), pos.y()};

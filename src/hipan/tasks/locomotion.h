@@ -47,7 +47,8 @@ struct LocomotionConfig {
   ///    a robot trotting in place under a slow command can be promoted;
   ///  - "along_command": each step's displacement along the commanded planar direction (in the
   ///    world, by the base's yaw): sway and walking the wrong way count nothing or less.
-  std::string terrain_progress{"path"};
+  enum class Progress { kPath, kAlongCommand };  // read once: the step tests it per robot
+  Progress terrain_progress{Progress::kPath};
   int max_init_level{1};
   double spawn_jitter{0.5};         // m, uniform around the tile centre
   double action_clip{10.0};         // |a| bound before the pd targets (legged_gym clips at 100)
