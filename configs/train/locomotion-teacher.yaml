@@ -1,8 +1,9 @@
 # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
 # command curriculum. sized for 2 cpu cores (docs/TRAINING.md, "low-level teacher"); the paper
 # trained 12 h with 4096 robots on an rtx 4090. this is v8 (issue #19; v7's: models/lowlevel/
-# teacher-config.yaml): the mirror in every update, random first episode ages, a faster gait prior,
-# and the physics of issue #18 (configs/sim/sim.yaml)
+# teacher-config.yaml): the mirror in every update with the roll-out policy's mirrored log-probability,
+# promotion by the walk along the command, on v7's prior and v7's physics (v8g: v8f's run resumed at
+# 15 M samples with those two changes; docs/TRAINING.md)
 task: locomotion
 num_envs: 256
 iterations: 20000
@@ -28,6 +29,8 @@ ppo:                     # rsl_rl's legged_gym defaults unless noted
   symmetry:                # rsl_rl's symmetry_cfg (v8): left-right mirrored samples in every update
     augmentation: true     # (v7 turned left at +0.13 to +0.27 rad/s: docs/TRAINING.md)
     mirror_loss: 0.0
+    old_log_prob: mirrored # v8g: log pi_old(M a | M s), not rsl_rl's original one, which widened v8f's
+                           # action std from 1.0 to 1.4 (docs/TRAINING.md, "v8g")
   network:
     actor_hidden: [256, 128, 64]     # the backbone: (o_p, c, x_m, z_d) -> a
     critic_hidden: [256, 128, 64]
@@ -63,6 +66,7 @@ env:
     hole_size: 0.30
     hole_depth: 0.30
     curriculum: true
+    progress: along_command        # v8g: promotion counts the walk along the command, not the sway (v8f: path)
     max_init_level: 1
   gait:                            # ours: the action is a residual on an open-loop trot steered by c
     enabled: true                  # (docs/TRAINING.md, "v6": without it no run found a gait in 1-4 M samples)
@@ -111,6 +115,8 @@ env:
     r12_collision: -10.0
     r13_feet_air_time: 0.0         # ours, legged_gym's feet_air_time: not in the table, off since the gait
                                    # prior (its 0.5 s target pays a 2 hz trot's touch-downs negatively)
+    air_time_target: 0.5           # s, r13's touch-down target (SPEC Departures 7, legged_gym's)
+    air_time_min_command: 0.1      # m/s, r13 pays nothing below this planar command (legged_gym's)
     sigma: [0.25, 0.25, 0.0025, 0.05]
     squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
                                    # gives no signal beyond ~1 cm (docs/TRAINING.md)

@@ -188,7 +188,11 @@ namespace {
 // action's second channel negated
 class MirrorTask : public VecEnv {
  public:
-  explicit MirrorTask(int n) : x_(2 * n), layout_(ObsLayout::sequential("mirror", {{"xy", 2}})), rng_(5) { reset_all(); }
+  // bias: the goal's y; a task whose declared mirror (y -> -y) is not its true symmetry when bias != 0
+  explicit MirrorTask(int n, float bias = 0.0f)
+      : x_(2 * n), layout_(ObsLayout::sequential("mirror", {{"xy", 2}})), rng_(5), bias_(bias) {
+    reset_all();
+  }
   int num_envs() const override { return static_cast<int>(x_.size() / 2); }
   int action_dim() const override { return 2; }
   const ObsLayout& obs_layout() const override { return layout_; }
@@ -205,7 +209,7 @@ class MirrorTask : public VecEnv {
     out.final_critic_obs.assign(2 * n, 0);
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < 2; ++k) x_[2 * i + k] = std::clamp(x_[2 * i + k] + 0.1f * std::clamp(a[2 * i + k], -1.0f, 1.0f), -2.0f, 2.0f);
-      out.rewards[i] = -(x_[2 * i] * x_[2 * i] + x_[2 * i + 1] * x_[2 * i + 1]);
+      out.rewards[i] = -(x_[2 * i] * x_[2 * i] + (x_[2 * i + 1] - bias_) * (x_[2 * i + 1] - bias_));
     }
     if (++t_ % 20 == 0) {
       for (int i = 0; i < n; ++i) out.truncated[i] = 1;
@@ -230,6 +234,7 @@ class MirrorTask : public VecEnv {
   std::vector<float> x_;
   ObsLayout layout_;
   Rng rng_;
+  float bias_{0};
   int t_{0};
 };
 
@@ -247,6 +252,40 @@ double asymmetry(const PolicyFile& p) {
 }
 
 }  // namespace
+
+// issue #19: with rsl_rl's old log-probability (the original sample's) on the mirrored samples, a
+// policy that is not symmetric sees mirrored actions far from its mean, and the unclipped positive
+// advantages among them widen the action std; the roll-out policy's log pi_old(M a | M s) does not
+TEST(Trainer, MirroredOldLogProbabilitiesKeepTheActionStdFromWidening) {
+  const testing::TempDir dir("rl_symmetry_std");
+  auto final_std = [&](bool mirrored, const std::string& name) {
+    MirrorTask env(32, 1.5f);  // the true optimum is not mirror-symmetric: the policy cannot become so
+    TrainConfig c = small_config("mirror", 60);
+    c.ppo.steps_per_env = 20;
+    c.ppo.symmetry_augmentation = true;
+    c.ppo.mirrored_old_log_prob = mirrored;
+    c.ppo.network.init_std = 0.2;
+    PpoTrainer t(env, c, dir / name);
+    t.train(false);
+    return std::pair{t.last().action_std, t.last().extras.at("mirror_outside_clip")};
+  };
+  const auto [original, original_ratio] = final_std(false, "original");
+  const auto [mirrored, mirrored_ratio] = final_std(true, "mirrored");
+  std::cout << "[ result ] after 60 iterations: action std (from 0.2) original old log-prob " << original
+            << ", mirrored " << mirrored << "; the mirrored samples outside the clip range at the update's start "
+            << original_ratio << ", "
+            << mirrored_ratio << "\n";
+  // the mechanism: before the update's first step a mirrored sample's ratio is 1 with its own old
+  // log-probability, and outside the clip range for many with the original's (measured 2026-12-18 on
+  // four OpenBLAS kernels: 0.12-0.70 of them, in the last iteration's first minibatch)
+  EXPECT_EQ(mirrored_ratio, 0.0);
+  EXPECT_GT(original_ratio, 0.05);
+  // and its effect, with margin for other CPUs' floats: the std widens less (0.204 against 0.218-0.239)
+  EXPECT_LT(mirrored, original);
+  const PpoConfig read = PpoConfig::from_config(ConfigReader::parse("symmetry:\n  old_log_prob: mirrored\n", "p.yaml"));
+  EXPECT_TRUE(read.mirrored_old_log_prob);
+  EXPECT_THROW(PpoConfig::from_config(ConfigReader::parse("symmetry:\n  old_log_prob: other\n", "p.yaml")), Error);
+}
 
 // rsl_rl's symmetry: the augmented update (and the mirror loss) make the policy mirror-symmetric;
 // a task without a mirror is refused

@@ -31,6 +31,9 @@ PpoConfig PpoConfig::from_config(const ConfigReader& c) {
     const ConfigReader y = c.child("symmetry");
     p.symmetry_augmentation = y.get_bool("augmentation", p.symmetry_augmentation);
     p.mirror_loss_coef = y.get_nonnegative("mirror_loss", p.mirror_loss_coef);
+    const std::string old_logp = y.get_string("old_log_prob", "original");
+    if (old_logp != "original" && old_logp != "mirrored") y.fail("old_log_prob", "original (rsl_rl's) or mirrored");
+    p.mirrored_old_log_prob = old_logp == "mirrored";
   }
   p.update_threads = static_cast<int>(c.get_int("update_threads", p.update_threads));
   if (p.update_threads < 0) c.fail("update_threads", "a thread count >= 0 (0: the run's torch_threads)");

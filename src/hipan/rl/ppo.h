@@ -34,6 +34,11 @@ struct PpoConfig {
   // loss adds coef x mse(mean(M s), M mean(s)), the mirrored mean held fixed
   bool symmetry_augmentation{false};
   double mirror_loss_coef{0.0};
+  // the mirrored samples' old log-probability: false, the original's (rsl_rl's); true, the
+  // roll-out policy's at the mirrored state, log pi_old(M a | M s) (issue #19: with the original's,
+  // a policy that is not yet symmetric sees mirrored actions far from its mean, and the positive
+  // advantages among them, unclipped below 1 - eps, raise the action std: v8f's rose 1.0 -> 1.4)
+  bool mirrored_old_log_prob{false};
   int update_threads{0};      // torch threads in the update (0: the run's torch_threads); the roll-out
                               // keeps torch_threads, beside the env's pool
 

@@ -195,6 +195,11 @@ void PpoTrainer::rollout() {
     batch_.mirrored_obs = s_mobs.reshape({B, od});
     batch_.mirrored_critic = s_mcrit.reshape({B, cd});
     batch_.mirrored_actions = batch_.actions.index_select(1, mirror_action_[0]) * mirror_action_[1];
+    if (p.mirrored_old_log_prob) {
+      torch::NoGradGuard guard;
+      batch_.mirrored_log_probs =
+          gaussian_log_prob(batch_.mirrored_actions, policy_->action_mean(batch_.mirrored_obs), policy_->action_std());
+    }
   }
   samples_ += B;
   last_.extras = extras;
@@ -235,10 +240,13 @@ void PpoTrainer::update() {
       auto old_val = b_val.index_select(0, idx), ret_mb = returns.index_select(0, idx);
       if (augment || mirror_loss) o = torch::cat({o, batch_.mirrored_obs.index_select(0, idx)});
       if (augment) {
-        // rsl_rl: the mirrored samples carry the original's advantage, return and old log-probability
+        // rsl_rl: the mirrored samples carry the original's advantage, return and (unless
+        // mirrored_old_log_prob) old log-probability
         c = torch::cat({c, batch_.mirrored_critic.index_select(0, idx)});
         a = torch::cat({a, batch_.mirrored_actions.index_select(0, idx)});
-        old_logp = old_logp.repeat({2}), adv_mb = adv_mb.repeat({2}), old_val = old_val.repeat({2});
+        old_logp = p.mirrored_old_log_prob ? torch::cat({old_logp, batch_.mirrored_log_probs.index_select(0, idx)})
+                                           : old_logp.repeat({2});
+        adv_mb = adv_mb.repeat({2}), old_val = old_val.repeat({2});
         ret_mb = ret_mb.repeat({2});
       }
       auto mu = policy_->action_mean(o);
@@ -262,6 +270,13 @@ void PpoTrainer::update() {
         }
       }
       const auto ratio = torch::exp(logp - old_logp);
+      if (augment && e == 0 && m == 0) {
+        // the share of mirrored samples outside the clip range before the first step (issue #19):
+        // 0 with the roll-out policy's mirrored log-probability; with the original's, those the
+        // policy's asymmetry puts outside its trust region
+        const auto r = ratio.slice(0, mb, 2 * mb).detach();
+        last_.extras["mirror_outside_clip"] = ((r - 1.0).abs() > p.clip).to(torch::kFloat32).mean().item<double>();
+      }
       const auto ls = surrogate_loss(ratio, adv_mb, p.clip);
       const auto lv = value_loss(value, old_val, ret_mb, p.clip, p.clipped_value_loss);
       auto loss = ls + p.value_coef * lv - p.entropy_coef * entropy.mean();

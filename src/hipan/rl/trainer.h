@@ -79,6 +79,7 @@ class PpoTrainer : public TrainingAlgorithm {
   struct Batch {
     torch::Tensor obs, critic, actions, values, log_probs, means, advantages, returns;  // (B x ...)
     torch::Tensor mirrored_obs, mirrored_critic, mirrored_actions;  // the env's mirror, normalised as obs
+    torch::Tensor mirrored_log_probs;  // log pi_old(M a | M s), with mirrored_old_log_prob
   };
   void write_logs() const;
 
