@@ -16,8 +16,23 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-# gcc 12 reports false maybe-uninitialized warnings inside eigen's sse code
-add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # gcc 12 reports false maybe-uninitialized warnings inside eigen's sse code
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
+
+# the fuzz build (scripts/fuzz, issue #23): clang, every library instrumented for libFuzzer with
+# ASan and UBSan; a build of its own, beside the normal one
+option(HIPAN_FUZZ "build the libFuzzer targets in tests/fuzz (clang) instead of the program's tests" OFF)
+if(HIPAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HIPAN_FUZZ needs clang (scripts/fuzz sets CXX=clang++-14)")
+  endif()
+  set(HIPAN_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_compile_options(${HIPAN_SANITIZERS} -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
+  add_link_options(${HIPAN_SANITIZERS})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -37,6 +52,9 @@ add_compile_definitions(HIPAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_subdirectory(src/hipan)
 add_subdirectory(apps/hipan)
 
+if(HIPAN_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 option(HIPAN_BUILD_TESTS "build the tests" ON)
 option(HIPAN_BUILD_BENCH "build the benchmarks" ON)
 if(HIPAN_BUILD_TESTS)

@@ -37,6 +37,11 @@ hipan_test(test_eval SOURCES eval/physics_tier_test.cc LIBS hipan_eval)
 # issue #23's soak: rss over millions of steps and ten thousand episodes, in one process
 hipan_test(test_soak SOURCES eval/soak_test.cc LIBS hipan_eval hipan_viz LABEL slow)
 hipan_test(test_viz SOURCES viz/world_render_test.cc viz/plot_test.cc viz/replay_test.cc LIBS hipan_viz)
+# issue #23: the fuzz targets' corpora (seeds and earlier findings) replayed without libFuzzer
+hipan_test(test_fuzz_replay SOURCES fuzz/fuzz_replay_test.cc fuzz/fuzz_input.cc fuzz/fuzz_world.cc fuzz/fuzz_tasks.cc
+  fuzz/fuzz_config.cc fuzz/fuzz_response.cc fuzz/fuzz_policy.cc fuzz/fuzz_depth_frame.cc
+  LIBS hipan_world hipan_plan hipan_body hipan_sense hipan_rl_io)
+target_compile_definitions(test_fuzz_replay PRIVATE HIPAN_FUZZ_REPLAY)
 hipan_test(test_cli SOURCES apps/cli_test.cc LIBS hipan_core)
 add_dependencies(test_cli hipan)
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "hipan/core/config.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/core/parallel.h"
@@ -23,6 +24,7 @@ namespace hipan::cli {
 namespace {
 
 struct NavArgs {
+  std::string from;  // an earlier evaluation to run again (its summary.json)
   std::string method, family{"all"}, tier{"body"}, out, world_file, tasks_file, policy, dr{"none"}, low_level;
   bool pushes{false}, record_joints{false};
   int seeds{0}, tasks_per_band{100}, worlds{1}, task{-1};  // seeds 0: 10 for --family all, else 1
@@ -35,7 +37,77 @@ const std::vector<std::string>& benchmark_families() {
   return f;
 }
 
+// the files an evaluation read besides its configs (which summary.json's `inputs` holds whole):
+// path -> digest, so that a re-run can tell whether they are still what ran
+nlohmann::json read_files_digests(const std::vector<std::string>& paths) {
+  nlohmann::json d = nlohmann::json::object();
+  for (const std::string& p : paths) {
+    if (!p.empty()) d[p] = file_digest(p);
+  }
+  return d;
+}
+
+// `eval nav --from DIR`: the arguments of the evaluation in DIR, and its config files as it read
+// them (issue #23: re-running a run from its record reproduces it)
+NavArgs args_from_record(const NavArgs& given) {
+  const std::filesystem::path summary = std::filesystem::path(given.from) / "summary.json";
+  if (!std::filesystem::exists(summary)) {
+    throw UsageError(fmt::format("--from: {} is not an evaluation (no summary.json)", given.from));
+  }
+  const nlohmann::json j = read_json(summary);
+  if (!j.contains("run") || !j["run"].is_object() || !j.contains("inputs") || !j["inputs"].is_object()) {
+    throw Error(fmt::format("{}: no 'run' and 'inputs' record (written before evaluations recorded them)", summary.string()));
+  }
+  const nlohmann::json& run = j["run"];
+  NavArgs a;
+  try {
+    a.method = run.at("method").get<std::string>();
+    const auto families = run.at("families").get<std::vector<std::string>>();
+    if (families == benchmark_families()) {
+      a.family = "all";
+    } else if (families.size() == 1) {
+      a.family = families[0];
+    } else {
+      throw Error(fmt::format("{}: field 'run.families': expected the four benchmark families or one", summary.string()));
+    }
+    a.tier = run.at("tier").get<std::string>();
+    a.seeds = run.at("seeds").get<int>();
+    a.seed = run.at("seed").get<int64_t>();
+    a.tasks_per_band = run.at("tasks_per_band").get<int>();
+    a.worlds = run.at("worlds").get<int>();
+    a.task = run.at("task").get<int>();
+    a.world_file = run.at("world_file").get<std::string>();
+    a.tasks_file = run.at("tasks_file").get<std::string>();
+    // the policy the run loaded, as it named it; "" where the method takes none
+    if (a.method == "hipan" || a.method == "hipan-teacher") a.policy = run.at("policy").get<std::string>();
+    a.low_level = run.at("low_level").get<std::string>();
+    a.dr = run.at("dr").get<std::string>();
+    a.pushes = run.at("pushes").get<bool>();
+    a.record_joints = run.at("record_joints").get<bool>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(fmt::format("{}: the 'run' record is incomplete or malformed ({})", summary.string(), e.what()));
+  }
+  // the other files it read must be what it read
+  if (run.contains("files") && run["files"].is_object()) {
+    for (const auto& [path, digest] : run["files"].items()) {
+      if (!std::filesystem::exists(path) || file_digest(path) != digest.get<std::string>()) {
+        throw Error(fmt::format("--from: {} has changed since the evaluation in {} read it (or is gone); the re-run "
+                                "would not be the same",
+                                path, given.from));
+      }
+    }
+  }
+  std::vector<std::pair<std::string, std::string>> inputs;
+  for (const auto& [path, text] : j["inputs"].items()) inputs.emplace_back(path, text.get<std::string>());
+  ConfigReader::replay_inputs(inputs);
+  a.out = given.out;
+  a.json = given.json;
+  return a;
+}
+
 void run_eval_nav(NavArgs a) {
+  if (!a.from.empty()) a = args_from_record(a);
+  if (a.method.empty()) throw UsageError("eval nav: --method is required (or --from an earlier evaluation)");
   // the paper's protocol for a whole benchmark: 10 run seeds, mean ± std (SPEC §7, issue #24)
   if (a.seeds == 0) a.seeds = a.family == "all" ? 10 : 1;
   const auto names = navigator_names();
@@ -160,7 +232,10 @@ void run_eval_nav(NavArgs a) {
       {"low_level", a.tier == "physics" ? config.physics.policy.string() : ""},
       {"dr", a.dr},
       {"pushes", a.pushes},
-      {"record_joints", config.record_joints}};
+      {"record_joints", config.record_joints},
+      {"files", read_files_digests({a.world_file, a.tasks_file, policy_path.string(),
+                                    a.tier == "physics" ? config.physics.policy.string() : "",
+                                    a.tier == "physics" ? config.physics.motion.string() : ""})}};
   write_evaluation(records, a.out, config.response.source, run);
   const auto sums = summarize(records);
   if (a.json) {
@@ -205,8 +280,7 @@ void add_eval_commands(CLI::App& app, Action& action) {
   eval->require_subcommand(1);
   auto na = std::make_shared<NavArgs>();
   CLI::App* nav = eval->add_subcommand("nav", "the navigation benchmark: SR, SPL and collisions (SPEC §7)");
-  nav->add_option("--method", na->method, "navigator: " + fmt::format("{}", fmt::join(navigator_names(), ", ")))
-      ->required();
+  auto* method = nav->add_option("--method", na->method, "navigator: " + fmt::format("{}", fmt::join(navigator_names(), ", ")));
   nav->add_option("--family", na->family, "corridor, room, complex-1, complex-2 or all (default all)");
   nav->add_option("--seeds", na->seeds, "run seeds, in parallel (mean and std over them, SPEC §7; default 10 with --family all, else 1)")->check(CLI::PositiveNumber);
   nav->add_option("--seed", na->seed, "the first run seed")->check(CLI::NonNegativeNumber);
@@ -229,6 +303,14 @@ void add_eval_commands(CLI::App& app, Action& action) {
   nav->add_option("--tasks", na->tasks_file, "the tasks file of --world");
   nav->add_option("--out", na->out, "output directory")->required();
   nav->add_flag("--json", na->json, "print summary.json");
+  // the record's arguments and config files, and nothing else but where to write
+  auto* from = nav->add_option("--from", na->from,
+                               "run an earlier evaluation again: its arguments and config files from DIR/summary.json");
+  for (CLI::Option* o : nav->get_options()) {
+    const std::string n = o->get_name();
+    if (o != from && o != method && n != "--out" && n != "--json" && n != "--help") from->excludes(o);
+  }
+  from->excludes(method);
   nav->callback([na, &action] { action = [na] { run_eval_nav(*na); }; });
 
   auto dirs = std::make_shared<std::vector<std::string>>();

@@ -35,6 +35,7 @@ void run_eval(const LocoArgs& a) {
   c.dr = a.dr;
   c.episodes = a.episodes;
   c.seed = static_cast<uint64_t>(a.seed);
+  if (a.calibrate || !a.posture_into.empty()) c.calibration = CalibrationConfig::load_default();
   const auto& names = command_channel_names();
   if (!a.posture_into.empty()) {
     // the posture sweep alone, written into an existing response file (its channels kept)

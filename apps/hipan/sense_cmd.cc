@@ -102,23 +102,9 @@ struct PreprocessArgs {
 void run_preprocess(const PreprocessArgs& a) {
   require_writable_output(a.out);
   const SenseConfig cfg = sense_config(a.config);
-  const std::string bytes = read_file(a.raw);
-  const size_t px = static_cast<size_t>(a.width) * a.height;
-  const size_t each = a.format == "u16" ? 2 : 4;
-  if (bytes.size() != px * each) {
-    throw Error(fmt::format("{}: expected {} x {} {} pixels ({} bytes), the file has {} bytes", a.raw,
-                            a.width, a.height, a.format, px * each, bytes.size()));
-  }
+  const DepthFrameFormat format = depth_frame_format(a.format, "--format");
   std::vector<float> image;
-  if (a.format == "u16") {
-    std::vector<uint16_t> raw(px);
-    std::memcpy(raw.data(), bytes.data(), bytes.size());
-    preprocess_depth(cfg.preprocess, raw.data(), a.width, a.height, image);
-  } else {
-    std::vector<float> raw(px);
-    std::memcpy(raw.data(), bytes.data(), bytes.size());
-    preprocess_depth(cfg.preprocess, raw.data(), a.width, a.height, image);
-  }
+  preprocess_depth_frame(cfg.preprocess, read_file(a.raw), a.width, a.height, format, a.raw, image);
   write_depth_png(image.data(), cfg.preprocess.out_width, cfg.preprocess.out_height, a.out);
   std::cout << fmt::format("{}: {} x {} policy image\n", a.out, cfg.preprocess.out_width, cfg.preprocess.out_height);
 }

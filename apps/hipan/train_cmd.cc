@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "hipan/core/config.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/rl/nav_student.h"
@@ -21,7 +22,7 @@ namespace hipan::cli {
 namespace {
 
 struct TrainArgs {
-  std::string task, config, out;
+  std::string task, config, out, from;
   bool resume{false};
   int iterations{-1};
   int64_t seed{-1};
@@ -52,8 +53,32 @@ void resume_and_train(const TrainArgs& a, Trainer& trainer) {
   trainer.train();
 }
 
+// `train --from DIR`: the run in DIR again, from its resolved config and the config files it read,
+// as it read them (issue #23)
+std::filesystem::path replay_run(const std::string& dir) {
+  const std::filesystem::path config = std::filesystem::path(dir) / "config.yaml", inputs = std::filesystem::path(dir) / "inputs.yaml";
+  if (!std::filesystem::exists(config) || !std::filesystem::exists(inputs)) {
+    throw UsageError(fmt::format("--from: {} is not a training run (it needs config.yaml and inputs.yaml)", dir));
+  }
+  YAML::Node files;
+  try {
+    files = YAML::LoadFile(inputs.string());
+  } catch (const YAML::Exception& e) {
+    throw Error(fmt::format("{}: malformed YAML ({})", inputs.string(), e.what()));
+  }
+  if (!files.IsMap()) throw Error(fmt::format("{}: expected a mapping of path -> text", inputs.string()));
+  std::vector<std::pair<std::string, std::string>> recorded;
+  for (const auto& f : files) {
+    if (!f.second.IsScalar()) throw Error(fmt::format("{}: field '{}': expected the file's text", inputs.string(), f.first.as<std::string>()));
+    recorded.emplace_back(f.first.as<std::string>(), f.second.as<std::string>());
+  }
+  ConfigReader::replay_inputs(recorded);
+  return config;
+}
+
 void run_train(const TrainArgs& a) {
   std::filesystem::path config_path = a.config;
+  if (!a.from.empty()) config_path = replay_run(a.from);
   if (config_path.empty()) {
     if (a.task.empty()) throw UsageError("train: give --task NAME or --config FILE");
     config_path = config_dir() / "train" / (a.task + ".yaml");
@@ -139,6 +164,12 @@ void add_train_commands(CLI::App& app, Action& action) {
   train->add_flag("--resume", a->resume, "continue from DIR/checkpoint.pt exactly where it stopped");
   train->add_option("--iterations", a->iterations, "override the total iterations")->check(CLI::NonNegativeNumber);
   train->add_option("--seed", a->seed, "override the seed")->check(CLI::NonNegativeNumber);
+  train->add_option("--from", a->from,
+                    "train an earlier run again: its resolved DIR/config.yaml, and the config files it read as DIR/inputs.yaml "
+                    "recorded them")
+      ->excludes(train->get_option("--config"))
+      ->excludes(train->get_option("--task"))
+      ->excludes(train->get_option("--resume"));
   train->callback([&action, a] { action = [a] { run_train(*a); }; });
 
   auto* plot = app.add_subcommand("plot", "draw a training run's learning curves");

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include "../test_dirs.h"
 #include "hipan/core/config.h"
@@ -45,6 +46,11 @@ void write(const fs::path& p, const std::string& text) {
 }
 
 // the first field of a csv file's row `row` (0: the header)
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 std::string read_first_field(const fs::path& file, int row) {
   std::ifstream in(file);
   std::string line;
@@ -275,6 +281,38 @@ TEST_F(Cli, EvalNavWritesItsOutputs) {
     for (const auto& [path, text] : summary["inputs"].items()) eval_yaml = eval_yaml || path.find("eval.yaml") != std::string::npos;
     EXPECT_TRUE(eval_yaml) << summary["inputs"].dump();
   }
+  // issue #23: the evaluation again from its record alone, with the config files as it read them
+  {
+    const std::string again = (kTmp / "eval_again").string();
+    const Result r2 = run("eval nav --from " + out + " --out " + again);
+    ASSERT_EQ(r2.code, 0) << r2.err;
+    EXPECT_EQ(read_text(fs::path(out) / "episodes.csv"), read_text(fs::path(again) / "episodes.csv"));
+    // the recorded eval.yaml is what runs, not today's file: a record doctored to a 0.5 s limit times out
+    std::ifstream in(fs::path(out) / "summary.json");
+    nlohmann::json summary = nlohmann::json::parse(in);
+    for (auto& [path, text] : summary["inputs"].items()) {
+      if (path.find("eval.yaml") == std::string::npos) continue;
+      std::string t = text.get<std::string>();
+      const size_t at = t.find("time_base:");
+      ASSERT_NE(at, std::string::npos);
+      t.replace(at, t.find('\n', at) - at, "time_base: 0.5\ntime_per_m: 0.0 #");
+      text = t;
+    }
+    const fs::path doctored = kTmp / "doctored";
+    fs::create_directories(doctored);
+    write(doctored / "summary.json", summary.dump());
+    const Result r3 = run("eval nav --from " + doctored.string() + " --out " + again);
+    ASSERT_EQ(r3.code, 0) << r3.err;
+    EXPECT_EQ(read_first_field(fs::path(again) / "episodes.csv", 1), "oracle");
+    EXPECT_NE(read_text(fs::path(out) / "episodes.csv"), read_text(fs::path(again) / "episodes.csv"));
+    // --from takes no other arguments than where to write; a changed tasks file is refused
+    EXPECT_EQ(run("eval nav --from " + out + " --method bug --out " + again).code, 2);
+    EXPECT_EQ(run("eval nav --from " + kTmp.path().string() + " --out " + again).code, 2);
+    write(tasks, read_text(tasks) + " ");
+    const Result changed = run("eval nav --from " + out + " --out " + again);
+    EXPECT_EQ(changed.code, 1);
+    EXPECT_NE(changed.err.find("has changed since"), std::string::npos) << changed.err;
+  }
   // an evaluation folder is replaced whole; a folder of something else is refused before any episode
   fs::create_directories(kTmp / "not_eval");
   write(kTmp / "not_eval" / "notes.txt", "mine");
@@ -403,6 +441,33 @@ TEST_F(Cli, ATrainingRunRecordsItsResolvedConfigAndItsInputs) {
   bool found = false;
   for (const std::string& k : inputs.keys()) found = found || k.find("train/cartpole.yaml") != std::string::npos;
   EXPECT_TRUE(found);
+}
+
+// issue #23: a run again from its record alone (train --from DIR) is the same run: the resolved
+// config, the config files as it read them
+TEST_F(Cli, ATrainingRunRunsAgainFromItsRecord) {
+  const fs::path a = kTmp / "first", b = kTmp / "again";
+  ASSERT_EQ(run("train --task cartpole --iterations 2 --seed 3 --out " + a.string()).code, 0);
+  const Result r = run("train --from " + a.string() + " --out " + b.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_text(a / "config.yaml"), read_text(b / "config.yaml"));
+  // every logged number but the clock's
+  auto numbers = [](const fs::path& metrics) {
+    std::ifstream in(metrics);
+    std::string line, out;
+    while (std::getline(in, line)) {
+      std::stringstream ss(line);
+      std::string field;
+      for (int col = 0; std::getline(ss, field, ','); ++col) {
+        if (col < 11 && col != 2) out += field + ",";
+      }
+      out += "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(numbers(a / "metrics.csv"), numbers(b / "metrics.csv"));
+  EXPECT_EQ(run("train --from " + a.string() + " --task cartpole --out " + (kTmp / "x").string()).code, 2);
+  EXPECT_EQ(run("train --from " + kTmp.path().string() + " --out " + (kTmp / "x").string()).code, 2);
 }
 
 // issue #23: a training run killed (SIGKILL) at random moments, during roll-outs, updates and

@@ -84,6 +84,33 @@ TEST(Config, UnknownFieldsAreUsageErrorsNamingTheDottedKey) {
   EXPECT_NO_THROW(c.check_unknown());
 }
 
+// issue #23: a re-run reads the config files as its record holds them, whatever is on disk now
+TEST(Config, ARerunReadsTheRecordedTextOfEachFileItRecorded) {
+  const std::string gone = "/nonexistent/recorded.yaml";
+  EXPECT_FALSE(ConfigReader::exists(gone));
+  ConfigReader::replay_inputs({{gone, "a: 2\n"}});
+  EXPECT_TRUE(ConfigReader::exists(gone));
+  const ConfigReader r = ConfigReader::load(gone);
+  EXPECT_EQ(r.get_int("a", 0), 2);
+  // and it is recorded again, so the re-run's own record is the same
+  bool recorded = false;
+  for (const auto& [path, text] : ConfigReader::loaded_files()) recorded = recorded || (path == gone && text == "a: 2\n");
+  EXPECT_TRUE(recorded);
+  // files not in the record are read from disk
+  EXPECT_NE(error_of([] { ConfigReader::load("/nonexistent/other.yaml"); }).find("no such file"), std::string::npos);
+  ConfigReader::replay_inputs({});
+  EXPECT_FALSE(ConfigReader::exists(gone));
+}
+
+// issue #23's fuzzing, finding 3: a list used as a mapping key escaped as yaml-cpp's bad conversion
+// when a reader listed the keys; it is refused at parse time, naming the file and the line
+TEST(Config, AListOrAMappingUsedAsAKeyIsRefusedNamingTheLine) {
+  const std::string e = error_of([] { ConfigReader::parse("a: 1\nweights: {flat: 3, [2.5, 5.0]}\n", "f.yaml"); });
+  EXPECT_NE(e.find("f.yaml: line 2"), std::string::npos) << e;
+  EXPECT_NE(error_of([] { ConfigReader::parse("b:\n  - {? {x: 1} : 2}\n", "g.yaml"); }).find("g.yaml"), std::string::npos);
+  EXPECT_EQ(error_of([] { ConfigReader::parse("a: {b: [1, 2]}\n", "h.yaml"); }), "");
+}
+
 TEST(Config, MissingFileIsAnError) {
   const std::string e = error_of([] { ConfigReader::load("/nonexistent/x.yaml"); });
   EXPECT_NE(e.find("no such file"), std::string::npos);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "hipan/core/error.h"
 #include "hipan/core/math.h"
@@ -13,6 +14,10 @@
 #include "hipan/world/family.h"
 
 namespace hipan {
+
+// issue #23: a policy's layers point into its own tensors, so it moves and never copies (a copy's
+// pointers would outlive the original's tensors)
+static_assert(!std::is_copy_constructible_v<PolicyFile> && !std::is_copy_assignable_v<PolicyFile>);
 namespace {
 
 constexpr int P = 57;  // o_p

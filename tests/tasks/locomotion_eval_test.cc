@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "hipan/core/error.h"
 #include "hipan/rl/safetensors.h"
 #include "../test_dirs.h"
 
@@ -99,4 +100,32 @@ TEST(LocomotionEval, EveryFallIsRecordedWithTheHoldItFellUnder) {
 }
 
 }  // namespace
+}  // namespace hipan
+
+namespace hipan {
+
+// issue #23: the calibration's numbers live in configs/calibration.yaml, equal to the code's defaults
+TEST(Calibration, ItsConfigFileHoldsTheDefaultsAndRefusesMalformedGrids) {
+  const CalibrationConfig file = CalibrationConfig::load_default(), code;
+  EXPECT_EQ(file.rest_s, code.rest_s);
+  EXPECT_EQ(file.step_s, code.step_s);
+  EXPECT_EQ(file.step_robots, code.step_robots);
+  EXPECT_EQ(file.step_sizes, code.step_sizes);
+  EXPECT_EQ(file.accel_margin, code.accel_margin);
+  EXPECT_EQ(file.heights, code.heights);
+  EXPECT_EQ(file.rolls, code.rolls);
+  EXPECT_EQ(file.posture_robots, code.posture_robots);
+  EXPECT_EQ(file.hold_s, code.hold_s);
+  EXPECT_EQ(file.settle_s, code.settle_s);
+  EXPECT_EQ(file.stand_share, code.stand_share);
+  EXPECT_EQ(file.vx, code.vx);
+  EXPECT_EQ(file.wz, code.wz);
+  auto read = [](const std::string& yaml) { return CalibrationConfig::from_config(ConfigReader::parse(yaml, "c.yaml")); };
+  EXPECT_EQ(read("posture:\n  heights: [0.2, 0.3]\n").heights, (std::vector<double>{0.2, 0.3}));
+  EXPECT_THROW(read("posture:\n  heights: [0.3, 0.2]\n"), Error);
+  EXPECT_THROW(read("posture:\n  rolls: []\n"), Error);
+  EXPECT_THROW(read("step:\n  sizes: [0, 1]\n"), Error);
+  EXPECT_THROW(read("posture:\n  hold_s: 1.0\n  settle_s: 2.0\n"), Error);
+}
+
 }  // namespace hipan

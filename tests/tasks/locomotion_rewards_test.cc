@@ -84,6 +84,14 @@ TEST(LocomotionRewards, FeetAirTimeRewardsLongStepsAtTouchdownWhileCommandedToMo
   EXPECT_NEAR(reward_feet_air_time(air, down, 0.5, 0.0), -0.1, 1e-12);
   EXPECT_NEAR(reward_feet_air_time(air, {1, 0, 1, 0}, 0.0, -0.3), 0.5, 1e-12);
   EXPECT_EQ(reward_feet_air_time(air, down, 0.05, 0.05), 0.0);  // standing commands: no step reward
+  // the thresholds come from the config (issue #23: numbers out of code)
+  EXPECT_NEAR(reward_feet_air_time(air, down, 0.5, 0.0, 0.25, 0.1), 0.4, 1e-12);
+  EXPECT_EQ(reward_feet_air_time(air, down, 0.5, 0.0, 0.5, 0.6), 0.0);
+  const LocoRewardConfig read =
+      LocoRewardConfig::from_config(ConfigReader::parse("air_time_target: 0.25\nair_time_min_command: 0.6\n", "r.yaml"));
+  EXPECT_EQ(read.air_time_target, 0.25);
+  EXPECT_EQ(read.air_time_min_command, 0.6);
+  EXPECT_EQ(LocoRewardConfig{}.air_time_target, 0.5);
   // it is a task term: off by default (the table has none) and not scaled by the penalty curriculum
   LocoStep s;
   s.cmd = {0.5, 0, 0, 0.28, 0};

@@ -7,6 +7,7 @@
 #include "../test_worlds.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "hipan/world/tasks.h"
 #include "../test_dirs.h"
 
 namespace hipan {
@@ -95,6 +96,31 @@ TEST(WorldIo, BadInputNamesTheField) {
             std::string::npos);
   EXPECT_NE(load_error("{\"format\": ").find("malformed JSON"), std::string::npos);
   EXPECT_NE(load_error("[1, 2]").find("JSON object"), std::string::npos);
+}
+
+// issue #23's fuzzing found these: each escaped as a json library exception instead of an Error
+// naming the file and the field (their inputs are in tests/fuzz/corpus/, replayed by FuzzCorpus)
+TEST(WorldIo, FuzzFindingsAreRefusedNamingTheFileAndTheField) {
+  // finding 1: a number no json type holds (nlohmann throws out_of_range, not parse_error)
+  const std::string huge = R"({"format": "hipan-world/1", "seed": 1e99999})";
+  EXPECT_NE(load_error(huge).find("malformed JSON"), std::string::npos) << load_error(huge);
+  // finding 2: a task file's seed that is not a number (json::value threw type_error)
+  const auto tasks_error = [](const std::string& text) {
+    try {
+      tasks_from_json(parse_json(text, "t.json"), "t.json");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string head = R"({"format": "hipan-tasks/1", )";
+  EXPECT_NE(tasks_error(head + R"("seed": [], "tasks": []})").find("t.json: field 'seed'"), std::string::npos);
+  EXPECT_NE(tasks_error(head + R"("world": {"family": 3}, "tasks": []})").find("'world.family'"), std::string::npos);
+  EXPECT_NE(tasks_error(head + R"("world": {"seed": -1}, "tasks": []})").find("'world.seed'"), std::string::npos);
+  EXPECT_NE(tasks_error(head + R"("tasks": [{"id": 99999999999, "band": [0, 5], "start": [0, 0, 0], "goal": [1, 1, 0],
+    "shortest_path_m": 1.5}]})").find("'tasks[0].id'"), std::string::npos);
+  EXPECT_EQ(tasks_error(head + R"("tasks": [{"id": 7, "band": [0, 5], "start": [0, 0, 0], "goal": [1, 1, 0],
+    "shortest_path_m": 1.5}]})"), "");
 }
 
 TEST(WorldIo, MissingFileIsAnError) {

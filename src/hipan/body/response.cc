@@ -89,13 +89,14 @@ ResponseModel ResponseModel::provisional() {
   return m;
 }
 
-ResponseModel ResponseModel::load(const fs::path& file) {
-  const ConfigReader root = ConfigReader::load(file);
+ResponseModel ResponseModel::load(const fs::path& file) { return from_config(ConfigReader::load(file)); }
+
+ResponseModel ResponseModel::from_config(const ConfigReader& root) {
   if (root.get_string("format", "") != kResponseFormat) {
     root.fail("format", fmt::format("\"{}\"", kResponseFormat));
   }
   ResponseModel m;
-  m.source = root.get_string("source", file.string());
+  m.source = root.get_string("source", root.file());
   const ConfigReader chs = root.child("channels");
   for (int k = 0; k < kNumChannels; ++k) {
     if (!chs.has(kNames[k])) chs.fail(kNames[k], "a channel entry (range, accel, points)");
@@ -188,7 +189,7 @@ double ResponseModel::max_delay() const {
 
 ResponseModel default_response() {
   const fs::path calibrated = config_dir().parent_path() / "models" / "lowlevel" / "response.yaml";
-  if (fs::exists(calibrated)) return ResponseModel::load(calibrated);
+  if (ConfigReader::exists(calibrated)) return ResponseModel::load(calibrated);
   return ResponseModel::provisional();
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "hipan/core/config.h"
 #include "hipan/plan/planner.h"
 
 namespace hipan {
@@ -63,6 +64,8 @@ struct ResponseModel {
   /// The documented provisional defaults (used until the low level is calibrated).
   static ResponseModel provisional();
   static ResponseModel load(const std::filesystem::path& file);
+  /// The same from a parsed file (`source` defaults to the file's name); checks unknown fields.
+  static ResponseModel from_config(const ConfigReader& root);
   void save(const std::filesystem::path& file) const;
   /// The largest delay over channels and points, s.
   double max_delay() const;

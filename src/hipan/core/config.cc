@@ -17,10 +17,37 @@ std::map<std::string, std::string>& loaded() {
   static std::map<std::string, std::string> files;
   return files;
 }
+std::map<std::string, std::string>& replayed() {
+  static std::map<std::string, std::string> files;
+  return files;
+}
 }  // namespace
 
+void ConfigReader::replay_inputs(const std::vector<std::pair<std::string, std::string>>& files) {
+  const std::lock_guard<std::mutex> lock(loaded_mutex());
+  replayed() = {files.begin(), files.end()};
+}
+
+bool ConfigReader::exists(const std::filesystem::path& path) {
+  {
+    const std::lock_guard<std::mutex> lock(loaded_mutex());
+    if (replayed().count(path.string())) return true;
+  }
+  return std::filesystem::exists(path);
+}
+
 ConfigReader ConfigReader::load(const std::filesystem::path& path) {
-  const std::string text = read_file(path);
+  std::string text;
+  bool recorded = false;
+  {
+    const std::lock_guard<std::mutex> lock(loaded_mutex());
+    const auto it = replayed().find(path.string());
+    if (it != replayed().end()) {
+      text = it->second;
+      recorded = true;
+    }
+  }
+  if (!recorded) text = read_file(path);
   {
     const std::lock_guard<std::mutex> lock(loaded_mutex());
     loaded()[path.string()] = text;
@@ -33,6 +60,25 @@ std::vector<std::pair<std::string, std::string>> ConfigReader::loaded_files() {
   return {loaded().begin(), loaded().end()};
 }
 
+namespace {
+// every mapping key in the document is a plain name: a list or a mapping used as a key (`{[1, 2]: x}`)
+// would otherwise escape as yaml-cpp's bad conversion where a reader asks for the keys (issue #23's
+// fuzzing found it). yaml-cpp bounds the document's depth itself.
+void check_keys(const YAML::Node& node, const std::string& origin) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) {
+        throw Error(origin + ": line " + std::to_string(kv.first.Mark().line + 1) +
+                    ": expected a field name as the key (a list or a mapping is used as one)");
+      }
+      check_keys(kv.second, origin);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& e : node) check_keys(e, origin);
+  }
+}
+}  // namespace
+
 ConfigReader ConfigReader::parse(const std::string& text, const std::string& origin) {
   YAML::Node root;
   try {
@@ -42,6 +88,7 @@ ConfigReader ConfigReader::parse(const std::string& text, const std::string& ori
                 e.msg);
   }
   if (!root.IsMap()) throw Error(origin + ": expected a YAML mapping at the top level");
+  check_keys(root, origin);
   return ConfigReader(root, origin, "");
 }
 

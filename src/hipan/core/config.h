@@ -22,6 +22,12 @@ class ConfigReader {
   static ConfigReader load(const std::filesystem::path& path);
   /// Every yaml file this process loaded so far, by path, with its text (the latest load of each).
   static std::vector<std::pair<std::string, std::string>> loaded_files();
+  /// Re-running a recorded run (issue #23): from now on, load() of a path in `files` (path -> text,
+  /// as loaded_files() gave them) reads the recorded text instead of the file, so the run sees
+  /// the configuration it saw then. Paths not in it are read from disk.
+  static void replay_inputs(const std::vector<std::pair<std::string, std::string>>& files);
+  /// Whether load(path) would find the file: recorded by replay_inputs, or on disk.
+  static bool exists(const std::filesystem::path& path);
   /// Parses yaml text; `origin` names it in errors.
   static ConfigReader parse(const std::string& text, const std::string& origin);
 

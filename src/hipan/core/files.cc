@@ -24,6 +24,17 @@ std::string read_file(const fs::path& path) {
   return ss.str();
 }
 
+std::string file_digest(const fs::path& path) {
+  uint64_t h = 14695981039346656037ull;
+  for (const char c : read_file(path)) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
 fs::path temp_path_for(const fs::path& path) {
   std::error_code ec;
   const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
@@ -82,13 +93,16 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
   commit_temp_file(tmp, path);
 }
 
-nlohmann::json read_json(const fs::path& path) {
-  const std::string text = read_file(path);
+nlohmann::json read_json(const fs::path& path) { return parse_json(read_file(path), path.string()); }
+
+nlohmann::json parse_json(const std::string& text, const std::string& origin) {
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw Error(path.string() + ": malformed JSON at byte " + std::to_string(e.byte) +
-                " (expected a JSON document)");
+    throw Error(origin + ": malformed JSON at byte " + std::to_string(e.byte) + " (expected a JSON document)");
+  } catch (const nlohmann::json::exception& e) {
+    // a number too large for any json number type (fuzzing found it: the parser throws out_of_range)
+    throw Error(origin + ": malformed JSON (" + e.what() + ")");
   }
 }
 

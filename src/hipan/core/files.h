@@ -10,6 +10,9 @@ namespace hipan {
 
 /// Reads a whole file; throws Error naming the file when it cannot.
 std::string read_file(const std::filesystem::path& path);
+/// A file's content digest (64-bit FNV-1a, 16 hex digits): to tell whether a file a run read has
+/// changed since, not a cryptographic hash.
+std::string file_digest(const std::filesystem::path& path);
 
 /// A temporary path next to `path` (same directory, so a rename is atomic);
 /// creates missing parent directories.
@@ -40,6 +43,8 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
 
 /// Parses a JSON file; a syntax error names the file and the byte position.
 nlohmann::json read_json(const std::filesystem::path& path);
+/// The same from text; `origin` names it in the error.
+nlohmann::json parse_json(const std::string& text, const std::string& origin);
 
 /// Writes JSON atomically, with a trailing newline. indent < 0 writes one line.
 void write_json_atomic(const std::filesystem::path& path, const nlohmann::json& j, int indent = 1);

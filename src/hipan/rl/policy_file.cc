@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hipan/core/error.h"
+#include "hipan/core/files.h"
 
 namespace hipan {
 
@@ -17,10 +18,12 @@ namespace {
 using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 }  // namespace
 
-PolicyFile PolicyFile::load(const std::filesystem::path& path) {
+PolicyFile PolicyFile::load(const std::filesystem::path& path) { return parse(read_file(path), path.string()); }
+
+PolicyFile PolicyFile::parse(const std::string& bytes, const std::string& origin) {
   PolicyFile p;
-  p.origin_ = path.string();
-  p.file_ = load_safetensors(path);
+  p.origin_ = origin;
+  p.file_ = parse_safetensors(bytes, origin);
   auto fail = [&](const std::string& what) { throw Error(p.origin_ + ": not a hipan policy: " + what); };
   const auto& md = p.file_.metadata;
   if (!md.count("format") || md.at("format") != "hipan-policy/1") fail("metadata 'format' is not \"hipan-policy/1\"");

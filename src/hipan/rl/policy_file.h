@@ -27,7 +27,15 @@ namespace hipan {
 
 class PolicyFile {
  public:
+  PolicyFile() = default;
+  // move-only: the layers point into the file's tensors, so a copy's would point into the original
+  PolicyFile(const PolicyFile&) = delete;
+  PolicyFile& operator=(const PolicyFile&) = delete;
+  PolicyFile(PolicyFile&&) = default;
+  PolicyFile& operator=(PolicyFile&&) = default;
   static PolicyFile load(const std::filesystem::path& path);
+  /// The same from a file's bytes; `origin` names it in errors.
+  static PolicyFile parse(const std::string& bytes, const std::string& origin);
   /// Refuses the file unless its observation layout is `expected`.
   void require_layout(const ObsLayout& expected) const;
 

@@ -69,7 +69,7 @@ SafetensorsFile parse_safetensors(const std::string& bytes, const std::string& o
   json header;
   try {
     header = json::parse(bytes.substr(8, n));
-  } catch (const json::parse_error&) {
+  } catch (const json::exception&) {  // parse_error, and out_of_range for a number no json type holds
     fail("the header is not json");
   }
   if (!header.is_object()) fail("the header is not a json object");

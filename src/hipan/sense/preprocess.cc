@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+
+#include <fmt/format.h>
 
 #include "hipan/core/error.h"
 
@@ -99,6 +102,32 @@ void preprocess_depth(const PreprocessConfig& c, const uint16_t* raw, int w, int
   std::vector<float> m(static_cast<size_t>(w) * h);
   for (size_t i = 0; i < m.size(); ++i) m[i] = static_cast<float>(raw[i] * c.depth_unit);
   finish(c, m, w, h, out);
+}
+
+DepthFrameFormat depth_frame_format(const std::string& name, const std::string& where) {
+  if (name == "u16") return DepthFrameFormat::kU16;
+  if (name == "f32") return DepthFrameFormat::kF32;
+  throw UsageError(fmt::format("{}: '{}' is not a depth frame format (expected u16 or f32)", where, name));
+}
+
+void preprocess_depth_frame(const PreprocessConfig& c, const std::string& bytes, int w, int h, DepthFrameFormat format,
+                            const std::string& origin, std::vector<float>& out) {
+  if (w <= 0 || h <= 0) throw UsageError(fmt::format("{}: the frame's width and height must be positive", origin));
+  const size_t px = static_cast<size_t>(w) * static_cast<size_t>(h);
+  const size_t each = format == DepthFrameFormat::kU16 ? 2 : 4;
+  if (bytes.size() / each != px || bytes.size() % each != 0) {
+    throw Error(fmt::format("{}: expected {} x {} {} pixels ({} bytes), the file has {} bytes", origin, w, h,
+                            format == DepthFrameFormat::kU16 ? "u16" : "f32", px * each, bytes.size()));
+  }
+  if (format == DepthFrameFormat::kU16) {
+    std::vector<uint16_t> raw(px);
+    std::memcpy(raw.data(), bytes.data(), bytes.size());
+    preprocess_depth(c, raw.data(), w, h, out);
+  } else {
+    std::vector<float> raw(px);
+    std::memcpy(raw.data(), bytes.data(), bytes.size());
+    preprocess_depth(c, raw.data(), w, h, out);
+  }
 }
 
 }  // namespace hipan

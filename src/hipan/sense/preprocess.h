@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "hipan/core/config.h"
@@ -31,6 +32,14 @@ void preprocess_depth(const PreprocessConfig& config, const float* metres, int w
 /// The same from raw 16-bit depth units.
 void preprocess_depth(const PreprocessConfig& config, const uint16_t* raw, int width, int height,
                       std::vector<float>& out);
+
+/// A raw depth frame as a file holds it: width x height pixels, row-major, little-endian, either
+/// 16-bit depth units (a realsense's z16, format "u16") or float32 metres ("f32").
+enum class DepthFrameFormat { kU16, kF32 };
+DepthFrameFormat depth_frame_format(const std::string& name, const std::string& where);
+/// Checks the frame's size against its shape (errors name `origin`) and preprocesses it.
+void preprocess_depth_frame(const PreprocessConfig& config, const std::string& bytes, int width, int height,
+                            DepthFrameFormat format, const std::string& origin, std::vector<float>& out);
 
 /// Fills invalid pixels (<= 0) from their valid 8-neighbours, pass by pass.
 void fill_holes(HoleFill mode, int width, int height, int max_passes, std::vector<float>& metres);

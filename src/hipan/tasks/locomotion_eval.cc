@@ -5,9 +5,11 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "hipan/core/config.h"
 #include "hipan/core/error.h"
 #include "hipan/core/parallel.h"
 #include "hipan/core/progress.h"
+#include "hipan/world/family.h"
 
 namespace hipan {
 
@@ -139,9 +141,50 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   return out;
 }
 
+CalibrationConfig CalibrationConfig::from_config(const ConfigReader& c) {
+  CalibrationConfig k;
+  const ConfigReader st = c.child("step");
+  k.rest_s = st.get_positive("rest_s", k.rest_s);
+  k.step_s = st.get_positive("step_s", k.step_s);
+  k.step_robots = static_cast<int>(st.get_int("robots", k.step_robots));
+  k.step_sizes = st.get_doubles("sizes", k.step_sizes);
+  k.accel_margin = st.get_positive("accel_margin", k.accel_margin);
+  if (k.step_robots < 1) st.fail("robots", "a robot count >= 1");
+  for (const double f : k.step_sizes) {
+    if (!(f > 0 && f <= 1)) st.fail("sizes", "shares of the reached range in (0, 1]");
+  }
+  const ConfigReader po = c.child("posture");
+  k.heights = po.get_doubles("heights", k.heights);
+  k.rolls = po.get_doubles("rolls", k.rolls);
+  for (const auto* axis : {&k.heights, &k.rolls}) {
+    const char* name = axis == &k.heights ? "heights" : "rolls";
+    if (axis->empty()) po.fail(name, "a non-empty list");
+    for (size_t i = 1; i < axis->size(); ++i) {
+      if ((*axis)[i] <= (*axis)[i - 1]) po.fail(name, "increasing values");
+    }
+  }
+  k.posture_robots = static_cast<int>(po.get_int("robots", k.posture_robots));
+  if (k.posture_robots < 1) po.fail("robots", "a robot count >= 1");
+  k.hold_s = po.get_positive("hold_s", k.hold_s);
+  k.settle_s = po.get_nonnegative("settle_s", k.settle_s);
+  if (k.settle_s >= k.hold_s) po.fail("settle_s", "less than hold_s");
+  k.stand_share = po.get_nonnegative("stand_share", k.stand_share);
+  if (k.stand_share > 1) po.fail("stand_share", "a share in [0, 1]");
+  k.vx = po.get_range("vx", k.vx);
+  k.wz = po.get_range("wz", k.wz);
+  return k;
+}
+
+CalibrationConfig CalibrationConfig::load_default() {
+  const ConfigReader c = ConfigReader::load(config_dir() / "calibration.yaml");
+  CalibrationConfig k = from_config(c);
+  c.check_unknown();
+  return k;
+}
+
 ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfig& c, CalibrationCurves* curves) {
-  const double dt = 0.02, rest_s = 2.0, step_s = 4.0;
-  const int robots = 8;
+  const double dt = 0.02, rest_s = c.calibration.rest_s, step_s = c.calibration.step_s;
+  const int robots = c.calibration.step_robots;
   const auto ranges = policy_command_ranges(policy);
   ResponseModel m = ResponseModel::provisional();
   m.source = "measured: " + policy.metadata("task", "policy") + " (" + c.dr + " preset, flat ground)";
@@ -152,7 +195,7 @@ ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfi
     m.channels[ch].range = ranges[ch];
     // sizes: a third, two thirds and all of the reached range on each side of the nominal value
     std::vector<double> targets;
-    for (double f : {1.0 / 3, 2.0 / 3, 1.0}) {
+    for (double f : c.calibration.step_sizes) {
       for (int side : {-1, 1}) {
         const double edge = side > 0 ? ranges[ch][1] : ranges[ch][0];
         const double v = kNominal[ch] + f * (edge - kNominal[ch]);
@@ -239,24 +282,26 @@ ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfi
       points.push_back(a);
     }
     if (!points.empty()) m.channels[ch].points = points;
-    if (accel > 0) m.channels[ch].accel = 1.5 * accel;  // the mean response's steepest slope, with room
+    if (accel > 0) m.channels[ch].accel = c.calibration.accel_margin * accel;  // the steepest slope, with room
   }
   return m;
 }
 
-PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& c, int robots, double hold_s) {
-  const double dt = 0.02, settle_s = 2.0;
+PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& c) {
+  const CalibrationConfig& k = c.calibration;
+  const double dt = 0.02, settle_s = k.settle_s, hold_s = k.hold_s;
+  const int robots = k.posture_robots;
   PostureTable t;
-  t.heights = {0.10, 0.16, 0.22, 0.28, 0.34, 0.40};
-  t.rolls = {-1.0, -2.0 / 3, -1.0 / 3, 0.0, 1.0 / 3, 2.0 / 3, 1.0};
+  t.heights = k.heights;
+  t.rolls = k.rolls;
   const int cells = static_cast<int>(t.heights.size() * t.rolls.size()), n = cells * robots;
   LocomotionEnv env(eval_env_config(policy, "none", hold_s), n, c.seed + 7);
   policy.require_layout(env.obs_layout());
   Rng rng(c.seed, 0x905e);
   for (int i = 0; i < n; ++i) {
     const int cell = i / robots;
-    const bool stand = rng.uniform() < 0.25;
-    const double vx = stand ? 0.0 : rng.uniform(-0.3, 0.8), wz = stand ? 0.0 : rng.uniform(-1.0, 1.0);
+    const bool stand = rng.uniform() < k.stand_share;
+    const double vx = stand ? 0.0 : rng.uniform(k.vx[0], k.vx[1]), wz = stand ? 0.0 : rng.uniform(k.wz[0], k.wz[1]);
     env.hold_command(i, std::array<double, kCommandDim>{vx, 0.0, wz, t.heights[cell / t.rolls.size()],
                                                         t.rolls[cell % t.rolls.size()]});
   }

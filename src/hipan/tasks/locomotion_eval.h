@@ -16,6 +16,28 @@
 
 namespace hipan {
 
+/// How `eval locomotion --calibrate` measures the low level (SPEC Departures 2 and 8: the body
+/// tier's dynamics, r8's surrogate and its fall hazard), from configs/calibration.yaml.
+struct CalibrationConfig {
+  // the step responses: each channel stepped from the nominal command after rest_s, followed for step_s
+  double rest_s{2.0}, step_s{4.0};
+  int step_robots{8};
+  std::vector<double> step_sizes{1.0 / 3, 2.0 / 3, 1.0};  // shares of the reached range, on each side
+  double accel_margin{1.5};  // the acceleration bound: the mean response's steepest slope times this
+  // the posture sweep: a grid of commanded (h, roll), each held by posture_robots for hold_s
+  std::vector<double> heights{0.10, 0.16, 0.22, 0.28, 0.34, 0.40};
+  std::vector<double> rolls{-1.0, -2.0 / 3, -1.0 / 3, 0.0, 1.0 / 3, 2.0 / 3, 1.0};
+  int posture_robots{8};
+  double hold_s{6.0}, settle_s{2.0};
+  // while holding it walks and turns at random moderate speeds, a share of the robots standing
+  double stand_share{0.25};
+  std::array<double, 2> vx{-0.3, 0.8}, wz{-1.0, 1.0};
+
+  static CalibrationConfig from_config(const ConfigReader& c);
+  /// configs/calibration.yaml (its unknown fields checked).
+  static CalibrationConfig load_default();
+};
+
 struct LocoEvalConfig {
   std::string dr{"test"};   // the randomisation preset (pushes included)
   int episodes{32};         // one robot per episode, run as one batch
@@ -23,6 +45,7 @@ struct LocoEvalConfig {
   double episode_s{20.0};   // the 20 s episodes
   double hold_s{5.0};       // each command is held this long
   double settle_s{1.5};     // tracking is measured after this much of each hold
+  CalibrationConfig calibration;
 };
 
 struct HoldRecord {
@@ -68,12 +91,11 @@ struct CalibrationCurves {
 ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfig& config, CalibrationCurves* curves);
 
 /// The posture sweep (SPEC Departures 8: r8's and the fall hazard's source on the body tier): per
-/// commanded (h, roll) of a grid, `robots` robots step to it from standing and hold it for
-/// `hold_s` while walking and turning at random moderate speeds (vx ~ U[-0.3, 0.8] m/s, wz ~
-/// U[-1, 1] rad/s, a quarter standing), no randomisation, no pushes. Measures the steady
-/// ||q - q0||^2, the falls per second and the posture reached.
-PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& config, int robots = 8,
-                               double hold_s = 6.0);
+/// commanded (h, roll) of the calibration's grid, its posture_robots step to it from standing and
+/// hold it for hold_s while walking and turning at random moderate speeds (by default vx ~
+/// U[-0.3, 0.8] m/s, wz ~ U[-1, 1] rad/s, a quarter standing), no randomisation, no pushes.
+/// Measures the steady ||q - q0||^2, the falls per second and the posture reached.
+PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& config);
 
 /// One robot holding `command` for `seconds` on flat ground (or a world file at `at`); rows of
 /// t, x, y, z, roll, pitch, yaw, h, vx, vy, wz.

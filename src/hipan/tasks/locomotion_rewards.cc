@@ -49,8 +49,8 @@ double reward_torque(const JointVec& tau) {
 }
 
 double reward_feet_air_time(const std::array<double, kNumFeet>& air_time, const std::array<uint8_t, kNumFeet>& touchdown,
-                            double cmd_vx, double cmd_vy, double target) {
-  if (std::hypot(cmd_vx, cmd_vy) <= 0.1) return 0.0;
+                            double cmd_vx, double cmd_vy, double target, double min_command) {
+  if (std::hypot(cmd_vx, cmd_vy) <= min_command) return 0.0;
   double s = 0;
   for (int f = 0; f < kNumFeet; ++f) s += touchdown[f] ? air_time[f] - target : 0.0;
   return s;
@@ -81,6 +81,8 @@ LocoRewardConfig LocoRewardConfig::from_config(const ConfigReader& c) {
   r.penalty_start = c.get_positive("penalty_start", r.penalty_start);
   r.penalty_decay = c.get_positive("penalty_decay", r.penalty_decay);
   if (r.penalty_start > 1 || r.penalty_decay > 1) c.fail("penalty_start", "penalty_start and penalty_decay in (0, 1]");
+  r.air_time_target = c.get_nonnegative("air_time_target", r.air_time_target);
+  r.air_time_min_command = c.get_nonnegative("air_time_min_command", r.air_time_min_command);
   return r;
 }
 
@@ -102,7 +104,7 @@ LocoReward locomotion_reward(const LocoStep& s, const LocoRewardConfig& c, doubl
       reward_torque(s.torque),
       reward_indicator(s.joint_limit),
       reward_indicator(s.collision),
-      reward_feet_air_time(s.air_time, s.touchdown, s.cmd[0], s.cmd[1])};
+      reward_feet_air_time(s.air_time, s.touchdown, s.cmd[0], s.cmd[1], c.air_time_target, c.air_time_min_command)};
   LocoReward out;
   const double scale = c.scale_by_dt ? c.dt : 1.0;
   for (int k = 0; k < kNumLocoTerms; ++k) {

@@ -38,9 +38,9 @@ double reward_torque(const JointVec& tau);
 /// r11 and r12: indicators.
 inline double reward_indicator(bool flag) { return flag ? 1.0 : 0.0; }
 /// r13 (ours, legged_gym's feet_air_time; not in the paper's table): at each foot's touch-down,
-/// its air time minus `target`, summed over the feet, while the planar command is above 0.1 m/s.
+/// its air time minus `target`, summed over the feet, while the planar command is above `min_command`.
 double reward_feet_air_time(const std::array<double, kNumFeet>& air_time, const std::array<uint8_t, kNumFeet>& touchdown,
-                            double cmd_vx, double cmd_vy, double target = 0.5);
+                            double cmd_vx, double cmd_vy, double target = 0.5, double min_command = 0.1);
 
 inline constexpr int kNumLocoTerms = 13;
 /// r5..r12 are the table's penalties (scaled by the penalty curriculum); r1..r4 and r13 are not.
@@ -77,6 +77,10 @@ struct LocoRewardConfig {
   // k <- k^decay per 24-step update, i.e. k(t) = start^(decay^(t / 24)) after t policy steps
   double penalty_start{0.05};
   double penalty_decay{0.997};
+  // r13's thresholds (SPEC Departures 7; legged_gym's feet_air_time): the air time a touch-down is
+  // paid against, s, and the planar command below which it pays nothing, m/s
+  double air_time_target{0.5};
+  double air_time_min_command{0.1};
 
   static LocoRewardConfig from_config(const ConfigReader& c);
 };

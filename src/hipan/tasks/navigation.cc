@@ -145,7 +145,7 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
   if (config_.response_file.empty()) {
     response_ = default_response();
   } else {
-    if (!std::filesystem::exists(config_.response_file)) {
+    if (!ConfigReader::exists(config_.response_file)) {
       throw UsageError(fmt::format("navigation: response_file '{}' does not exist (a hipan-response/1 file from "
                                    "`hipan eval locomotion --calibrate`)",
                                    config_.response_file));

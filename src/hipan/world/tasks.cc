@@ -5,6 +5,7 @@
 
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "hipan/core/json_fields.h"
 
 namespace hipan {
 
@@ -27,49 +28,37 @@ void save_tasks(const TaskSet& t, const std::filesystem::path& path) {
   write_file_atomic(path, out);
 }
 
-TaskSet load_tasks(const std::filesystem::path& path) {
-  const json j = read_json(path);
-  const std::string origin = path.string();
-  auto fail = [&](const std::string& field, const std::string& expected) {
-    throw Error(origin + ": field '" + field + "': expected " + expected);
-  };
+TaskSet load_tasks(const std::filesystem::path& path) { return tasks_from_json(read_json(path), path.string()); }
+
+TaskSet tasks_from_json(const json& j, const std::string& origin) {
+  const JsonFields r{origin};
   if (!j.is_object() || !j.contains("format") || j["format"] != kTasksFormat) {
-    fail("format", std::string("\"") + kTasksFormat + "\"");
+    r.fail("format", std::string("\"") + kTasksFormat + "\"");
   }
   TaskSet t;
-  if (j.contains("world") && j["world"].is_object()) {
-    t.world_family = j["world"].value("family", "");
-    t.world_seed = j["world"].value("seed", uint64_t{0});
+  if (j.contains("world")) {
+    const json& w = j["world"];
+    if (!w.is_object()) r.fail("world", "an object {family, seed}");
+    if (w.contains("family")) t.world_family = r.string(w["family"], "world.family");
+    if (w.contains("seed")) t.world_seed = r.seed(w["seed"], "world.seed");
   }
-  t.seed = j.value("seed", uint64_t{0});
-  if (!j.contains("tasks") || !j["tasks"].is_array()) fail("tasks", "a list of tasks");
-  auto numbers = [&](const json& v, size_t n, const std::string& field) {
-    if (!v.is_array() || v.size() != n) fail(field, std::to_string(n) + " numbers");
-    std::vector<double> out;
-    for (const auto& e : v) {
-      if (!e.is_number() || !std::isfinite(e.get<double>())) fail(field, "finite numbers");
-      out.push_back(e.get<double>());
-    }
-    return out;
-  };
+  if (j.contains("seed")) t.seed = r.seed(j["seed"], "seed");
+  if (!j.contains("tasks") || !j["tasks"].is_array()) r.fail("tasks", "a list of tasks");
   for (size_t i = 0; i < j["tasks"].size(); ++i) {
     const json& e = j["tasks"][i];
     const std::string f = "tasks[" + std::to_string(i) + "]";
-    if (!e.is_object()) fail(f, "an object");
+    if (!e.is_object()) r.fail(f, "an object");
     NavTask k;
-    if (!e.contains("id") || !e["id"].is_number_integer()) fail(f + ".id", "an integer");
-    k.id = e["id"].get<int>();
-    const auto band = numbers(e.value("band", json()), 2, f + ".band");
-    const auto start = numbers(e.value("start", json()), 3, f + ".start");
-    const auto goal = numbers(e.value("goal", json()), 3, f + ".goal");
+    k.id = static_cast<int>(r.integer(r.get(e, "id", f + ".id"), f + ".id", 0, std::numeric_limits<int>::max(),
+                                      "a non-negative integer"));
+    const auto band = r.numbers(r.get(e, "band", f + ".band"), 2, f + ".band");
+    const auto start = r.numbers(r.get(e, "start", f + ".start"), 3, f + ".start");
+    const auto goal = r.numbers(r.get(e, "goal", f + ".goal"), 3, f + ".goal");
     k.band = {band[0], band[1]};
     k.start = {start[0], start[1], start[2]};
     k.goal = {goal[0], goal[1], goal[2]};
-    if (!e.contains("shortest_path_m") || !e["shortest_path_m"].is_number() ||
-        !(e["shortest_path_m"].get<double>() > 0)) {
-      fail(f + ".shortest_path_m", "a positive number (metres)");
-    }
-    k.shortest_path_m = e["shortest_path_m"].get<double>();
+    k.shortest_path_m = r.number(r.get(e, "shortest_path_m", f + ".shortest_path_m"), f + ".shortest_path_m");
+    if (!(k.shortest_path_m > 0)) r.fail(f + ".shortest_path_m", "a positive number (metres)");
     t.tasks.push_back(k);
   }
   return t;

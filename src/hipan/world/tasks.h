@@ -4,6 +4,7 @@
 
 #include <array>
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,7 @@ struct TaskSet {
 
 void save_tasks(const TaskSet& tasks, const std::filesystem::path& path);
 TaskSet load_tasks(const std::filesystem::path& path);
+/// Validates every field; errors name `origin`, the field and the expected form.
+TaskSet tasks_from_json(const nlohmann::json& j, const std::string& origin);
 
 }  // namespace hipan

@@ -91,7 +91,9 @@ TileSet TileSet::load(const std::filesystem::path& path) {
 }
 
 void TileSet::set_weights(const std::map<std::string, double>& weights, const std::string& where) {
-  for (const auto& [name, w] : weights) {
+  for (const auto& entry : weights) {
+    const std::string& name = entry.first;
+    const double w = entry.second;
     auto it = std::find_if(tiles.begin(), tiles.end(), [&](const TileDef& t) { return t.name == name; });
     if (it == tiles.end()) throw Error(where + ": unknown tile '" + name + "'");
     if (!(w >= 0)) throw Error(where + ": weight of '" + name + "' must be non-negative");

@@ -5,6 +5,7 @@
 
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "hipan/core/json_fields.h"
 
 namespace hipan {
 
@@ -30,55 +31,17 @@ json world_to_json(const World& w) {
           {"boxes", boxes}};
 }
 
-namespace {
-
-// field readers that say which field is wrong and what was expected
-struct Reader {
-  const std::string& origin;
-  [[noreturn]] void fail(const std::string& field, const std::string& expected) const {
-    throw Error(origin + ": field '" + field + "': expected " + expected);
-  }
-  const json& get(const json& j, const char* key, const std::string& field) const {
-    if (!j.is_object() || !j.contains(key)) fail(field, "a value (the field is missing)");
-    return j.at(key);
-  }
-  double number(const json& v, const std::string& field) const {
-    if (!v.is_number() || !std::isfinite(v.get<double>())) fail(field, "a finite number");
-    return v.get<double>();
-  }
-  std::vector<double> numbers(const json& v, size_t n, const std::string& field) const {
-    if (!v.is_array() || v.size() != n) fail(field, std::to_string(n) + " numbers");
-    std::vector<double> out;
-    for (size_t i = 0; i < n; ++i) out.push_back(number(v[i], field));
-    return out;
-  }
-  int positive_int(const json& v, const std::string& field) const {
-    if (!v.is_number_integer() || v.get<int64_t>() <= 0 || v.get<int64_t>() > 1000000) {
-      fail(field, "a positive integer");
-    }
-    return v.get<int>();
-  }
-};
-
-}  // namespace
 
 World world_from_json(const json& j, const std::string& origin) {
-  const Reader r{origin};
+  const JsonFields r{origin};
   if (!j.is_object()) throw Error(origin + ": expected a JSON object (a hipan world)");
   const json& format = r.get(j, "format", "format");
   if (!format.is_string() || format.get<std::string>() != kWorldFormat) {
     r.fail("format", std::string("\"") + kWorldFormat + "\"");
   }
   World w;
-  const json& family = r.get(j, "family", "family");
-  if (!family.is_string()) r.fail("family", "a string");
-  w.family = family.get<std::string>();
-  const json& seed = r.get(j, "seed", "seed");
-  if (!seed.is_number_integer() || (seed.is_number_integer() && !seed.is_number_unsigned() &&
-                                    seed.get<int64_t>() < 0)) {
-    r.fail("seed", "a non-negative integer");
-  }
-  w.seed = seed.get<uint64_t>();
+  w.family = r.string(r.get(j, "family", "family"), "family");
+  w.seed = r.seed(r.get(j, "seed", "seed"), "seed");
   const auto size = r.numbers(r.get(j, "size", "size"), 2, "size");
   if (!(size[0] > 0 && size[1] > 0)) r.fail("size", "two positive numbers [x, y] in metres");
   w.size = {size[0], size[1]};

@@ -1,0 +1,17 @@
+# the physics tier (docs/simulation.md). solver settings were chosen by measuring
+# stability and speed together (docs/simulation.md, "Solver settings").
+solver:                # issue #18 (2026-12-17): pyramidal, 8 iterations and box bodies, from elliptic and
+                       # 20 (configs/sim/reference.yaml); the measured table: docs/simulation.md
+  timestep: 0.005      # s; legged_gym's dt (reference/unitree-go1.md)
+  cone: pyramidal      # no cone hessian for newton to update: 1.7x the locomotion roll-out
+  impratio: 100        # with it the pyramidal cone holds a stand as the elliptic did (creep < 1 cm)
+  iterations: 8        # the open-loop trot keeps 90 % of its speed at 8 (3: 30 %)
+  collisions: all      # classes: +24 % more, but the legs would pass through the terrain's stair risers
+  box_bodies: true     # the world's boxes pruned by mujoco's broadphase (benchmark worlds)
+decimation: 4          # 50 hz policy (SPEC §4)
+max_joint_velocity: 100.0   # beyond this the state counts as unstable
+falls:
+  min_height: 0.05     # m, trunk above the ground
+  roll_margin: 0.8     # rad beyond the band from upright (0) to the commanded roll
+  max_pitch: 1.0       # rad
+  trunk_contact: true

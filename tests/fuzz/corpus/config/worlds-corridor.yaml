@@ -1,0 +1,17 @@
+# Corridor (paper §V-A, Fig. 5): the direct path is blocked by walls, with
+# dead-end corridors. few obstructed tiles and no overhangs.
+family: corridor
+description: walls across the direct path and dead-end corridors
+benchmark_seed: 1001
+size: [20, 20]
+ground: {resolution: 0.1}
+wfc:
+  tiles: tiles.yaml
+  weights: {flat: 6, rough: 2, half: 0.15, corner: 0.15, inner-corner: 0.0, pillar: 0.1}
+placement:
+  wall_spacing: 1.5                # no crossing or nested walls (calibration, docs/RESULTS.md)
+  segments: {count: 8, length: [4.0, 8.0], axis_aligned_prob: 1.0}
+  dead_ends: {count: 5, width: [1.2, 1.8], depth: [3.0, 6.0]}
+  rooms: {count: 0}
+  tables: {count: 0}
+  floating: {count: 0}
