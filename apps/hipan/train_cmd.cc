@@ -60,17 +60,18 @@ std::filesystem::path replay_run(const std::string& dir) {
   if (!std::filesystem::exists(config) || !std::filesystem::exists(inputs)) {
     throw UsageError(fmt::format("--from: {} is not a training run (it needs config.yaml and inputs.yaml)", dir));
   }
-  YAML::Node files;
+  std::vector<std::pair<std::string, std::string>> recorded;
   try {
-    files = YAML::LoadFile(inputs.string());
+    const YAML::Node files = YAML::LoadFile(inputs.string());
+    if (!files.IsMap()) throw Error(fmt::format("{}: expected a mapping of path -> text", inputs.string()));
+    for (const auto& f : files) {
+      if (!f.first.IsScalar() || !f.second.IsScalar()) {
+        throw Error(fmt::format("{}: expected each entry as a path and the file's text", inputs.string()));
+      }
+      recorded.emplace_back(f.first.as<std::string>(), f.second.as<std::string>());
+    }
   } catch (const YAML::Exception& e) {
     throw Error(fmt::format("{}: malformed YAML ({})", inputs.string(), e.what()));
-  }
-  if (!files.IsMap()) throw Error(fmt::format("{}: expected a mapping of path -> text", inputs.string()));
-  std::vector<std::pair<std::string, std::string>> recorded;
-  for (const auto& f : files) {
-    if (!f.second.IsScalar()) throw Error(fmt::format("{}: field '{}': expected the file's text", inputs.string(), f.first.as<std::string>()));
-    recorded.emplace_back(f.first.as<std::string>(), f.second.as<std::string>());
   }
   ConfigReader::replay_inputs(recorded);
   return config;
