@@ -35,6 +35,8 @@ ppo:                     # rsl_rl's legged_gym defaults unless noted
     actor_hidden: [256, 128, 64]     # the backbone: (o_p, c, x_m, z_d) -> a
     critic_hidden: [256, 128, 64]
     init_std: 1.0
+    max_std: 1.0                   # v8h: the std's ceiling; v8f's and v8g's rear calves' grew to ~6 while the
+                                   # other joints' stayed at 0.6-0.9 (docs/TRAINING.md, "v8h")
     encoder_slices: [domain, height_scan]  # x_d -> z_d
     encoder_hidden: [128, 64]
     latent: 32                             # z_d in R^32 (paper §IV-A)

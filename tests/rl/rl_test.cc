@@ -287,6 +287,30 @@ TEST(Trainer, MirroredOldLogProbabilitiesKeepTheActionStdFromWidening) {
   EXPECT_THROW(PpoConfig::from_config(ConfigReader::parse("symmetry:\n  old_log_prob: other\n", "p.yaml")), Error);
 }
 
+// issue #19: the action std's ceiling: above it the std is clamped and no gradient widens it further
+TEST(Trainer, TheActionStdStaysUnderItsCeiling) {
+  ActorCriticConfig c;
+  c.init_std = 1.0;
+  c.max_std = 1.0;
+  ActorCritic ac(3, 3, 2, c);
+  {
+    torch::NoGradGuard guard;
+    ac->log_std.fill_(std::log(5.0));  // as v8f's rear calves had it
+  }
+  const auto sigma = ac->action_std();
+  EXPECT_NEAR(sigma[0].item<double>(), 1.0, 1e-6);
+  // the entropy bonus, the one force that widened it, has no gradient above the ceiling
+  gaussian_entropy(sigma, 4).mean().backward();
+  EXPECT_EQ(ac->log_std.grad().abs().sum().item<double>(), 0.0);
+  // below it the std is the parameter's
+  ActorCriticConfig free = c;
+  free.max_std = 0.0;
+  ActorCritic open(3, 3, 2, free);
+  EXPECT_NEAR(open->action_std()[1].item<double>(), 1.0, 1e-6);
+  EXPECT_THROW(PpoConfig::from_config(ConfigReader::parse("network:\n  init_std: 1.0\n  max_std: 0.5\n", "p.yaml")), Error);
+  EXPECT_EQ(PpoConfig::from_config(ConfigReader::parse("network:\n  max_std: 1.5\n", "p.yaml")).network.max_std, 1.5);
+}
+
 // rsl_rl's symmetry: the augmented update (and the mirror loss) make the policy mirror-symmetric;
 // a task without a mirror is refused
 TEST(Trainer, SymmetryAugmentationMakesThePolicyMirrorSymmetric) {

@@ -70,6 +70,7 @@ ActorCriticImpl::ActorCriticImpl(int obs_dim, int critic_dim, int action_dim, co
     critic = register_module("critic", Mlp(critic_dim, c.critic_hidden, 1));
   }
   log_std = register_parameter("log_std", torch::full({action_dim}, std::log(c.init_std)));
+  if (c.max_std > 0) max_log_std = std::log(c.max_std);
 }
 
 torch::Tensor ActorCriticImpl::latent(const torch::Tensor& obs) {

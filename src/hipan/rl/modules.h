@@ -59,6 +59,10 @@ struct ActorCriticConfig {
   std::vector<int> actor_hidden{256, 128, 64};
   std::vector<int> critic_hidden{256, 128, 64};
   double init_std{1.0};
+  // the action std's ceiling (0: none). issue #19: v8f's rear calves' std grew to 4-6 (log 1.5-1.8)
+  // while every other joint's stayed at 0.6-0.9; above the ceiling the std is clamped, and neither
+  // the surrogate nor the entropy bonus pushes it further
+  double max_std{0.0};
   // an optional encoder (paper Fig. 3): these contiguous slices of the actor's observation go
   // through an mlp to a latent z, and the actor (the backbone) reads [the other slices, z]
   std::vector<std::string> encoder_slices;
@@ -112,7 +116,7 @@ struct ActorCriticImpl : torch::nn::Module {
   torch::Tensor latent(const torch::Tensor& obs);
   /// The backbone on the unencoded slices and a given latent.
   torch::Tensor action_mean_with_latent(const torch::Tensor& obs, const torch::Tensor& z);
-  torch::Tensor action_std() const { return log_std.exp(); }
+  torch::Tensor action_std() const { return max_log_std < 1e30 ? log_std.clamp_max(max_log_std).exp() : log_std.exp(); }
   torch::Tensor value(const torch::Tensor& critic_obs);
   /// An encoder of either kind (the mlp's z_d or the spatial z_s).
   bool has_encoder() const { return !encoder.is_empty() || !spatial.is_empty(); }
@@ -122,6 +126,7 @@ struct ActorCriticImpl : torch::nn::Module {
   SpatialEncoder spatial{nullptr}, critic_spatial{nullptr};
   EncodedSpan encoded;
   torch::Tensor log_std;
+  double max_log_std{1e300};  // log(config.max_std), or no ceiling
 };
 TORCH_MODULE(ActorCritic);
 

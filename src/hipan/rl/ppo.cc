@@ -42,6 +42,8 @@ PpoConfig PpoConfig::from_config(const ConfigReader& c) {
   p.network.actor_hidden = ints("actor_hidden", p.network.actor_hidden);
   p.network.critic_hidden = ints("critic_hidden", p.network.critic_hidden);
   p.network.init_std = n.get_positive("init_std", p.network.init_std);
+  p.network.max_std = n.get_nonnegative("max_std", p.network.max_std);
+  if (p.network.max_std > 0 && p.network.max_std < p.network.init_std) n.fail("max_std", "0 (none) or at least init_std");
   p.network.encoder_slices = n.get_strings("encoder_slices", p.network.encoder_slices);
   p.network.encoder_hidden = ints("encoder_hidden", p.network.encoder_hidden);
   p.network.latent = static_cast<int>(n.get_int("latent", p.network.latent));

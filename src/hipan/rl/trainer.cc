@@ -419,7 +419,7 @@ void PpoTrainer::export_policy(const fs::path& path) const {
   const bool spatial = policy_->has_spatial();
   const int ke = policy_->has_encoder() && !spatial ? append_mlp(f, "encoder", policy_->encoder) : 0;
   if (spatial) append_spatial(f, "spatial", policy_->spatial);
-  append_tensor(f, "actor.log_std", policy_->log_std);
+  append_tensor(f, "actor.log_std", policy_->action_std().log().detach());  // the std it acts with (its ceiling applied)
   append_tensor(f, "obs_norm.mean", obs_norm_->mean);
   append_tensor(f, "obs_norm.var", obs_norm_->var);
   nlohmann::json layout = nlohmann::json::array();
