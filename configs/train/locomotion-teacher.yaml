@@ -1,9 +1,9 @@
 # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
 # command curriculum. sized for 2 cpu cores (docs/TRAINING.md, "low-level teacher"); the paper
 # trained 12 h with 4096 robots on an rtx 4090. this is v8 (issue #19; v7's: models/lowlevel/
-# teacher-config.yaml): the mirror in every update with the roll-out policy's mirrored log-probability,
-# promotion by the walk along the command, on v7's prior and v7's physics (v8g: v8f's run resumed at
-# 15 M samples with those two changes; docs/TRAINING.md)
+# teacher-config.yaml): the mirror as a loss on the action mean, promotion by the walk along the
+# command, a ceiling on the action std, on v7's prior and v7's physics (v8i: v8f's run, through v8g's
+# checkpoint at 18.0 M samples, with those changes; docs/TRAINING.md, "v8f" to "v8i")
 task: locomotion
 num_envs: 256
 iterations: 20000
@@ -27,15 +27,17 @@ ppo:                     # rsl_rl's legged_gym defaults unless noted
   max_grad_norm: 1.0
   update_threads: 1        # ours: 2 measured 2.2x slower in the update (2026-12-17, 4 iterations each)
   symmetry:                # rsl_rl's symmetry_cfg (v8): left-right mirrored samples in every update
-    augmentation: true     # (v7 turned left at +0.13 to +0.27 rad/s: docs/TRAINING.md)
-    mirror_loss: 0.0
-    old_log_prob: mirrored # v8g: log pi_old(M a | M s), not rsl_rl's original one, which widened v8f's
-                           # action std from 1.0 to 1.4 (docs/TRAINING.md, "v8g")
+    augmentation: false    # v8i: off. with it, mirrored samples far from the policy's mean either widen
+                           # the std (rsl_rl's old log-probability: v8f) or, with their own
+                           # (old_log_prob: mirrored), blow their ratio up once the std is capped: v8h's
+                           # loss went to nan at 20.4 M samples (docs/TRAINING.md, "v8h")
+    mirror_loss: 0.2       # v8i: the mirror as a loss on the mean, mse(mean(M s), M mean(s)), instead
+                           # (v7 turned left at +0.13 to +0.27 rad/s: docs/TRAINING.md)
   network:
     actor_hidden: [256, 128, 64]     # the backbone: (o_p, c, x_m, z_d) -> a
     critic_hidden: [256, 128, 64]
     init_std: 1.0
-    max_std: 1.0                   # v8h: the std's ceiling; v8f's and v8g's rear calves' grew to ~6 while the
+    max_std: 1.0                   # v8h, v8i: the std's ceiling; v8f's and v8g's rear calves' grew to ~6 while the
                                    # other joints' stayed at 0.6-0.9 (docs/TRAINING.md, "v8h")
     encoder_slices: [domain, height_scan]  # x_d -> z_d
     encoder_hidden: [128, 64]

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <iostream>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -285,6 +286,22 @@ TEST(Trainer, MirroredOldLogProbabilitiesKeepTheActionStdFromWidening) {
   const PpoConfig read = PpoConfig::from_config(ConfigReader::parse("symmetry:\n  old_log_prob: mirrored\n", "p.yaml"));
   EXPECT_TRUE(read.mirrored_old_log_prob);
   EXPECT_THROW(PpoConfig::from_config(ConfigReader::parse("symmetry:\n  old_log_prob: other\n", "p.yaml")), Error);
+}
+
+// issue #19: a minibatch whose loss is not finite is skipped, never applied; an update with no
+// finite minibatch stops the run with an error (v8h's nan spread into every weight, and the run died
+// later on a nan action)
+TEST(Trainer, ANonFiniteLossIsNeverAppliedAndStopsTheRun) {
+  const testing::TempDir dir("rl_nonfinite");
+  MirrorTask env(8, std::numeric_limits<float>::quiet_NaN());  // every reward nan
+  TrainConfig c = small_config("mirror", 3);
+  PpoTrainer t(env, c, dir);
+  try {
+    t.train(false);
+    ADD_FAILURE() << "a run whose every loss is nan trained on";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+  }
 }
 
 // issue #19: the action std's ceiling: above it the std is clamped and no gradient widens it further

@@ -218,7 +218,7 @@ void PpoTrainer::update() {
   const int64_t B = b_obs.size(0);
   const auto old_std = policy_->action_std().detach();
   double sum_s = 0, sum_v = 0, sum_e = 0, sum_kl = 0;
-  int updates = 0;
+  int updates = 0, nonfinite = 0;
   const int64_t mb = B / p.minibatches;
   if (p.linear_lr) {
     // annealed over the run (cleanrl's anneal_lr): this update's share of what is left
@@ -280,10 +280,14 @@ void PpoTrainer::update() {
       const auto ls = surrogate_loss(ratio, adv_mb, p.clip);
       const auto lv = value_loss(value, old_val, ret_mb, p.clip, p.clipped_value_loss);
       auto loss = ls + p.value_coef * lv - p.entropy_coef * entropy.mean();
-      if (mirror_loss) {
-        loss = loss + p.mirror_loss_coef * mirror_term;
-        sum_mirror += mirror_term.item<double>();
+      if (mirror_loss) loss = loss + p.mirror_loss_coef * mirror_term;
+      if (!std::isfinite(loss.item<double>())) {
+        // a diverged minibatch (v8h: a ratio overflowed, the loss went to nan and with it every
+        // weight): skipped, counted, never applied
+        ++nonfinite;
+        continue;
       }
+      if (mirror_loss) sum_mirror += mirror_term.item<double>();
       optimizer_->zero_grad();
       loss.backward();
       torch::nn::utils::clip_grad_norm_(policy_->parameters(), p.max_grad_norm);
@@ -293,6 +297,12 @@ void PpoTrainer::update() {
     }
   }
   if (threads != config_.torch_threads) torch::set_num_threads(config_.torch_threads), limit_blas_threads(config_.torch_threads);
+  last_.extras["nonfinite_minibatches"] = nonfinite;
+  if (updates == 0) {
+    throw Error(fmt::format("train: every minibatch's loss of iteration {} is not finite (the run diverged); the "
+                            "checkpoint on disk is the last one saved before it",
+                            iteration_ + 1));
+  }
   if (mirror_loss) last_.extras["mirror_loss"] = sum_mirror / updates;
   last_.surrogate = sum_s / updates;
   last_.value = sum_v / updates;
