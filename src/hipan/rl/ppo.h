@@ -35,9 +35,11 @@ struct PpoConfig {
   bool symmetry_augmentation{false};
   double mirror_loss_coef{0.0};
   // the mirrored samples' old log-probability: false, the original's (rsl_rl's); true, the
-  // roll-out policy's at the mirrored state, log pi_old(M a | M s) (issue #19: with the original's,
-  // a policy that is not yet symmetric sees mirrored actions far from its mean, and the positive
-  // advantages among them, unclipped below 1 - eps, raise the action std: v8f's rose 1.0 -> 1.4)
+  // roll-out policy's at the mirrored state, log pi_old(M a | M s). neither is safe while the
+  // policy is far from symmetric (issue #19, docs/TRAINING.md): with the original's, the mirrored
+  // actions' positive advantages, unclipped below 1 - eps, widen the std; with their own, a
+  // narrow std makes their ratios explode above 1 + eps (v8h's loss went to nan). the mirror loss
+  // has neither fault
   bool mirrored_old_log_prob{false};
   int update_threads{0};      // torch threads in the update (0: the run's torch_threads); the roll-out
                               // keeps torch_threads, beside the env's pool

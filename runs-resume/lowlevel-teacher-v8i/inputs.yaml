@@ -51,8 +51,9 @@ configs/train/locomotion-teacher.yaml: |
   # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
   # command curriculum. sized for 2 cpu cores (docs/TRAINING.md, "low-level teacher"); the paper
   # trained 12 h with 4096 robots on an rtx 4090. this is v8 (issue #19; v7's: models/lowlevel/
-  # teacher-config.yaml): the mirror in every update, random first episode ages, a faster gait prior,
-  # and the physics of issue #18 (configs/sim/sim.yaml)
+  # teacher-config.yaml): the mirror as a loss on the action mean, promotion by the walk along the
+  # command, a ceiling on the action std, on v7's prior and v7's physics (v8i: v8f's run, through v8g's
+  # checkpoint at 18.0 M samples, with those changes; docs/TRAINING.md, "v8f" to "v8i")
   task: locomotion
   num_envs: 256
   iterations: 20000
@@ -76,12 +77,18 @@ configs/train/locomotion-teacher.yaml: |
     max_grad_norm: 1.0
     update_threads: 1        # ours: 2 measured 2.2x slower in the update (2026-12-17, 4 iterations each)
     symmetry:                # rsl_rl's symmetry_cfg (v8): left-right mirrored samples in every update
-      augmentation: true     # (v7 turned left at +0.13 to +0.27 rad/s: docs/TRAINING.md)
-      mirror_loss: 0.0
+      augmentation: false    # v8i: off. with it, mirrored samples far from the policy's mean either widen
+                             # the std (rsl_rl's old log-probability: v8f) or, with their own
+                             # (old_log_prob: mirrored), blow their ratio up once the std is capped: v8h's
+                             # loss went to nan at 20.4 M samples (docs/TRAINING.md, "v8h")
+      mirror_loss: 0.2       # v8i: the mirror as a loss on the mean, mse(mean(M s), M mean(s)), instead
+                             # (v7 turned left at +0.13 to +0.27 rad/s: docs/TRAINING.md)
     network:
       actor_hidden: [256, 128, 64]     # the backbone: (o_p, c, x_m, z_d) -> a
       critic_hidden: [256, 128, 64]
       init_std: 1.0
+      max_std: 1.0                   # v8h, v8i: the std's ceiling; v8f's and v8g's rear calves' grew to ~6 while the
+                                     # other joints' stayed at 0.6-0.9 (docs/TRAINING.md, "v8h")
       encoder_slices: [domain, height_scan]  # x_d -> z_d
       encoder_hidden: [128, 64]
       latent: 32                             # z_d in R^32 (paper §IV-A)
@@ -95,7 +102,7 @@ configs/train/locomotion-teacher.yaml: |
     action_clip: 10.0
     target_margin: 0.1               # rad: pd targets kept inside the joint range (ours; docs/TRAINING.md, "v6")
     spawn_jitter: 0.5
-    random_initial_age: false        # rsl_rl's init_at_random_ep_len: off since v8f (every run with it stopped walking; docs/TRAINING.md)
+    random_initial_age: false        # rsl_rl's init_at_random_ep_len: off since v8f (every run with it lost its terrain level; docs/TRAINING.md)
     terrain:
       flat: false
       seed: 1
@@ -113,6 +120,7 @@ configs/train/locomotion-teacher.yaml: |
       hole_size: 0.30
       hole_depth: 0.30
       curriculum: true
+      progress: along_command        # v8g: promotion counts the walk along the command, not the sway (v8f: path)
       max_init_level: 1
     gait:                            # ours: the action is a residual on an open-loop trot steered by c
       enabled: true                  # (docs/TRAINING.md, "v6": without it no run found a gait in 1-4 M samples)
@@ -161,6 +169,8 @@ configs/train/locomotion-teacher.yaml: |
       r12_collision: -10.0
       r13_feet_air_time: 0.0         # ours, legged_gym's feet_air_time: not in the table, off since the gait
                                      # prior (its 0.5 s target pays a 2 hz trot's touch-downs negatively)
+      air_time_target: 0.5           # s, r13's touch-down target (SPEC Departures 7, legged_gym's)
+      air_time_min_command: 0.1      # m/s, r13 pays nothing below this planar command (legged_gym's)
       sigma: [0.25, 0.25, 0.0025, 0.05]
       squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
                                      # gives no signal beyond ~1 cm (docs/TRAINING.md)

@@ -21,12 +21,13 @@ ppo:
   max_grad_norm: 1.0
   update_threads: 1
   symmetry:
-    augmentation: true
-    mirror_loss: 0.0
+    augmentation: false
+    mirror_loss: 0.2
   network:
     actor_hidden: [256, 128, 64]
     critic_hidden: [256, 128, 64]
     init_std: 1.0
+    max_std: 1.0
     encoder_slices: [domain, height_scan]
     encoder_hidden: [128, 64]
     latent: 32
@@ -57,6 +58,7 @@ env:
     hole_size: 0.30
     hole_depth: 0.30
     curriculum: true
+    progress: along_command
     max_init_level: 1
   gait:
     enabled: true
@@ -97,6 +99,8 @@ env:
     r11_joint_limit: -10.0
     r12_collision: -10.0
     r13_feet_air_time: 0.0
+    air_time_target: 0.5
+    air_time_min_command: 0.1
     sigma: [0.25, 0.25, 0.0025, 0.05]
     squared_posture_kernels: true
     scale_by_dt: true
