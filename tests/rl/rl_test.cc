@@ -252,6 +252,14 @@ double asymmetry(const PolicyFile& p) {
   return sum / n;
 }
 
+// the mirror task's training config: small, 20 steps per roll-out
+TrainConfig mirror_config(int iterations, double init_std) {
+  TrainConfig c = small_config("mirror", iterations);
+  c.ppo.steps_per_env = 20;
+  c.ppo.network.init_std = init_std;
+  return c;
+}
+
 }  // namespace
 
 // issue #19: with rsl_rl's old log-probability (the original sample's) on the mirrored samples, a
@@ -261,11 +269,9 @@ TEST(Trainer, MirroredOldLogProbabilitiesKeepTheActionStdFromWidening) {
   const testing::TempDir dir("rl_symmetry_std");
   auto final_std = [&](bool mirrored, const std::string& name) {
     MirrorTask env(32, 1.5f);  // the true optimum is not mirror-symmetric: the policy cannot become so
-    TrainConfig c = small_config("mirror", 60);
-    c.ppo.steps_per_env = 20;
+    TrainConfig c = mirror_config(60, 0.2);
     c.ppo.symmetry_augmentation = true;
     c.ppo.mirrored_old_log_prob = mirrored;
-    c.ppo.network.init_std = 0.2;
     PpoTrainer t(env, c, dir / name);
     t.train(false);
     return std::pair{t.last().action_std, t.last().extras.at("mirror_outside_clip")};
@@ -334,11 +340,9 @@ TEST(Trainer, SymmetryAugmentationMakesThePolicyMirrorSymmetric) {
   const testing::TempDir dir("rl_symmetry");
   auto run = [&](bool augment, double mirror_loss, const std::string& name) {
     MirrorTask env(32);
-    TrainConfig c = small_config("mirror", 15);
-    c.ppo.steps_per_env = 20;
+    TrainConfig c = mirror_config(15, 0.5);
     c.ppo.symmetry_augmentation = augment;
     c.ppo.mirror_loss_coef = mirror_loss;
-    c.ppo.network.init_std = 0.5;
     PpoTrainer t(env, c, dir / name);
     t.train(false);
     return asymmetry(PolicyFile::load(dir / name / "policy.safetensors"));
