@@ -78,6 +78,7 @@ void run_eval(const LocoArgs& a) {
   nlohmann::json j;
   for (int k = 0; k < kCommandDim; ++k) j["rmse"][names[k]] = r.rmse[k];
   for (int k = 0; k < kCommandDim; ++k) j["gain"][names[k]] = r.gain[k];
+  for (int k = 0; k < kCommandDim; ++k) j["gain_by_side"][names[k]] = {r.gain_by_side[k][0], r.gain_by_side[k][1]};
   j["fall_rate"] = r.fall_rate;
   j["collision_rate"] = r.collision_rate;
   j["power_w"] = r.power_w;
@@ -93,6 +94,11 @@ void run_eval(const LocoArgs& a) {
   md += fmt::format("\nGain (slope of achieved on commanded; 1 tracks, 0 ignores): vx {:.2f}, vy {:.2f}, wz {:.2f}, "
                     "h {:.2f}, roll {:.2f}\n",
                     r.gain[0], r.gain[1], r.gain[2], r.gain[3], r.gain[4]);
+  md += "By side of the nominal command (below / above):";
+  for (int k = 0; k < kCommandDim; ++k) {
+    md += fmt::format("{} {} {:.2f} / {:.2f}", k ? "," : "", names[k], r.gain_by_side[k][0], r.gain_by_side[k][1]);
+  }
+  md += "\n";
   // where the falls happened: the channel each fallen episode's hold varied, and its value
   std::array<int, kCommandDim> by_channel{};
   j["falls"] = nlohmann::json::array();
@@ -119,7 +125,8 @@ void run_eval(const LocoArgs& a) {
     std::vector<Panel> panels;
     for (int k = 0; k < kCommandDim; ++k) {
       Panel p;
-      p.title = fmt::format("{}: RMSE {:.3f} {}, gain {:.2f}", names[k], r.rmse[k], kUnits[k], r.gain[k]);
+      p.title = fmt::format("{}: RMSE {:.3f} {}, gain {:.2f} ({:.2f} / {:.2f})", names[k], r.rmse[k], kUnits[k], r.gain[k],
+                            r.gain_by_side[k][0], r.gain_by_side[k][1]);
       p.x_label = fmt::format("commanded {} ({})", names[k], kUnits[k]);
       p.y_label = "achieved (mean of the hold)";
       Series ideal{"ideal", {r.ranges[k][0], r.ranges[k][1]}, {r.ranges[k][0], r.ranges[k][1]}};

@@ -1,6 +1,7 @@
 # the high-level teacher pi_H^T (SPEC §5, paper Sec. IV-B): ppo on the body tier over the six
 # training worlds, with path-guided curriculum and the state count (docs/navigation-teacher.md).
 # paper: 18 h, 1024 robots on an rtx 4090; ours: <= 6 h of training wall on 2 cores.
+# v2 (2026-12-18): proprio_noise and r12_backward, from scratch (docs/navigation-teacher.md, "v2")
 task: navigation
 num_envs: 512          # paper: 1024
 iterations: 20000        # the wall cap below ends the run first
@@ -47,6 +48,15 @@ env:
   time_base: 30.0        # s, + time_per_m per metre of the problem's path (SPEC Departures 4)
   time_per_m: 4.0
   desired_speed: [0.3, 1.2]      # r3's v_des ~ U (SPEC §5)
+  # ours (legged_gym's noise_scales), v2: noise on the proprioceptive slots, drawn per step. on the
+  # physics tier the trot shakes them (the oracle walking at the nominal posture: roll and pitch std
+  # 0.02 rad, roll and pitch rates 0.28 and 0.22 rad/s, vz 0.05 m/s, over 10 hz steps); the body
+  # tier's are smooth (the first teacher saw a pitch-rate std of 0.026 rad/s), and zeroing them on
+  # the physics tier turned its time-outs into arrivals (docs/navigation-teacher.md, "v2")
+  proprio_noise:
+    roll_pitch: 0.04                     # rad
+    angular_velocity: [0.4, 0.4, 0.2]    # rad/s
+    linear_velocity: [0.1, 0.1, 0.1]     # m/s
   count_cell: 0.5        # m, the state count's cell
   count_scope: episode
   # r8's surrogate ||q - q0||^2: the low level's measured steady deviation at the achieved (h, roll)
@@ -77,3 +87,7 @@ env:
     # ours, not in the table (docs/navigation-teacher.md): potential-based progress towards the
     # observed sub-goal, per metre. at 0 or 2.5 no robot reached a goal in 1.5e5 samples
     r11_progress: 10.0
+    # ours, v2: the backward speed, per m/s. the first teacher walked backwards most of the time
+    # (the body tier's response is the same both ways); its maps see 1 m behind against 2 m ahead,
+    # and the student's camera looks ahead only (docs/navigation-teacher.md, "v2")
+    r12_backward: -4.0

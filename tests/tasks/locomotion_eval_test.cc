@@ -58,6 +58,29 @@ LocoEvalResult evaluate_constant(const std::string& name, float action, int epis
   return evaluate_locomotion(constant_policy(dir / (name + ".safetensors"), action), c);
 }
 
+TEST(LocomotionEval, GainsBySideShowAWalkerThatIsFastOneWayOnly) {
+  // v8i's shape: backwards tracked, forwards saturated at 0.2 m/s
+  std::vector<HoldRecord> holds;
+  for (double c : {-1.2, -0.8, -0.4, 0.4, 0.8, 1.2}) {
+    HoldRecord h;
+    h.channel = kCmdVx;
+    h.command[kCmdVx] = c;
+    h.achieved[kCmdVx] = c < 0 ? c : std::min(c, 0.2);
+    holds.push_back(h);
+  }
+  HoldRecord other;  // a hold of another channel does not count
+  other.channel = kCmdVy, other.command[kCmdVx] = 5.0;
+  holds.push_back(other);
+  const HoldGains g = hold_gains(holds, kCmdVx, 0.0);
+  EXPECT_NEAR(g.below, 1.0, 1e-12);
+  // through the origin: (0.4 * 0.2 + 0.8 * 0.2 + 1.2 * 0.2) / (0.16 + 0.64 + 1.44) = 0.2142857
+  EXPECT_NEAR(g.above, 0.48 / 2.24, 1e-12);
+  EXPECT_GT(g.overall, 0.6);  // the overall slope hides it
+  // one side only, or none
+  EXPECT_EQ(hold_gains({holds[0], holds[1]}, kCmdVx, 0.0).above, 0.0);
+  EXPECT_EQ(hold_gains({}, kCmdVx, 0.0).overall, 0.0);
+}
+
 TEST(LocomotionEval, AStandingPolicyHasZeroGainAndTheCommandsRmsAsItsError) {
   // robot i starts on channel i: every channel is varied once per 5 s hold
   const LocoEvalResult r = evaluate_constant("stand", 0.0f, 5, 10.0);

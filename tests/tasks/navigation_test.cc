@@ -41,6 +41,10 @@ TEST(NavigationRewards, TermsMatchHandValues) {
   // r11 (ours): 0.12 m closer
   EXPECT_NEAR(reward_progress(1.0, 0.88), 0.12, 1e-12);
   EXPECT_NEAR(reward_progress(1.0, 1.05), -0.05, 1e-12);
+  // r12 (ours): the backward speed only
+  EXPECT_DOUBLE_EQ(reward_backward(-0.4), 0.4);
+  EXPECT_DOUBLE_EQ(reward_backward(0.7), 0.0);
+  EXPECT_DOUBLE_EQ(reward_backward(0.0), 0.0);
 }
 
 TEST(NavigationRewards, WeightedSumUsesTheTablesWeights) {
@@ -67,6 +71,12 @@ TEST(NavigationRewards, WeightedSumUsesTheTablesWeights) {
   EXPECT_NEAR(r.terms[9], -2.5, 1e-12);
   EXPECT_NEAR(r.total, 5.0 + 0.25 + 0.25 - 0.1 - 0.08 - 5.0, 1e-12);
   EXPECT_DOUBLE_EQ(r.terms[10], 0.0);  // r11 is off in the table's weights
+  EXPECT_DOUBLE_EQ(r.terms[11], 0.0);  // r12 too
+  s.achieved[0] = -0.5;                // walking backwards at 0.5 m/s: r12 = 0.5
+  config.weights[11] = -4.0;
+  EXPECT_NEAR(navigation_reward(s, config).terms[11], -2.0, 1e-12);
+  config.weights[11] = 0.0;
+  s.achieved[0] = 0.6;
   config.scale_by_dt = true;  // legged_gym's convention: every term times the 0.1 s step
   EXPECT_NEAR(navigation_reward(s, config).total, 0.1 * r.total, 1e-12);
 }
@@ -191,6 +201,59 @@ TEST(NavigationEnv, ObservationSlicesHoldTheMapsTheStateAndTheSubGoal) {
   // the nominal posture and the previous command at rest
   EXPECT_NEAR(o[l.at("height").offset], 0.30, 1e-6);
   EXPECT_NEAR(o[l.at("previous_command").offset + 3], 0.30, 1e-6);
+}
+
+TEST(NavigationEnv, ProprioNoiseTouchesOnlyItsSlotsWithItsSizeAndRepeatsWithinAStep) {
+  const ObsLayout& l = navigation_teacher_layout();
+  const int n = 64;
+  NavigationConfig quiet = open_world_config();
+  NavigationConfig noisy = quiet;
+  noisy.proprio_noise = {0.04, 0.04, 0.4, 0.4, 0.2, 0.1, 0.1, 0.1};
+  NavigationEnv a(quiet, n, 3), b(noisy, n, 3);
+  std::vector<float> oa(n * l.size()), ob(n * l.size()), ob2(n * l.size()), crit(n * l.size());
+  a.observe(oa.data(), crit.data());
+  b.observe(ob.data(), crit.data());
+  b.observe(ob2.data(), crit.data());
+  EXPECT_EQ(ob, ob2);  // observe is a pure read: the step's noise, drawn again
+  const int rp = l.at("roll_pitch").offset, w = l.at("angular_velocity_body").offset,
+            v = l.at("linear_velocity_body").offset;
+  const std::vector<std::pair<int, double>> slots{{rp, 0.04}, {rp + 1, 0.04}, {w, 0.4},    {w + 1, 0.4},
+                                                  {w + 2, 0.2}, {v, 0.1},       {v + 1, 0.1}, {v + 2, 0.1}};
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < l.size(); ++k) {
+      const bool slot = std::any_of(slots.begin(), slots.end(), [&](const auto& s) { return s.first == k; });
+      if (!slot) ASSERT_EQ(oa[i * l.size() + k], ob[i * l.size() + k]) << "robot " << i << ", slot " << k;
+    }
+  }
+  // the spread over the robots at rest is the configured standard deviation (within sampling error)
+  for (const auto& [k, sd] : slots) {
+    double ss = 0;
+    for (int i = 0; i < n; ++i) ss += std::pow(ob[i * l.size() + k] - oa[i * l.size() + k], 2);
+    EXPECT_NEAR(std::sqrt(ss / n), sd, 0.35 * sd) << "slot " << k;
+  }
+  // a step later the noise is another draw
+  StepResult res;
+  std::vector<float> act(n * 5, 0.0f);
+  b.step(act.data(), res);
+  b.observe(ob2.data(), crit.data());
+  EXPECT_NE(ob2[w], ob[w]);
+}
+
+TEST(NavigationEnv, ProprioNoiseIsReadFromItsSectionAndRefusedWhenMalformed) {
+  const auto read = [](const std::string& yaml) {
+    return NavigationConfig::from_config(ConfigReader::parse(yaml, "test.yaml"));
+  };
+  const NavigationConfig c =
+      read("proprio_noise: {roll_pitch: 0.05, angular_velocity: [0.3, 0.2, 0.1], linear_velocity: [0.1, 0.0, 0.2]}\n");
+  EXPECT_EQ(c.proprio_noise, (std::array<double, 8>{0.05, 0.05, 0.3, 0.2, 0.1, 0.1, 0.0, 0.2}));
+  EXPECT_EQ(read("family: train\n").proprio_noise, (std::array<double, 8>{}));
+  try {
+    read("proprio_noise: {angular_velocity: [0.3, 0.2]}\n");
+    FAIL() << "a two-element angular_velocity was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("angular_velocity"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test.yaml"), std::string::npos) << e.what();
+  }
 }
 
 TEST(NavigationEnv, TheStateCountRisesWhileStandingAndClearsPerEpisode) {

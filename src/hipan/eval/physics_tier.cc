@@ -93,14 +93,34 @@ bool PhysicsTier::low_level_step(const Command& command, bool* collided) {
 TierStep PhysicsTier::step(const Command& command) {
   TierStep out;
   sim_->set_posture_command(0, command[3], command[4]);
+  std::array<double, 6> sum{};
+  int n = 0;
   for (int k = 0; k < world_.config().low_level_steps; ++k) {
     if (!low_level_step(command, &out.collided)) {
       out.fell = true;
       break;
     }
+    const auto v = velocities();
+    for (int j = 0; j < 6; ++j) sum[j] += v[j];
+    ++n;
   }
   sync();
+  if (n > 0) {
+    // the velocities over the step, as the body tier reports them (what moved the body in the step),
+    // not one instant of the trot's sway
+    state_.vx = sum[0] / n, state_.vy = sum[1] / n, state_.vz = sum[2] / n;
+    state_.wx = sum[3] / n, state_.wy = sum[4] / n, state_.wz = sum[5] / n;
+  }
   return out;
+}
+
+std::array<double, 6> PhysicsTier::velocities() const {
+  float m[5];
+  sim_->motion_state(0, m);
+  const mjData* d = sim_->data(0);
+  const int rd = world_.model().index().root_dof;
+  // the free joint's angular velocity is in the body frame
+  return {m[0], m[1], m[2], d->qvel[rd + 3], d->qvel[rd + 4], d->qvel[rd + 5]};
 }
 
 void PhysicsTier::sync() {
@@ -108,12 +128,10 @@ void PhysicsTier::sync() {
   const Vec3 e = sim_->euler(0);
   float m[5];
   sim_->motion_state(0, m);
-  const mjData* d = sim_->data(0);
-  const int rd = world_.model().index().root_dof;
+  const auto v = velocities();
   state_.x = p.x(), state_.y = p.y(), state_.z = p.z(), state_.yaw = e.z();
-  state_.vx = m[0], state_.vy = m[1], state_.vz = m[2];
-  // the free joint's angular velocity is in the body frame
-  state_.wx = d->qvel[rd + 3], state_.wy = d->qvel[rd + 4], state_.wz = d->qvel[rd + 5];
+  state_.vx = v[0], state_.vy = v[1], state_.vz = v[2];
+  state_.wx = v[3], state_.wy = v[4], state_.wz = v[5];
   state_.height = m[3], state_.roll = e.x(), state_.pitch = e.y();
 }
 

@@ -90,6 +90,8 @@ class PhysicsTier : public NavTier {
   /// One low-level step under `command`; false if the robot fell.
   bool low_level_step(const Command& command, bool* collided);
   void sync();
+  /// vx, vy, vz (the motion state's, body frame) and the angular velocity (body frame) now.
+  std::array<double, 6> velocities() const;
   const PhysicsWorld& world_;
   std::unique_ptr<SimBatch> sim_;
   LowLevelController controller_;

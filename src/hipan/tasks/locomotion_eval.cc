@@ -34,6 +34,32 @@ LocomotionConfig eval_env_config(const PolicyFile& policy, const std::string& dr
 
 }  // namespace
 
+HoldGains hold_gains(const std::vector<HoldRecord>& holds, int k, double nominal) {
+  HoldGains g;
+  double mc = 0, ma = 0;
+  int m = 0;
+  for (const auto& h : holds) {
+    if (h.channel == k) mc += h.command[k], ma += h.achieved[k], ++m;
+  }
+  if (m < 2) return g;
+  mc /= m, ma /= m;
+  double cov = 0, var = 0;
+  std::array<double, 2> ca{}, cc{};  // below, above: sums of dc da and dc^2 about the nominal
+  for (const auto& h : holds) {
+    if (h.channel != k) continue;
+    cov += (h.command[k] - mc) * (h.achieved[k] - ma);
+    var += (h.command[k] - mc) * (h.command[k] - mc);
+    const double dc = h.command[k] - nominal;
+    if (dc == 0) continue;
+    const int side = dc > 0 ? 1 : 0;
+    ca[side] += dc * (h.achieved[k] - nominal), cc[side] += dc * dc;
+  }
+  g.overall = var > 0 ? cov / var : 0.0;
+  g.below = cc[0] > 0 ? ca[0] / cc[0] : 0.0;
+  g.above = cc[1] > 0 ? ca[1] / cc[1] : 0.0;
+  return g;
+}
+
 // one policy step for every robot: observe, act (in parallel), step
 void policy_step(LocomotionEnv& env, const PolicyFile& policy, std::vector<float>& obs, std::vector<float>& act,
                  StepResult& res) {
@@ -120,20 +146,8 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   }
   for (int k = 0; k < kCommandDim; ++k) out.rmse[k] = sq_n ? std::sqrt(sq[k] / sq_n) : 0.0;
   for (int k = 0; k < kCommandDim; ++k) {
-    double mc = 0, ma = 0;
-    int m = 0;
-    for (const auto& h : out.holds) {
-      if (h.channel == k) mc += h.command[k], ma += h.achieved[k], ++m;
-    }
-    if (m < 2) continue;
-    mc /= m, ma /= m;
-    double cov = 0, var = 0;
-    for (const auto& h : out.holds) {
-      if (h.channel != k) continue;
-      cov += (h.command[k] - mc) * (h.achieved[k] - ma);
-      var += (h.command[k] - mc) * (h.command[k] - mc);
-    }
-    out.gain[k] = var > 0 ? cov / var : 0.0;
+    const HoldGains g = hold_gains(out.holds, k, kNominal[k]);
+    out.gain[k] = g.overall, out.gain_by_side[k] = {g.below, g.above};
   }
   out.fall_rate = static_cast<double>(out.falls.size()) / n;
   out.collision_rate = coll_n ? static_cast<double>(coll) / coll_n : 0.0;

@@ -53,6 +53,14 @@ struct HoldRecord {
   int channel{0};  // the channel this hold varied (the others at the nominal command)
 };
 
+/// Channel k's gains over the holds that varied it: the least-squares slope of achieved on
+/// commanded, and the slopes through the nominal command of the holds below and above it (0 where
+/// there are none).
+struct HoldGains {
+  double overall{0}, below{0}, above{0};
+};
+HoldGains hold_gains(const std::vector<HoldRecord>& holds, int k, double nominal);
+
 struct FallRecord {
   double t{0};     // s into the episode
   int channel{0};  // the channel the hold varied when the robot fell
@@ -64,6 +72,10 @@ struct LocoEvalResult {
   // per channel, the least-squares slope of achieved on commanded over the holds that varied it:
   // 1 tracks, 0 ignores the command (a standing policy's rmse is just the commands' rms)
   std::array<double, kCommandDim> gain{};
+  // the same per side of the nominal command (below, above), as slopes through the nominal: a walker
+  // fast backwards and slow forwards has a fair overall gain and a low one above (v8i: 0.80 overall,
+  // forwards saturating at 0.2 m/s; docs/TRAINING.md)
+  std::array<std::array<double, 2>, kCommandDim> gain_by_side{};
   double fall_rate{0};       // share of episodes with a fall
   double collision_rate{0};  // share of steps with a non-foot contact
   double power_w{0};         // mean mechanical power sum |tau qdot|

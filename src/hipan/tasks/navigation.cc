@@ -86,6 +86,20 @@ NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
   n.posture_cost_height = c.get_nonnegative("posture_cost_height", n.posture_cost_height);
   n.posture_cost_roll = c.get_nonnegative("posture_cost_roll", n.posture_cost_roll);
   if (c.has("student")) n.student = NavStudentObsConfig::from_config(c.child("student"));
+  if (c.has("proprio_noise")) {
+    const ConfigReader pn = c.child("proprio_noise");
+    const double rp = pn.get_nonnegative("roll_pitch", 0.0);
+    const std::vector<double> w = pn.get_doubles("angular_velocity", {0, 0, 0});
+    const std::vector<double> v = pn.get_doubles("linear_velocity", {0, 0, 0});
+    auto check = [&](const std::vector<double>& x, const char* key, const char* unit) {
+      if (x.size() != 3 || *std::min_element(x.begin(), x.end()) < 0) {
+        pn.fail(key, std::string("three non-negative standard deviations (x, y, z; ") + unit + ")");
+      }
+    };
+    check(w, "angular_velocity", "rad/s");
+    check(v, "linear_velocity", "m/s");
+    n.proprio_noise = {rp, rp, w[0], w[1], w[2], v[0], v[1], v[2]};
+  }
   return n;
 }
 
@@ -295,8 +309,9 @@ void NavigationEnv::start_episode(Robot& r) {
   if (!config_.count_per_problem) clear_counts(r);
   if (config_.student.enabled) {
     r.jitter = config_.student.augment ? draw_camera_jitter(sense_.augment, r.rng) : CameraJitter{};
-    r.noise_seed = r.rng.next_u64();
   }
+  const bool noisy = std::any_of(config_.proprio_noise.begin(), config_.proprio_noise.end(), [](double x) { return x > 0; });
+  if (config_.student.enabled || noisy) r.noise_seed = r.rng.next_u64();
 }
 
 void NavigationEnv::reset(const std::vector<int>& ids) {
@@ -316,6 +331,14 @@ void NavigationEnv::write_obs(const Robot& r, float* out) const {
   out[sl.velocity] = static_cast<float>(s.vx), out[sl.velocity + 1] = static_cast<float>(s.vy);
   out[sl.velocity + 2] = static_cast<float>(r.vz);
   out[sl.height] = static_cast<float>(s.height), out[sl.roll] = static_cast<float>(s.roll);
+  const auto& pn = config_.proprio_noise;
+  if (std::any_of(pn.begin(), pn.end(), [](double x) { return x > 0; })) {
+    // this step's own stream (observe stays a pure read): roll, pitch, w (3), v (3)
+    Rng rng(derive_seed(r.noise_seed, static_cast<uint64_t>(r.step)), 0x70726f);
+    float* slot[8] = {&out[sl.roll_pitch], &out[sl.roll_pitch + 1], &out[sl.angular],  &out[sl.angular + 1],
+                      &out[sl.angular + 2], &out[sl.velocity],      &out[sl.velocity + 1], &out[sl.velocity + 2]};
+    for (int k = 0; k < 8; ++k) *slot[k] += static_cast<float>(pn[k] * rng.normal());
+  }
   const Vec2 g = observed_subgoal(r.pgcl);
   const double dx = g.x() - s.x, dy = g.y() - s.y, c = std::cos(s.yaw), sn = std::sin(s.yaw);
   out[sl.subgoal] = static_cast<float>(c * dx + sn * dy);

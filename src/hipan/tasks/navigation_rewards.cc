@@ -31,11 +31,13 @@ double reward_nominal_posture(double joint_deviation_sq) { return joint_deviatio
 
 double reward_progress(double before, double after) { return before - after; }
 
+double reward_backward(double vx) { return std::max(0.0, -vx); }
+
 const std::array<const char*, kNumNavTerms>& navigation_term_names() {
   static const std::array<const char*, kNumNavTerms> names{
       "r1_goal_arrival", "r2_state_count",   "r3_desired_speed",  "r4_command_rate",  "r5_smooth_command",
       "r6_tracking_error", "r7_body_velocity", "r8_nominal_posture", "r9_command_limit", "r10_collision",
-      "r11_progress"};
+      "r11_progress", "r12_backward"};
   return names;
 }
 
@@ -59,7 +61,8 @@ NavReward navigation_reward(const NavStep& s, const NavRewardConfig& c) {
                                              reward_nominal_posture(s.joint_deviation_sq),
                                              reward_flag(s.beyond_limit),
                                              reward_flag(s.collision),
-                                             reward_progress(s.subgoal_distance_before, s.subgoal_distance)};
+                                             reward_progress(s.subgoal_distance_before, s.subgoal_distance),
+                                             reward_backward(s.achieved[0])};
   NavReward out;
   const double scale = c.scale_by_dt ? c.dt : 1.0;
   for (int k = 0; k < kNumNavTerms; ++k) {

@@ -38,8 +38,13 @@ inline double reward_flag(bool flag) { return flag ? 1.0 : 0.0; }
 /// this step brought the body closer to the sub-goal it observed at the step's start. A
 /// potential-based shaping term (Ng et al. 1999), so the optimal policy is unchanged.
 double reward_progress(double distance_before, double distance_after);
+/// r12 (ours, not in the paper's table; weight 0 keeps the table): the backward speed max(0, -vx)
+/// in m/s. The student sees only ahead (the depth camera, SPEC §5) and the teacher's maps reach
+/// 2 m ahead but 1 m behind; on the body tier, whose response is the same both ways, the first
+/// teacher walked backwards most of the time (docs/navigation-teacher.md, "Walking backwards").
+double reward_backward(double vx);
 
-inline constexpr int kNumNavTerms = 11;
+inline constexpr int kNumNavTerms = 12;
 /// The terms' names, as logged and as keyed in yaml: "r1_goal_arrival", ...
 const std::array<const char*, kNumNavTerms>& navigation_term_names();
 
@@ -58,8 +63,8 @@ struct NavStep {
 };
 
 struct NavRewardConfig {
-  // paper Table (high-level rewards), r1..r10; r11 (progress) is ours and off by default
-  std::array<double, kNumNavTerms> weights{5.0, 0.5, 0.25, -0.1, -0.1, -0.2, -0.1, -0.04, -2.5, -2.5, 0.0};
+  // paper Table (high-level rewards), r1..r10; r11 (progress) and r12 (backward) are ours, off by default
+  std::array<double, kNumNavTerms> weights{5.0, 0.5, 0.25, -0.1, -0.1, -0.2, -0.1, -0.04, -2.5, -2.5, 0.0, 0.0};
   double speed_sigma{0.3};     // r3's kernel
   // legged_gym multiplies every term by the policy step (here 0.1 s): returns of O(10), whose
   // value loss no longer swamps the policy's gradient under the shared gradient-norm clip
