@@ -36,6 +36,13 @@ env:
   time_base: 30.0        # s, + time_per_m per metre of the problem's path (SPEC Departures 4)
   time_per_m: 4.0
   desired_speed: [0.3, 1.2]      # r3's v_des ~ U (SPEC §5)
+  # the teacher's v2 noise on the proprioceptive slots (configs/train/navigation-teacher.yaml): the
+  # student reads the same slots from the physics tier's shaking trunk, and its labels come from the
+  # teacher on the same noisy slots
+  proprio_noise:
+    roll_pitch: 0.04                     # rad
+    angular_velocity: [0.4, 0.4, 0.2]    # rad/s
+    linear_velocity: [0.1, 0.1, 0.1]     # m/s
   count_cell: 0.5        # m, the state count's cell
   count_scope: episode
   # r8's surrogate ||q - q0||^2: the low level's measured steady deviation at the achieved (h, roll)

@@ -43,7 +43,10 @@ env:
   family: train          # six 20 x 20 m worlds (SPEC §2): the family's training_seeds
   bands: [2, 10, 10, 20, 20, 30]   # m, euclidean start-goal distance (the task sampler's rules, up to 30 m)
   problems_per_band: 60
-  body: {dt: 0.1, substeps: 2, noise: true, margin: 0.0, falls: true}   # 10 hz (SPEC §5); falls: the measured hazard
+  body: {dt: 0.1, substeps: 2, noise: true, margin: 0.0, falls: true}   # 10 hz (SPEC §5). v2: falls off until the return was
+                                 # positive (iterations 1-411), then resumed with falls: true, the measured hazard. with falls
+                                 # from the start, the early returns are negative and a fall ends them: v2's first try learnt
+                                 # to fall (0.4 % of steps by iteration 90, success 1 % against the first run's 49 %)
   response_randomisation: 0.25   # delay, lag, gain, noise, reach each x U(0.75, 1.25) per episode
   time_base: 30.0        # s, + time_per_m per metre of the problem's path (SPEC Departures 4)
   time_per_m: 4.0

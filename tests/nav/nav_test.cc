@@ -7,6 +7,7 @@
 #include "hipan/core/parallel.h"
 #include "hipan/eval/evaluation.h"
 #include "hipan/core/error.h"
+#include "hipan/nav/classical.h"
 #include "hipan/nav/hipan_teacher.h"
 #include "hipan/plan/task_sampler.h"
 #include "hipan/world/family.h"
@@ -124,6 +125,39 @@ TEST(Nav, TheWallFollowerKeepsItsHandAndTheGoalFollowerChooses) {
   EXPECT_TRUE(gw_a.first);
   EXPECT_TRUE(gw_b.first);
   EXPECT_GT(gw_b.second, 1.0);  // up, the way round in world b
+}
+
+TEST(Nav, TheWallFollowersSightRuleDecidesWhetherAFarGoalCanBeLeftFor) {
+  // a wall across the way from the top edge, open below; the goal 8 m beyond it: rounding the
+  // wall's free end, the goal lies beyond the scan's 3 m, so only "range" sight may leave there
+  World w = make_flat_world({16, 12});
+  w.family = "wall", w.seed = 1;
+  w.boxes.push_back(testing::make_box(BoxKind::kWall, 5.0, 8.0, -0.05, 1.0, 0.1, 4.0));
+  TaskSet ts;
+  ts.world_family = "wall", ts.world_seed = 1;
+  NavTask t;
+  t.start = {3.0, 6.0, 0.0}, t.goal = {13.0, 6.0, 0.0}, t.band = {8, 12}, t.shortest_path_m = 10.5;
+  ts.tasks.push_back(t);
+  auto nw = NavWorld::from(std::move(w), std::move(ts), PlannerConfig{});
+  EvalConfig config = EvalConfig::load_default();
+  config.response = ResponseModel::provisional();
+  nw->ensure_renderer(config.camera);
+  NavContext ctx;
+  ctx.planner = nw->planner.get();
+  ctx.camera = config.camera;
+  auto run = [&](const std::string& sight) {
+    ClassicalConfig c = ClassicalConfig::from_config(
+        ConfigReader::load(config_dir() / "nav" / "navigators.yaml").child("wall-following"));
+    c.sight = sight;
+    ClassicalNavigator nav(ClassicalNavigator::Kind::kWallFollowing, c, ctx);
+    return run_episode(*nw, nav, nw->tasks.tasks[0], 0, config);
+  };
+  const EpisodeRecord goal = run("goal"), range = run("range");
+  std::cout << "[ result ] sight goal: success " << goal.success << " in " << goal.time_s << " s; range: success "
+            << range.success << " in " << range.time_s << " s\n";
+  EXPECT_TRUE(range.success);
+  EXPECT_TRUE(!goal.success || goal.time_s > range.time_s + 5.0);
+  EXPECT_THROW(ClassicalConfig::from_config(ConfigReader::parse("sight: far\n", "navigators.yaml")), Error);
 }
 
 // with the low level's measured hazard, the oracle tilts at the height with the fewest falls. on

@@ -28,6 +28,8 @@ ClassicalConfig ClassicalConfig::from_config(const ConfigReader& c) {
   k.leave_margin = c.get_nonnegative("leave_margin", k.leave_margin);
   k.open_distance = c.get_positive("open_distance", k.open_distance);
   k.loop_radius = c.get_positive("loop_radius", k.loop_radius);
+  k.sight = c.get_string("sight", k.sight);
+  if (k.sight != "goal" && k.sight != "range") c.fail("sight", "goal or range");
   k.side_choice = c.get_string("side_choice", k.side_choice);
   if (k.side_choice != "open" && k.side_choice != "goal" && k.side_choice != "left") {
     c.fail("side_choice", "open, goal or left");
@@ -152,8 +154,10 @@ Command ClassicalNavigator::act(const NavObservation& obs) {
       side_ = -side_;  // round an island and back: the other hand
       left_hit_ = false;
     }
-    leave = settled && std::abs(bearing) < kTurnInPlace && goal_distance < config_.scan.max_range &&
-            toward_goal >= goal_distance;
+    const double range = config_.scan.max_range;
+    const bool in_sight = config_.sight == "range" ? toward_goal >= std::min(goal_distance, range) - 1e-6
+                                                   : goal_distance < range && toward_goal >= goal_distance;
+    leave = settled && std::abs(bearing) < kTurnInPlace && in_sight;
   } else {
     leave = settled && std::abs(bearing) < kPi / 2 && toward_goal > std::min(goal_distance, config_.open_distance);
   }

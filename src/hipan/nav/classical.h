@@ -39,6 +39,10 @@ struct ClassicalConfig {
   // which way round an obstacle: "open" (the more open side, else the goal's), "goal" (the
   // goal's side), "left" (always with the wall on the left: classic bug2)
   std::string side_choice{"open"};
+  // wall-following: when the goal counts as "in direct line of sight and free" (Alamri et al. 2023),
+  // for a scan that sees max_range: "goal", the goal itself within the scan's range with nothing
+  // before it; "range", the line towards it free as far as the scan sees (the goal may lie beyond)
+  std::string sight{"goal"};
   // recovery, shared by both: moved less than stuck_distance in stuck_time -> back off for recover_time
   double stuck_time{3.0};        // s
   double stuck_distance{0.15};   // m
