@@ -17,3 +17,8 @@ posture:
   stand_share: 0.25    # of the robots stand; the others walk and turn at random moderate speeds:
   vx: [-0.3, 0.8]      # m/s
   wz: [-1.0, 1.0]      # rad/s
+roll_rate:             # the roll-rate sweep (`--calibrate-roll-rate`): what changing the roll costs in falls
+  rates: [0.0, 1.0, 2.0, 4.0, 8.0]   # rad/s of the roll command; 0: held at one end (the baseline)
+  amplitude: 0.67      # rad: the command sweeps between -amplitude and +amplitude
+  robots: 16           # per rate (at rate 0, half at each end)
+  hold_s: 10.0         # s each rate is run

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct LocoArgs {
-  std::string policy, dr{"test"}, out, cmd{"0.5,0,0,0.28,0"}, posture_into;
+  std::string policy, dr{"test"}, out, cmd{"0.5,0,0,0.28,0"}, posture_into, roll_rate_into;
   int episodes{32};
   int64_t seed{12345};
   double seconds{10};
@@ -35,8 +35,24 @@ void run_eval(const LocoArgs& a) {
   c.dr = a.dr;
   c.episodes = a.episodes;
   c.seed = static_cast<uint64_t>(a.seed);
-  if (a.calibrate || !a.posture_into.empty()) c.calibration = CalibrationConfig::load_default();
+  if (a.calibrate || !a.posture_into.empty() || !a.roll_rate_into.empty()) c.calibration = CalibrationConfig::load_default();
   const auto& names = command_channel_names();
+  if (!a.roll_rate_into.empty()) {
+    // the roll-rate sweep alone, written into an existing response file (all else kept)
+    if (a.calibrate || !a.posture_into.empty()) {
+      throw UsageError("--calibrate-roll-rate: alone, not with --calibrate or --calibrate-posture");
+    }
+    ResponseModel m = ResponseModel::load(a.roll_rate_into);
+    require_writable_output(a.roll_rate_into);
+    m.roll_rate = calibrate_roll_rate(policy, c);
+    m.save(a.roll_rate_into);
+    std::cout << fmt::format("wrote the roll-rate hazard of {} into {}:", a.policy, a.roll_rate_into);
+    for (size_t k = 0; k < m.roll_rate.rates.size(); ++k) {
+      std::cout << fmt::format(" {} rad/s {:.3f} falls/s;", m.roll_rate.rates[k], m.roll_rate.fall_rate[k]);
+    }
+    std::cout << "\n";
+    return;
+  }
   if (!a.posture_into.empty()) {
     // the posture sweep alone, written into an existing response file (its channels kept)
     if (a.calibrate) throw UsageError("--calibrate-posture and --calibrate: one at a time (--calibrate runs both)");
@@ -53,6 +69,7 @@ void run_eval(const LocoArgs& a) {
     CalibrationCurves curves;
     ResponseModel m = calibrate_locomotion(policy, c, &curves);
     m.posture = calibrate_posture(policy, c);
+    m.roll_rate = calibrate_roll_rate(policy, c);
     m.save(a.out);
     std::vector<Panel> panels;
     for (int k = 0; k < kCommandDim; ++k) {
@@ -215,6 +232,8 @@ void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action) {
                "measure the step responses and the posture sweep and write the body tier's response model");
   ev->add_option("--calibrate-posture", ea->posture_into,
                  "measure the posture sweep only (r8's ||q - q0||^2, the fall hazard, the reach) into this response file");
+  ev->add_option("--calibrate-roll-rate", ea->roll_rate_into,
+                 "measure the roll-rate sweep only (the body tier's hazard of changing the roll) into this response file");
   ev->callback([ea, &action] { action = [ea] { run_eval(*ea); }; });
   CLI::App* play = app.add_subcommand("play", "run a policy and draw what it did");
   play->require_subcommand(1);

@@ -160,6 +160,27 @@ PostureTable small_table(double falls_per_s) {
   return t;
 }
 
+// m saved as dir/response.yaml
+std::filesystem::path saved(const ResponseModel& m, const testing::TempDir& dir) {
+  const auto file = dir / "response.yaml";
+  m.save(file);
+  return file;
+}
+
+// the response file's list `key` (the first after `from`) replaced by a shorter one is refused, naming it
+void expect_short_list_refused(const std::filesystem::path& file, size_t from, const std::string& key,
+                               const std::string& shorter) {
+  std::string text = read_file(file);
+  const size_t open = text.find("[", text.find(key + ":", from)), close = text.find("]", open);
+  write_file_atomic(file, text.replace(open, close - open + 1, shorter));
+  try {
+    ResponseModel::load(file);
+    FAIL() << "a short " << key << " was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+  }
+}
+
 TEST(Response, ThePostureTableInterpolatesClampsAndRoundTrips) {
   const PostureTable t = small_table(0.5);
   EXPECT_DOUBLE_EQ(t.deviation(0.30, 0.0), 0.0);
@@ -171,23 +192,14 @@ TEST(Response, ThePostureTableInterpolatesClampsAndRoundTrips) {
   ResponseModel m = ResponseModel::provisional();
   m.posture = t;
   const testing::TempDir dir("posture");
-  const auto file = dir / "response.yaml";
-  m.save(file);
+  const auto file = saved(m, dir);
   const ResponseModel r = ResponseModel::load(file);
   EXPECT_EQ(r.posture.heights, t.heights);
   EXPECT_EQ(r.posture.joint_deviation, t.joint_deviation);
   EXPECT_EQ(r.posture.fall_rate, t.fall_rate);
   EXPECT_DOUBLE_EQ(r.posture.roll_reach[1], 0.9);
   // a table of the wrong size is refused by field
-  std::string text = read_file(file);
-  const size_t open = text.find("[", text.find("joint_deviation:")), close = text.find("]", open);
-  write_file_atomic(file, text.replace(open, close - open + 1, "[1, 2]"));
-  try {
-    ResponseModel::load(file);
-    FAIL() << "a short table was read";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("joint_deviation"), std::string::npos) << e.what();
-  }
+  expect_short_list_refused(file, 0, "joint_deviation", "[1, 2]");
 }
 
 // the hazard is a rate: over 400 seeded episodes of 5 s at 0.2 falls per second, the share that
@@ -212,6 +224,51 @@ TEST(BodyModel, TheFallHazardStrikesAtItsMeasuredRate) {
   EXPECT_NEAR(share(m, true), 1 - std::exp(-1.0), 0.06);
   EXPECT_EQ(share(m, false), 0.0);
   EXPECT_EQ(share(ideal(), true), 0.0);
+}
+
+TEST(Response, TheRollRateHazardIsTheExcessOverItsBaselineAndRoundTrips) {
+  RollRateHazard h;
+  h.rates = {0.0, 2.0, 4.0};
+  h.fall_rate = {0.1, 0.1, 0.5};
+  EXPECT_DOUBLE_EQ(h.excess_falls_per_s(0.0), 0.0);   // the baseline is the posture table's business
+  EXPECT_DOUBLE_EQ(h.excess_falls_per_s(1.5), 0.0);
+  EXPECT_NEAR(h.excess_falls_per_s(-3.0), 0.2, 1e-12);  // |rate|, halfway from 0.1 to 0.5, less 0.1
+  EXPECT_NEAR(h.excess_falls_per_s(20.0), 0.4, 1e-12);  // clamped at the fastest rate
+  EXPECT_DOUBLE_EQ(RollRateHazard{}.excess_falls_per_s(5.0), 0.0);
+  ResponseModel m = ResponseModel::provisional();
+  m.roll_rate = h;
+  const testing::TempDir dir("roll_rate");
+  const auto file = saved(m, dir);
+  const ResponseModel r = ResponseModel::load(file);
+  EXPECT_EQ(r.roll_rate.rates, h.rates);
+  EXPECT_EQ(r.roll_rate.fall_rate, h.fall_rate);
+  EXPECT_TRUE(ResponseModel::provisional().roll_rate.empty());
+  // one fall rate short is refused by field
+  expect_short_list_refused(file, read_file(file).find("roll_rate:"), "fall_rate", "[0.1, 0.1]");
+}
+
+// flipping the roll command between -0.3 and +0.3 every step (6 rad/s) against holding it: with a
+// roll-rate table that prices 6 rad/s at 0.5 falls per second above its baseline, 5 s of flipping
+// fell in 1 - exp(-0.5 * 5) = 92 % of 200 episodes, holding as the posture table says (0 here)
+TEST(BodyModel, FlippingTheRollFallsAtTheRollRateHazard) {
+  Fixture f(make_flat_world({10, 10}));
+  ResponseModel m = ideal();
+  m.posture = small_table(0.0);
+  m.roll_rate.rates = {0.0, 6.0};
+  m.roll_rate.fall_rate = {0.05, 0.55};
+  auto share = [&](bool flip) {
+    int fell = 0;
+    for (int e = 0; e < 200; ++e) {
+      BodyModel body(f.body, m);
+      body.reset(5, 5, 0, {0.3, -0.3});
+      Rng rng(static_cast<uint64_t>(e), 5);
+      for (int i = 0; i < 50 && !body.fell(); ++i) body.step({0, 0, 0, 0.3, flip && i % 2 == 0 ? 0.3 : -0.3}, rng);
+      fell += body.fell();
+    }
+    return fell / 200.0;
+  };
+  EXPECT_NEAR(share(true), 1 - std::exp(-2.5), 0.06);
+  EXPECT_EQ(share(false), 0.0);
 }
 
 // on a ramp rising along +x by 0.2 m per metre, a body facing uphill pitches nose up by atan(0.2)

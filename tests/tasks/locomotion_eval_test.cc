@@ -81,6 +81,23 @@ TEST(LocomotionEval, GainsBySideShowAWalkerThatIsFastOneWayOnly) {
   EXPECT_EQ(hold_gains({}, kCmdVx, 0.0).overall, 0.0);
 }
 
+TEST(LocomotionEval, TheRollRateSweepGivesAFallRatePerRate) {
+  const testing::TempDir dir("roll_rate_sweep");
+  LocoEvalConfig c;
+  c.calibration.roll_rates = {0.0, 4.0};
+  c.calibration.roll_rate_robots = 2;
+  c.calibration.roll_rate_hold_s = 1.0;
+  const RollRateHazard h = calibrate_roll_rate(constant_policy(dir / "stand.safetensors", 0.0f), c);
+  EXPECT_EQ(h.rates, c.calibration.roll_rates);
+  ASSERT_EQ(h.fall_rate.size(), 2u);
+  for (double f : h.fall_rate) {
+    EXPECT_TRUE(std::isfinite(f));
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 2.0 / (2 * 1.0) * 50);  // at most one fall per robot and step
+  }
+  EXPECT_DOUBLE_EQ(h.amplitude, c.calibration.roll_amplitude);
+}
+
 TEST(LocomotionEval, AStandingPolicyHasZeroGainAndTheCommandsRmsAsItsError) {
   // robot i starts on channel i: every channel is varied once per 5 s hold
   const LocoEvalResult r = evaluate_constant("stand", 0.0f, 5, 10.0);

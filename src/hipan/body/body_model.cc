@@ -66,6 +66,7 @@ void BodyModel::reset(double x, double y, double yaw, const Posture& posture) {
   state_.z = ground_at(x, y) + posture.height;
   state_.pitch = pitch_at(x, y, yaw);
   fell_ = false;
+  last_roll_command_ = posture.roll;
   mean_ = {0, 0, 0, posture.height, posture.roll};
   noise_.fill(0);
   // before the episode the body was at rest in this posture: that is what the delays replay first
@@ -205,8 +206,10 @@ bool BodyModel::step(const Command& raw, Rng& rng) {
   }
   state_.pitch = pitch_at(state_.x, state_.y, state_.yaw);
   // the fall hazard of the commanded posture (drawn only where it is on: other streams unchanged)
+  const double roll_rate = (cmd[4] - last_roll_command_) / config_.dt;
+  last_roll_command_ = cmd[4];
   if (config_.falls && !response_.posture.empty() && !fell_) {
-    const double rate = response_.posture.falls_per_s(cmd[3], cmd[4]);
+    const double rate = response_.posture.falls_per_s(cmd[3], cmd[4]) + response_.roll_rate.excess_falls_per_s(roll_rate);
     if (rate > 0 && rng.uniform() < 1.0 - std::exp(-rate * config_.dt)) fell_ = true;
   }
   return hit;

@@ -58,7 +58,8 @@ class BodyModel {
   bool step(const Command& command, Rng& rng);
   const BodyState& state() const { return state_; }
   /// True once the fall hazard struck this episode (config.falls and a measured posture table:
-  /// per step, probability 1 - exp(-rate(h, roll) dt) at the commanded posture).
+  /// per step, probability 1 - exp(-rate dt), rate the posture table's at the commanded posture
+  /// plus, where measured, the roll-rate table's excess at the roll command's change over the step).
   bool fell() const { return fell_; }
   /// True if the body volume at this pose and posture meets the world (or leaves the map).
   bool collides(double x, double y, double yaw, double height, double roll) const;
@@ -78,6 +79,7 @@ class BodyModel {
   std::deque<Command> history_;               // commands per sub-step, newest last (the delays)
   int max_delay_steps_{0};
   bool fell_{false};
+  double last_roll_command_{0};  // the previous step's (clipped) roll command: the roll-rate hazard
   /// The ground's slope along the heading, as a pitch.
   double pitch_at(double x, double y, double yaw) const;
 };

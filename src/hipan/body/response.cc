@@ -3,7 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "hipan/core/config.h"
 #include "hipan/core/error.h"
@@ -57,6 +59,22 @@ double PostureTable::lookup(const std::vector<double>& table, double height, dou
   const double lo = at(ih, ir) + tr * (at(ih, ir + 1) - at(ih, ir));
   const double hi = at(ih + 1, ir) + tr * (at(ih + 1, ir + 1) - at(ih + 1, ir));
   return lo + th * (hi - lo);
+}
+
+double RollRateHazard::excess_falls_per_s(double rate) const {
+  if (empty() || fall_rate.size() != rates.size()) return 0.0;
+  const double r = std::abs(rate);
+  double f = fall_rate.back();
+  if (r <= rates.front()) {
+    f = fall_rate.front();
+  } else {
+    for (size_t k = 1; k < rates.size(); ++k) {
+      if (r > rates[k]) continue;
+      f = fall_rate[k - 1] + (fall_rate[k] - fall_rate[k - 1]) * (r - rates[k - 1]) / (rates[k] - rates[k - 1]);
+      break;
+    }
+  }
+  return std::max(0.0, f - fall_rate.front());
 }
 
 double PostureTable::deviation(double height, double roll) const { return lookup(joint_deviation, height, roll); }
@@ -140,6 +158,21 @@ ResponseModel ResponseModel::from_config(const ConfigReader& root) {
     }
     if (t.fall_rate.size() != cells) p.fail("fall_rate", fmt::format("{} values (heights x rolls, by height)", cells));
   }
+  if (root.has("roll_rate")) {
+    const ConfigReader p = root.child("roll_rate");
+    RollRateHazard& h = m.roll_rate;
+    h.rates = p.get_doubles("rates", {});
+    h.fall_rate = p.get_doubles("fall_rate", {});
+    h.amplitude = p.get_positive("amplitude", h.amplitude);
+    if (h.rates.empty()) p.fail("rates", "a non-empty list of roll rates (rad/s)");
+    for (size_t i = 0; i < h.rates.size(); ++i) {
+      if (!(h.rates[i] >= 0) || (i > 0 && h.rates[i] <= h.rates[i - 1])) p.fail("rates", "increasing non-negative values");
+    }
+    if (h.fall_rate.size() != h.rates.size()) p.fail("fall_rate", fmt::format("{} values, one per rate", h.rates.size()));
+    for (double f : h.fall_rate) {
+      if (!(f >= 0) || !std::isfinite(f)) p.fail("fall_rate", "non-negative falls per second");
+    }
+  }
   root.check_unknown();
   return m;
 }
@@ -175,6 +208,13 @@ void ResponseModel::save(const fs::path& file) const {
     e << YAML::Key << "roll_reach" << YAML::Value << YAML::Flow << std::vector<double>{t.roll_reach[0], t.roll_reach[1]};
     e << YAML::EndMap;
   }
+  if (!roll_rate.empty()) {
+    e << YAML::Key << "roll_rate" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "rates" << YAML::Value << YAML::Flow << roll_rate.rates;
+    e << YAML::Key << "fall_rate" << YAML::Value << YAML::Flow << roll_rate.fall_rate;
+    e << YAML::Key << "amplitude" << YAML::Value << roll_rate.amplitude;
+    e << YAML::EndMap;
+  }
   e << YAML::EndMap;
   write_file_atomic(file, std::string(e.c_str()) + "\n");
 }
@@ -190,6 +230,14 @@ double ResponseModel::max_delay() const {
 ResponseModel default_response() {
   const fs::path calibrated = config_dir().parent_path() / "models" / "lowlevel" / "response.yaml";
   if (ConfigReader::exists(calibrated)) return ResponseModel::load(calibrated);
+  // a config copy (HIPAN_CONFIG_DIR) without models/ beside it lands here: say so once, since every
+  // body-tier number and the planner's reach then come from the provisional model
+  static const bool warned = [&] {
+    spdlog::warn("no calibrated response at {}: the body tier and the robot's reach use the provisional model",
+                 calibrated.string());
+    return true;
+  }();
+  (void)warned;
   return ResponseModel::provisional();
 }
 

@@ -56,10 +56,25 @@ struct PostureTable {
   double lookup(const std::vector<double>& table, double height, double roll) const;
 };
 
+/// The low level changing its roll while it walks (`hipan eval locomotion --calibrate-roll-rate`):
+/// per commanded roll rate, the roll command sweeping between -amplitude and +amplitude at that rate
+/// while the robot walks and turns at random moderate speeds, the falls per second. The posture table
+/// holds each posture; this is what changing it costs. Empty until measured.
+struct RollRateHazard {
+  std::vector<double> rates;      // rad/s, increasing; the first is the baseline (0: roll held at +-amplitude)
+  std::vector<double> fall_rate;  // falls per second, one per rate
+  double amplitude{0.67};         // rad
+  bool empty() const { return rates.empty(); }
+  /// The falls per second that a roll command changing at |rate| rad/s adds to the posture hazard:
+  /// linear in the table, clamped at its ends, less the baseline's, and at least 0.
+  double excess_falls_per_s(double rate) const;
+};
+
 struct ResponseModel {
   std::string source;  // "provisional", or the policy file it was measured from
   std::array<ChannelResponse, kNumChannels> channels;
   PostureTable posture;  // empty: not measured (r8 falls back to its config estimate, no falls)
+  RollRateHazard roll_rate;  // empty: not measured (no hazard from roll changes)
 
   /// The documented provisional defaults (used until the low level is calibrated).
   static ResponseModel provisional();

@@ -186,6 +186,20 @@ CalibrationConfig CalibrationConfig::from_config(const ConfigReader& c) {
   if (k.stand_share > 1) po.fail("stand_share", "a share in [0, 1]");
   k.vx = po.get_range("vx", k.vx);
   k.wz = po.get_range("wz", k.wz);
+  if (c.has("roll_rate")) {
+    const ConfigReader rr = c.child("roll_rate");
+    k.roll_rates = rr.get_doubles("rates", k.roll_rates);
+    if (k.roll_rates.empty()) rr.fail("rates", "a non-empty list");
+    for (size_t i = 0; i < k.roll_rates.size(); ++i) {
+      if (!(k.roll_rates[i] >= 0) || (i > 0 && k.roll_rates[i] <= k.roll_rates[i - 1])) {
+        rr.fail("rates", "increasing non-negative roll rates (rad/s)");
+      }
+    }
+    k.roll_amplitude = rr.get_positive("amplitude", k.roll_amplitude);
+    k.roll_rate_robots = static_cast<int>(rr.get_int("robots", k.roll_rate_robots));
+    if (k.roll_rate_robots < 2) rr.fail("robots", "a robot count >= 2 (half hold each end at rate 0)");
+    k.roll_rate_hold_s = rr.get_positive("hold_s", k.roll_rate_hold_s);
+  }
   return k;
 }
 
@@ -355,6 +369,50 @@ PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& c
     t.roll_reach = {std::min(t.roll_reach[0], roll[k] / count[k]), std::max(t.roll_reach[1], roll[k] / count[k])};
   }
   return t;
+}
+
+RollRateHazard calibrate_roll_rate(const PolicyFile& policy, const LocoEvalConfig& c) {
+  const CalibrationConfig& k = c.calibration;
+  const double dt = 0.02, hold_s = k.roll_rate_hold_s, a = k.roll_amplitude;
+  const int robots = k.roll_rate_robots, cells = static_cast<int>(k.roll_rates.size()), n = cells * robots;
+  LocomotionEnv env(eval_env_config(policy, "none", hold_s), n, c.seed + 11);
+  policy.require_layout(env.obs_layout());
+  Rng rng(c.seed, 0x7011);
+  // per robot: its walk, and where on the triangle wave between -a and +a its roll command starts
+  std::vector<std::array<double, kCommandDim>> cmd(n);
+  std::vector<double> phase(n);
+  for (int i = 0; i < n; ++i) {
+    const bool stand = rng.uniform() < k.stand_share;
+    const double vx = stand ? 0.0 : rng.uniform(k.vx[0], k.vx[1]), wz = stand ? 0.0 : rng.uniform(k.wz[0], k.wz[1]);
+    cmd[i] = {vx, 0.0, wz, kNominal[kCmdHeight], 0.0};
+    phase[i] = rng.uniform(0.0, 4 * a);  // the wave's period is 4a / rate: phase in roll-travel units
+  }
+  auto roll_at = [&](int i, double t) {
+    const double rate = k.roll_rates[i / robots];
+    if (rate == 0) return (i % robots) % 2 == 0 ? a : -a;  // held at one end
+    const double u = std::fmod(phase[i] + rate * t, 4 * a);  // travel along -a -> +a -> -a
+    return u < 2 * a ? -a + u : 3 * a - u;
+  };
+  const int d = env.obs_layout().size(), steps = static_cast<int>(std::lround(hold_s / dt));
+  std::vector<float> obs(static_cast<size_t>(n) * d), act(static_cast<size_t>(n) * kNumJoints);
+  std::vector<double> falls(cells, 0);
+  StepResult res;
+  Progress line("calibrate roll rate", steps, "steps");
+  for (int s = 0; s < steps; ++s) {
+    for (int i = 0; i < n; ++i) {
+      cmd[i][kCmdRoll] = roll_at(i, s * dt);
+      env.hold_command(i, cmd[i]);
+    }
+    policy_step(env, policy, obs, act, res);
+    for (int i = 0; i < n; ++i) falls[i / robots] += res.terminated[i] ? 1 : 0;  // the env resets it
+    line.advance(1);
+  }
+  line.finish();
+  RollRateHazard h;
+  h.rates = k.roll_rates;
+  h.amplitude = a;
+  for (int j = 0; j < cells; ++j) h.fall_rate.push_back(falls[j] / (robots * hold_s));
+  return h;
 }
 
 std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, const std::array<double, kCommandDim>& command,

@@ -32,6 +32,12 @@ struct CalibrationConfig {
   // while holding it walks and turns at random moderate speeds, a share of the robots standing
   double stand_share{0.25};
   std::array<double, 2> vx{-0.3, 0.8}, wz{-1.0, 1.0};
+  // the roll-rate sweep: per rate, roll_rate_robots sweep their roll command between -+roll_amplitude
+  // at that rate (0: held at one end), at the nominal height, walking and turning as above
+  std::vector<double> roll_rates{0.0, 1.0, 2.0, 4.0, 8.0};
+  double roll_amplitude{0.67};
+  int roll_rate_robots{16};
+  double roll_rate_hold_s{10.0};
 
   static CalibrationConfig from_config(const ConfigReader& c);
   /// configs/calibration.yaml (its unknown fields checked).
@@ -108,6 +114,9 @@ ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfi
 /// U[-0.3, 0.8] m/s, wz ~ U[-1, 1] rad/s, a quarter standing), no randomisation, no pushes.
 /// Measures the steady ||q - q0||^2, the falls per second and the posture reached.
 PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& config);
+/// The roll-rate sweep (no randomisation, flat ground): the falls per second at each commanded roll
+/// rate (the body tier's hazard of changing the roll, RollRateHazard).
+RollRateHazard calibrate_roll_rate(const PolicyFile& policy, const LocoEvalConfig& config);
 
 /// One robot holding `command` for `seconds` on flat ground (or a world file at `at`); rows of
 /// t, x, y, z, roll, pitch, yaw, h, vx, vy, wz.

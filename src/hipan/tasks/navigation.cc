@@ -142,6 +142,7 @@ ResponseModel randomize_response(const ResponseModel& base, double r, double nom
   if (!m.posture.empty()) {
     const double f_falls = rng.uniform(1 - r, 1 + r);
     for (double& rate : m.posture.fall_rate) rate *= f_falls;
+    for (double& rate : m.roll_rate.fall_rate) rate *= f_falls;
   }
   return m;
 }

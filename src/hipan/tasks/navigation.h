@@ -68,7 +68,7 @@ struct NavigationConfig {
   // ours (legged_gym's noise_scales): gaussian noise on the teacher's proprioceptive slots in
   // training, drawn per step: roll, pitch (rad), the angular velocity (3, rad/s), the linear
   // velocity (3, m/s). The physics tier's trot shakes these far beyond the body tier's smooth
-  // values (docs/navigation-teacher.md, "The physics tier's proprioception"); all zero: none
+  // values (docs/navigation-teacher.md, "v2"); all zero: none
   std::array<double, 8> proprio_noise{};
 
   static NavigationConfig from_config(const ConfigReader& c);

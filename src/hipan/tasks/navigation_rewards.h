@@ -41,7 +41,7 @@ double reward_progress(double distance_before, double distance_after);
 /// r12 (ours, not in the paper's table; weight 0 keeps the table): the backward speed max(0, -vx)
 /// in m/s. The student sees only ahead (the depth camera, SPEC §5) and the teacher's maps reach
 /// 2 m ahead but 1 m behind; on the body tier, whose response is the same both ways, the first
-/// teacher walked backwards most of the time (docs/navigation-teacher.md, "Walking backwards").
+/// teacher walked backwards most of the time (docs/navigation-teacher.md, "v2").
 double reward_backward(double vx);
 
 inline constexpr int kNumNavTerms = 12;
