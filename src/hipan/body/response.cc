@@ -36,20 +36,25 @@ ResponsePoint ChannelResponse::at(double command) const {
   return points.back();
 }
 
+namespace {
+
+// the cell of v on an increasing axis and the fraction along it, clamped at the edges
+void locate(const std::vector<double>& axis, double v, size_t* i, double* t) {
+  *i = 0, *t = 0.0;
+  if (axis.size() == 1 || v <= axis.front()) return;
+  if (v >= axis.back()) {
+    *i = axis.size() - 2, *t = 1.0;
+    return;
+  }
+  size_t k = 1;
+  while (axis[k] < v) ++k;
+  *i = k - 1, *t = (v - axis[k - 1]) / (axis[k] - axis[k - 1]);
+}
+
+}  // namespace
+
 double PostureTable::lookup(const std::vector<double>& table, double height, double roll) const {
   if (empty() || table.size() != heights.size() * rolls.size()) return 0.0;
-  // the cell and the fraction along each axis, clamped at the edges
-  auto locate = [](const std::vector<double>& axis, double v, size_t* i, double* t) {
-    *i = 0, *t = 0.0;
-    if (axis.size() == 1 || v <= axis.front()) return;
-    if (v >= axis.back()) {
-      *i = axis.size() - 2, *t = 1.0;
-      return;
-    }
-    size_t k = 1;
-    while (axis[k] < v) ++k;
-    *i = k - 1, *t = (v - axis[k - 1]) / (axis[k] - axis[k - 1]);
-  };
   size_t ih = 0, ir = 0;
   double th = 0, tr = 0;
   locate(heights, height, &ih, &th);
@@ -63,17 +68,10 @@ double PostureTable::lookup(const std::vector<double>& table, double height, dou
 
 double RollRateHazard::excess_falls_per_s(double rate) const {
   if (empty() || fall_rate.size() != rates.size()) return 0.0;
-  const double r = std::abs(rate);
-  double f = fall_rate.back();
-  if (r <= rates.front()) {
-    f = fall_rate.front();
-  } else {
-    for (size_t k = 1; k < rates.size(); ++k) {
-      if (r > rates[k]) continue;
-      f = fall_rate[k - 1] + (fall_rate[k] - fall_rate[k - 1]) * (r - rates[k - 1]) / (rates[k] - rates[k - 1]);
-      break;
-    }
-  }
+  size_t i = 0;
+  double t = 0;
+  locate(rates, std::abs(rate), &i, &t);
+  const double f = fall_rate[i] + t * (fall_rate[std::min(i + 1, rates.size() - 1)] - fall_rate[i]);
   return std::max(0.0, f - fall_rate.front());
 }
 
@@ -140,19 +138,13 @@ ResponseModel ResponseModel::from_config(const ConfigReader& root) {
   if (root.has("posture")) {
     const ConfigReader p = root.child("posture");
     PostureTable& t = m.posture;
-    t.heights = p.get_doubles("heights", {});
-    t.rolls = p.get_doubles("rolls", {});
+    t.heights = p.get_increasing("heights", {});
+    t.rolls = p.get_increasing("rolls", {});
     t.joint_deviation = p.get_doubles("joint_deviation", {});
     t.fall_rate = p.get_doubles("fall_rate", {});
     t.height_reach = p.get_range("height_reach", t.height_reach);
     t.roll_reach = p.get_range("roll_reach", t.roll_reach);
     const size_t cells = t.heights.size() * t.rolls.size();
-    if (cells == 0) p.fail("heights", "non-empty lists heights and rolls");
-    for (const auto* axis : {&t.heights, &t.rolls}) {
-      for (size_t i = 1; i < axis->size(); ++i) {
-        if ((*axis)[i] <= (*axis)[i - 1]) p.fail(axis == &t.heights ? "heights" : "rolls", "increasing values");
-      }
-    }
     if (t.joint_deviation.size() != cells) {
       p.fail("joint_deviation", fmt::format("{} values (heights x rolls, by height)", cells));
     }
@@ -161,13 +153,9 @@ ResponseModel ResponseModel::from_config(const ConfigReader& root) {
   if (root.has("roll_rate")) {
     const ConfigReader p = root.child("roll_rate");
     RollRateHazard& h = m.roll_rate;
-    h.rates = p.get_doubles("rates", {});
+    h.rates = p.get_increasing("rates", {}, 0.0);
     h.fall_rate = p.get_doubles("fall_rate", {});
     h.amplitude = p.get_positive("amplitude", h.amplitude);
-    if (h.rates.empty()) p.fail("rates", "a non-empty list of roll rates (rad/s)");
-    for (size_t i = 0; i < h.rates.size(); ++i) {
-      if (!(h.rates[i] >= 0) || (i > 0 && h.rates[i] <= h.rates[i - 1])) p.fail("rates", "increasing non-negative values");
-    }
     if (h.fall_rate.size() != h.rates.size()) p.fail("fall_rate", fmt::format("{} values, one per rate", h.rates.size()));
     for (double f : h.fall_rate) {
       if (!(f >= 0) || !std::isfinite(f)) p.fail("fall_rate", "non-negative falls per second");

@@ -1,5 +1,8 @@
 #include "hipan/core/config.h"
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <map>
 #include <mutex>
 
@@ -244,6 +247,18 @@ std::vector<double> ConfigReader::get_doubles(const std::string& key,
   } catch (const YAML::Exception&) {
     fail(key, "a list of numbers");
   }
+}
+
+std::vector<double> ConfigReader::get_increasing(const std::string& key, const std::vector<double>& fallback,
+                                                 double lower) const {
+  const std::vector<double> v = get_doubles(key, fallback);
+  bool ok = !v.empty();
+  for (size_t i = 0; i < v.size() && ok; ++i) ok = v[i] >= lower && std::isfinite(v[i]) && (i == 0 || v[i] > v[i - 1]);
+  if (!ok) {
+    fail(key, std::isfinite(lower) ? fmt::format("a non-empty list of increasing numbers, none below {}", lower)
+                                   : "a non-empty list of increasing numbers");
+  }
+  return v;
 }
 
 std::array<double, 2> ConfigReader::get_range(const std::string& key,

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <set>
 #include <string>
@@ -53,6 +54,9 @@ class ConfigReader {
   /// A [lo, hi] pair with lo <= hi.
   std::array<double, 2> get_range(const std::string& key, std::array<double, 2> fallback) const;
   std::vector<double> get_doubles(const std::string& key, const std::vector<double>& fallback) const;
+  /// A non-empty, strictly increasing list of numbers, none below `lower` (a grid, a table's axis).
+  std::vector<double> get_increasing(const std::string& key, const std::vector<double>& fallback,
+                                     double lower = -std::numeric_limits<double>::infinity()) const;
 
   /// "file: field 'a.b'" for error messages.
   std::string where(const std::string& key) const;

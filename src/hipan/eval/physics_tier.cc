@@ -70,7 +70,7 @@ void PhysicsTier::reset(double x, double y, double yaw, const Posture& posture, 
   const int settle = static_cast<int>(std::lround(world_.config().settle_s / (world_.sim().decimation * world_.sim().solver.timestep)));
   bool collided = false;
   for (int k = 0; k < settle; ++k) low_level_step(stand, &collided);
-  sync();
+  sync(velocities());
 }
 
 bool PhysicsTier::low_level_step(const Command& command, bool* collided) {
@@ -104,12 +104,13 @@ TierStep PhysicsTier::step(const Command& command) {
     for (int j = 0; j < 6; ++j) sum[j] += v[j];
     ++n;
   }
-  sync();
+  // the velocities over the step, as the body tier reports them (what moved the body in the step),
+  // not one instant of the trot's sway
   if (n > 0) {
-    // the velocities over the step, as the body tier reports them (what moved the body in the step),
-    // not one instant of the trot's sway
-    state_.vx = sum[0] / n, state_.vy = sum[1] / n, state_.vz = sum[2] / n;
-    state_.wx = sum[3] / n, state_.wy = sum[4] / n, state_.wz = sum[5] / n;
+    for (double& x : sum) x /= n;
+    sync(sum);
+  } else {
+    sync(velocities());
   }
   return out;
 }
@@ -123,12 +124,11 @@ std::array<double, 6> PhysicsTier::velocities() const {
   return {m[0], m[1], m[2], d->qvel[rd + 3], d->qvel[rd + 4], d->qvel[rd + 5]};
 }
 
-void PhysicsTier::sync() {
+void PhysicsTier::sync(const std::array<double, 6>& v) {
   const Vec3 p = sim_->base_position(0);
   const Vec3 e = sim_->euler(0);
   float m[5];
   sim_->motion_state(0, m);
-  const auto v = velocities();
   state_.x = p.x(), state_.y = p.y(), state_.z = p.z(), state_.yaw = e.z();
   state_.vx = v[0], state_.vy = v[1], state_.vz = v[2];
   state_.wx = v[3], state_.wy = v[4], state_.wz = v[5];

@@ -89,7 +89,8 @@ class PhysicsTier : public NavTier {
  private:
   /// One low-level step under `command`; false if the robot fell.
   bool low_level_step(const Command& command, bool* collided);
-  void sync();
+  /// The state from the simulation now, with these velocities (vx, vy, vz, wx, wy, wz).
+  void sync(const std::array<double, 6>& velocities);
   /// vx, vy, vz (the motion state's, body frame) and the angular velocity (body frame) now.
   std::array<double, 6> velocities() const;
   const PhysicsWorld& world_;

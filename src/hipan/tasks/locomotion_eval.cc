@@ -168,15 +168,8 @@ CalibrationConfig CalibrationConfig::from_config(const ConfigReader& c) {
     if (!(f > 0 && f <= 1)) st.fail("sizes", "shares of the reached range in (0, 1]");
   }
   const ConfigReader po = c.child("posture");
-  k.heights = po.get_doubles("heights", k.heights);
-  k.rolls = po.get_doubles("rolls", k.rolls);
-  for (const auto* axis : {&k.heights, &k.rolls}) {
-    const char* name = axis == &k.heights ? "heights" : "rolls";
-    if (axis->empty()) po.fail(name, "a non-empty list");
-    for (size_t i = 1; i < axis->size(); ++i) {
-      if ((*axis)[i] <= (*axis)[i - 1]) po.fail(name, "increasing values");
-    }
-  }
+  k.heights = po.get_increasing("heights", k.heights);
+  k.rolls = po.get_increasing("rolls", k.rolls);
   k.posture_robots = static_cast<int>(po.get_int("robots", k.posture_robots));
   if (k.posture_robots < 1) po.fail("robots", "a robot count >= 1");
   k.hold_s = po.get_positive("hold_s", k.hold_s);
@@ -188,13 +181,7 @@ CalibrationConfig CalibrationConfig::from_config(const ConfigReader& c) {
   k.wz = po.get_range("wz", k.wz);
   if (c.has("roll_rate")) {
     const ConfigReader rr = c.child("roll_rate");
-    k.roll_rates = rr.get_doubles("rates", k.roll_rates);
-    if (k.roll_rates.empty()) rr.fail("rates", "a non-empty list");
-    for (size_t i = 0; i < k.roll_rates.size(); ++i) {
-      if (!(k.roll_rates[i] >= 0) || (i > 0 && k.roll_rates[i] <= k.roll_rates[i - 1])) {
-        rr.fail("rates", "increasing non-negative roll rates (rad/s)");
-      }
-    }
+    k.roll_rates = rr.get_increasing("rates", k.roll_rates, 0.0);
     k.roll_amplitude = rr.get_positive("amplitude", k.roll_amplitude);
     k.roll_rate_robots = static_cast<int>(rr.get_int("robots", k.roll_rate_robots));
     if (k.roll_rate_robots < 2) rr.fail("robots", "a robot count >= 2 (half hold each end at rate 0)");

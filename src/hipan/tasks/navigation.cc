@@ -311,8 +311,7 @@ void NavigationEnv::start_episode(Robot& r) {
   if (config_.student.enabled) {
     r.jitter = config_.student.augment ? draw_camera_jitter(sense_.augment, r.rng) : CameraJitter{};
   }
-  const bool noisy = std::any_of(config_.proprio_noise.begin(), config_.proprio_noise.end(), [](double x) { return x > 0; });
-  if (config_.student.enabled || noisy) r.noise_seed = r.rng.next_u64();
+  if (config_.student.enabled || config_.has_proprio_noise()) r.noise_seed = r.rng.next_u64();
 }
 
 void NavigationEnv::reset(const std::vector<int>& ids) {
@@ -332,8 +331,8 @@ void NavigationEnv::write_obs(const Robot& r, float* out) const {
   out[sl.velocity] = static_cast<float>(s.vx), out[sl.velocity + 1] = static_cast<float>(s.vy);
   out[sl.velocity + 2] = static_cast<float>(r.vz);
   out[sl.height] = static_cast<float>(s.height), out[sl.roll] = static_cast<float>(s.roll);
-  const auto& pn = config_.proprio_noise;
-  if (std::any_of(pn.begin(), pn.end(), [](double x) { return x > 0; })) {
+  if (config_.has_proprio_noise()) {
+    const auto& pn = config_.proprio_noise;
     // this step's own stream (observe stays a pure read): roll, pitch, w (3), v (3)
     Rng rng(derive_seed(r.noise_seed, static_cast<uint64_t>(r.step)), 0x70726f);
     float* slot[8] = {&out[sl.roll_pitch], &out[sl.roll_pitch + 1], &out[sl.angular],  &out[sl.angular + 1],

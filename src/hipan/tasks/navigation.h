@@ -8,6 +8,7 @@
 // surrogates: docs/navigation-teacher.md.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <optional>
@@ -70,6 +71,9 @@ struct NavigationConfig {
   // velocity (3, m/s). The physics tier's trot shakes these far beyond the body tier's smooth
   // values (docs/navigation-teacher.md, "v2"); all zero: none
   std::array<double, 8> proprio_noise{};
+  bool has_proprio_noise() const {
+    return std::any_of(proprio_noise.begin(), proprio_noise.end(), [](double x) { return x > 0; });
+  }
 
   static NavigationConfig from_config(const ConfigReader& c);
 };
