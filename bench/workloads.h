@@ -10,6 +10,9 @@
 #include <vector>
 
 #include "hipan/body/body_model.h"
+#include "hipan/deploy/low_level_controller.h"
+#include "hipan/nav/hipan_student.h"
+#include "hipan/sense/sense_config.h"
 #include "hipan/core/math.h"
 #include "hipan/core/rng.h"
 #include "hipan/sense/local_maps.h"
@@ -91,6 +94,32 @@ nlohmann::json bench_navigation(int repeats);
 /// The `tier` benchmark: the oracle's episodes on the physics tier against the body tier, and where
 /// the physics tier's time goes.
 nlohmann::json bench_tier(int repeats);
+
+/// The hierarchy's steps on a robot's computer, batch 1: the high-level student through the `hipan`
+/// navigator (the shipped one, or an untrained one of the shipped config's shape) on a camera-sized
+/// depth frame, and the shipped low-level controller.
+struct OnboardWorkload {
+  /// full_resolution: an untrained student over the camera's whole image (the paper's input).
+  explicit OnboardWorkload(bool full_resolution = false);
+  ~OnboardWorkload();
+  void high_step();    // depth preprocessing and the student's forward pass
+  void low_forward();  // the low-level student's forward pass alone
+  void low_step();     // the controller's whole step: history, student, motion estimator, mapping
+  std::filesystem::path scratch_;
+  SenseConfig sense;
+  std::shared_ptr<const PolicyFile> student;
+  std::string student_origin;
+  std::unique_ptr<HipanStudentNavigator> navigator;
+  NavObservation obs;
+  std::vector<float> depth;
+  LowLevelController controller;
+  std::array<double, kNumCommands> cmd{0.5, 0.0, 0.2, 0.3, 0.0};
+  std::vector<float> o_p, offsets, student_obs;
+};
+
+/// The `onboard` benchmark: one high-level step (depth preprocessing and the student) and one
+/// low-level step (the student's forward pass, the controller's step), batch 1, one core.
+nlohmann::json bench_onboard(int repeats);
 
 /// Names of the benchmarks `hipan bench` runs.
 std::vector<std::string> bench_names();

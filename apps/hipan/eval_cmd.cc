@@ -273,6 +273,24 @@ void run_compare(const std::vector<std::string>& dirs, const std::string& out) {
   std::cout << table;
 }
 
+void run_episode_lines(const std::vector<std::string>& dirs, const std::string& family, int task, int seed) {
+  for (const auto& d : dirs) {
+    int found = 0;
+    for (const EpisodeRecord& e : read_episodes(d)) {
+      if (e.task_id != task || (!family.empty() && e.family != family) || (seed >= 0 && e.run_seed != uint64_t(seed))) {
+        continue;
+      }
+      std::cout << "  " << episode_line(e) << "\n";
+      ++found;
+    }
+    if (found == 0) {
+      throw UsageError(fmt::format("eval episode: {} holds no episode of task {}{}{}", d, task,
+                                   family.empty() ? "" : " in " + family,
+                                   seed >= 0 ? fmt::format(" with run seed {}", seed) : ""));
+    }
+  }
+}
+
 }  // namespace
 
 void add_eval_commands(CLI::App& app, Action& action) {
@@ -319,6 +337,19 @@ void add_eval_commands(CLI::App& app, Action& action) {
   cmp->add_option("dirs", *dirs, "run directories of hipan eval nav")->required();
   cmp->add_option("--out", *out, "output directory")->required();
   cmp->callback([dirs, out, &action] { action = [dirs, out] { run_compare(*dirs, *out); }; });
+
+  struct EpisodeArgs {
+    std::vector<std::string> dirs;
+    std::string family;
+    int task{0}, seed{-1};
+  };
+  auto ea = std::make_shared<EpisodeArgs>();
+  CLI::App* ep = eval->add_subcommand("episode", "print one task's episodes of evaluation runs, a line each");
+  ep->add_option("dirs", ea->dirs, "run directories of hipan eval nav")->required();
+  ep->add_option("--task", ea->task, "the task id")->required()->check(CLI::NonNegativeNumber);
+  ep->add_option("--family", ea->family, "only this family's episodes");
+  ep->add_option("--seed", ea->seed, "only this run seed's episodes")->check(CLI::NonNegativeNumber);
+  ep->callback([ea, &action] { action = [ea] { run_episode_lines(ea->dirs, ea->family, ea->task, ea->seed); }; });
   add_locomotion_commands(app, *eval, action);
 }
 

@@ -334,6 +334,23 @@ TEST_F(Cli, EvalNavWritesItsOutputs) {
   std::string text((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("| oracle (body) | 100.0 ± 0.0"), std::string::npos) << text;
   EXPECT_EQ(run("eval compare " + (kTmp / "nowhere").string() + " --out " + merged).code, 1);
+  {  // the main job's lines (scripts/run): one per run of the task, each with its figures and outcome
+    const Result ep = run("eval episode " + out + " " + out + " --task 0 --seed 0");
+    ASSERT_EQ(ep.code, 0) << ep.err;
+    std::istringstream lines(read_text(kTmp / "stdout.txt"));
+    int n = 0;
+    for (std::string line; std::getline(lines, line); ++n) {
+      EXPECT_EQ(line.rfind("  oracle", 0), 0u) << line;
+      for (const char* part : {" body ", "SR 100 %", "SPL ", "time ", "path ", "(shortest ", "collisions ", "(reached)"}) {
+        EXPECT_NE(line.find(part), std::string::npos) << part << " in: " << line;
+      }
+    }
+    EXPECT_EQ(n, 2);
+    const Result none = run("eval episode " + out + " --task 999");
+    EXPECT_EQ(none.code, 2);
+    EXPECT_NE(none.err.find("no episode of task 999"), std::string::npos) << none.err;
+    EXPECT_EQ(run("eval episode " + (kTmp / "nowhere").string() + " --task 0").code, 1);
+  }
   // the 3D viewer's folder (issue #22; the browser test is tests/viewer/viewer_test.mjs)
   const fs::path view = kTmp / "view";
   const Result v = run("view " + out + " --world " + world_ + " --tasks " + tasks + " --out " + view.string());

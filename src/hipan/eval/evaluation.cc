@@ -445,6 +445,13 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
   return out;
 }
 
+std::string episode_line(const EpisodeRecord& e) {
+  return fmt::format("{:<14} {:<7} SR {:3d} %  SPL {:5.1f}  time {:6.1f} s  path {:5.1f} m (shortest {:5.1f} m)  "
+                     "collisions {}  ({})",
+                     e.method, e.tier, e.success ? 100 : 0, 100 * e.spl, e.time_s, e.path_length_m, e.shortest_path_m,
+                     e.collisions, outcome_name(e.outcome()));
+}
+
 std::vector<TrajectorySample> read_trajectory(const fs::path& dir, const std::string& family, int task_id,
                                               uint64_t run_seed, const std::string& method) {
   const fs::path file = dir / "trajectories" / (family + ".csv");

@@ -139,6 +139,9 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const std::fil
 void require_evaluation_output(const std::filesystem::path& dir);
 /// Reads a directory's episodes.csv back (trajectories are not read).
 std::vector<EpisodeRecord> read_episodes(const std::filesystem::path& dir);
+/// One episode as the main job prints it: method and tier, SR, SPL, time, path against the
+/// shortest, collisions and the outcome.
+std::string episode_line(const EpisodeRecord& e);
 /// Table I's layout: methods (with their tier) x families, "SR / SPL" as mean ± std.
 std::string summary_table(const std::vector<FamilySummary>& summaries);
 /// Reads trajectories/<family>.csv of a run for one task (and run seed), and one method's rows

@@ -197,6 +197,14 @@ std::vector<int> actor_hidden_of(const PolicyFile& p) {
 
 }  // namespace
 
+NavStudent initial_nav_student(const PolicyFile& teacher, int h, int w, int rest, int action_dim,
+                               const NavStudentNetworkConfig& config, torch::Generator& gen) {
+  NavStudent s(h, w, rest, teacher.latent_dim(), actor_hidden_of(teacher), action_dim, config);
+  init_linear_layers(*s, gen);
+  copy_actor_from_file(teacher, s->backbone);  // the backbone starts as the teacher's
+  return s;
+}
+
 NavStudentTrainer::NavStudentTrainer(VecEnv& env, const NavStudentTrainConfig& config, fs::path out_dir)
     : env_(env),
       config_(config),
@@ -215,10 +223,7 @@ NavStudentTrainer::NavStudentTrainer(VecEnv& env, const NavStudentTrainConfig& c
     throw Error(fmt::format("dagger: the student layout '{}' must begin with the depth image ({} x {})", sl.name, h, w));
   }
   const int rest = sl.size() - depth.size;
-  student_ = NavStudent(h, w, rest, teacher_->latent_dim(), actor_hidden_of(*teacher_), env.action_dim(),
-                        config.network);
-  init_linear_layers(*student_, gen_);
-  copy_actor_from_file(*teacher_, student_->backbone);  // the backbone starts as the teacher's
+  student_ = initial_nav_student(*teacher_, h, w, rest, env.action_dim(), config.network, gen_);
   std::tie(mean_, var_) = student_normalizer_from_teacher(*teacher_, sl);
   eps_ = json::parse(teacher_->metadata("normalizer", "{}")).value("eps", 1e-2);
   // two groups: the perception (cnn, gru, head) at the learning rate, the backbone at its scale

@@ -63,6 +63,13 @@ TORCH_MODULE(NavStudent);
 SafetensorsFile nav_student_file(const NavStudent& student, const ObsLayout& layout, const torch::Tensor& mean,
                                  const torch::Tensor& var, double eps, const std::map<std::string, std::string>& metadata);
 
+/// A fresh student for `teacher` over a depth image (h x w) followed by `rest` values: its weights
+/// drawn from `gen`, the backbone a copy of the teacher's actor. What DAgger starts from, and what
+/// `hipan bench onboard` times before a student ships (a forward pass's time does not depend on
+/// the weights' values).
+NavStudent initial_nav_student(const PolicyFile& teacher, int h, int w, int rest, int action_dim,
+                               const NavStudentNetworkConfig& config, torch::Generator& gen);
+
 /// Copies an exported policy's actor (actor.k.weight / .bias) into an mlp of the same shape;
 /// refuses a file whose layers do not match.
 void copy_actor_from_file(const PolicyFile& file, Mlp& mlp);

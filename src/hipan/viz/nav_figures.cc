@@ -104,7 +104,8 @@ void render_trajectories_png(const std::vector<TrajectoryPanel>& panels, const s
     x += 60 + 9.0 * m.size();
   }
   c.set_color({0.3, 0.3, 0.3});
-  c.text(x + 20, y - 4, "arrows: heading every 0.5 m   x: a failed run's end   disc: start   star: goal", 13);
+  // the key on a line of its own: beside many methods' names it ran off a single panel
+  c.text(pad, y + 18, "arrows: heading every 0.5 m   x: a failed run's end   disc: start   star: goal", 13);
   c.save_png(out);
 }
 
