@@ -604,6 +604,34 @@ TEST(Blas, LibtorchRunsOnOpenblas) {
   EXPECT_FALSE(reference_blas_loaded()) << "loaded: " << loaded_blas();
 }
 
+TEST(Modules, AConvEncoderRunInPiecesGivesTheWholeBatchsValuesAndGradients) {
+  // a batch over the piece size runs in pieces (glibc's mmap threshold: kConvPieceBytes); the
+  // outputs and the weights' gradients are the whole batch's
+  torch::manual_seed(4);
+  ConvEncoderConfig c;
+  c.channels = {4, 8}, c.kernels = {3, 3}, c.strides = {2, 2}, c.latent = 6;
+  ConvEncoder2d whole(1, 21, 33, c), pieces(1, 21, 33, c);
+  torch::NoGradGuard copy;
+  for (size_t k = 0; k < whole->parameters().size(); ++k) pieces->parameters()[k].copy_(whole->parameters()[k]);
+  ASSERT_EQ(whole->largest_activation, 4 * 10 * 16);  // the first layer's output: 4 x 10 x 16
+  pieces->piece_bytes = 3 * whole->largest_activation * sizeof(float);  // 3 images a piece: 17 -> 6 pieces
+  const auto x = torch::randn({17, 1, 21, 33});
+  torch::Tensor yw, yp;
+  {
+    at::AutoGradMode on(true);
+    yw = whole->forward(x), yp = pieces->forward(x);
+    (yw * yw).sum().backward();
+    (yp * yp).sum().backward();
+  }
+  EXPECT_EQ(yp.sizes(), (std::vector<int64_t>{17, 6}));
+  EXPECT_LT((yw - yp).abs().max().item<float>(), 1e-5f);
+  for (size_t k = 0; k < whole->parameters().size(); ++k) {
+    const auto& gw = whole->parameters()[k].grad();
+    const auto& gp = pieces->parameters()[k].grad();
+    EXPECT_LT((gw - gp).abs().max().item<float>(), 1e-4f * (1.0f + gw.abs().max().item<float>())) << k;
+  }
+}
+
 TEST(Modules, EncodersAndBackbonesHaveThePapersShapes) {
   // the depth image (1 x 180 x 320), M_2.5D (1 x 31 x 21) and M_3D (1 x 14 x 11 x 11) to z in R^32
   ConvEncoderConfig depth;

@@ -115,6 +115,7 @@ ConvEncoder2dImpl::ConvEncoder2dImpl(int in, int h, int w, const ConvEncoderConf
     ch = c.channels[i];
     h = conv_out(h, c.kernels[i], c.strides[i]);
     w = conv_out(w, c.kernels[i], c.strides[i]);
+    largest_activation = std::max<int64_t>(largest_activation, int64_t{ch} * h * w);
   }
   if (h < 1 || w < 1) throw std::invalid_argument("ConvEncoder2d: the input is too small for the conv stack");
   register_module("convs", convs);
@@ -122,7 +123,11 @@ ConvEncoder2dImpl::ConvEncoder2dImpl(int in, int h, int w, const ConvEncoderConf
 }
 
 torch::Tensor ConvEncoder2dImpl::forward(const torch::Tensor& x) {
-  return project->forward(convs->forward(x).flatten(1));
+  const int64_t piece = std::max<int64_t>(1, piece_bytes / (largest_activation * int64_t{sizeof(float)}));
+  if (x.size(0) <= piece) return project->forward(convs->forward(x).flatten(1));
+  std::vector<torch::Tensor> out;
+  for (const torch::Tensor& p : x.split(piece)) out.push_back(project->forward(convs->forward(p).flatten(1)));
+  return torch::cat(out);
 }
 
 ConvEncoder3dImpl::ConvEncoder3dImpl(int in, int d, int h, int w, const ConvEncoderConfig& c) {

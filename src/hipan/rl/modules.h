@@ -78,11 +78,21 @@ struct EncodedSpan {
 };
 
 /// A convolutional encoder of 2d inputs (C x H x W: the 2.5d map, depth images) to a latent.
+/// glibc serves a block over 32 MB by mmap, with fresh pages (page faults) every call: a conv
+/// stack run over a batch whose activations are that large spent 8-10x its arithmetic's time
+/// faulting (2,048 frames of 45 x 80 through the student's cnn, measured 2026-12-18). Batches whose
+/// largest activation would exceed this many bytes run in pieces that stay under it.
+inline constexpr int64_t kConvPieceBytes = int64_t{24} << 20;
+
 struct ConvEncoder2dImpl : torch::nn::Module {
   ConvEncoder2dImpl(int in_channels, int height, int width, const ConvEncoderConfig& config);
-  torch::Tensor forward(const torch::Tensor& x);  // (B x C x H x W) -> (B x latent)
+  /// (B x C x H x W) -> (B x latent); in pieces of at most piece_bytes of activations each (the
+  /// same values: each image's path is its own).
+  torch::Tensor forward(const torch::Tensor& x);
   torch::nn::Sequential convs{nullptr};
   torch::nn::Linear project{nullptr};
+  int64_t largest_activation{0};  // floats per image, over the conv layers' outputs
+  int64_t piece_bytes{kConvPieceBytes};
 };
 TORCH_MODULE(ConvEncoder2d);
 
