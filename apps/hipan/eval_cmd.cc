@@ -151,9 +151,8 @@ void run_eval_nav(NavArgs a) {
   config.record_joints = config.record_joints || a.record_joints;
   if (!a.low_level.empty()) {
     // a student given by hand: its motion estimator beside it, if there is one
-    config.physics.policy = a.low_level;
-    const auto beside = std::filesystem::path(a.low_level).parent_path() / "motion_estimator.safetensors";
-    config.physics.motion = std::filesystem::exists(beside) ? beside : std::filesystem::path();
+    const PhysicsTierConfig given = PhysicsTierConfig::for_low_level(a.low_level);
+    config.physics.policy = given.policy, config.physics.motion = given.motion;
   }
   // the low level is checked before anything is written
   if (a.tier == "physics") (void)LowLevelController::load(1, config.physics.policy.string(), config.physics.motion.string());

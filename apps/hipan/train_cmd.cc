@@ -9,6 +9,7 @@
 #include "hipan/core/config.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "hipan/eval/physics_tier.h"
 #include "hipan/rl/nav_student.h"
 #include "hipan/rl/policy_file.h"
 #include "hipan/rl/student.h"
@@ -29,6 +30,19 @@ struct TrainArgs {
 };
 
 void on_signal(int) { PpoTrainer::stop_requested() = true; }
+
+// what the tasks need from above them: the navigation task's physics-tier robots (env.physics), one
+// PhysicsWorld (the compiled scene, the low level's weights) per training world, shared by its robots
+TaskHooks task_hooks() {
+  TaskHooks h;
+  h.physics = [](const World& world, const NavPhysicsConfig& c) -> NavTierMaker {
+    PhysicsTierConfig pc = PhysicsTierConfig::for_low_level(c.low_level);
+    pc.dr = c.dr;
+    auto shared = std::make_shared<const PhysicsWorld>(world, pc);
+    return [shared]() -> std::unique_ptr<NavTier> { return std::make_unique<PhysicsTier>(*shared); };
+  };
+  return h;
+}
 
 // the command line's --task, --iterations and --seed over the config's; the recorded config (DIR/config.yaml, the export's metadata)
 // carries the values the run used (issue #23: a --seed 3 run recorded the file's seed)
@@ -101,7 +115,7 @@ void run_train(const TrainArgs& a) {
     if (config.teacher.is_relative() && !std::filesystem::exists(config.teacher)) {
       config.teacher = config_dir().parent_path() / config.teacher;
     }
-    auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed);
+    auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed, task_hooks());
     NavStudentTrainer trainer(*env, config, a.out);
     reader.check_unknown();
     resume_and_train(a, trainer);
@@ -115,7 +129,7 @@ void run_train(const TrainArgs& a) {
   if (algorithm == "dagger") {
     StudentTrainConfig config = StudentTrainConfig::from_config(reader);
     apply_overrides(a, config);
-    auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed);
+    auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed, task_hooks());
     StudentTrainer trainer(*env, config, a.out);
     reader.check_unknown();  // the trainer and the task have read what they use
     resume_and_train(a, trainer);
@@ -129,7 +143,7 @@ void run_train(const TrainArgs& a) {
   if (algorithm != "ppo") reader.fail("algorithm", "ppo or dagger");
   TrainConfig config = TrainConfig::from_config(reader);
   apply_overrides(a, config);
-  auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed);
+  auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed, task_hooks());
   PpoTrainer trainer(*env, config, a.out);
   reader.check_unknown();  // the trainer and the task have read what they use
   resume_and_train(a, trainer);

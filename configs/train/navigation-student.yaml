@@ -62,6 +62,9 @@ env:
     # x_m_hat on the body tier: x_m + the v7 low-level student's measured estimator rmse (vx, vy, vz,
     # h, roll; models/lowlevel/student-metrics.csv, its last iteration). SPEC Departures: declared
     motion_noise: [0.073, 0.065, 0.055, 0.021, 0.022]
+  physics:               # issue #21, the gap between the tiers: a share of the robots in mujoco with the
+    share: 0.0           # low-level student in the loop (their x_m_hat the estimator's, no added noise);
+    dr: none             # 0.25 of 16 robots made a dagger iteration's collect ~20 % slower (2026-12-21)
   rewards:               # paper Table (high-level rewards)
     scale_by_dt: true    # every term x 0.1 s (legged_gym's convention; docs/navigation-teacher.md)
     r1_goal_arrival: 5.0

@@ -6,11 +6,14 @@
 #include <fstream>
 
 #include "../test_dirs.h"
+#include "../test_worlds.h"
 #include "hipan/core/error.h"
 #include "hipan/core/parallel.h"
 #include "hipan/eval/evaluation.h"
 #include "hipan/nav/navigator.h"
+#include "hipan/robot/obs_layout.h"
 #include "hipan/robot/robot_spec.h"
+#include "hipan/tasks/navigation.h"
 
 namespace hipan {
 namespace {
@@ -205,4 +208,68 @@ TEST(PhysicsTier, RefusesUnknownTiersPresetsAndWrongLowLevels) {
 }
 
 }  // namespace
+// the high-level student's roll-outs on the physics tier (issue #21): a share of the navigation task's
+// robots in mujoco with the low-level student in the loop, the rest on the body tier. the physics
+// robots' proprioception is the simulated trunk's (no added noise), their x_m_hat the estimator's
+TEST(PhysicsTier, TheNavigationTaskRunsAShareOfItsRobotsInMujoco) {
+  NavigationConfig c;
+  c.worlds = {testing::walled_world()};
+  c.bands = {{2, 4}};
+  c.problems_per_band = 10;
+  c.curriculum.enabled = false;
+  c.student.enabled = true;
+  c.proprio_noise = {0.04, 0.04, 0.4, 0.4, 0.2, 0.1, 0.1, 0.1};
+  c.physics.share = 0.5;
+  // as hipan train's (apps/hipan/train_cmd.cc): one PhysicsWorld a training world
+  const PhysicsTierFactory physics = [](const World& world, const NavPhysicsConfig& pc) -> NavTierMaker {
+    auto shared = std::make_shared<const PhysicsWorld>(world, PhysicsTierConfig::for_low_level(pc.low_level));
+    return [shared]() -> std::unique_ptr<NavTier> { return std::make_unique<PhysicsTier>(*shared); };
+  };
+  EXPECT_THROW(NavigationEnv(c, 4, 5), UsageError);  // no physics tier to build them with
+  const int N = 4, T = 15;
+  auto run = [&](int threads, std::vector<float>& obs, std::vector<float>& crit, std::vector<TierState>& start) {
+    ThreadLimit limit(threads);
+    NavigationEnv env(c, N, 5, physics);
+    for (int i = 0; i < N; ++i) EXPECT_EQ(env.on_physics(i), i % 2 == 1) << i;  // spread over the indices
+    for (int i = 0; i < N; ++i) start.push_back(env.tier_state(i));
+    StepResult res;
+    std::vector<float> act(N * kNumChannels, 0.0f);
+    for (int i = 0; i < N; ++i) act[i * kNumChannels] = 0.5f;  // forward, at 3/4 of the vx range
+    for (int t = 0; t < T; ++t) env.step(act.data(), res);
+    EXPECT_TRUE(res.extras.count("nav/success_rate_physics"));
+    EXPECT_TRUE(res.extras.count("nav/fall_rate_physics"));
+    obs.assign(static_cast<size_t>(N) * env.obs_layout().size(), 0.0f);
+    crit.assign(static_cast<size_t>(N) * env.critic_layout().size(), 0.0f);
+    env.observe(obs.data(), crit.data());
+    std::vector<TierState> now;
+    for (int i = 0; i < N; ++i) now.push_back(env.tier_state(i));
+    return now;
+  };
+  std::vector<float> obs, crit, obs2, crit2;
+  std::vector<TierState> start, start2;
+  const std::vector<TierState> now = run(1, obs, crit, start), now2 = run(2, obs2, crit2, start2);
+  EXPECT_EQ(obs, obs2);  // the same seed, the same numbers, at one thread and at two
+  EXPECT_EQ(crit, crit2);
+  const ObsLayout sl = navigation_student_layout(c.student.depth_height, c.student.depth_width);
+  const ObsLayout& tl = navigation_teacher_layout();
+  for (int i = 1; i < N; i += 2) {
+    // standing after the settle, then walking: the low-level student moved the robot in mujoco
+    EXPECT_GT(start[i].height, 0.2) << i;
+    EXPECT_GT(std::hypot(now[i].x - start[i].x, now[i].y - start[i].y), 0.3) << i;
+    const float* o = obs.data() + i * sl.size();
+    const float* s = crit.data() + i * tl.size();
+    // the teacher's slots: the simulated trunk's own values, no noise added
+    EXPECT_EQ(s[tl.at("roll_pitch").offset], static_cast<float>(now[i].roll));
+    EXPECT_EQ(s[tl.at("linear_velocity_body").offset], static_cast<float>(now[i].vx));
+    // x_m_hat: the estimator's, near the true forward speed but not it
+    const float dv = o[sl.at("linear_velocity_body").offset] - s[tl.at("linear_velocity_body").offset];
+    EXPECT_LT(std::abs(dv), 0.3f);
+    EXPECT_NE(dv, 0.0f);
+  }
+  // the body-tier robots keep their noise on the teacher's slots
+  for (int i = 0; i < N; i += 2) {
+    EXPECT_NE(crit[i * tl.size() + tl.at("roll_pitch").offset], static_cast<float>(now[i].roll)) << i;
+  }
+}
+
 }  // namespace hipan

@@ -19,6 +19,15 @@ PhysicsTierConfig PhysicsTierConfig::defaults() {
   return c;
 }
 
+PhysicsTierConfig PhysicsTierConfig::for_low_level(const std::filesystem::path& policy) {
+  PhysicsTierConfig c = defaults();
+  if (policy.empty()) return c;
+  c.policy = policy;
+  const auto beside = policy.parent_path() / "motion_estimator.safetensors";
+  c.motion = std::filesystem::exists(beside) ? beside : std::filesystem::path();
+  return c;
+}
+
 PhysicsWorld::PhysicsWorld(const World& world, const PhysicsTierConfig& config) : world_(world), config_(config) {
   const LowLevelController probe = LowLevelController::load(1, config_.policy.string(), config_.motion.string());
   policy_ = probe.policy();

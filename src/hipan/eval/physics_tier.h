@@ -27,6 +27,9 @@ struct PhysicsTierConfig {
   int low_level_steps{5};         // per high-level step: 50 hz under 10 hz
   /// The shipped low level, no randomisation.
   static PhysicsTierConfig defaults();
+  /// The low-level student `policy` (empty: the shipped one) with its motion estimator beside it when
+  /// there is one, no randomisation.
+  static PhysicsTierConfig for_low_level(const std::filesystem::path& policy);
 };
 
 /// What every physics-tier episode in one world shares, built once: the compiled scene, the

@@ -86,6 +86,7 @@ NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
   n.posture_cost_height = c.get_nonnegative("posture_cost_height", n.posture_cost_height);
   n.posture_cost_roll = c.get_nonnegative("posture_cost_roll", n.posture_cost_roll);
   if (c.has("student")) n.student = NavStudentObsConfig::from_config(c.child("student"));
+  if (c.has("physics")) n.physics = NavPhysicsConfig::from_config(c.child("physics"));
   if (c.has("proprio_noise")) {
     const ConfigReader pn = c.child("proprio_noise");
     const double rp = pn.get_nonnegative("roll_pitch", 0.0);
@@ -121,6 +122,16 @@ NavStudentObsConfig NavStudentObsConfig::from_config(const ConfigReader& c) {
   return s;
 }
 
+NavPhysicsConfig NavPhysicsConfig::from_config(const ConfigReader& c) {
+  NavPhysicsConfig p;
+  p.share = c.get_nonnegative("share", p.share);
+  if (p.share > 1) c.fail("share", "a fraction of the robots in [0, 1]");
+  p.dr = c.get_string("dr", p.dr);
+  if (p.dr != "none" && p.dr != "train" && p.dr != "test") c.fail("dr", "none, train or test");
+  p.low_level = c.get_string("low_level", p.low_level);
+  return p;
+}
+
 ResponseModel randomize_response(const ResponseModel& base, double r, double nominal_height, Rng& rng) {
   ResponseModel m = base;
   if (r <= 0) return m;
@@ -147,7 +158,9 @@ ResponseModel randomize_response(const ResponseModel& base, double r, double nom
   return m;
 }
 
-NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed) : config_(config) {
+NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed,
+                             const PhysicsTierFactory& physics)
+    : config_(config) {
   if (num_envs < 1) throw UsageError("navigation: num_envs must be positive");
   config_.rewards.dt = config_.body.dt;  // the rewards' dt is the policy step, whatever the config says
   const LocalMapsConfig& mc = config_.maps;
@@ -228,6 +241,23 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
     student_layout_ = navigation_student_layout(config_.student.depth_height, config_.student.depth_width);
     for (const NavTrainingWorld& w : worlds_) renderers_.push_back(std::make_unique<DepthRenderer>(w.world, sense_.camera));
   }
+  // the physics-tier robots, spread evenly over the indices (robot i when floor((i + 1) share) steps up)
+  const double share = config_.physics.share;
+  const auto on_physics = [&](int i) { return std::floor((i + 1) * share) > std::floor(i * share); };
+  for (int i = 0; i < num_envs; ++i) physics_robots_ += on_physics(i);
+  if (physics_robots_ > 0) {
+    if (!physics) {
+      throw UsageError("navigation: physics.share needs the physics tier, which this program does not provide "
+                       "(hipan train does)");
+    }
+    // after worlds_ is complete: a maker holds references into its world
+    for (NavTrainingWorld& w : worlds_) w.physics = physics(w.world, config_.physics);
+    const double tier_dt = worlds_.front().physics()->dt();
+    if (std::abs(tier_dt - config_.body.dt) > 1e-9) {
+      throw UsageError(fmt::format("navigation: the physics tier's step is {} s, body.dt {} s: they must agree",
+                                   tier_dt, config_.body.dt));
+    }
+  }
   const Vec2 size = worlds_.front().world.size;
   count_nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / config_.count_cell)));
   count_ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / config_.count_cell)));
@@ -236,6 +266,7 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
     Robot r;
     r.rng = Rng(derive_seed(seed, static_cast<uint64_t>(i)), 0x6e6176);
     r.visits.assign(static_cast<size_t>(count_nx_) * count_ny_, 0);
+    r.physics = on_physics(i);
     robots_.push_back(std::move(r));
   }
   for (Robot& r : robots_) {
@@ -277,7 +308,29 @@ int NavigationEnv::count_cell_of(double x, double y) const {
 
 int NavigationEnv::visits(int i) const {
   const Robot& r = robots_.at(i);
-  return r.visits[count_cell_of(r.body->state().x, r.body->state().y)];
+  const TierState s = state_of(r);
+  return r.visits[count_cell_of(s.x, s.y)];
+}
+
+const BodyState& NavigationEnv::body_state(int i) const {
+  const Robot& r = robots_.at(i);
+  require(!r.physics, "body_state", "robot on the physics tier (tier_state)");
+  return r.body->state();
+}
+
+TierState NavigationEnv::state_of(const Robot& r) const {
+  if (r.physics) return r.tier->state();
+  const BodyState& b = r.body->state();
+  TierState s;
+  s.x = b.x, s.y = b.y, s.z = b.z, s.yaw = b.yaw;
+  s.vx = b.vx, s.vy = b.vy, s.vz = r.vz;
+  s.wx = r.roll_rate, s.wy = r.pitch_rate, s.wz = b.wz;  // the body tier's rates: differences over the step
+  s.height = b.height, s.roll = b.roll, s.pitch = b.pitch;
+  return s;
+}
+
+double NavigationEnv::ground_at(const Robot& r, double x, double y) const {
+  return r.physics ? r.tier->ground_at(x, y) : r.body->ground_at(x, y);
 }
 
 void NavigationEnv::clear_counts(Robot& r) const {
@@ -296,17 +349,24 @@ void NavigationEnv::start_episode(Robot& r) {
   const NavTrainingWorld& w = worlds_[r.world];
   const NavProblem& p = w.problems[r.problem];
   const Posture nominal = w.planner->shape().nominal();
-  r.body.emplace(*w.body, randomize_response(response_, config_.response_randomisation, nominal.height, r.rng),
-                 config_.body);
-  r.body->reset(p.start.x(), p.start.y(), p.start.z(), nominal);
+  if (r.physics) {
+    // a fresh robot in this world's scene; the low level's own response, no randomisation of it
+    r.tier = w.physics();
+    r.tier->reset(p.start.x(), p.start.y(), p.start.z(), nominal, r.rng.next_u64());
+  } else {
+    r.body.emplace(*w.body, randomize_response(response_, config_.response_randomisation, nominal.height, r.rng),
+                   config_.body);
+    r.body->reset(p.start.x(), p.start.y(), p.start.z(), nominal);
+  }
   begin_episode(config_.curriculum, p.path, r.pgcl);
   r.c1 = r.c2 = {0, 0, 0, nominal.height, nominal.roll};
   r.v_des = r.rng.uniform(config_.desired_speed[0], config_.desired_speed[1]);
   r.step = 0;
   r.max_steps = std::max(1, static_cast<int>(std::ceil((config_.time_base + config_.time_per_m * p.length) /
                                                         config_.body.dt)));
-  r.prev_z = r.body->state().z, r.prev_roll = r.body->state().roll, r.prev_pitch = r.body->state().pitch;
   r.vz = r.roll_rate = r.pitch_rate = 0;
+  const TierState s = state_of(r);
+  r.prev_z = s.z, r.prev_roll = s.roll, r.prev_pitch = s.pitch;
   if (!config_.count_per_problem) clear_counts(r);
   if (config_.student.enabled) {
     r.jitter = config_.student.augment ? draw_camera_jitter(sense_.augment, r.rng) : CameraJitter{};
@@ -320,18 +380,18 @@ void NavigationEnv::reset(const std::vector<int>& ids) {
 
 void NavigationEnv::write_obs(const Robot& r, float* out) const {
   const TeacherSlices& sl = slices();
-  const BodyState& s = r.body->state();
+  const TierState s = state_of(r);
   const NavTrainingWorld& w = worlds_[r.world];
   crop_local_maps(w.planner->maps(), config_.maps, PlanarPose{s.x, s.y, s.yaw}, out + sl.map3d, out + sl.map25d);
   // the body tier's pitch is the ground's slope under it (SPEC Departures 7)
   out[sl.roll_pitch] = static_cast<float>(s.roll), out[sl.roll_pitch + 1] = static_cast<float>(s.pitch);
-  out[sl.angular] = static_cast<float>(r.roll_rate), out[sl.angular + 1] = static_cast<float>(r.pitch_rate);
+  out[sl.angular] = static_cast<float>(s.wx), out[sl.angular + 1] = static_cast<float>(s.wy);
   out[sl.angular + 2] = static_cast<float>(s.wz);
   for (int k = 0; k < kNumChannels; ++k) out[sl.previous + k] = static_cast<float>(r.c1[k]);
   out[sl.velocity] = static_cast<float>(s.vx), out[sl.velocity + 1] = static_cast<float>(s.vy);
-  out[sl.velocity + 2] = static_cast<float>(r.vz);
+  out[sl.velocity + 2] = static_cast<float>(s.vz);
   out[sl.height] = static_cast<float>(s.height), out[sl.roll] = static_cast<float>(s.roll);
-  if (config_.has_proprio_noise()) {
+  if (config_.has_proprio_noise() && !r.physics) {  // the physics tier's trunk shakes of itself
     const auto& pn = config_.proprio_noise;
     // this step's own stream (observe stays a pure read): roll, pitch, w (3), v (3)
     Rng rng(derive_seed(r.noise_seed, static_cast<uint64_t>(r.step)), 0x70726f);
@@ -343,12 +403,12 @@ void NavigationEnv::write_obs(const Robot& r, float* out) const {
   const double dx = g.x() - s.x, dy = g.y() - s.y, c = std::cos(s.yaw), sn = std::sin(s.yaw);
   out[sl.subgoal] = static_cast<float>(c * dx + sn * dy);
   out[sl.subgoal + 1] = static_cast<float>(-sn * dx + c * dy);
-  out[sl.subgoal + 2] = static_cast<float>(r.body->ground_at(g.x(), g.y()) - r.body->ground_at(s.x, s.y));
+  out[sl.subgoal + 2] = static_cast<float>(ground_at(r, g.x(), g.y()) - ground_at(r, s.x, s.y));
 }
 
 void NavigationEnv::write_student_obs(const Robot& r, const float* teacher_state, float* out) const {
   const NavStudentObsConfig& sc = config_.student;
-  const BodyState& s = r.body->state();
+  const TierState s = state_of(r);
   // the depth image from the camera on the trunk (the episode's mount offset), normalised and resized
   BasePose base;
   base.position = {s.x, s.y, s.z};
@@ -365,11 +425,20 @@ void NavigationEnv::write_student_obs(const Robot& r, const float* teacher_state
   const TeacherSlices& sl = slices();
   const int pixels = sc.depth_height * sc.depth_width;
   std::copy(teacher_state + sl.roll_pitch, teacher_state + sl.size, out + pixels);
-  // x_m_hat = x_m + the estimator's error (body tier)
   float* m = out + pixels + (sl.velocity - sl.roll_pitch);
+  float* h = out + pixels + (sl.height - sl.roll_pitch);
+  float* roll = out + pixels + (sl.roll - sl.roll_pitch);
+  if (r.physics) {
+    // x_m_hat: the low-level student's motion estimator (vx, vy, vz, h, roll)
+    const std::array<float, 5> e = r.tier->motion_estimate();
+    std::copy(e.begin(), e.begin() + 3, m);
+    *h = e[3], *roll = e[4];
+    return;
+  }
+  // x_m_hat = x_m + the estimator's error (body tier)
   for (int k = 0; k < 3; ++k) m[k] += static_cast<float>(sc.motion_noise[k] * rng.normal());
-  out[pixels + (sl.height - sl.roll_pitch)] += static_cast<float>(sc.motion_noise[3] * rng.normal());
-  out[pixels + (sl.roll - sl.roll_pitch)] += static_cast<float>(sc.motion_noise[4] * rng.normal());
+  *h += static_cast<float>(sc.motion_noise[3] * rng.normal());
+  *roll += static_cast<float>(sc.motion_noise[4] * rng.normal());
 }
 
 void NavigationEnv::observe(float* obs, float* critic) const {
@@ -410,13 +479,21 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     bool beyond = false;
     const NavCommand c = command_from_action(actions + i * kNumChannels, &beyond);
     const Vec2 observed = observed_subgoal(r.pgcl);
-    const double before = (Vec2{r.body->state().x, r.body->state().y} - observed).norm();
-    const bool hit = r.body->step(c, r.rng);
-    const BodyState& s = r.body->state();
-    r.vz = (s.z - r.prev_z) / dt;
-    r.roll_rate = (s.roll - r.prev_roll) / dt;
-    r.pitch_rate = (s.pitch - r.prev_pitch) / dt;
-    r.prev_z = s.z, r.prev_roll = s.roll, r.prev_pitch = s.pitch;
+    const TierState s0 = state_of(r);
+    const double before = (Vec2{s0.x, s0.y} - observed).norm();
+    bool hit = false, tier_fell = false;
+    if (r.physics) {
+      const TierStep ts = r.tier->step(c);
+      hit = ts.collided, tier_fell = ts.fell;
+    } else {
+      hit = r.body->step(c, r.rng);
+      const BodyState& b = r.body->state();
+      r.vz = (b.z - r.prev_z) / dt;
+      r.roll_rate = (b.roll - r.prev_roll) / dt;
+      r.pitch_rate = (b.pitch - r.prev_pitch) / dt;
+      r.prev_z = b.z, r.prev_roll = b.roll, r.prev_pitch = b.pitch;
+    }
+    const TierState s = state_of(r);
     const Vec2 p{s.x, s.y};
     const bool reached = reach_subgoal(config_.curriculum, p, r.pgcl);
     // the state count (SPEC §5 IR): this step's visit included
@@ -432,7 +509,7 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     st.v_des = r.v_des;
     st.cmd = c, st.cmd_prev = r.c1, st.cmd_prev2 = r.c2;
     st.achieved = {s.vx, s.vy, s.wz, s.height, s.roll};
-    st.vz = r.vz, st.roll_rate = r.roll_rate, st.pitch_rate = r.pitch_rate;
+    st.vz = s.vz, st.roll_rate = s.wx, st.pitch_rate = s.wy;
     if (config_.posture_cost_measured && !response_.posture.empty()) {
       st.joint_deviation_sq = response_.posture.deviation(s.height, s.roll);
     } else {
@@ -449,7 +526,7 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     const bool success = reached_goal(r.pgcl);
     // a fall (the body tier's measured hazard) ends the episode as a failure, like a time-out for
     // the curriculum but terminal for the return
-    const bool fell = !success && r.body->fell();
+    const bool fell = !success && (r.physics ? tier_fell : r.body->fell());
     const bool timeout = !success && !fell && r.step >= r.max_steps;
     fresh_problem[i] = 0;
     log.fell[i] = fell;
@@ -490,9 +567,25 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     const int b = level_bucket(ended_level[i]);
     level_episodes_[b] += 1, level_success_[b] += succeeded[i];
   }
-  double s_ep = stats_.count("_episodes") ? stats_["_episodes"] : 0, s_win = stats_.count("_wins") ? stats_["_wins"] : 0;
-  s_ep = kLogDecay * s_ep + ends, s_win = kLogDecay * s_win + wins;
-  stats_["_episodes"] = s_ep, stats_["_wins"] = s_win;
+  const auto decayed = [&](const std::string& key, double add) {
+    double& v = stats_[key];
+    v = kLogDecay * v + add;
+    return v;
+  };
+  const double s_ep = decayed("_episodes", ends), s_win = decayed("_wins", wins);
+  double physics_success = 0;
+  if (physics_robots_ > 0) {
+    // the physics-tier robots' own arrivals and falls (the gap between the tiers, issue #21)
+    double p_ends = 0, p_wins = 0, p_falls = 0;
+    for (int i = 0; i < N; ++i) {
+      if (!robots_[i].physics) continue;
+      p_falls += log.fell[i];
+      if (ended[i]) p_ends += 1, p_wins += succeeded[i];
+    }
+    const double p_ep = decayed("_physics_episodes", p_ends), p_win = decayed("_physics_wins", p_wins);
+    ema("nav/fall_rate_physics", p_falls / physics_robots_);
+    physics_success = p_ep > 0 ? p_win / p_ep : 0.0;
+  }
   std::array<double, kLevelBuckets> hist{};
   double level = 0, spacing = 0, final_share = 0;
   for (int i = 0; i < N; ++i) {
@@ -507,6 +600,7 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
     if (k[0] != '_') out.extras[k] = v;
   }
   out.extras["nav/success_rate"] = s_ep > 0 ? s_win / s_ep : 0.0;
+  if (physics_robots_ > 0) out.extras["nav/success_rate_physics"] = physics_success;
   out.extras["curriculum"] = level / N;
   out.extras["pgcl/level_mean"] = level / N;
   out.extras["pgcl/spacing_mean"] = spacing / N;
@@ -582,6 +676,14 @@ std::map<std::string, std::string> NavigationEnv::metadata() const {
                                          {"action", {{"centre", centre}, {"half_width", half}}},
                                          {"dt", config_.body.dt}})
                              .dump()}};
+  if (physics_robots_ > 0) {
+    md["physics"] = nlohmann::json({{"share", config_.physics.share},
+                                    {"robots", physics_robots_},
+                                    {"dr", config_.physics.dr},
+                                    {"low_level", config_.physics.low_level.empty() ? "models/lowlevel/student.safetensors"
+                                                                                    : config_.physics.low_level}})
+                        .dump();
+  }
   if (config_.student.enabled) {
     md["depth"] = nlohmann::json({{"height", config_.student.depth_height},
                                   {"width", config_.student.depth_width},
@@ -595,8 +697,9 @@ std::map<std::string, std::string> NavigationEnv::metadata() const {
   return md;
 }
 
-std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed) {
-  return std::make_unique<NavigationEnv>(NavigationConfig::from_config(env), num_envs, seed);
+std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed,
+                                        const PhysicsTierFactory& physics) {
+  return std::make_unique<NavigationEnv>(NavigationConfig::from_config(env), num_envs, seed, physics);
 }
 
 }  // namespace hipan

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -43,6 +44,21 @@ struct NavStudentObsConfig {
   static NavStudentObsConfig from_config(const ConfigReader& c);
 };
 
+/// The student's roll-outs on the physics tier (issue #21: the low level embedded in the dynamics, the
+/// paper's way of closing the gap between the tiers): a share of the robots runs in MuJoCo with the
+/// low-level student in the loop instead of the body tier.
+struct NavPhysicsConfig {
+  double share{0};         // of the robots, spread evenly over the indices; 0: none
+  std::string dr{"none"};  // the physics tier's randomisation preset (configs/sim/domain_randomization.yaml)
+  std::string low_level;   // the low-level student; empty: models/lowlevel/student.safetensors
+  static NavPhysicsConfig from_config(const ConfigReader& c);
+};
+
+/// A maker of physics-tier robots for one world: what they share (the compiled scene, the low level's
+/// weights) captured once. The app layer's (eval/physics_tier.h): tasks/ cannot see eval/.
+using NavTierMaker = std::function<std::unique_ptr<NavTier>()>;
+using PhysicsTierFactory = std::function<NavTierMaker(const World& world, const NavPhysicsConfig& config)>;
+
 struct NavigationConfig {
   std::string family{"train"};
   std::vector<uint64_t> world_seeds;  // empty: the family's training_seeds (SPEC §2: six worlds)
@@ -66,6 +82,7 @@ struct NavigationConfig {
   bool posture_cost_measured{true};
   double posture_cost_height{0}, posture_cost_roll{0};
   NavStudentObsConfig student;
+  NavPhysicsConfig physics;
   // ours (legged_gym's noise_scales): gaussian noise on the teacher's proprioceptive slots in
   // training, drawn per step: roll, pitch (rad), the angular velocity (3, rad/s), the linear
   // velocity (3, m/s). The physics tier's trot shakes these far beyond the body tier's smooth
@@ -93,6 +110,7 @@ struct NavTrainingWorld {
   std::unique_ptr<Planner> planner;
   std::unique_ptr<BodyWorld> body;
   std::vector<NavProblem> problems;
+  NavTierMaker physics;  // with a physics share: this world's physics-tier robots
 };
 
 /// A response model scaled per channel by factors drawn from rng (delay, lag, gain, noise in
@@ -102,7 +120,8 @@ ResponseModel randomize_response(const ResponseModel& base, double r, double nom
 
 class NavigationEnv : public VecEnv {
  public:
-  NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed);
+  /// `physics` builds the physics-tier robots when config.physics.share > 0 (refused without it).
+  NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed, const PhysicsTierFactory& physics = {});
 
   int num_envs() const override { return static_cast<int>(robots_.size()); }
   int action_dim() const override { return kNumChannels; }
@@ -122,7 +141,11 @@ class NavigationEnv : public VecEnv {
   const PathCurriculumState& curriculum(int i) const { return robots_[i].pgcl; }
   /// The state count eta of the cell robot i is in.
   int visits(int i) const;
-  const BodyState& body_state(int i) const { return robots_[i].body->state(); }
+  const BodyState& body_state(int i) const;
+  /// Robot i's state on its tier (the body tier's roll and pitch rates as wx, wy).
+  TierState tier_state(int i) const { return state_of(robots_.at(i)); }
+  /// Whether robot i runs on the physics tier.
+  bool on_physics(int i) const { return robots_.at(i).physics; }
   const NavProblem& problem(int i) const;
   /// Places robot i on world w's problem p at its current level (tests, scripted checks).
   void set_problem(int i, int world, int problem);
@@ -132,7 +155,9 @@ class NavigationEnv : public VecEnv {
     Rng rng;
     int world{0}, problem{0};
     PathCurriculumState pgcl;
-    std::optional<BodyModel> body;
+    std::optional<BodyModel> body;   // the body tier, or
+    std::unique_ptr<NavTier> tier;   // the physics tier (config.physics.share)
+    bool physics{false};
     NavCommand c1{}, c2{};  // c_{t-1}, c_{t-2}
     double v_des{0.5};
     int step{0}, max_steps{1};
@@ -144,6 +169,8 @@ class NavigationEnv : public VecEnv {
     CameraJitter jitter;
     uint64_t noise_seed{0};
   };
+  TierState state_of(const Robot& r) const;
+  double ground_at(const Robot& r, double x, double y) const;
   void write_student_obs(const Robot& r, const float* teacher_state, float* out) const;
   void draw_problem(Robot& r);
   void start_episode(Robot& r);
@@ -168,8 +195,10 @@ class NavigationEnv : public VecEnv {
   } log_;
   std::vector<double> level_success_, level_episodes_;  // per level bucket, decayed counts
   int64_t episodes_{0}, successes_{0}, new_problems_{0};
+  int physics_robots_{0};
 };
 
-std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed);
+std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed,
+                                        const PhysicsTierFactory& physics = {});
 
 }  // namespace hipan
