@@ -143,6 +143,23 @@ TEST(Family, BarriersCrossTheWorldFromAlternateEdgesWithPocketsOnThem) {
     }
     EXPECT_EQ(pockets, 2 * 2 * 2) << "seed " << seed;  // two walls a pocket, two pockets a barrier
   }
+  // anchored at the centre: open at both ends, a gap beyond the border margin at each
+  f.placement.barrier_anchor = "centre";
+  for (uint64_t seed : {1, 2}) {
+    const World w = generate_world(f, seed);
+    int long_walls = 0;
+    for (const Box& b : w.boxes) {
+      if (b.kind != BoxKind::kWall || 2 * b.half_extents.x() <= 0.5 * w.size.x()) continue;
+      ++long_walls;
+      const bool along_x = std::abs(std::cos(b.yaw)) > 0.5;
+      double lo = 1e9, hi = -1e9;
+      for (const Vec2& c : b.corners()) lo = std::min(lo, along_x ? c.x() : c.y()), hi = std::max(hi, along_x ? c.x() : c.y());
+      const double side = along_x ? w.size.x() : w.size.y();
+      EXPECT_GT(lo, f.placement.border_margin) << "seed " << seed;
+      EXPECT_LT(hi, side - f.placement.border_margin) << "seed " << seed;
+    }
+    EXPECT_EQ(long_walls, 2) << "seed " << seed;
+  }
   // without barriers their settings draw nothing: the world is the family's own
   f = load_family("corridor");
   f.placement.barrier_pockets = 5;
@@ -150,6 +167,32 @@ TEST(Family, BarriersCrossTheWorldFromAlternateEdgesWithPocketsOnThem) {
   EXPECT_EQ(world_to_json(generate_world(f, 7)).dump(), world_to_json(before).dump());
   f.placement.barriers = 1;
   EXPECT_NE(world_to_json(generate_world(f, 7)).dump(), world_to_json(before).dump());
+}
+
+// issue #24: with border_walls the world's four edges are walls, each spanning its side inside the
+// world, so a barrier closed at an edge meets something a range scan sees
+TEST(Family, BorderWallsLineTheWorldsFourEdgesInsideIt) {
+  FamilyConfig f = load_family("room");
+  ASSERT_FALSE(f.placement.border_walls);
+  f.placement.border_walls = true;
+  const World w = generate_world(f, 3);
+  const double X = w.size.x(), Y = w.size.y(), t = f.placement.wall_thickness, eps = 1e-9;
+  int bottom = 0, top = 0, left = 0, right = 0;
+  for (const Box& b : w.boxes) {
+    if (b.kind != BoxKind::kWall) continue;
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (const Vec2& c : b.corners()) {
+      x0 = std::min(x0, c.x()), x1 = std::max(x1, c.x()), y0 = std::min(y0, c.y()), y1 = std::max(y1, c.y());
+    }
+    EXPECT_TRUE(x0 > -eps && x1 < X + eps && y0 > -eps && y1 < Y + eps);  // nothing beyond the world
+    const bool spans_x = x0 < eps && x1 > X - eps, spans_y = y0 < eps && y1 > Y - eps;
+    bottom += spans_x && y1 < t + eps, top += spans_x && y0 > Y - t - eps;
+    left += spans_y && x1 < t + eps, right += spans_y && x0 > X - t - eps;
+  }
+  EXPECT_EQ(bottom, 1);
+  EXPECT_EQ(top, 1);
+  EXPECT_EQ(left, 1);
+  EXPECT_EQ(right, 1);
 }
 
 }  // namespace hipan

@@ -23,8 +23,11 @@ PlacementConfig PlacementConfig::from_config(const ConfigReader& c) {
   if (p.barrier_coverage[0] <= 0 || p.barrier_coverage[1] >= 1) ba.fail("coverage", "shares of the side in (0, 1)");
   p.barrier_jitter = ba.get_nonnegative("jitter", p.barrier_jitter);
   p.barrier_pockets = static_cast<int>(ba.get_int("pockets", p.barrier_pockets));
+  p.barrier_anchor = ba.get_string("anchor", p.barrier_anchor);
+  if (p.barrier_anchor != "edge" && p.barrier_anchor != "centre") ba.fail("anchor", "edge or centre");
   p.pocket_width = ba.get_range("pocket_width", p.pocket_width);
   p.pocket_depth = ba.get_range("pocket_depth", p.pocket_depth);
+  p.border_walls = c.get_bool("border_walls", p.border_walls);
   const ConfigReader rm = c.child("rooms");
   p.rooms = static_cast<int>(rm.get_int("count", p.rooms));
   p.room_size = rm.get_range("size", p.room_size);
@@ -186,7 +189,17 @@ bool add_walls_if_clear(World& w, const std::vector<Box>& walls, double margin, 
 
 void place_obstacles(World& w, const PlacementConfig& p, Rng& rng) {
   const double t = p.wall_thickness;
-  // barriers first, so every later structure keeps its spacing from them; none: no draw, so
+  // the border, then barriers, so every later structure keeps its spacing from them; neither: no
+  // draw, so families without them keep their worlds byte for byte
+  if (p.border_walls) {
+    const double height = draw(rng, p.wall_height), X = w.size.x(), Y = w.size.y(), h = 0.5 * t;
+    // centre lines h inside the edges; each wall's ends reach the edges (make_wall adds h a side)
+    w.boxes.push_back(make_wall(w, {h, h}, {X - h, h}, t, height));
+    w.boxes.push_back(make_wall(w, {h, Y - h}, {X - h, Y - h}, t, height));
+    w.boxes.push_back(make_wall(w, {h, h}, {h, Y - h}, t, height));
+    w.boxes.push_back(make_wall(w, {X - h, h}, {X - h, Y - h}, t, height));
+  }
+  // barriers: none, no draw, so
   // families without barriers keep their worlds byte for byte
   if (p.barriers > 0) {
     const bool along_x = rng.bernoulli(0.5);  // each barrier runs along x (at a fixed y), or along y
@@ -199,7 +212,12 @@ void place_obstacles(World& w, const PlacementConfig& p, Rng& rng) {
       const double height = draw(rng, p.wall_height);
       // closed at the world's edge (the wall's end flush with it), open at the other end
       const bool from_low = (i % 2 == 0) == first_from_low;
-      const double u0 = from_low ? 0.5 * t : span - 0.5 * t - len, u1 = u0 + len;
+      double u0 = from_low ? 0.5 * t : span - 0.5 * t - len;
+      if (p.barrier_anchor == "centre") {
+        const double room = 0.5 * (span - len) - p.border_margin - t;  // either end's gap, less the margin
+        u0 = 0.5 * (span - len) + rng.uniform(-1.0, 1.0) * std::clamp(p.barrier_jitter, 0.0, std::max(0.0, room));
+      }
+      const double u1 = u0 + len;
       std::vector<Box> walls{make_wall(w, pt(u0, v), pt(u1, v), t, height)};
       for (int k = 0; k < p.barrier_pockets; ++k) {
         const double width = draw(rng, p.pocket_width) + t, depth = draw(rng, p.pocket_depth);

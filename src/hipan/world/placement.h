@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "hipan/core/config.h"
 #include "hipan/core/rng.h"
@@ -33,9 +34,16 @@ struct PlacementConfig {
   int barriers{0};
   Range barrier_coverage{0.65, 0.8};  // the share of the world's side each barrier spans
   double barrier_jitter{0.8};         // m, around the even spacing
+  // where a barrier stands: "edge" (closed at one edge, open at the other, alternating: the
+  // serpentine) or "centre" (centred across the world with jitter, open at both ends)
+  std::string barrier_anchor{"edge"};
   int barrier_pockets{0};             // per barrier
   Range pocket_width{1.2, 1.8};       // inner, m
   Range pocket_depth{1.5, 3.0};       // m
+  // walls along the world's four edges (issue #24): where a barrier closes against the edge, the
+  // sensors see a wall there, not the world's invisible end (a range scan cannot see the edge, so a
+  // reactive navigator pushed into that corner for ever)
+  bool border_walls{false};
   // semi-enclosed rooms: a rectangle of walls with door gaps
   int rooms{0};
   Range room_size{4.0, 7.0};
