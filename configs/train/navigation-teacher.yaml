@@ -94,3 +94,6 @@ env:
     # (the body tier's response is the same both ways); its maps see 1 m behind against 2 m ahead,
     # and the student's camera looks ahead only (docs/navigation-teacher.md, "v2")
     r12_backward: -4.0
+    # ours, 2026-12-22: a fall, on the step that ends the episode in one. 0 for v2 as shipped; the
+    # v2f fine-tune runs with --set env.rewards.r13_fall=-50 (docs/navigation-teacher.md, "r13")
+    r13_fall: 0.0

@@ -77,6 +77,12 @@ TEST(NavigationRewards, WeightedSumUsesTheTablesWeights) {
   EXPECT_NEAR(navigation_reward(s, config).terms[11], -2.0, 1e-12);
   config.weights[11] = 0.0;
   s.achieved[0] = 0.6;
+  EXPECT_DOUBLE_EQ(r.terms[12], 0.0);  // r13 (a fall) is off in the table's weights
+  s.fell = true;
+  config.weights[12] = -50.0;
+  EXPECT_NEAR(navigation_reward(s, config).terms[12], -50.0, 1e-12);
+  config.weights[12] = 0.0;
+  s.fell = false;
   config.scale_by_dt = true;  // legged_gym's convention: every term times the 0.1 s step
   EXPECT_NEAR(navigation_reward(s, config).total, 0.1 * r.total, 1e-12);
 }
@@ -349,6 +355,7 @@ TEST(NavigationEnv, FallsEndEpisodesAndR8ReadsTheMeasuredTable) {
   NavigationConfig c = open_world_config();
   c.response_randomisation = 0;
   c.response_file = posture_response(dir, 50.0, 2.0);  // p = 1 - exp(-5) a step
+  c.rewards.weights[12] = -50.0;                        // r13: a fall
   const int n = 16;
   NavigationEnv env(c, n, 5);
   const std::vector<float> stand(static_cast<size_t>(n) * 5, 0.0f);
@@ -360,12 +367,15 @@ TEST(NavigationEnv, FallsEndEpisodesAndR8ReadsTheMeasuredTable) {
   EXPECT_EQ(truncated, 0);
   EXPECT_GT(res.extras.at("nav/fall_rate"), 0.8);
   EXPECT_EQ(res.extras.at("nav/success_rate"), 0.0);
+  // r13 = weight x dt on exactly the robots that fell (the log's first step is its mean)
+  EXPECT_NEAR(res.extras.at("reward/r13_fall"), -50.0 * 0.1 * ended / n, 1e-9);
   // no hazard: no falls; r8 = weight x deviation x dt on every robot
   c.response_file = posture_response(dir, 0.0, 2.0);
   NavigationEnv calm(c, n, 5);
   calm.step(stand.data(), res);
   for (int i = 0; i < n; ++i) EXPECT_FALSE(res.terminated[i]);
   EXPECT_EQ(res.extras.at("nav/fall_rate"), 0.0);
+  EXPECT_EQ(res.extras.at("reward/r13_fall"), 0.0);
   EXPECT_NEAR(res.extras.at("reward/r8_nominal_posture"), -0.04 * 2.0 * 0.1, 1e-12);
   // the estimate when asked for: at the nominal posture it is ~0
   c.posture_cost_measured = false;

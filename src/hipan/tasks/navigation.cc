@@ -517,16 +517,17 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
       st.joint_deviation_sq = config_.posture_cost_height * dh * dh + config_.posture_cost_roll * s.roll * s.roll;
     }
     st.beyond_limit = beyond, st.collision = hit;
+    const bool success = reached_goal(r.pgcl);
+    // a fall (the body tier's measured hazard) ends the episode as a failure, like a time-out for
+    // the curriculum but terminal for the return
+    const bool fell = !success && (r.physics ? tier_fell : r.body->fell());
+    st.fell = fell;
     const NavReward rw = navigation_reward(st, config_.rewards);
     out.rewards[i] = static_cast<float>(rw.total);
     terms[i] = rw.terms;
     hits[i] = hit;
     r.c2 = r.c1, r.c1 = c;
     ++r.step;
-    const bool success = reached_goal(r.pgcl);
-    // a fall (the body tier's measured hazard) ends the episode as a failure, like a time-out for
-    // the curriculum but terminal for the return
-    const bool fell = !success && (r.physics ? tier_fell : r.body->fell());
     const bool timeout = !success && !fell && r.step >= r.max_steps;
     fresh_problem[i] = 0;
     log.fell[i] = fell;

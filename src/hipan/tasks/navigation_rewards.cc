@@ -37,7 +37,7 @@ const std::array<const char*, kNumNavTerms>& navigation_term_names() {
   static const std::array<const char*, kNumNavTerms> names{
       "r1_goal_arrival", "r2_state_count",   "r3_desired_speed",  "r4_command_rate",  "r5_smooth_command",
       "r6_tracking_error", "r7_body_velocity", "r8_nominal_posture", "r9_command_limit", "r10_collision",
-      "r11_progress", "r12_backward"};
+      "r11_progress", "r12_backward", "r13_fall"};
   return names;
 }
 
@@ -62,7 +62,8 @@ NavReward navigation_reward(const NavStep& s, const NavRewardConfig& c) {
                                              reward_flag(s.beyond_limit),
                                              reward_flag(s.collision),
                                              reward_progress(s.subgoal_distance_before, s.subgoal_distance),
-                                             reward_backward(s.achieved[0])};
+                                             reward_backward(s.achieved[0]),
+                                             reward_flag(s.fell)};
   NavReward out;
   const double scale = c.scale_by_dt ? c.dt : 1.0;
   for (int k = 0; k < kNumNavTerms; ++k) {

@@ -31,8 +31,8 @@ double reward_tracking_error(const NavCommand& c, const NavCommand& achieved);
 double reward_body_velocity(double vz, double roll_rate, double pitch_rate);
 /// r8 (body-tier surrogate): ||q - q0||^2, the low level's steady joint deviation in this posture.
 double reward_nominal_posture(double joint_deviation_sq);
-/// r1, r9, r10: indicators (a sub-goal reached: within the curriculum's radius, 0.1 m by SPEC §5,
-/// in order, decided by tasks/path_curriculum; a command beyond its §3 limit; a collision).
+/// r1, r9, r10, r13: indicators (a sub-goal reached: within the curriculum's radius, 0.1 m by SPEC §5,
+/// in order, decided by tasks/path_curriculum; a command beyond its §3 limit; a collision; a fall).
 inline double reward_flag(bool flag) { return flag ? 1.0 : 0.0; }
 /// r11 (ours, not in the paper's table; weight 0 keeps the table): progress, the metres by which
 /// this step brought the body closer to the sub-goal it observed at the step's start. A
@@ -43,8 +43,13 @@ double reward_progress(double distance_before, double distance_after);
 /// 2 m ahead but 1 m behind; on the body tier, whose response is the same both ways, the first
 /// teacher walked backwards most of the time (docs/navigation-teacher.md, "v2").
 double reward_backward(double vx);
+/// r13 (ours, not in the paper's table; weight 0 keeps the table): a fall, the step that ends the
+/// episode in one (the body tier's measured hazard, or the physics tier's fallen trunk). The fall
+/// is terminal, so without it a fall costs only the return it cuts short: early in training, when
+/// that return is negative, falling pays (docs/TRAINING.md, "v2"); late, the teacher took a
+/// measured 4-29 % of its benchmark episodes' falls for the postures that lower r8 (issue #20).
 
-inline constexpr int kNumNavTerms = 12;
+inline constexpr int kNumNavTerms = 13;
 /// The terms' names, as logged and as keyed in yaml: "r1_goal_arrival", ...
 const std::array<const char*, kNumNavTerms>& navigation_term_names();
 
@@ -60,11 +65,13 @@ struct NavStep {
   double vz{0}, roll_rate{0}, pitch_rate{0};
   double joint_deviation_sq{0};
   bool beyond_limit{false}, collision{false};
+  bool fell{false};               // r13: this step ended the episode in a fall
 };
 
 struct NavRewardConfig {
-  // paper Table (high-level rewards), r1..r10; r11 (progress) and r12 (backward) are ours, off by default
-  std::array<double, kNumNavTerms> weights{5.0, 0.5, 0.25, -0.1, -0.1, -0.2, -0.1, -0.04, -2.5, -2.5, 0.0, 0.0};
+  // paper Table (high-level rewards), r1..r10; r11 (progress), r12 (backward) and r13 (fall)
+  // are ours, off by default
+  std::array<double, kNumNavTerms> weights{5.0, 0.5, 0.25, -0.1, -0.1, -0.2, -0.1, -0.04, -2.5, -2.5, 0.0, 0.0, 0.0};
   double speed_sigma{0.3};     // r3's kernel
   // legged_gym multiplies every term by the policy step (here 0.1 s): returns of O(10), whose
   // value loss no longer swamps the policy's gradient under the shared gradient-norm clip

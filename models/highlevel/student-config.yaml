@@ -6,7 +6,7 @@ seed: 0
 save_interval: 20
 save_minutes: 10
 torch_threads: 1
-max_wall_hours: 3.0
+max_wall_hours: 2.64
 dagger:
   teacher: models/highlevel/teacher.safetensors
   steps_per_env: 32
@@ -49,7 +49,7 @@ env:
     augment: true
     motion_noise: [0.073, 0.065, 0.055, 0.021, 0.022]
   physics:
-    share: 0.0
+    share: 0.5
     dr: none
   rewards:
     scale_by_dt: true
