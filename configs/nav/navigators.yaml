@@ -22,6 +22,8 @@ bug:                    # Bug2 (McGuire et al. 2019; Zohaib et al. 2014; Abafogi
   stuck_time: 3.0       # s: moved less than stuck_distance in this time -> back off (recovery)
   stuck_distance: 0.15  # m
   recover_time: 1.0     # s
+  lost_wall_turn: 6.283 # rad turned arcing round a wall's end with no wall back beside it: the wall is
+                        # lost, back to the goal (ours: on the physics tier the arc looped on the spot)
   scan:
     beams: 40
     min_height: 0.12    # m above the feet: lower is walkable (the body's max step is 0.10)
@@ -44,6 +46,8 @@ wall-following:         # the maze wall follower (Alamri et al. 2023, paper Tabl
   stuck_time: 3.0       # s: moved less than stuck_distance in this time -> back off (recovery)
   stuck_distance: 0.15  # m
   recover_time: 1.0     # s
+  lost_wall_turn: 6.283 # rad turned arcing round a wall's end with no wall back beside it: the wall is
+                        # lost, back to the goal (ours: on the physics tier the arc looped on the spot)
   scan:
     beams: 40
     min_height: 0.12    # m above the feet: lower is walkable (the body's max step is 0.10)
@@ -65,6 +69,8 @@ goal-wall-following:    # ours: the follower left as soon as the way to the goal
   stuck_time: 3.0       # s: moved less than stuck_distance in this time -> back off (recovery)
   stuck_distance: 0.15  # m
   recover_time: 1.0     # s
+  lost_wall_turn: 6.283 # rad turned arcing round a wall's end with no wall back beside it: the wall is
+                        # lost, back to the goal (ours: on the physics tier the arc looped on the spot)
   scan:
     beams: 40
     min_height: 0.12    # m above the feet: lower is walkable (the body's max step is 0.10)

@@ -6,7 +6,7 @@ seed: 0
 save_interval: 20
 save_minutes: 10
 torch_threads: 1
-max_wall_hours: 2.64
+max_wall_hours: 3.0
 dagger:
   teacher: models/highlevel/teacher.safetensors
   steps_per_env: 32

@@ -72,3 +72,6 @@ env:
     r10_collision: -2.5
     r11_progress: 10.0
     r12_backward: -4.0
+    r13_fall: -50
+  physics:
+    share: 0.1

@@ -9,6 +9,8 @@
 #include "hipan/core/error.h"
 #include "hipan/nav/classical.h"
 #include "hipan/nav/hipan_teacher.h"
+#include "hipan/nav/range_scan.h"
+#include "hipan/sense/depth_renderer.h"
 #include "hipan/plan/task_sampler.h"
 #include "hipan/world/family.h"
 #include <algorithm>
@@ -37,6 +39,75 @@ TEST(NavMetrics, SplAndCollisionsOnHandMadeEpisodes) {
   EXPECT_DOUBLE_EQ(s[0].spl_mean, 65.0);
   EXPECT_DOUBLE_EQ(s[0].collisions_mean, 1.5);
   EXPECT_EQ(s[0].seeds, 2);
+}
+
+// the classical baselines' range scan from a trunk that pitches and rolls as the physics tier's does
+TEST(RangeScan, ATiltedTrunkSeesTheFloorAsFloorAndAWallWhereItStands) {
+  World w = make_flat_world({12, 12});
+  w.boxes.push_back(testing::make_box(BoxKind::kWall, 8.5, 6.0, -0.05, 2.0, 0.5, 4.0));  // its face at x = 8
+  CameraConfig cam;
+  cam.width = 160, cam.height = 90;  // the baselines' half resolution (configs/nav/eval.yaml)
+  const DepthRenderer r(w, cam);
+  std::vector<float> img(static_cast<size_t>(r.pixels()));
+  // the floor alone (looking away from the wall), nose down 4 degrees and rolled 3: a level reading
+  // puts floor points 2-3 m out at 0.14-0.21 m, above the 0.12 m step
+  BasePose base;
+  base.position = {6.0, 6.0, 0.30};
+  base.roll = 0.05, base.pitch = 0.07, base.yaw = kPi;
+  r.render(camera_pose(cam, base), img.data());
+  RangeScan tilted, level;
+  tilted.add(img.data(), cam, ScanPose{0, 0, 0, 0.30, base.roll, base.pitch}, 0.0);
+  level.add(img.data(), cam, ScanPose{0, 0, 0, 0.30, 0.0, 0.0}, 0.0);
+  EXPECT_TRUE(tilted.points().empty()) << tilted.points().size() << " floor points taken for obstacles";
+  EXPECT_GT(level.points().size(), 10u);  // the old reading, which ignored the attitude
+  // the wall 1.75 m ahead of the camera, from the same tilted trunk facing it: found where it is
+  base.position = {6.0, 6.0, 0.30}, base.yaw = 0.0;
+  r.render(camera_pose(cam, base), img.data());
+  RangeScan wall;
+  wall.add(img.data(), cam, ScanPose{0, 0, 0, 0.30, base.roll, base.pitch}, 0.0);
+  ASSERT_FALSE(wall.points().empty());
+  for (const ScanPoint& p : wall.points()) EXPECT_NEAR(p.x, 2.0, 0.02) << p.y;  // the face, 2 m from the base
+  EXPECT_NEAR(wall.nearest(0, 0, 0, -0.1, 0.1), 2.0, 0.02);
+}
+
+// Bug meets a wall that then vanishes from its scan (a short wall's end it has rounded): it arcs,
+// and after a full turn with no wall beside it, it gives the wall up and heads for the goal again
+TEST(ClassicalNavigator, AWallLostForAFullTurnIsGivenUp) {
+  for (const double guard : {2 * kPi, 1e9}) {
+    ClassicalConfig c = ClassicalConfig::from_config(
+        ConfigReader::load(config_dir() / "nav" / "navigators.yaml").child("bug"));
+    c.lost_wall_turn = guard;
+    NavContext ctx;
+    ctx.camera.width = 160, ctx.camera.height = 90;
+    ClassicalNavigator nav(ClassicalNavigator::Kind::kBug, c, ctx);
+    EpisodeStart start;
+    start.start = {0, 0, 0}, start.goal = {10, 0};
+    nav.reset(start);
+    const size_t pixels = static_cast<size_t>(ctx.camera.width * ctx.camera.height);
+    std::vector<float> wall(pixels, 0.3f), empty(pixels, static_cast<float>(ctx.camera.clip));
+    NavObservation obs;
+    obs.camera = &ctx.camera;
+    obs.proprioception = {0, 0, 0, 0.30f, 0, 0, 0, 0, 0, 0.30f, 0};
+    double x = 0, y = 0, yaw = 0, followed_s = 0, turned = 0;
+    bool gave_up = false;
+    for (int k = 0; k < 400 && !gave_up; ++k) {
+      obs.time = 0.1 * k;
+      obs.depth = k == 0 ? wall.data() : empty.data();  // the wall 0.55 m ahead of the base, once
+      obs.odom_x = x, obs.odom_y = y, obs.odom_yaw = yaw;
+      const Command u = nav.act(obs);
+      if (nav.following()) followed_s += 0.1, turned += std::abs(u[2]) * 0.1;
+      gave_up = k > 0 && !nav.following();
+      // the body follows the command exactly
+      x += std::cos(yaw) * u[0] * 0.1, y += std::sin(yaw) * u[0] * 0.1, yaw += u[2] * 0.1;
+    }
+    if (guard > 100) {
+      EXPECT_FALSE(gave_up);  // no guard: it circles for the whole 40 s
+      continue;
+    }
+    ASSERT_TRUE(gave_up);
+    EXPECT_GT(turned, 2 * kPi);  // a full turn first (the memory's 4 s of the wall, then the arc)
+    EXPECT_LT(followed_s, 20.0);
+  }
 }
 
 // an open 12 x 12 m world (flat, no boxes) with tasks across it
@@ -99,6 +170,8 @@ TEST(Nav, TheWallFollowerKeepsItsHandAndTheGoalFollowerChooses) {
   };
   EvalConfig config = EvalConfig::load_default();
   config.response = ResponseModel::provisional();
+  // time enough for a dead end first: which way it goes round, and that it arrives, are the point
+  config.time_per_m = 16.0;
   // which way it went round: the sign of its lateral offset where it was furthest from y = 6
   auto way_round = [&](NavWorld& w, const std::string& method) {
     w.ensure_renderer(config.camera);

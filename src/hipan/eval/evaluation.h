@@ -30,8 +30,8 @@
 namespace hipan {
 
 struct EvalConfig {
-  double time_base{30.0};     // s (SPEC Departures 4: 30 s + 4 s per metre of l)
-  double time_per_m{4.0};
+  double time_base{30.0};     // s (SPEC Departures 4; configs/nav/eval.yaml: 30 s + 8 s per metre of l)
+  double time_per_m{8.0};
   double success_radius{0.2};  // m, xy (SPEC §7)
   BodyConfig body;
   CameraConfig camera;         // the depth camera the navigators see

@@ -32,6 +32,7 @@ ClassicalConfig ClassicalConfig::from_config(const ConfigReader& c) {
   k.leave_margin = c.get_nonnegative("leave_margin", k.leave_margin);
   k.open_distance = c.get_positive("open_distance", k.open_distance);
   k.loop_radius = c.get_positive("loop_radius", k.loop_radius);
+  k.lost_wall_turn = c.get_positive("lost_wall_turn", k.lost_wall_turn);
   k.sight = c.get_string("sight", k.sight);
   if (k.sight != "goal" && k.sight != "range" && k.sight != "line") c.fail("sight", "goal, range or line");
   k.side_choice = c.get_string("side_choice", k.side_choice);
@@ -84,6 +85,7 @@ void ClassicalNavigator::reset(const EpisodeStart& start) {
   side_ = 1;
   hit_distance_ = 0;
   follow_time_ = 0;
+  arcing_ = false, arc_turn_ = 0, arc_yaw_ = 0;
   recover_until_ = -1, anchor_time_ = 0, anchor_x_ = 0, anchor_y_ = 0;
   // the goal in the start frame (the odometry's origin is the start pose)
   const double dx = start.goal.x() - start.start.x(), dy = start.goal.y() - start.start.y();
@@ -99,18 +101,20 @@ Command ClassicalNavigator::go_to_goal(double bearing) const {
   return {vx, 0, wz, context_.nominal.height, context_.nominal.roll};
 }
 
-Command ClassicalNavigator::follow_wall(double x, double y, double yaw) const {
+Command ClassicalNavigator::follow_wall(double x, double y, double yaw, bool* arcing) const {
   // side_ = +1 keeps the wall on the left: the sectors are mirrored for the right
   const double front = scan_.nearest(x, y, yaw, -0.35, 0.35);
   const double side = side_ > 0 ? scan_.nearest(x, y, yaw, 0.35, 2.0) : scan_.nearest(x, y, yaw, -2.0, -0.35);
   const double diag = side_ > 0 ? scan_.nearest(x, y, yaw, 0.2, 1.0) : scan_.nearest(x, y, yaw, -1.0, -0.2);
   Command c{0, 0, 0, context_.nominal.height, context_.nominal.roll};
+  *arcing = false;
   if (front < config_.stop_distance || diag < 0.7 * config_.wall_distance) {
     c[0] = 0.0;
     c[2] = -side_ * config_.turn_rate;  // turn away from the wall
   } else if (side > config_.wall_distance + 0.4) {
     c[0] = 0.5 * config_.speed;  // the wall fell away: arc around its end
     c[2] = side_ * 0.8 * config_.turn_rate;
+    *arcing = true;
   } else {
     c[0] = config_.speed;
     c[2] = std::clamp(side_ * config_.wall_gain * (side - config_.wall_distance), -config_.turn_rate, config_.turn_rate);
@@ -121,8 +125,11 @@ Command ClassicalNavigator::follow_wall(double x, double y, double yaw) const {
 Command ClassicalNavigator::act(const NavObservation& obs) {
   const double x = obs.odom_x, y = obs.odom_y, yaw = obs.odom_yaw;
   if (obs.depth != nullptr && obs.camera != nullptr) {
-    const double feet_to_camera = context_.nominal.height + obs.camera->position.z();
-    scan_.add(obs.depth, *obs.camera, feet_to_camera, x, y, yaw, obs.time);
+    // the tier's measured height, roll and pitch (proprioception: vx, vy, wz, h, roll, pitch, ...)
+    const auto& q = obs.proprioception;
+    ScanPose at{x, y, yaw, context_.nominal.height, 0.0, 0.0};
+    if (q.size() >= 6) at.height = q[3], at.roll = q[4], at.pitch = q[5];
+    scan_.add(obs.depth, *obs.camera, at, obs.time);
   }
   // stuck (pinned between obstacles, a turn blocked): back off for a moment, turning away
   if (obs.time < recover_until_) return {-0.3, 0, -side_ * 0.6, context_.nominal.height, context_.nominal.roll};
@@ -195,11 +202,18 @@ Command ClassicalNavigator::act(const NavObservation& obs) {
   } else {
     leave = settled && std::abs(bearing) < kPi / 2 && toward_goal > std::min(goal_distance, config_.open_distance);
   }
-  if (leave) {
+  bool arcing = false;
+  const Command c = follow_wall(x, y, yaw, &arcing);
+  // a full turn round a wall's end with no wall back beside it (a loop on the spot: on the physics
+  // tier Bug did this in two thirds of its time-outs, 2026-12-22): the wall is lost
+  arc_turn_ = arcing && arcing_ ? arc_turn_ + std::abs(std::remainder(yaw - arc_yaw_, 2 * kPi)) : 0.0;
+  arcing_ = arcing, arc_yaw_ = yaw;
+  if (leave || arc_turn_ > config_.lost_wall_turn) {
     following_ = false;
+    arcing_ = false, arc_turn_ = 0;
     return go_to_goal(bearing);
   }
-  return follow_wall(x, y, yaw);
+  return c;
 }
 
 }  // namespace hipan

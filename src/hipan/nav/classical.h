@@ -36,6 +36,9 @@ struct ClassicalConfig {
   double open_distance{1.2};     // m of free range towards the goal, to leave (goal-wall-following)
   double loop_radius{0.5};       // m: back this close to where it met the wall, it changes hands
                                  // (wall-following)
+  // rad turned arcing round a wall's end without the wall back beside it: the wall is lost, and the
+  // robot heads for the goal again (to meet a wall and follow it anew). all three methods
+  double lost_wall_turn{2 * kPi};
   // which way round an obstacle: "open" (the more open side, else the goal's), "goal" (the
   // goal's side), "left" (always with the wall on the left: classic bug2)
   std::string side_choice{"open"};
@@ -64,7 +67,8 @@ class ClassicalNavigator : public Navigator {
 
  private:
   Command go_to_goal(double goal_bearing) const;
-  Command follow_wall(double x, double y, double yaw) const;
+  // the boundary-following command; *arcing: the wall fell away and it arcs round its end
+  Command follow_wall(double x, double y, double yaw, bool* arcing) const;
   bool line_walkable(Vec2 from, Vec2 to) const;
   Kind kind_;
   ClassicalConfig config_;
@@ -78,6 +82,8 @@ class ClassicalNavigator : public Navigator {
   Vec2 goal_odom_{0, 0};  // the goal in the odometry (start) frame
   Vec2 goal_world_{0, 0};  // and in the world (sight: line)
   double follow_time_{0};
+  bool arcing_{false};        // arcing round a wall's end at the last step
+  double arc_turn_{0}, arc_yaw_{0};  // rad turned in this arc, and the yaw at the last step
   double last_cross_{0};
   double recover_until_{-1}, anchor_time_{0}, anchor_x_{0}, anchor_y_{0};  // stuck detection  // signed m-line distance at the last step (bug: crossings count)
 };

@@ -5,31 +5,34 @@
 
 namespace hipan {
 
-void RangeScan::add(const float* depth, const CameraConfig& cam, double feet_to_camera, double x, double y,
-                    double yaw, double time) {
+void RangeScan::add(const float* depth, const CameraConfig& cam, const ScanPose& pose, double time) {
   while (!points_.empty() && points_.front().time < time - config_.memory_s) points_.pop_front();
   const int W = cam.width, H = cam.height;
-  const double fx = cam.fx(), fy = cam.fy();
-  const double c = std::cos(yaw), s = std::sin(yaw);
+  // the level frame: the body's heading, z up, its origin at the base
+  const Mat3 level = rotation_xyz(pose.roll, pose.pitch, 0.0);
+  const Mat3 ray_rotation = level * rotation_xyz(0.0, cam.pitch, 0.0);
+  const Vec3 origin = level * cam.position;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   const int per_beam = std::max(1, W / config_.beams);
   for (int b = 0; b * per_beam < W; ++b) {
-    double best = config_.max_range, best_lat = 0;
+    double best = config_.max_range;
+    Vec3 best_point = Vec3::Zero();
     for (int u = b * per_beam; u < std::min(W, (b + 1) * per_beam); ++u) {
-      const double ry = -(u + 0.5 - W / 2.0) / fx;
       for (int v = 0; v < H; ++v) {
         const double d = depth[static_cast<size_t>(v) * W + u];
-        if (d >= cam.clip - 1e-6 || d > best) continue;
-        // the point in the (level) body frame: forward d, left d ry, up d rz (zero camera tilt)
-        const double rz = -(v + 0.5 - H / 2.0) / fy;
-        const double up = feet_to_camera + d * rz;
+        if (d >= cam.clip - 1e-6) continue;
+        // d is the depth along the optical axis: the point is d times the pixel's ray
+        const Vec3 p = origin + d * (ray_rotation * pixel_ray(cam, u, v));
+        const double up = pose.height + p.z();
         if (up < config_.min_height || up > config_.max_height) continue;
-        best = d, best_lat = d * ry;
+        // the nearest by its distance ahead of the camera (for a level camera, the depth itself)
+        const double ahead = p.x() - origin.x();
+        if (ahead < best) best = ahead, best_point = p;
       }
     }
     if (best >= config_.max_range) continue;
-    const double fwd = best + cam.position.x();  // the camera sits ahead of the base
-    const double lat = best_lat + cam.position.y();
-    points_.push_back({x + c * fwd - s * lat, y + s * fwd + c * lat, time});
+    const double fwd = best_point.x(), lat = best_point.y();
+    points_.push_back({pose.x + c * fwd - s * lat, pose.y + s * fwd + c * lat, time});
   }
 }
 

@@ -20,6 +20,13 @@ constexpr Rgb kLineColors[kNumLineColors] = {{0.10, 0.40, 0.85}, {0.85, 0.30, 0.
                                              {0.55, 0.25, 0.70}, {0.80, 0.10, 0.45}, {0.05, 0.65, 0.75},
                                              {0.60, 0.55, 0.05}, {0.45, 0.30, 0.20}};
 
+// series past the eighth repeat the colours dashed (a reward panel has thirteen)
+void set_dash(cairo_t* cr, size_t series) {
+  const double dash[2] = {5, 3};
+  if (series >= kNumLineColors) cairo_set_dash(cr, dash, 2, 0);
+  else cairo_set_dash(cr, nullptr, 0, 0);
+}
+
 // about five round tick values covering [lo, hi]
 std::vector<double> ticks(double lo, double hi) {
   const double span = hi - lo;
@@ -45,6 +52,20 @@ std::string tick_label(double v) {
   return fmt::format("{:.4g}", v);
 }
 
+// the largest font size in [smallest, size] at which s fits in width pixels
+double fitted_size(cairo_t* cr, const std::string& s, double size, double smallest, bool bold, double width) {
+  cairo_save(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  for (; size > smallest; size -= 0.5) {
+    cairo_text_extents_t ext;
+    cairo_set_font_size(cr, size);
+    cairo_text_extents(cr, s.c_str(), &ext);
+    if (ext.x_advance <= width) break;
+  }
+  cairo_restore(cr);
+  return size;
+}
+
 }  // namespace
 
 void draw_panel(Canvas& c, const Panel& p, double left, double top, double width, double height) {
@@ -61,7 +82,7 @@ void draw_panel(Canvas& c, const Panel& p, double left, double top, double width
     }
   }
   c.set_color({0, 0, 0});
-  c.text(x0, top + 17, p.title, 13, true);
+  c.text(x0, top + 17, p.title, fitted_size(cr, p.title, 13, 9, true, left + width - x0 - 4), true);
   if (xmin > xmax) {
     c.text(x0, (y0 + y1) / 2, "no data", 12);
     return;
@@ -115,6 +136,7 @@ void draw_panel(Canvas& c, const Panel& p, double left, double top, double width
     const Series& s = p.series[k];
     c.set_color(kLineColors[k % kNumLineColors]);
     cairo_set_line_width(cr, 1.6);
+    set_dash(cr, k);
     bool started = false;
     for (size_t i = 0; i < s.x.size() && s.points; ++i) {
       if (!std::isfinite(s.y[i])) continue;
@@ -129,9 +151,51 @@ void draw_panel(Canvas& c, const Panel& p, double left, double top, double width
       started = true;
     }
     cairo_stroke(cr);
-    if (p.series.size() > 1) c.text(x1 - 110, y0 + 14 + 13 * k, s.label, 10);
   }
+  cairo_set_dash(cr, nullptr, 0, 0);
   cairo_restore(cr);
+  if (p.series.size() < 2) return;
+  // the legend: a swatch and a label a line, on a translucent box in the corner that covers the
+  // fewest data points
+  const double row = 13, swatch = 14;
+  double label_w = 0;
+  cairo_set_font_size(cr, 10);
+  for (const Series& s : p.series) {
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr, s.label.c_str(), &ext);
+    label_w = std::max(label_w, ext.x_advance);
+  }
+  const double box_w = std::min(swatch + 6 + label_w + 8, x1 - x0), box_h = row * p.series.size() + 6;
+  const double lefts[2] = {x0 + 2, x1 - 2 - box_w}, tops[2] = {y0 + 2, y1 - 2 - box_h};
+  double best_left = lefts[1], best_top = tops[0];
+  size_t fewest = SIZE_MAX;
+  for (double bt : tops) {
+    for (double bl : {lefts[1], lefts[0]}) {  // top right first, on a tie
+      size_t covered = 0;
+      for (const Series& s : p.series) {
+        for (size_t i = 0; i < s.x.size(); ++i) {
+          if (!std::isfinite(s.y[i])) continue;
+          const double u = px(s.x[i]), v = py(s.y[i]);
+          covered += u >= bl && u <= bl + box_w && v >= bt && v <= bt + box_h;
+        }
+      }
+      if (covered < fewest) fewest = covered, best_left = bl, best_top = bt;
+    }
+  }
+  c.set_color({1, 1, 1}, 0.85);
+  cairo_rectangle(cr, best_left, best_top, box_w, box_h);
+  cairo_fill(cr);
+  for (size_t k = 0; k < p.series.size(); ++k) {
+    const double yy = best_top + 3 + row * (k + 0.5);
+    c.set_color(kLineColors[k % kNumLineColors]);
+    cairo_set_line_width(cr, 2);
+    set_dash(cr, k);
+    cairo_move_to(cr, best_left + 4, yy);
+    cairo_line_to(cr, best_left + 4 + swatch, yy);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    c.text(best_left + 4 + swatch + 4, yy + 3.5, p.series[k].label, 10);
+  }
 }
 
 void write_panels_png(const std::vector<Panel>& panels, int columns, const std::string& title,
@@ -220,7 +284,7 @@ void plot_training_run(const std::filesystem::path& dir, const std::filesystem::
       {"dagger mixing", "probability", {"beta", "teacher_share"}},
       {"falls per robot-step (smoothed)", "share", {"fall_rate"}, false, true},
       {"terrain level (mean)", "level", {"terrain_level"}},
-      {"curriculum (locomotion: command share; navigation: PGCL mean level)", "share, level", {"curriculum", "posture_mastery"}},
+      {"curriculum (command share; PGCL mean level)", "share, level", {"curriculum", "posture_mastery"}},
       {"reached command ranges", "m/s, rad/s, m, rad", {"range/*"}},
       {"throughput", "samples / s", {"samples_per_s"}},
       {"where an iteration's time goes", "s", {"collect_s", "fit_s", "time/*"}},
