@@ -131,13 +131,18 @@ Command ClassicalNavigator::act(const NavObservation& obs) {
     if (q.size() >= 6) at.height = q[3], at.roll = q[4], at.pitch = q[5];
     scan_.add(obs.depth, *obs.camera, at, obs.time);
   }
-  // stuck (pinned between obstacles, a turn blocked): back off for a moment, turning away
-  if (obs.time < recover_until_) return {-0.3, 0, -side_ * 0.6, context_.nominal.height, context_.nominal.roll};
+  // stuck (pinned between obstacles, a turn blocked): back off for a moment, turning away; an arc
+  // round a wall's end starts anew after it
+  const auto back_off = [&]() -> Command {
+    arcing_ = false, arc_turn_ = 0;
+    return {-0.3, 0, -side_ * 0.6, context_.nominal.height, context_.nominal.roll};
+  };
+  if (obs.time < recover_until_) return back_off();
   if (obs.time - anchor_time_ > config_.stuck_time) {
     if (std::hypot(x - anchor_x_, y - anchor_y_) < config_.stuck_distance) {
       recover_until_ = obs.time + config_.recover_time;
       anchor_time_ = recover_until_, anchor_x_ = x, anchor_y_ = y;
-      return {-0.3, 0, -side_ * 0.6, context_.nominal.height, context_.nominal.roll};
+      return back_off();
     }
     anchor_time_ = obs.time, anchor_x_ = x, anchor_y_ = y;
   }
@@ -203,7 +208,7 @@ Command ClassicalNavigator::act(const NavObservation& obs) {
     leave = settled && std::abs(bearing) < kPi / 2 && toward_goal > std::min(goal_distance, config_.open_distance);
   }
   bool arcing = false;
-  const Command c = follow_wall(x, y, yaw, &arcing);
+  const Command c = leave ? Command{} : follow_wall(x, y, yaw, &arcing);
   // a full turn round a wall's end with no wall back beside it (a loop on the spot: on the physics
   // tier Bug did this in two thirds of its time-outs, 2026-12-22): the wall is lost
   arc_turn_ = arcing && arcing_ ? arc_turn_ + std::abs(std::remainder(yaw - arc_yaw_, 2 * kPi)) : 0.0;

@@ -38,6 +38,15 @@ void Canvas::text(double x, double y, const std::string& s, double size, bool bo
   cairo_show_text(cr_, s.c_str());
 }
 
+double Canvas::text_width(const std::string& s, double size, bool bold) {
+  cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr_, size);
+  cairo_text_extents_t ext;
+  cairo_text_extents(cr_, s.c_str(), &ext);
+  return ext.x_advance;
+}
+
 void Canvas::save_png(const fs::path& path) const {
   const fs::path tmp = temp_path_for(path);
   cairo_surface_flush(surface_);

@@ -33,6 +33,8 @@ class Canvas {
 
   void set_color(const Rgb& c, double alpha = 1.0);
   void text(double x, double y, const std::string& s, double size, bool bold = false);
+  /// The width text() would draw s at (its advance, px).
+  double text_width(const std::string& s, double size, bool bold = false);
   /// Writes the image as png (temporary file, then rename).
   void save_png(const std::filesystem::path& path) const;
 

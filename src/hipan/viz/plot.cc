@@ -53,16 +53,8 @@ std::string tick_label(double v) {
 }
 
 // the largest font size in [smallest, size] at which s fits in width pixels
-double fitted_size(cairo_t* cr, const std::string& s, double size, double smallest, bool bold, double width) {
-  cairo_save(cr);
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  for (; size > smallest; size -= 0.5) {
-    cairo_text_extents_t ext;
-    cairo_set_font_size(cr, size);
-    cairo_text_extents(cr, s.c_str(), &ext);
-    if (ext.x_advance <= width) break;
-  }
-  cairo_restore(cr);
+double fitted_size(Canvas& c, const std::string& s, double size, double smallest, bool bold, double width) {
+  while (size > smallest && c.text_width(s, size, bold) > width) size -= 0.5;
   return size;
 }
 
@@ -82,7 +74,7 @@ void draw_panel(Canvas& c, const Panel& p, double left, double top, double width
     }
   }
   c.set_color({0, 0, 0});
-  c.text(x0, top + 17, p.title, fitted_size(cr, p.title, 13, 9, true, left + width - x0 - 4), true);
+  c.text(x0, top + 17, p.title, fitted_size(c, p.title, 13, 9, true, left + width - x0 - 4), true);
   if (xmin > xmax) {
     c.text(x0, (y0 + y1) / 2, "no data", 12);
     return;
@@ -112,10 +104,7 @@ void draw_panel(Canvas& c, const Panel& p, double left, double top, double width
     c.set_color({0.2, 0.2, 0.2});
     // right-aligned against the frame
     const std::string label = p.log_y ? tick_label(std::pow(10, t)) : tick_label(t);
-    cairo_text_extents_t ext;
-    cairo_set_font_size(cr, 10);
-    cairo_text_extents(cr, label.c_str(), &ext);
-    c.text(x0 - 5 - ext.x_advance, yy + 4, label, 10);
+    c.text(x0 - 5 - c.text_width(label, 10), yy + 4, label, 10);
   }
   c.set_color({0, 0, 0});
   cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
@@ -159,12 +148,7 @@ void draw_panel(Canvas& c, const Panel& p, double left, double top, double width
   // fewest data points
   const double row = 13, swatch = 14;
   double label_w = 0;
-  cairo_set_font_size(cr, 10);
-  for (const Series& s : p.series) {
-    cairo_text_extents_t ext;
-    cairo_text_extents(cr, s.label.c_str(), &ext);
-    label_w = std::max(label_w, ext.x_advance);
-  }
+  for (const Series& s : p.series) label_w = std::max(label_w, c.text_width(s.label, 10));
   const double box_w = std::min(swatch + 6 + label_w + 8, x1 - x0), box_h = row * p.series.size() + 6;
   const double lefts[2] = {x0 + 2, x1 - 2 - box_w}, tops[2] = {y0 + 2, y1 - 2 - box_h};
   double best_left = lefts[1], best_top = tops[0];
