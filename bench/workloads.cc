@@ -238,11 +238,13 @@ mjtNum clock_us() {
 MujocoTimers::MujocoTimers() { mjcb_time = clock_us; }
 MujocoTimers::~MujocoTimers() { mjcb_time = nullptr; }
 
-LocomotionRollout::LocomotionRollout(const std::filesystem::path& sim_config, int robots, uint64_t seed)
+LocomotionRollout::LocomotionRollout(const std::filesystem::path& sim_config, int robots, uint64_t seed,
+                                     double terrain_resolution)
     : policy(PolicyFile::load(config_dir().parent_path() / "models" / "lowlevel" / "teacher.safetensors")) {
   LocomotionConfig c = LocomotionConfig::from_config(
       ConfigReader::load(config_dir() / "train" / "locomotion-teacher.yaml").child("env"));
   c.sim_config = sim_config;
+  if (terrain_resolution > 0) c.terrain.resolution = terrain_resolution;
   c.gait = GaitPrior::from_json(policy.metadata("gait", "{}"), "policy");
   env = std::make_unique<LocomotionEnv>(c, robots, seed);
   policy.require_layout(env->obs_layout());
@@ -252,8 +254,9 @@ LocomotionRollout::LocomotionRollout(const std::filesystem::path& sim_config, in
 
 void LocomotionRollout::step() { policy_step(*env, policy, obs, actions, result); }
 
-double locomotion_samples_per_s(const std::filesystem::path& sim_config, int robots, int steps) {
-  LocomotionRollout r(sim_config, robots, 7);
+double locomotion_samples_per_s(const std::filesystem::path& sim_config, int robots, int steps,
+                                 double terrain_resolution) {
+  LocomotionRollout r(sim_config, robots, 7, terrain_resolution);
   for (int s = 0; s < steps / 4; ++s) r.step();  // the robots off their spawns, some walking
   const auto start = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) r.step();
@@ -283,13 +286,14 @@ json bench_physics(int repeats) {
     }
     env.push_back(env_physics_steps_per_s(*model, spawns, policy_steps));
   }
-  // the locomotion task's own roll-out (issue #18): today's sim.yaml against the reference settings,
-  // alternated in one run so that both see the same machine
+  // the locomotion task's own roll-out (issue #18): today's sim.yaml and terrain against the reference
+  // settings and v1-v7's terrain, alternated in one run so that both see the same machine
   std::vector<double> loco, loco_ref;
   const int loco_robots = 256, loco_steps = 48;
   for (int r = 0; r < std::max(1, repeats / 3); ++r) {
     loco.push_back(locomotion_samples_per_s(config_dir() / "sim" / "sim.yaml", loco_robots, loco_steps));
-    loco_ref.push_back(locomotion_samples_per_s(config_dir() / "sim" / "reference.yaml", loco_robots, loco_steps));
+    loco_ref.push_back(locomotion_samples_per_s(config_dir() / "sim" / "reference.yaml", loco_robots, loco_steps,
+                                                kReferenceTerrainResolution));
   }
   const double raw_m = median_of(raw), env1_m = median_of(env1), env_m = median_of(env);
   return {{"benchmark", "physics"},

@@ -47,11 +47,17 @@ struct MujocoTimers {
   MujocoTimers& operator=(const MujocoTimers&) = delete;
 };
 
+/// The training terrain's cell size (m) that low-level v1-v7 trained on, half of today's 0.1
+/// (configs/train/locomotion-teacher.yaml): the reference of issue #18's ratio, with
+/// configs/sim/reference.yaml.
+constexpr double kReferenceTerrainResolution = 0.05;
+
 /// The locomotion task's roll-out as training runs it: the teacher's terrain and commands, the
 /// shipped low-level teacher's forward pass (models/lowlevel/teacher.safetensors), the given physics
-/// settings.
+/// settings; terrain_resolution > 0 replaces the config's cell size.
 struct LocomotionRollout {
-  LocomotionRollout(const std::filesystem::path& sim_config, int robots, uint64_t seed);
+  LocomotionRollout(const std::filesystem::path& sim_config, int robots, uint64_t seed,
+                    double terrain_resolution = 0.0);
   void step();  // one policy step of every robot
   PolicyFile policy;
   std::unique_ptr<LocomotionEnv> env;
@@ -60,7 +66,8 @@ struct LocomotionRollout {
 };
 
 /// Samples (robot policy steps) per second of that roll-out, after a warm-up of steps / 4.
-double locomotion_samples_per_s(const std::filesystem::path& sim_config, int robots, int steps);
+double locomotion_samples_per_s(const std::filesystem::path& sim_config, int robots, int steps,
+                                 double terrain_resolution = 0.0);
 
 /// The `physics` benchmark: our batched env against bare mj_step, and thread scaling.
 nlohmann::json bench_physics(int repeats);

@@ -46,7 +46,7 @@ env:
     types: [flat, slope, stairs_up, stairs_down, holes]   # paper §IV-D: stairs, holes, slopes, flat
     tile_size: 5.0
     border: 3.0
-    resolution: 0.05
+    resolution: 0.1                # m (legged_gym's horizontal_scale); v1-v7: 0.05. issue #18 (docs/simulation.md)
     platform: 1.6
     roughness_max: 0.04
     slope_max: 0.35

@@ -1,9 +1,9 @@
 # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
 # command curriculum. sized for 2 cpu cores (docs/TRAINING.md, "low-level teacher"); the paper
-# trained 12 h with 4096 robots on an rtx 4090. this is v8 (issue #19; v7's: models/lowlevel/
-# teacher-config.yaml): the mirror as a loss on the action mean, promotion by the walk along the
-# command, a ceiling on the action std, on v7's prior and v7's physics (v8i: v8f's run, through v8g's
-# checkpoint at 18.0 M samples, with those changes; docs/TRAINING.md, "v8f" to "v8i")
+# trained 12 h with 4096 robots on an rtx 4090. this is v8j (issue #19; v7's: models/lowlevel/
+# teacher-config.yaml): v7's weights fine-tuned with the mirror as a loss on the action mean, on
+# today's physics and terrain (issue #18). the v8 line from scratch (v8-v8i, this file's earlier
+# versions in git) never walked forward as v7 does (docs/TRAINING.md, "v8i at 23.8 M").
 task: locomotion
 num_envs: 256
 iterations: 20000
@@ -11,7 +11,7 @@ seed: 0
 save_interval: 50
 save_minutes: 10
 torch_threads: 1          # 2 threads measured slower (contention with the env pool)
-max_wall_hours: 6.0     # issue #19's budget for the teacher on 2 cores (resumable across sessions)
+max_wall_hours: 1.5     # what is left of issue #19's 6 h teacher budget after v8f-v8i's 4 h 30 (resumable)
 ppo:                     # rsl_rl's legged_gym defaults unless noted
   steps_per_env: 24
   epochs: 5
@@ -21,30 +21,31 @@ ppo:                     # rsl_rl's legged_gym defaults unless noted
   gamma: 0.99
   lambda: 0.95
   entropy_coef: 0.01
-  learning_rate: 1.0e-3
+  learning_rate: 1.0e-4    # v8j: a tenth of rsl_rl's 1e-3; at 1e-3 the first step after the warm-up (adam moves
+                           # every weight by ~lr at once) gave a kl of 1.09 against the 0.01 target
   schedule: adaptive
   desired_kl: 0.01
   max_grad_norm: 1.0
   update_threads: 1        # ours: 2 measured 2.2x slower in the update (2026-12-17, 4 iterations each)
+  init_policy: models/lowlevel/teacher.safetensors   # v8j: v7's actor, encoder, std and normaliser (its
+                           # training checkpoint was not kept, so the critic and adam start fresh)
+  critic_warmup: 20        # iterations in which only the fresh critic learns (0.12 M samples)
   symmetry:                # rsl_rl's symmetry_cfg (v8): left-right mirrored samples in every update
     augmentation: false    # v8i: off. with it, mirrored samples far from the policy's mean either widen
                            # the std (rsl_rl's old log-probability: v8f) or, with their own
                            # (old_log_prob: mirrored), blow their ratio up once the std is capped: v8h's
                            # loss went to nan at 20.4 M samples (docs/TRAINING.md, "v8h")
-    mirror_loss: 0.2       # v8i: the mirror as a loss on the mean, mse(mean(M s), M mean(s)), instead
-                           # (v7 turned left at +0.13 to +0.27 rad/s: docs/TRAINING.md)
+    mirror_loss: 0.2       # v8i's: the mirror as a loss on the mean, mse(mean(M s), M mean(s)), which
+                           # trains v7's left turn (+0.13 to +0.27 rad/s at zero wz) away
+                           # (docs/TRAINING.md)
   network:
     actor_hidden: [256, 128, 64]     # the backbone: (o_p, c, x_m, z_d) -> a
     critic_hidden: [256, 128, 64]
     init_std: 1.0
-    max_std: 1.0                   # v8h, v8i: the std's ceiling; v8f's and v8g's rear calves' grew to ~6 while the
-                                   # other joints' stayed at 0.6-0.9 (docs/TRAINING.md, "v8h")
     encoder_slices: [domain, height_scan]  # x_d -> z_d
     encoder_hidden: [128, 64]
     latent: 32                             # z_d in R^32 (paper §IV-A)
 env:
-  sim_config: sim/reference.yaml   # v8e: v7's physics (elliptic, 20 iterations); it stopped walking too, more
-                                   # slowly (docs/TRAINING.md: the next run is v7's own config on today's code)
   domain_randomization: train      # SPEC §6 train preset, pushes every 10 s
   episode_s: 20.0
   resample_s: 10.0
@@ -60,7 +61,7 @@ env:
     types: [flat, slope, stairs_up, stairs_down, holes]   # paper §IV-D: stairs, holes, slopes, flat
     tile_size: 5.0
     border: 3.0
-    resolution: 0.05
+    resolution: 0.1                # m (legged_gym's horizontal_scale); v1-v7: 0.05. issue #18: 1.28x the roll-out (docs/simulation.md)
     platform: 1.6
     roughness_max: 0.04
     slope_max: 0.35
@@ -70,7 +71,6 @@ env:
     hole_size: 0.30
     hole_depth: 0.30
     curriculum: true
-    progress: along_command        # v8g: promotion counts the walk along the command, not the sway (v8f: path)
     max_init_level: 1
   gait:                            # ours: the action is a residual on an open-loop trot steered by c
     enabled: true                  # (docs/TRAINING.md, "v6": without it no run found a gait in 1-4 M samples)
@@ -126,5 +126,6 @@ env:
                                    # gives no signal beyond ~1 cm (docs/TRAINING.md)
     scale_by_dt: true              # legged_gym: every term times dt
     only_positive: true            # legged_gym: the sum is clipped at 0
-    penalty_start: 0.05            # penalty curriculum (Hwangbo et al. 2019): r5..r12 scaled by k,
+    penalty_start: 1.0             # penalty curriculum (Hwangbo et al. 2019): r5..r12 scaled by k; v7 ended
+                                   # at k = 0.99, so v8j goes on at 1 (v1-v8i started at 0.05);
     penalty_decay: 0.997           # k <- k^0.997 per 24 steps; our addition (docs/TRAINING.md)

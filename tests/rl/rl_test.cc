@@ -387,16 +387,75 @@ TEST(Trainer, ExportedPolicyRunsWithoutTorchAndChecksItsLayout) {
   EXPECT_THROW(PolicyFile::load(dir / "broken.safetensors"), Error);
 }
 
+namespace {
+// the teacher's form on cart-pole (paper Fig. 3): an encoder over theta and theta_dot, a backbone
+// over the rest and z (3)
+TrainConfig encoded_cartpole_config(int iterations) {
+  TrainConfig c = small_config("cartpole", iterations);
+  c.ppo.network.encoder_slices = {"theta", "theta_dot"};
+  c.ppo.network.encoder_hidden = {16};
+  c.ppo.network.latent = 3;
+  return c;
+}
+}  // namespace
+
+TEST(Trainer, AFineTuneStartsAsItsPolicyAndWarmsItsCriticAlone) {
+  // ppo.init_policy (issue #19, v8j): the actor, encoder, log-std and normaliser from an exported
+  // file; during ppo.critic_warmup only the critic learns
+  const testing::TempDir dir("rl_init_policy");
+  ClassicConfig ec;
+  ec.num_envs = 8;
+  auto env = make_cartpole(ec);
+  const TrainConfig c = encoded_cartpole_config(3);
+  {
+    PpoTrainer first(*env, c, dir / "first");
+    first.train(false);
+  }
+  const fs::path init = dir / "first" / "policy.safetensors";
+  const PolicyFile before = PolicyFile::load(init);
+  TrainConfig f = c;
+  f.seed = 11;  // another initialisation: only the file can make the actors agree
+  f.iterations = 2;
+  f.ppo.init_policy = init.string();
+  f.ppo.critic_warmup = 2;
+  PpoTrainer tuned(*env, f, dir / "tuned");
+  for (const std::vector<float>& obs : {std::vector<float>{0.1f, -0.2f, 0.03f, 0.4f}, {-1.0f, 0.5f, -0.1f, 2.0f}}) {
+    const auto mine = tuned.act_deterministic(torch::tensor(obs).unsqueeze(0));
+    EXPECT_NEAR(mine[0][0].item<float>(), before.act(obs)[0], 1e-4);  // it starts as the file's policy
+  }
+  const torch::Tensor critic0 = tuned.policy()->critic->layers->parameters()[0].clone();
+  tuned.train(false);
+  const PolicyFile after = PolicyFile::load(dir / "tuned" / "policy.safetensors");
+  // the actor did not move (the normaliser did: it goes on counting)
+  for (const std::string name : {"actor.0.weight", "actor.2.bias", "encoder.0.weight", "encoder.1.bias"}) {
+    EXPECT_EQ(after.file().at(name).data, before.file().at(name).data) << name;
+  }
+  EXPECT_EQ(after.file().at("actor.log_std").data, before.file().at("actor.log_std").data);
+  EXPECT_GT((tuned.policy()->critic->layers->parameters()[0] - critic0).abs().max().item<double>(), 0.0);
+  // after the warm-up the actor learns again
+  f.iterations = 4;
+  f.ppo.critic_warmup = 1;
+  PpoTrainer moving(*env, f, dir / "moving");
+  moving.train(false);
+  const PolicyFile moved = PolicyFile::load(dir / "moving" / "policy.safetensors");
+  EXPECT_NE(moved.file().at("actor.0.weight").data, before.file().at("actor.0.weight").data);
+  // refused: a missing file, another task's layout, an encoder the file lacks
+  f.ppo.init_policy = (dir / "missing.safetensors").string();
+  EXPECT_THROW(PpoTrainer(*env, f, dir / "x"), UsageError);
+  f.ppo.init_policy = init.string();
+  auto other = make_cartpole({8, 0, true});
+  EXPECT_THROW(PpoTrainer(*other, f, dir / "y"), Error);
+  f.ppo.network.encoder_slices.clear();
+  EXPECT_THROW(PpoTrainer(*env, f, dir / "z"), Error);
+}
+
 TEST(Trainer, AnEncodedPolicyExportsAndRunsWithoutTorch) {
   // the teacher's form (paper Fig. 3): an encoder over some slices, a backbone over the rest and z
   const testing::TempDir dir("rl_export_encoder");
   ClassicConfig ec;
   ec.num_envs = 8;
   auto env = make_cartpole(ec);
-  TrainConfig c = small_config("cartpole", 2);
-  c.ppo.network.encoder_slices = {"theta", "theta_dot"};
-  c.ppo.network.encoder_hidden = {16};
-  c.ppo.network.latent = 3;
+  TrainConfig c = encoded_cartpole_config(2);
   PpoTrainer t(*env, c, dir);
   ASSERT_TRUE(t.policy()->has_encoder());
   EXPECT_EQ(t.policy()->encoded.offset, 2);

@@ -1,7 +1,12 @@
 #include "hipan/rl/modules.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <cmath>
 #include <cstring>
+
+#include "hipan/core/error.h"
 
 namespace hipan {
 
@@ -251,6 +256,29 @@ int append_mlp(SafetensorsFile& file, const std::string& prefix, const Mlp& mlp)
     }
   }
   return k;
+}
+
+void copy_mlp_from_file(const SafetensorsFile& f, const std::string& prefix, Mlp& mlp, const std::string& origin) {
+  torch::NoGradGuard guard;
+  int k = 0;
+  for (auto& child : mlp->layers->children()) {
+    auto* lin = child->as<torch::nn::Linear>();
+    if (lin == nullptr) continue;
+    const std::string w = fmt::format("{}.{}.weight", prefix, k), b = fmt::format("{}.{}.bias", prefix, k);
+    if (!f.has(w) || !f.has(b)) throw Error(fmt::format("{} has no layer {} ({})", origin, k, w));
+    const NamedTensor& W = f.at(w);
+    const NamedTensor& B = f.at(b);
+    if (W.shape != std::vector<int64_t>(lin->weight.sizes().begin(), lin->weight.sizes().end())) {
+      throw Error(fmt::format("{}: {} is {}, the network's layer is {}", origin, w, fmt::join(W.shape, " x "),
+                              fmt::join(lin->weight.sizes(), " x ")));
+    }
+    lin->weight.copy_(torch::from_blob(const_cast<float*>(W.data.data()), lin->weight.sizes(), torch::kFloat32));
+    lin->bias.copy_(torch::from_blob(const_cast<float*>(B.data.data()), {B.shape[0]}, torch::kFloat32));
+    ++k;
+  }
+  if (f.has(fmt::format("{}.{}.weight", prefix, k))) {
+    throw Error(fmt::format("{} has more {} layers than the network ({})", origin, prefix, k));
+  }
 }
 
 namespace {

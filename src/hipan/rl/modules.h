@@ -173,6 +173,9 @@ void init_linear_layers(torch::nn::Module& module, torch::Generator& gen);
 void append_tensor(SafetensorsFile& file, const std::string& name, const torch::Tensor& t);
 /// Appends an mlp's linear layers as prefix.k.weight / prefix.k.bias; returns their count.
 int append_mlp(SafetensorsFile& file, const std::string& prefix, const Mlp& mlp);
+/// The inverse: PREFIX.k.weight and PREFIX.k.bias into the mlp's k-th linear layer. Every layer must
+/// be in the file with the mlp's shape, and the file may hold no more layers; errors name `origin`.
+void copy_mlp_from_file(const SafetensorsFile& file, const std::string& prefix, Mlp& mlp, const std::string& origin);
 /// Appends a spatial encoder as prefix.conv3d.k.{weight,bias} (then .project), prefix.conv2d...,
 /// prefix.fuse (the torch-free PolicyFile runs them).
 void append_spatial(SafetensorsFile& file, const std::string& prefix, const SpatialEncoder& encoder);

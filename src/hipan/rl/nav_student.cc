@@ -94,25 +94,7 @@ SafetensorsFile nav_student_file(const NavStudent& s, const ObsLayout& layout, c
 }
 
 void copy_actor_from_file(const PolicyFile& file, Mlp& mlp) {
-  const SafetensorsFile& f = file.file();
-  torch::NoGradGuard guard;
-  int k = 0;
-  for (auto& child : mlp->layers->children()) {
-    auto* lin = child->as<torch::nn::Linear>();
-    if (lin == nullptr) continue;
-    const std::string w = fmt::format("actor.{}.weight", k), b = fmt::format("actor.{}.bias", k);
-    if (!f.has(w) || !f.has(b)) throw Error(fmt::format("the teacher's actor has no layer {} ({})", k, w));
-    const NamedTensor& W = f.at(w);
-    const NamedTensor& B = f.at(b);
-    if (W.shape != std::vector<int64_t>(lin->weight.sizes().begin(), lin->weight.sizes().end())) {
-      throw Error(fmt::format("the teacher's {} is {}, the student's backbone layer is {}", w, fmt::join(W.shape, " x "),
-                              fmt::join(lin->weight.sizes(), " x ")));
-    }
-    lin->weight.copy_(torch::from_blob(const_cast<float*>(W.data.data()), lin->weight.sizes(), torch::kFloat32));
-    lin->bias.copy_(torch::from_blob(const_cast<float*>(B.data.data()), {B.shape[0]}, torch::kFloat32));
-    ++k;
-  }
-  if (f.has(fmt::format("actor.{}.weight", k))) throw Error("the teacher's actor has more layers than the student's backbone");
+  copy_mlp_from_file(file.file(), "actor", mlp, "the teacher's actor");
 }
 
 std::pair<torch::Tensor, torch::Tensor> student_normalizer_from_teacher(const PolicyFile& teacher,

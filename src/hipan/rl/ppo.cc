@@ -35,6 +35,10 @@ PpoConfig PpoConfig::from_config(const ConfigReader& c) {
     if (old_logp != "original" && old_logp != "mirrored") y.fail("old_log_prob", "original (rsl_rl's) or mirrored");
     p.mirrored_old_log_prob = old_logp == "mirrored";
   }
+  p.init_policy = c.get_string("init_policy", p.init_policy);
+  p.critic_warmup = static_cast<int>(c.get_int("critic_warmup", p.critic_warmup));
+  if (p.critic_warmup < 0) c.fail("critic_warmup", "a number of iterations >= 0");
+  if (p.critic_warmup > 0 && p.init_policy.empty()) c.fail("critic_warmup", "0 unless init_policy names a policy");
   p.update_threads = static_cast<int>(c.get_int("update_threads", p.update_threads));
   if (p.update_threads < 0) c.fail("update_threads", "a thread count >= 0 (0: the run's torch_threads)");
   const ConfigReader n = c.child("network");

@@ -41,6 +41,11 @@ struct PpoConfig {
   // narrow std makes their ratios explode above 1 + eps (v8h's loss went to nan). the mirror loss
   // has neither fault
   bool mirrored_old_log_prob{false};
+  // fine-tuning: the actor (its encoder, log-std and observation normaliser) starts as this exported
+  // policy's, the critic fresh; for the first critic_warmup iterations only the critic learns, so
+  // that a critic that knows nothing yet does not steer the actor (issue #19, v8j)
+  std::string init_policy;
+  int critic_warmup{0};
   int update_threads{0};      // torch threads in the update (0: the run's torch_threads); the roll-out
                               // keeps torch_threads, beside the env's pool
 

@@ -13,6 +13,7 @@
 #include "hipan/core/progress.h"
 #include "hipan/rl/blas_check.h"
 #include "hipan/rl/gae.h"
+#include "hipan/rl/policy_file.h"
 #include "hipan/rl/safetensors.h"
 
 namespace hipan {
@@ -100,8 +101,37 @@ PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir)
     tensors(symmetry.obs, mirror_obs_), tensors(symmetry.critic, mirror_critic_);
     tensors(symmetry.action, mirror_action_);
   }
+  if (!config.ppo.init_policy.empty()) init_from_policy(config.ppo.init_policy);
   lr_ = config.ppo.learning_rate;
   optimizer_ = std::make_unique<torch::optim::Adam>(policy_->parameters(), torch::optim::AdamOptions(lr_));
+}
+
+void PpoTrainer::init_from_policy(const fs::path& file) {
+  if (!fs::exists(file)) throw UsageError(fmt::format("ppo.init_policy: {} does not exist", file.string()));
+  const PolicyFile p = PolicyFile::load(file);
+  p.require_layout(env_.obs_layout());
+  if (policy_->has_spatial()) throw UsageError("ppo.init_policy: not for a policy with a spatial encoder");
+  const SafetensorsFile& f = p.file();
+  const std::string origin = "ppo.init_policy " + file.string();
+  copy_mlp_from_file(f, "actor", policy_->actor, origin);
+  if (policy_->has_encoder() != f.has("encoder.0.weight")) {
+    throw UsageError(fmt::format("{}: the file's encoder and ppo.network's encoder_slices disagree", origin));
+  }
+  if (policy_->has_encoder()) copy_mlp_from_file(f, "encoder", policy_->encoder, origin);
+  torch::NoGradGuard guard;
+  auto copy = [&](const std::string& name, torch::Tensor& into) {
+    const NamedTensor& t = f.at(name);
+    if (t.numel() != into.numel()) {
+      throw UsageError(fmt::format("{}: {} has {} values, the network {}", origin, name, t.numel(), into.numel()));
+    }
+    into.copy_(torch::from_blob(const_cast<float*>(t.data.data()), into.sizes(), torch::kFloat32));
+  };
+  copy("actor.log_std", policy_->log_std);
+  copy("obs_norm.mean", obs_norm_->mean);
+  copy("obs_norm.var", obs_norm_->var);
+  // the normaliser goes on from the observations it has seen, so that a new batch hardly moves it
+  const auto norm = nlohmann::json::parse(p.metadata("normalizer", "{}"));
+  obs_norm_->count.fill_(norm.value("count", 0.0));
 }
 
 double PpoTrainer::recent_return() const { return episodes_.mean_return(); }
@@ -263,7 +293,8 @@ void PpoTrainer::update() {
       const auto entropy = gaussian_entropy(sigma, mu.size(0));
       const double kl =
           gaussian_kl(b_mu.index_select(0, idx), old_std, mu.slice(0, 0, mb).detach(), sigma.detach()).item<double>();
-      if (p.adaptive_lr) {
+      const bool warmup = iteration_ < p.critic_warmup;  // the critic alone learns; the actor's kl stays 0
+      if (p.adaptive_lr && !warmup) {
         lr_ = adapt_learning_rate(lr_, kl, p.desired_kl);
         for (auto& group : optimizer_->param_groups()) {
           static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
@@ -279,8 +310,11 @@ void PpoTrainer::update() {
       }
       const auto ls = surrogate_loss(ratio, adv_mb, p.clip);
       const auto lv = value_loss(value, old_val, ret_mb, p.clip, p.clipped_value_loss);
-      auto loss = ls + p.value_coef * lv - p.entropy_coef * entropy.mean();
-      if (mirror_loss) loss = loss + p.mirror_loss_coef * mirror_term;
+      auto loss = p.value_coef * lv;
+      if (!warmup) {
+        loss = loss + ls - p.entropy_coef * entropy.mean();
+        if (mirror_loss) loss = loss + p.mirror_loss_coef * mirror_term;
+      }
       if (!std::isfinite(loss.item<double>())) {
         // a diverged minibatch (v8h: a ratio overflowed, the loss went to nan and with it every
         // weight): skipped, counted, never applied

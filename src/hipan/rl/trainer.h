@@ -76,6 +76,8 @@ class PpoTrainer : public TrainingAlgorithm {
   static std::atomic<bool>& stop_requested() { return training_stop_requested(); }
 
  private:
+  /// ppo.init_policy: the actor, encoder, log-std and observation normaliser from an exported file.
+  void init_from_policy(const std::filesystem::path& file);
   struct Batch {
     torch::Tensor obs, critic, actions, values, log_probs, means, advantages, returns;  // (B x ...)
     torch::Tensor mirrored_obs, mirrored_critic, mirrored_actions;  // the env's mirror, normalised as obs

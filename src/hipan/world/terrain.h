@@ -23,7 +23,7 @@ struct TerrainConfig {
                                  TerrainType::kStairsDown, TerrainType::kHoles};  // columns
   double tile_size{5.0};    // m, square
   double border{3.0};       // m of flat ground around the grid
-  double resolution{0.05};  // m per heightfield cell (stair edges need it finer than the maps' 0.1)
+  double resolution{0.1};   // m per heightfield cell (legged_gym's horizontal_scale; v1-v7 trained on 0.05: issue #18)
   double platform{1.6};     // m: flat square in each tile's centre, where robots spawn
   // each type at difficulty d (legged_gym's terrain.py, scaled to our tile)
   double roughness_max{0.04};          // m: uniform noise amplitude on flat and slope tiles at d = 1
