@@ -2,8 +2,9 @@
 # command curriculum. sized for 2 cpu cores (docs/TRAINING.md, "low-level teacher"); the paper
 # trained 12 h with 4096 robots on an rtx 4090. this is v8j (issue #19; v7's: models/lowlevel/
 # teacher-config.yaml): v7's weights fine-tuned with the mirror as a loss on the action mean, on
-# today's physics and terrain (issue #18). the v8 line from scratch (v8-v8i, this file's earlier
-# versions in git) never walked forward as v7 does (docs/TRAINING.md, "v8i at 23.8 M").
+# today's physics and terrain (issue #18). it lost v7's forward walk within 3 M samples, as the v8
+# line from scratch (v8-v8i, this file's earlier versions in git) never found it: the adaptive lr
+# diffuses the gait and the mirror loss breaks it (docs/TRAINING.md, "v8j"). not shipped.
 task: locomotion
 num_envs: 256
 iterations: 20000
@@ -11,7 +12,8 @@ seed: 0
 save_interval: 50
 save_minutes: 10
 torch_threads: 1          # 2 threads measured slower (contention with the env pool)
-max_wall_hours: 1.5     # what is left of issue #19's 6 h teacher budget after v8f-v8i's 4 h 30 (resumable)
+max_wall_hours: 1.5     # what was left of issue #19's 6 h teacher budget after v8f-v8i's 4 h 30; v8j's runs
+                        # used 31 min of it, so a next run has 59 min (docs/TRAINING.md, "v8j")
 ppo:                     # rsl_rl's legged_gym defaults unless noted
   steps_per_env: 24
   epochs: 5
