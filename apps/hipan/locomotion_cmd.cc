@@ -1,10 +1,11 @@
-// hipan eval locomotion | hipan play locomotion
+// hipan eval locomotion | hipan eval reward-margin | hipan play locomotion
 #include <fmt/format.h>
 
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "hipan/core/config.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/rl/policy_file.h"
@@ -16,6 +17,15 @@ namespace hipan::cli {
 namespace fs = std::filesystem;
 
 namespace {
+
+struct MarginArgs {
+  std::string policy, config{"configs/train/locomotion-teacher.yaml"}, out;
+  std::vector<double> commands{0.5, 1.0};
+  int robots{64};
+  double seconds{10};
+  int64_t seed{5};
+  bool json{false};
+};
 
 struct LocoArgs {
   std::string policy, dr{"test"}, out, cmd{"0.5,0,0,0.28,0"}, posture_into, roll_rate_into;
@@ -211,6 +221,57 @@ void run_play(const LocoArgs& a) {
                            a.out, a.out);
 }
 
+void run_margin(const MarginArgs& a) {
+  const PolicyFile policy = PolicyFile::load(a.policy);
+  if (!ConfigReader::exists(a.config)) throw UsageError("--config: " + a.config + " does not exist");
+  const ConfigReader reader = ConfigReader::load(a.config);
+  if (reader.get_string("task", "") != "locomotion") {
+    throw UsageError("--config: " + a.config + " is not a low-level training config (its task is not locomotion)");
+  }
+  const LocomotionConfig env = LocomotionConfig::from_config(reader.child("env"));
+  MarginConfig mc;
+  mc.commands = a.commands;
+  mc.robots = a.robots;
+  mc.seconds = a.seconds;
+  mc.seed = static_cast<uint64_t>(a.seed);
+  if (!a.out.empty()) require_writable_output(fs::path(a.out) / "margins.json");
+  const std::vector<MarginRow> rows = reward_margins(policy, env, mc);
+  nlohmann::json j = {{"policy", a.policy}, {"config", a.config}, {"robots", a.robots}, {"seconds", a.seconds},
+                      {"seed", a.seed}, {"rows", nlohmann::json::array()}};
+  auto sum_of = [](const std::map<std::string, double>& m, std::initializer_list<const char*> keys) {
+    double s = 0;
+    for (const char* k : keys) s += m.count(k) ? m.at(k) : 0.0;
+    return s;
+  };
+  std::string md =
+      "| ground | held vx | total: walking / standing | margin | r1 velocity | r2 yaw rate | r3 + r4 posture | r5-r12 penalties |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  for (const MarginRow& r : rows) {
+    j["rows"].push_back({{"ground", r.terrain ? "terrain" : "flat"},
+                         {"command", r.command},
+                         {"walking", r.walking},
+                         {"in_place", r.in_place},
+                         {"margin", r.margin()}});
+    auto cell = [&](std::initializer_list<const char*> keys) {
+      return fmt::format("{:.4f} / {:.4f}", sum_of(r.walking, keys), sum_of(r.in_place, keys));
+    };
+    md += fmt::format("| {} | {:.2f} | {} | {:+.0f} % | {} | {} | {} | {} |\n", r.terrain ? "terrain" : "flat", r.command,
+                      cell({"total"}), 100 * r.margin(), cell({"r1_velocity"}), cell({"r2_yaw_rate"}),
+                      cell({"r3_height", "r4_roll"}),
+                      cell({"r5_action_rate", "r6_smooth_action", "r7_orientation", "r8_body_velocity", "r9_smooth_joint",
+                            "r10_torque", "r11_joint_limit", "r12_collision"}));
+  }
+  if (!a.out.empty()) {
+    write_json_atomic(fs::path(a.out) / "margins.json", j);
+    write_file_atomic(fs::path(a.out) / "margins.md", md);
+  }
+  if (a.json) {
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << md;
+  }
+}
+
 }  // namespace
 
 void check_dr(const std::string& dr) {
@@ -235,6 +296,19 @@ void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action) {
   ev->add_option("--calibrate-roll-rate", ea->roll_rate_into,
                  "measure the roll-rate sweep only (the body tier's hazard of changing the roll) into this response file");
   ev->callback([ea, &action] { action = [ea] { run_eval(*ea); }; });
+  auto ma = std::make_shared<MarginArgs>();
+  CLI::App* mg = eval.add_subcommand(
+      "reward-margin", "what a training config's reward pays a low-level policy for walking a held command, against "
+                       "standing still under it (flat ground and the terrain)");
+  mg->add_option("--policy", ma->policy, "exported low-level policy")->required();
+  mg->add_option("--config", ma->config, "training config whose env (rewards, terrain, physics, preset) is measured");
+  mg->add_option("--commands", ma->commands, "held forward speeds, m/s (default 0.5 1.0)")->delimiter(',');
+  mg->add_option("--robots", ma->robots, "robots per run")->check(CLI::PositiveNumber);
+  mg->add_option("--seconds", ma->seconds, "how long each run holds its command")->check(CLI::PositiveNumber);
+  mg->add_option("--seed", ma->seed, "seed")->check(CLI::NonNegativeNumber);
+  mg->add_option("--out", ma->out, "output directory (margins.json, margins.md)");
+  mg->add_flag("--json", ma->json, "print one json object");
+  mg->callback([ma, &action] { action = [ma] { run_margin(*ma); }; });
   CLI::App* play = app.add_subcommand("play", "run a policy and draw what it did");
   play->require_subcommand(1);
   auto pa = std::make_shared<LocoArgs>();

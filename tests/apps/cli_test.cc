@@ -72,7 +72,8 @@ class Cli : public ::testing::Test {
 TEST_F(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "world", "world generate", "world tasks", "world render", "world info",
                           "plan", "sense", "sense depth", "sense maps", "sense preprocess", "sim",
-                          "sim stand", "sim trot", "world export-mjcf", "bench", "eval", "eval nav", "eval compare", "figure",
+                          "sim stand", "sim trot", "world export-mjcf", "bench", "eval", "eval nav", "eval compare",
+                          "eval reward-margin", "figure",
                           "figure trajectories", "figure collisions", "view"}) {
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0) << sub;
   }
@@ -99,6 +100,11 @@ TEST_F(Cli, UsageErrorsExitTwoAndNameTheProblem) {
   EXPECT_EQ(r.code, 2);
   r = run("bench nothing");
   EXPECT_EQ(r.code, 2);
+  const fs::path src(HIPAN_SOURCE_DIR);
+  r = run("eval reward-margin --policy " + (src / "models/lowlevel/teacher.safetensors").string() + " --config " +
+          (src / "configs/train/navigation-teacher.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not a low-level training config"), std::string::npos);
   r = run("world tasks " + world_ + " --out /proc/nope/tasks.json");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("not writable"), std::string::npos);

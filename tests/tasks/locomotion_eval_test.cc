@@ -98,6 +98,30 @@ TEST(LocomotionEval, TheRollRateSweepGivesAFallRatePerRate) {
   EXPECT_DOUBLE_EQ(h.amplitude, c.calibration.roll_amplitude);
 }
 
+TEST(LocomotionEval, ARewardMarginIsNoneForAPolicyThatIgnoresItsCommand) {
+  // `hipan eval reward-margin`: a policy that stands whatever it is told earns the same walking as
+  // standing, and standing's r1 is the kernel at zero speed against the held one
+  const testing::TempDir dir("loco_margin");
+  const PolicyFile stand = constant_policy(dir / "stand.safetensors", 0.0f);
+  LocomotionConfig env;
+  env.dr_preset = "none";
+  MarginConfig mc;
+  mc.commands = {0.5};
+  mc.robots = 4;
+  mc.seconds = 2.0;
+  const std::vector<MarginRow> rows = reward_margins(stand, env, mc);
+  ASSERT_EQ(rows.size(), 2u);  // flat, then the terrain
+  EXPECT_FALSE(rows[0].terrain);
+  EXPECT_TRUE(rows[1].terrain);
+  const double r1 = env.rewards.weights[0] * std::exp(-0.5 / 0.25) * 0.02;  // w1 e^(-|0.5| / sigma) dt
+  for (const MarginRow& r : rows) {
+    EXPECT_NEAR(r.in_place.at("r1_velocity"), r1, 1e-12);
+    EXPECT_NEAR(r.walking.at("r1_velocity"), r1, 0.25 * r1);  // it stood: the spawn's settling and sway
+    EXPECT_NEAR(r.margin(), 0.0, 0.05);
+    EXPECT_GT(r.walking.at("total"), 0.0);
+  }
+}
+
 TEST(LocomotionEval, AStandingPolicyHasZeroGainAndTheCommandsRmsAsItsError) {
   // robot i starts on channel i: every channel is varied once per 5 s hold
   const LocoEvalResult r = evaluate_constant("stand", 0.0f, 5, 10.0);

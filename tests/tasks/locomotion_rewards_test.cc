@@ -22,6 +22,9 @@ TEST(LocomotionRewards, TrackingKernelsMatchHandValues) {
   // the squared kernels: 5 cm off with sigma 0.0025 -> e^-1; 0.1 rad with 0.05 -> e^-0.2
   EXPECT_NEAR(reward_height_tracking(0.30, 0.25, 0.0025, true), std::exp(-1.0), 1e-9);
   EXPECT_NEAR(reward_roll_tracking(0.2, 0.1, 0.05, true), std::exp(-0.2), 1e-9);
+  // squared_tracking_kernels: ||.||^2 = 0.05 -> e^-0.2; 0.5 rad/s off -> e^-1
+  EXPECT_NEAR(reward_velocity_tracking(0.5, 0.0, 0.3, 0.1, 0.25, true), std::exp(-0.2), 1e-12);
+  EXPECT_NEAR(reward_yaw_rate_tracking(1.0, 0.5, 0.25, true), std::exp(-1.0), 1e-12);
 }
 
 TEST(LocomotionRewards, RegularisersMatchHandValues) {

@@ -95,6 +95,8 @@ class LocomotionEnv : public VecEnv {
   ~LocomotionEnv() override;
 
   int num_envs() const override { return sim_->size(); }
+  /// The policy step (s): the physics' decimation times its timestep.
+  double dt() const { return config_.rewards.dt; }
   int action_dim() const override { return kNumJoints; }
   const ObsLayout& obs_layout() const override { return config_.student_history > 0 ? student_layout_ : layout_; }
   /// The teacher's state s: the actor's layout for the teacher, the critic's for the student.

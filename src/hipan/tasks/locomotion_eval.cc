@@ -423,3 +423,68 @@ std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, co
 }
 
 }  // namespace hipan
+
+namespace hipan {
+
+double MarginRow::margin() const {
+  const double in = in_place.at("total");
+  return in > 0 ? walking.at("total") / in - 1.0 : 0.0;
+}
+
+std::vector<MarginRow> reward_margins(const PolicyFile& policy, const LocomotionConfig& training_env,
+                                      const MarginConfig& mc) {
+  const double h0 = CurriculumConfig{}.start[kCmdHeight];
+  // one run of every robot holding `command`: each term's mean per robot step, and the clipped total
+  auto run = [&](bool terrain, double vx, double* dt) {
+    LocomotionConfig c = training_env;
+    c.student_history = locomotion_student_history(policy.layout());
+    c.gait = GaitPrior::from_json(policy.metadata("gait", "{}"), "policy");
+    c.flat = !terrain;
+    c.command_curriculum = false;
+    c.terrain_curriculum = false;
+    c.random_initial_age = false;
+    c.max_init_level = mc.max_level;
+    c.resample_s = 1e9;
+    LocomotionEnv env(c, mc.robots, mc.seed);
+    policy.require_layout(env.obs_layout());
+    for (int i = 0; i < mc.robots; ++i) env.hold_command(i, std::array<double, kCommandDim>{vx, 0.0, 0.0, h0, 0.0});
+    std::vector<float> obs, act;
+    obs.resize(static_cast<size_t>(mc.robots) * env.obs_layout().size()), act.resize(static_cast<size_t>(mc.robots) * kNumJoints);
+    StepResult res;
+    std::map<std::string, double> sum;
+    *dt = env.dt();
+    const int steps = std::max(1, static_cast<int>(std::lround(mc.seconds / env.dt())));
+    for (int s = 0; s < steps; ++s) {
+      policy_step(env, policy, obs, act, res);
+      for (float r : res.rewards) sum["total"] += r / mc.robots;
+      for (const auto& [k, v] : res.extras) {
+        if (k.rfind("reward/", 0) == 0) sum[k.substr(7)] += v;
+      }
+    }
+    for (auto& [k, v] : sum) v /= steps;
+    return sum;
+  };
+  const LocoRewardConfig& rc = training_env.rewards;
+  std::vector<MarginRow> rows;
+  for (bool terrain : {false, true}) {
+    double dt = 0;
+    // standing still (the command zero for the policy and its gait prior alike), the same for every
+    // held speed but r1's, which is what standing earns against that speed
+    const std::map<std::string, double> standing = run(terrain, 0.0, &dt);
+    for (double vx : mc.commands) {
+      MarginRow row;
+      row.terrain = terrain;
+      row.command = vx;
+      row.walking = run(terrain, vx, &dt);
+      row.in_place = standing;
+      const double r1 = rc.weights[0] * reward_velocity_tracking(vx, 0.0, 0.0, 0.0, rc.sigma[0], rc.squared_tracking_kernels) *
+                        (rc.scale_by_dt ? dt : 1.0);
+      row.in_place["total"] += r1 - row.in_place["r1_velocity"];
+      row.in_place["r1_velocity"] = r1;
+      rows.push_back(std::move(row));
+    }
+  }
+  return rows;
+}
+
+}  // namespace hipan

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -117,6 +118,29 @@ PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& c
 /// The roll-rate sweep (no randomisation, flat ground): the falls per second at each commanded roll
 /// rate (the body tier's hazard of changing the roll, RollRateHazard).
 RollRateHazard calibrate_roll_rate(const PolicyFile& policy, const LocoEvalConfig& config);
+
+/// What the reward pays for walking (issue #19, docs/TRAINING.md "v8j"): robots hold a forward
+/// command for `seconds` and walk it; against that, the same robots standing still (the command zero
+/// for the policy and its gait prior), with r1 as standing earns it against the held speed (zero
+/// velocity; the standing run's own speed is a few mm/s). The env is the training config's (its
+/// rewards, terrain, physics and preset) with the curricula off; flat ground, then the terrain's
+/// levels 0..max_level. Per term, the mean reward per robot step; "total" is the clipped sum PPO sees.
+struct MarginConfig {
+  std::vector<double> commands{0.5, 1.0};  // m/s forward
+  int robots{64};
+  double seconds{10.0};
+  uint64_t seed{5};
+  int max_level{1};  // on the terrain, robots at levels 0..max_level
+};
+struct MarginRow {
+  bool terrain{false};
+  double command{0};
+  std::map<std::string, double> walking, in_place;  // reward term -> mean per step, and "total";
+                                                    // in_place: standing still
+  double margin() const;                            // walking / standing - 1, of the totals
+};
+std::vector<MarginRow> reward_margins(const PolicyFile& policy, const LocomotionConfig& training_env,
+                                      const MarginConfig& config);
 
 /// One robot holding `command` for `seconds` on flat ground (or a world file at `at`); rows of
 /// t, x, y, z, roll, pitch, yaw, h, vx, vy, wz.

@@ -7,15 +7,18 @@
 
 namespace hipan {
 
-double reward_velocity_tracking(double cvx, double cvy, double vx, double vy, double sigma) {
-  return std::exp(-std::hypot(cvx - vx, cvy - vy) / sigma);
-}
-double reward_yaw_rate_tracking(double cwz, double wz, double sigma) { return std::exp(-std::abs(cwz - wz) / sigma); }
 namespace {
 double kernel(double err, double sigma, bool squared) {
   return std::exp(-(squared ? err * err : std::abs(err)) / sigma);
 }
 }  // namespace
+
+double reward_velocity_tracking(double cvx, double cvy, double vx, double vy, double sigma, bool squared) {
+  return kernel(std::hypot(cvx - vx, cvy - vy), sigma, squared);
+}
+double reward_yaw_rate_tracking(double cwz, double wz, double sigma, bool squared) {
+  return kernel(cwz - wz, sigma, squared);
+}
 
 double reward_height_tracking(double ch, double h, double sigma, bool squared) { return kernel(ch - h, sigma, squared); }
 double reward_roll_tracking(double cr, double r, double sigma, bool squared) { return kernel(cr - r, sigma, squared); }
@@ -76,6 +79,7 @@ LocoRewardConfig LocoRewardConfig::from_config(const ConfigReader& c) {
   if (sg.size() != 4 || *std::min_element(sg.begin(), sg.end()) <= 0) c.fail("sigma", "four positive kernel widths");
   std::copy(sg.begin(), sg.end(), r.sigma.begin());
   r.squared_posture_kernels = c.get_bool("squared_posture_kernels", r.squared_posture_kernels);
+  r.squared_tracking_kernels = c.get_bool("squared_tracking_kernels", r.squared_tracking_kernels);
   r.scale_by_dt = c.get_bool("scale_by_dt", r.scale_by_dt);
   r.only_positive = c.get_bool("only_positive", r.only_positive);
   r.penalty_start = c.get_positive("penalty_start", r.penalty_start);
@@ -92,8 +96,8 @@ double penalty_scale(const LocoRewardConfig& c, int64_t steps) {
 
 LocoReward locomotion_reward(const LocoStep& s, const LocoRewardConfig& c, double penalty) {
   std::array<double, kNumLocoTerms> raw{
-      reward_velocity_tracking(s.cmd[0], s.cmd[1], s.v_body[0], s.v_body[1], c.sigma[0]),
-      reward_yaw_rate_tracking(s.cmd[2], s.w_body[2], c.sigma[1]),
+      reward_velocity_tracking(s.cmd[0], s.cmd[1], s.v_body[0], s.v_body[1], c.sigma[0], c.squared_tracking_kernels),
+      reward_yaw_rate_tracking(s.cmd[2], s.w_body[2], c.sigma[1], c.squared_tracking_kernels),
       reward_height_tracking(s.cmd[3], s.height, c.sigma[2], c.squared_posture_kernels),
       reward_roll_tracking(s.cmd[4], s.roll, c.sigma[3], c.squared_posture_kernels),
       reward_action_rate(s.action, s.action_prev),

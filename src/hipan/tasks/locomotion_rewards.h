@@ -15,10 +15,11 @@ namespace hipan {
 using JointVec = std::array<double, kNumJoints>;
 
 // --- the terms, as in the table; each returns the unweighted value ---
-/// r1: exp(-||[vx^c, vy^c] - v_xy|| / sigma), sigma = 0.25.
-double reward_velocity_tracking(double cmd_vx, double cmd_vy, double vx, double vy, double sigma = 0.25);
-/// r2: exp(-|wz^c - wz| / sigma), sigma = 0.25.
-double reward_yaw_rate_tracking(double cmd_wz, double wz, double sigma = 0.25);
+/// r1: exp(-||[vx^c, vy^c] - v_xy|| / sigma), sigma = 0.25; squared: exp(-||.||^2 / sigma).
+double reward_velocity_tracking(double cmd_vx, double cmd_vy, double vx, double vy, double sigma = 0.25,
+                                bool squared = false);
+/// r2: exp(-|wz^c - wz| / sigma), sigma = 0.25; squared: exp(-|.|^2 / sigma).
+double reward_yaw_rate_tracking(double cmd_wz, double wz, double sigma = 0.25, bool squared = false);
 /// r3: exp(-|h^c - h| / sigma), sigma = 0.0025; squared: exp(-|h^c - h|^2 / sigma).
 double reward_height_tracking(double cmd_h, double h, double sigma = 0.0025, bool squared = false);
 /// r4: exp(-|roll^c - roll| / sigma), sigma = 0.05; squared: exp(-|roll^c - roll|^2 / sigma).
@@ -70,6 +71,10 @@ struct LocoRewardConfig {
   // r3 and r4 as exp(-err^2 / sigma) (legged_gym's form) instead of the table's exp(-|err| / sigma):
   // with |err| / 0.0025 a height 3 cm off earns e^-12, so crouching is never rewarded (docs/TRAINING.md)
   bool squared_posture_kernels{false};
+  // r1 and r2 the same way (legged_gym's tracking_sigma form), a candidate for v8 (issue #19): under
+  // the table's kernels v7's walk earns 5-17 % more than trotting in place (`hipan eval
+  // reward-margin`; docs/TRAINING.md, "v8j")
+  bool squared_tracking_kernels{false};
   double dt{0.02};            // the policy step
   bool scale_by_dt{true};     // legged_gym multiplies every term by dt
   bool only_positive{true};   // legged_gym's only_positive_rewards: the sum is clipped at 0
