@@ -1,10 +1,12 @@
 # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
 # command curriculum. sized for 2 cpu cores (docs/TRAINING.md, "low-level teacher"); the paper
-# trained 12 h with 4096 robots on an rtx 4090. this is v8j (issue #19; v7's: models/lowlevel/
-# teacher-config.yaml): v7's weights fine-tuned with the mirror as a loss on the action mean, on
-# today's physics and terrain (issue #18). it lost v7's forward walk within 3 M samples, as the v8
-# line from scratch (v8-v8i, this file's earlier versions in git) never found it: the adaptive lr
-# diffuses the gait and the mirror loss breaks it (docs/TRAINING.md, "v8j"). not shipped.
+# trained 12 h with 4096 robots on an rtx 4090. this is v8k (issue #19; v7's: models/lowlevel/
+# teacher-config.yaml; v8i's and v8j's: this file in git): v8i's from scratch (the mirror as a loss
+# on the action mean from the first iteration, promotion by the walk along the command, a ceiling on
+# the action std) with a reward under which walking beats standing (r1 and r2 squared, r1 x 2:
+# `hipan eval reward-margin`, docs/TRAINING.md "v8j"), on today's physics and terrain (issue #18).
+# it walks 1.0 m/s but barely turns or crouches and falls 2-4x as often as v7: not shipped
+# (docs/TRAINING.md, "v8k"; its checkpoint: runs-resume/lowlevel-teacher-v8k/)
 task: locomotion
 num_envs: 256
 iterations: 20000
@@ -12,8 +14,7 @@ seed: 0
 save_interval: 50
 save_minutes: 10
 torch_threads: 1          # 2 threads measured slower (contention with the env pool)
-max_wall_hours: 1.5     # what was left of issue #19's 6 h teacher budget after v8f-v8i's 4 h 30; v8j's runs
-                        # used 31 min of it, so a next run has 59 min (docs/TRAINING.md, "v8j")
+max_wall_hours: 0.95    # what was left of issue #19's 6 h teacher budget (v8f-v8i 4 h 30, v8j 31 min): spent
 ppo:                     # rsl_rl's legged_gym defaults unless noted
   steps_per_env: 24
   epochs: 5
@@ -23,27 +24,24 @@ ppo:                     # rsl_rl's legged_gym defaults unless noted
   gamma: 0.99
   lambda: 0.95
   entropy_coef: 0.01
-  learning_rate: 1.0e-4    # v8j: a tenth of rsl_rl's 1e-3; at 1e-3 the first step after the warm-up (adam moves
-                           # every weight by ~lr at once) gave a kl of 1.09 against the 0.01 target
+  learning_rate: 1.0e-3
   schedule: adaptive
   desired_kl: 0.01
   max_grad_norm: 1.0
   update_threads: 1        # ours: 2 measured 2.2x slower in the update (2026-12-17, 4 iterations each)
-  init_policy: models/lowlevel/teacher.safetensors   # v8j: v7's actor, encoder, std and normaliser (its
-                           # training checkpoint was not kept, so the critic and adam start fresh)
-  critic_warmup: 20        # iterations in which only the fresh critic learns (0.12 M samples)
   symmetry:                # rsl_rl's symmetry_cfg (v8): left-right mirrored samples in every update
     augmentation: false    # v8i: off. with it, mirrored samples far from the policy's mean either widen
                            # the std (rsl_rl's old log-probability: v8f) or, with their own
                            # (old_log_prob: mirrored), blow their ratio up once the std is capped: v8h's
                            # loss went to nan at 20.4 M samples (docs/TRAINING.md, "v8h")
-    mirror_loss: 0.2       # v8i's: the mirror as a loss on the mean, mse(mean(M s), M mean(s)), which
-                           # trains v7's left turn (+0.13 to +0.27 rad/s at zero wz) away
-                           # (docs/TRAINING.md)
+    mirror_loss: 0.2       # v8i: the mirror as a loss on the mean, mse(mean(M s), M mean(s)), instead
+                           # (v7 turned left at +0.13 to +0.27 rad/s: docs/TRAINING.md)
   network:
     actor_hidden: [256, 128, 64]     # the backbone: (o_p, c, x_m, z_d) -> a
     critic_hidden: [256, 128, 64]
     init_std: 1.0
+    max_std: 1.0                   # v8h, v8i: the std's ceiling; v8f's and v8g's rear calves' grew to ~6 while the
+                                   # other joints' stayed at 0.6-0.9 (docs/TRAINING.md, "v8h")
     encoder_slices: [domain, height_scan]  # x_d -> z_d
     encoder_hidden: [128, 64]
     latent: 32                             # z_d in R^32 (paper §IV-A)
@@ -63,7 +61,7 @@ env:
     types: [flat, slope, stairs_up, stairs_down, holes]   # paper §IV-D: stairs, holes, slopes, flat
     tile_size: 5.0
     border: 3.0
-    resolution: 0.1                # m (legged_gym's horizontal_scale); v1-v7: 0.05. issue #18: 1.28x the roll-out (docs/simulation.md)
+    resolution: 0.1                # m (legged_gym's horizontal_scale); v1-v8i: 0.05. issue #18: 1.28x the roll-out (docs/simulation.md)
     platform: 1.6
     roughness_max: 0.04
     slope_max: 0.35
@@ -73,6 +71,7 @@ env:
     hole_size: 0.30
     hole_depth: 0.30
     curriculum: true
+    progress: along_command        # v8g: promotion counts the walk along the command, not the sway (v8f: path)
     max_init_level: 1
   gait:                            # ours: the action is a residual on an open-loop trot steered by c
     enabled: true                  # (docs/TRAINING.md, "v6": without it no run found a gait in 1-4 M samples)
@@ -103,7 +102,7 @@ env:
     # the paper's and only tracking against the penalties changed. v6 raised r3 alone from iteration
     # 1776 (standing crouches held 5 cm high) and its forward speed fell from 0.47 to 0.36 m/s at a
     # 0.5 m/s command; v7 scales all four (docs/TRAINING.md, "v7")
-    r1_velocity: 1.0
+    r1_velocity: 2.0               # v8k: twice the table's ratio to r2-r4 (see squared_tracking_kernels)
     r2_yaw_rate: 0.5
     r3_height: 0.5
     r4_roll: 0.5
@@ -124,10 +123,12 @@ env:
     air_time_target: 0.5           # s, r13's touch-down target (SPEC Departures 7, legged_gym's)
     air_time_min_command: 0.1      # m/s, r13 pays nothing below this planar command (legged_gym's)
     sigma: [0.25, 0.25, 0.0025, 0.05]
+    squared_tracking_kernels: true # v8k, departure: r1, r2 as exp(-err^2/sigma) (legged_gym's); under the table's
+                                   # exp(-|err|/0.25) standing beats v7's walk at 1 m/s (-9 % flat, -20 % terrain);
+                                   # squared with r1 x 2: the walk +20 to +46 % (hipan eval reward-margin)
     squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
                                    # gives no signal beyond ~1 cm (docs/TRAINING.md)
     scale_by_dt: true              # legged_gym: every term times dt
     only_positive: true            # legged_gym: the sum is clipped at 0
-    penalty_start: 1.0             # penalty curriculum (Hwangbo et al. 2019): r5..r12 scaled by k; v7 ended
-                                   # at k = 0.99, so v8j goes on at 1 (v1-v8i started at 0.05);
+    penalty_start: 0.05            # penalty curriculum (Hwangbo et al. 2019): r5..r12 scaled by k,
     penalty_decay: 0.997           # k <- k^0.997 per 24 steps; our addition (docs/TRAINING.md)

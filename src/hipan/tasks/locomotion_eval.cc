@@ -445,6 +445,7 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
     c.random_initial_age = false;
     c.max_init_level = mc.max_level;
     c.resample_s = 1e9;
+    c.rewards.penalty_start = 1.0;  // the penalties at full weight, where the penalty curriculum ends
     LocomotionEnv env(c, mc.robots, mc.seed);
     policy.require_layout(env.obs_layout());
     for (int i = 0; i < mc.robots; ++i) env.hold_command(i, std::array<double, kCommandDim>{vx, 0.0, 0.0, h0, 0.0});

@@ -123,7 +123,8 @@ RollRateHazard calibrate_roll_rate(const PolicyFile& policy, const LocoEvalConfi
 /// command for `seconds` and walk it; against that, the same robots standing still (the command zero
 /// for the policy and its gait prior), with r1 as standing earns it against the held speed (zero
 /// velocity; the standing run's own speed is a few mm/s). The env is the training config's (its
-/// rewards, terrain, physics and preset) with the curricula off; flat ground, then the terrain's
+/// rewards, terrain, physics and preset) with the curricula off and the penalties at full weight (the
+/// penalty curriculum's end, k = 1); flat ground, then the terrain's
 /// levels 0..max_level. Per term, the mean reward per robot step; "total" is the clipped sum PPO sees.
 struct MarginConfig {
   std::vector<double> commands{0.5, 1.0};  // m/s forward

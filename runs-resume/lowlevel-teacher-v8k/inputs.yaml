@@ -1,0 +1,182 @@
+/work/main/configs/sim/domain_randomization.yaml: |
+  # domain-randomisation presets (SPEC §6, the paper's Table of randomised parameters).
+  # each parameter is drawn per episode ~ U(lo, hi); the torque scale per motor.
+  # restitution is mapped to the contact damping ratio zeta = -ln(e) / sqrt(pi^2 + ln(e)^2)
+  # (mujoco has no restitution coefficient); pushes are planar velocity kicks of the trunk.
+  none:
+    payload: [0.0, 0.0]
+    com_offset: [0.0, 0.0]
+    friction: [0.8, 0.8]
+    restitution: [0.0, 0.0]
+    torque_scale: [1.0, 1.0]
+    push_interval: 0        # no pushes
+  train:
+    payload: [0.0, 3.0]         # kg, SPEC §6 train
+    com_offset: [-0.1, 0.1]     # m, each axis
+    friction: [0.7, 1.2]
+    restitution: [0.0, 0.1]
+    torque_scale: [0.9, 1.1]
+    push_interval: 10.0         # s, paper §IV-D: random body-force impulses every 10 s
+    push_velocity: 0.5          # m/s per planar axis (our choice; the paper gives no magnitude)
+  test:
+    payload: [0.0, 5.0]         # kg, SPEC §6 test
+    com_offset: [-0.15, 0.15]
+    friction: [0.4, 1.5]
+    restitution: [0.0, 0.3]
+    torque_scale: [0.8, 1.3]
+    push_interval: 10.0
+    push_velocity: 0.5
+
+/work/main/configs/sim/sim.yaml: |
+  # the physics tier (docs/simulation.md). solver settings were chosen by measuring
+  # stability and speed together (docs/simulation.md, "Solver settings").
+  solver:                # issue #18 (2026-12-17): pyramidal, 8 iterations and box bodies, from elliptic and
+                         # 20 (configs/sim/reference.yaml); the measured table: docs/simulation.md
+    timestep: 0.005      # s; legged_gym's dt (reference/unitree-go1.md)
+    cone: pyramidal      # no cone hessian for newton to update: 1.7x the locomotion roll-out
+    impratio: 100        # with it the pyramidal cone holds a stand as the elliptic did (creep < 1 cm)
+    iterations: 8        # the open-loop trot keeps 90 % of its speed at 8 (3: 30 %)
+    collisions: all      # classes: +24 % more, but the legs would pass through the terrain's stair risers
+    box_bodies: true     # the world's boxes pruned by mujoco's broadphase (benchmark worlds)
+  decimation: 4          # 50 hz policy (SPEC §4)
+  max_joint_velocity: 100.0   # beyond this the state counts as unstable
+  falls:
+    min_height: 0.05     # m, trunk above the ground
+    roll_margin: 0.8     # rad beyond the band from upright (0) to the commanded roll
+    max_pitch: 1.0       # rad
+    trunk_contact: true
+
+configs/train/locomotion-teacher.yaml: |
+  # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
+  # command curriculum. sized for 2 cpu cores (docs/TRAINING.md, "low-level teacher"); the paper
+  # trained 12 h with 4096 robots on an rtx 4090. this is v8k (issue #19; v7's: models/lowlevel/
+  # teacher-config.yaml; v8i's and v8j's: this file in git): v8i's from scratch (the mirror as a loss
+  # on the action mean from the first iteration, promotion by the walk along the command, a ceiling on
+  # the action std) with a reward under which walking beats standing (r1 and r2 squared, r1 x 2:
+  # `hipan eval reward-margin`, docs/TRAINING.md "v8j"), on today's physics and terrain (issue #18)
+  task: locomotion
+  num_envs: 256
+  iterations: 20000
+  seed: 0
+  save_interval: 50
+  save_minutes: 10
+  torch_threads: 1          # 2 threads measured slower (contention with the env pool)
+  max_wall_hours: 0.95    # what is left of issue #19's 6 h teacher budget (v8f-v8i 4 h 30, v8j 31 min)
+  ppo:                     # rsl_rl's legged_gym defaults unless noted
+    steps_per_env: 24
+    epochs: 5
+    minibatches: 4
+    clip: 0.2
+    value_coef: 1.0
+    gamma: 0.99
+    lambda: 0.95
+    entropy_coef: 0.01
+    learning_rate: 1.0e-3
+    schedule: adaptive
+    desired_kl: 0.01
+    max_grad_norm: 1.0
+    update_threads: 1        # ours: 2 measured 2.2x slower in the update (2026-12-17, 4 iterations each)
+    symmetry:                # rsl_rl's symmetry_cfg (v8): left-right mirrored samples in every update
+      augmentation: false    # v8i: off. with it, mirrored samples far from the policy's mean either widen
+                             # the std (rsl_rl's old log-probability: v8f) or, with their own
+                             # (old_log_prob: mirrored), blow their ratio up once the std is capped: v8h's
+                             # loss went to nan at 20.4 M samples (docs/TRAINING.md, "v8h")
+      mirror_loss: 0.2       # v8i: the mirror as a loss on the mean, mse(mean(M s), M mean(s)), instead
+                             # (v7 turned left at +0.13 to +0.27 rad/s: docs/TRAINING.md)
+    network:
+      actor_hidden: [256, 128, 64]     # the backbone: (o_p, c, x_m, z_d) -> a
+      critic_hidden: [256, 128, 64]
+      init_std: 1.0
+      max_std: 1.0                   # v8h, v8i: the std's ceiling; v8f's and v8g's rear calves' grew to ~6 while the
+                                     # other joints' stayed at 0.6-0.9 (docs/TRAINING.md, "v8h")
+      encoder_slices: [domain, height_scan]  # x_d -> z_d
+      encoder_hidden: [128, 64]
+      latent: 32                             # z_d in R^32 (paper §IV-A)
+  env:
+    domain_randomization: train      # SPEC §6 train preset, pushes every 10 s
+    episode_s: 20.0
+    resample_s: 10.0
+    min_period_s: 2.0
+    action_clip: 10.0
+    target_margin: 0.1               # rad: pd targets kept inside the joint range (ours; docs/TRAINING.md, "v6")
+    spawn_jitter: 0.5
+    random_initial_age: false        # rsl_rl's init_at_random_ep_len: off since v8f (every run with it lost its terrain level; docs/TRAINING.md)
+    terrain:
+      flat: false
+      seed: 1
+      levels: 6
+      types: [flat, slope, stairs_up, stairs_down, holes]   # paper §IV-D: stairs, holes, slopes, flat
+      tile_size: 5.0
+      border: 3.0
+      resolution: 0.1                # m (legged_gym's horizontal_scale); v1-v8i: 0.05. issue #18: 1.28x the roll-out (docs/simulation.md)
+      platform: 1.6
+      roughness_max: 0.04
+      slope_max: 0.35
+      step_height: [0.04, 0.16]
+      step_width: 0.30
+      hole_fraction: [0.05, 0.35]
+      hole_size: 0.30
+      hole_depth: 0.30
+      curriculum: true
+      progress: along_command        # v8g: promotion counts the walk along the command, not the sway (v8f: path)
+      max_init_level: 1
+    gait:                            # ours: the action is a residual on an open-loop trot steered by c
+      enabled: true                  # (docs/TRAINING.md, "v6": without it no run found a gait in 1-4 M samples)
+      frequency: 2.0                 # hz (docs/simulation.md, "The open-loop trot")
+      calf: 1.1                      # rad of calf fold at mid-swing (v8 first run: 1.3, its walk went: docs/TRAINING.md)
+      stride: 1.0                    # rad of thigh swing per m/s
+      lateral: 0.0                   # sideways is left to the policy
+      turn: 0.13                     # m
+      max_swing: 0.6                 # rad, v7's: v8 and v8b had 0.9 (1.1 m/s open loop at 1 m/s) and their walk
+                                     # went (docs/TRAINING.md, "v8"); v8d restarts from v7's prior
+      full_speed: 0.2                # m/s: full foot lift from here; none when standing still
+      full_yaw: 0.4                  # rad/s
+    commands:                        # SPEC §3 ranges; the grid of the grid-adaptive curriculum
+      curriculum: true
+      standing_share: 0.1            # ours (Isaac Lab's rel_standing_envs): 10 % of commands stand,
+                                     # planar zero, posture drawn; v7 from iteration 1437 (docs/TRAINING.md)
+      weight_step: 0.2
+      posture_gate: 0.25             # higher planar speeds open once 25 % of the posture cells are mastered
+      initial_planar_bins: 1         # the planar cells next to the start (|vx| < 0.64, |vy| < 0.6, |wz| < 0.64)
+                                     # are open from the beginning (docs/TRAINING.md: the first run never walked)
+      vx:   {range: [-1.5, 1.5], bins: 7, start: 0.0,  tolerance: 0.2}
+      vy:   {range: [-1.0, 1.0], bins: 5, start: 0.0,  tolerance: 0.2}
+      wz:   {range: [-1.5, 1.5], bins: 7, start: 0.0,  tolerance: 0.3}
+      h:    {range: [0.1, 0.4],  bins: 6, start: 0.28, tolerance: 0.03}
+      roll: {range: [-1.0, 1.0], bins: 9, start: 0.0,  tolerance: 0.1}
+    rewards:                         # SPEC §4, the paper's low-level reward table
+      # the four tracking terms are the table's weights x 2.5 (0.4, 0.2, 0.2, 0.2), so their ratios are
+      # the paper's and only tracking against the penalties changed. v6 raised r3 alone from iteration
+      # 1776 (standing crouches held 5 cm high) and its forward speed fell from 0.47 to 0.36 m/s at a
+      # 0.5 m/s command; v7 scales all four (docs/TRAINING.md, "v7")
+      r1_velocity: 2.0               # v8k: twice the table's ratio to r2-r4 (see squared_tracking_kernels)
+      r2_yaw_rate: 0.5
+      r3_height: 0.5
+      r4_roll: 0.5
+      r5_action_rate: -1.0e-2
+      r6_smooth_action: -0.1
+      r7_orientation: -0.5
+      r8_body_velocity: 1.0          # carries w8, w9
+      w8: -0.2
+      w9: -1.0e-3
+      r9_smooth_joint: 1.0           # carries w10, w11
+      w10: -1.0e-4
+      w11: -2.0e-7
+      r10_torque: -1.0e-4
+      r11_joint_limit: -10.0
+      r12_collision: -10.0
+      r13_feet_air_time: 0.0         # ours, legged_gym's feet_air_time: not in the table, off since the gait
+                                     # prior (its 0.5 s target pays a 2 hz trot's touch-downs negatively)
+      air_time_target: 0.5           # s, r13's touch-down target (SPEC Departures 7, legged_gym's)
+      air_time_min_command: 0.1      # m/s, r13 pays nothing below this planar command (legged_gym's)
+      sigma: [0.25, 0.25, 0.0025, 0.05]
+      squared_tracking_kernels: true # v8k, departure: r1, r2 as exp(-err^2/sigma) (legged_gym's); under the table's
+                                     # exp(-|err|/0.25) standing beats v7's walk at 1 m/s (-9 % flat, -20 % terrain);
+                                     # squared with r1 x 2: the walk +20 to +46 % (hipan eval reward-margin)
+      squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
+                                     # gives no signal beyond ~1 cm (docs/TRAINING.md)
+      scale_by_dt: true              # legged_gym: every term times dt
+      only_positive: true            # legged_gym: the sum is clipped at 0
+      penalty_start: 0.05            # penalty curriculum (Hwangbo et al. 2019): r5..r12 scaled by k,
+      penalty_decay: 0.997           # k <- k^0.997 per 24 steps; our addition (docs/TRAINING.md)
+
