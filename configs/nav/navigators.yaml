@@ -46,8 +46,9 @@ wall-following:         # the maze wall follower (Alamri et al. 2023, paper Tabl
   stuck_time: 3.0       # s: moved less than stuck_distance in this time -> back off (recovery)
   stuck_distance: 0.15  # m
   recover_time: 1.0     # s
-  lost_wall_turn: 6.283 # rad turned arcing round a wall's end with no wall back beside it: the wall is
-                        # lost, back to the goal (ours: on the physics tier the arc looped on the spot)
+  lost_wall_turn: 0     # never: a fixed hand keeps its wall (Alamri et al. have no such rule). with Bug's
+                        # 2 pi it went for the goal after a lost arc, 74.7 / 46.7 % on the physics tier's
+                        # Corridor / Room against 21.3 / 24.0 without (75 tasks each; docs/RESULTS.md)
   scan:
     beams: 40
     min_height: 0.12    # m above the feet: lower is walkable (the body's max step is 0.10)

@@ -73,7 +73,7 @@ TEST(RangeScan, ATiltedTrunkSeesTheFloorAsFloorAndAWallWhereItStands) {
 // Bug meets a wall that then vanishes from its scan (a short wall's end it has rounded): it arcs,
 // and after a full turn with no wall beside it, it gives the wall up and heads for the goal again
 TEST(ClassicalNavigator, AWallLostForAFullTurnIsGivenUp) {
-  for (const double guard : {2 * kPi, 1e9}) {
+  for (const double guard : {2 * kPi, 0.0}) {  // 0: never given up (the faithful wall follower's)
     ClassicalConfig c = ClassicalConfig::from_config(
         ConfigReader::load(config_dir() / "nav" / "navigators.yaml").child("bug"));
     c.lost_wall_turn = guard;
@@ -100,7 +100,7 @@ TEST(ClassicalNavigator, AWallLostForAFullTurnIsGivenUp) {
       // the body follows the command exactly
       x += std::cos(yaw) * u[0] * 0.1, y += std::sin(yaw) * u[0] * 0.1, yaw += u[2] * 0.1;
     }
-    if (guard > 100) {
+    if (guard == 0) {
       EXPECT_FALSE(gave_up);  // no guard: it circles for the whole 40 s
       continue;
     }

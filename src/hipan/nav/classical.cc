@@ -32,7 +32,7 @@ ClassicalConfig ClassicalConfig::from_config(const ConfigReader& c) {
   k.leave_margin = c.get_nonnegative("leave_margin", k.leave_margin);
   k.open_distance = c.get_positive("open_distance", k.open_distance);
   k.loop_radius = c.get_positive("loop_radius", k.loop_radius);
-  k.lost_wall_turn = c.get_positive("lost_wall_turn", k.lost_wall_turn);
+  k.lost_wall_turn = c.get_nonnegative("lost_wall_turn", k.lost_wall_turn);
   k.sight = c.get_string("sight", k.sight);
   if (k.sight != "goal" && k.sight != "range" && k.sight != "line") c.fail("sight", "goal, range or line");
   k.side_choice = c.get_string("side_choice", k.side_choice);
@@ -213,7 +213,7 @@ Command ClassicalNavigator::act(const NavObservation& obs) {
   // tier Bug did this in two thirds of its time-outs, 2026-12-22): the wall is lost
   arc_turn_ = arcing && arcing_ ? arc_turn_ + std::abs(std::remainder(yaw - arc_yaw_, 2 * kPi)) : 0.0;
   arcing_ = arcing, arc_yaw_ = yaw;
-  if (leave || arc_turn_ > config_.lost_wall_turn) {
+  if (leave || (config_.lost_wall_turn > 0 && arc_turn_ > config_.lost_wall_turn)) {
     following_ = false;
     arcing_ = false, arc_turn_ = 0;
     return go_to_goal(bearing);

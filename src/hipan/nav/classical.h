@@ -37,7 +37,8 @@ struct ClassicalConfig {
   double loop_radius{0.5};       // m: back this close to where it met the wall, it changes hands
                                  // (wall-following)
   // rad turned arcing round a wall's end without the wall back beside it: the wall is lost, and the
-  // robot heads for the goal again (to meet a wall and follow it anew). all three methods
+  // robot heads for the goal again (to meet a wall and follow it anew). 0: never (the faithful wall
+  // follower's: a fixed hand keeps its wall)
   double lost_wall_turn{2 * kPi};
   // which way round an obstacle: "open" (the more open side, else the goal's), "goal" (the
   // goal's side), "left" (always with the wall on the left: classic bug2)
