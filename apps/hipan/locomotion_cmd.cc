@@ -250,10 +250,10 @@ void run_margin(const MarginArgs& a) {
     j["rows"].push_back({{"ground", r.terrain ? "terrain" : "flat"},
                          {"command", r.command},
                          {"walking", r.walking},
-                         {"in_place", r.in_place},
+                         {"standing", r.standing},
                          {"margin", r.margin()}});
     auto cell = [&](std::initializer_list<const char*> keys) {
-      return fmt::format("{:.4f} / {:.4f}", sum_of(r.walking, keys), sum_of(r.in_place, keys));
+      return fmt::format("{:.4f} / {:.4f}", sum_of(r.walking, keys), sum_of(r.standing, keys));
     };
     md += fmt::format("| {} | {:.2f} | {} | {:+.0f} % | {} | {} | {} | {} |\n", r.terrain ? "terrain" : "flat", r.command,
                       cell({"total"}), 100 * r.margin(), cell({"r1_velocity"}), cell({"r2_yaw_rate"}),

@@ -113,9 +113,10 @@ TEST(LocomotionEval, ARewardMarginIsNoneForAPolicyThatIgnoresItsCommand) {
   ASSERT_EQ(rows.size(), 2u);  // flat, then the terrain
   EXPECT_FALSE(rows[0].terrain);
   EXPECT_TRUE(rows[1].terrain);
-  const double r1 = env.rewards.weights[0] * std::exp(-0.5 / 0.25) * 0.02;  // w1 e^(-|0.5| / sigma) dt
+  // w1 e^(-|0.5| / sigma) dt, dt the default physics' 4 x 0.005 s
+  const double r1 = env.rewards.weights[0] * std::exp(-0.5 / env.rewards.sigma[0]) * 0.02;
   for (const MarginRow& r : rows) {
-    EXPECT_NEAR(r.in_place.at("r1_velocity"), r1, 1e-12);
+    EXPECT_NEAR(r.standing.at("r1_velocity"), r1, 1e-12);
     EXPECT_NEAR(r.walking.at("r1_velocity"), r1, 0.25 * r1);  // it stood: the spawn's settling and sway
     EXPECT_NEAR(r.margin(), 0.0, 0.05);
     EXPECT_GT(r.walking.at("total"), 0.0);

@@ -237,6 +237,7 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
     if (needs.privileged) obs.true_state = &s;
     obs.proprioception = {static_cast<float>(s.vx), static_cast<float>(s.vy), static_cast<float>(s.wz),
                           static_cast<float>(s.height), static_cast<float>(s.roll), static_cast<float>(s.pitch)};
+    static_assert(kPropLastCommand == 6, "NavObservation::proprioception is filled in NavProprioception's order");
     for (double c : last) obs.proprioception.push_back(static_cast<float>(c));
     obs.angular_velocity = {static_cast<float>(s.wx), static_cast<float>(s.wy), static_cast<float>(s.wz)};
     obs.motion_estimate = tier.motion_estimate();

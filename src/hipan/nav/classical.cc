@@ -125,10 +125,10 @@ Command ClassicalNavigator::follow_wall(double x, double y, double yaw, bool* ar
 Command ClassicalNavigator::act(const NavObservation& obs) {
   const double x = obs.odom_x, y = obs.odom_y, yaw = obs.odom_yaw;
   if (obs.depth != nullptr && obs.camera != nullptr) {
-    // the tier's measured height, roll and pitch (proprioception: vx, vy, wz, h, roll, pitch, ...)
+    // the tier's measured height, roll and pitch
     const auto& q = obs.proprioception;
     ScanPose at{x, y, yaw, context_.nominal.height, 0.0, 0.0};
-    if (q.size() >= 6) at.height = q[3], at.roll = q[4], at.pitch = q[5];
+    if (q.size() > kPropPitch) at.height = q[kPropHeight], at.roll = q[kPropRoll], at.pitch = q[kPropPitch];
     scan_.add(obs.depth, *obs.camera, at, obs.time);
   }
   // stuck (pinned between obstacles, a turn blocked): back off for a moment, turning away; an arc

@@ -85,8 +85,8 @@ class ClassicalNavigator : public Navigator {
   double follow_time_{0};
   bool arcing_{false};        // arcing round a wall's end at the last step
   double arc_turn_{0}, arc_yaw_{0};  // rad turned in this arc, and the yaw at the last step
-  double last_cross_{0};
-  double recover_until_{-1}, anchor_time_{0}, anchor_x_{0}, anchor_y_{0};  // stuck detection  // signed m-line distance at the last step (bug: crossings count)
+  double last_cross_{0};  // signed m-line distance at the last step (bug: crossings count)
+  double recover_until_{-1}, anchor_time_{0}, anchor_x_{0}, anchor_y_{0};  // stuck detection
 };
 
 }  // namespace hipan

@@ -56,17 +56,19 @@ void HipanStudentNavigator::reset(const EpisodeStart&) {
 Command HipanStudentNavigator::act(const NavObservation& obs) {
   require(obs.depth != nullptr && obs.camera != nullptr, "hipan", "needs the depth image and its camera");
   const ObsLayout& l = policy_->layout();
-  if (obs.proprioception.size() < 6) throw Error("hipan: the observation's proprioception has fewer than 6 values");
+  if (obs.proprioception.size() <= kPropPitch) {
+    throw Error("hipan: the observation's proprioception has no height, roll and pitch");
+  }
   const float height = obs.motion_estimate[3];
   // the episode starts at rest: c_{t-1} is a stand in the current posture (as in training)
-  if (first_) last_ = {0, 0, 0, obs.proprioception[3], obs.proprioception[4]}, first_ = false;
+  if (first_) last_ = {0, 0, 0, obs.proprioception[kPropHeight], obs.proprioception[kPropRoll]}, first_ = false;
   // the depth image as in training: clipped at the camera's range, normalised, resized
   preprocess_.clip = obs.camera->clip;
   preprocess_depth(preprocess_, obs.depth, obs.camera->width, obs.camera->height, image_);
   float* x = state_.data();
   std::copy(image_.begin(), image_.end(), x + l.at("depth").offset);
   const int rp = l.at("roll_pitch").offset, av = l.at("angular_velocity_body").offset;
-  x[rp] = obs.proprioception[4], x[rp + 1] = obs.proprioception[5];
+  x[rp] = obs.proprioception[kPropRoll], x[rp + 1] = obs.proprioception[kPropPitch];
   std::copy(obs.angular_velocity.begin(), obs.angular_velocity.end(), x + av);
   const int pc = l.at("previous_command").offset;
   for (int k = 0; k < kNumCommands; ++k) x[pc + k] = static_cast<float>(last_[k]);

@@ -24,12 +24,17 @@ struct NavNeeds {
   bool privileged{false};  // the planner and the true pose (the oracle)
 };
 
+/// NavObservation::proprioception's slots: the tier's vx, vy, wz, h, roll, pitch, then the last
+/// command (5).
+enum NavProprioception : int { kPropVx, kPropVy, kPropWz, kPropHeight, kPropRoll, kPropPitch, kPropLastCommand };
+
 struct NavObservation {
   double time{0};  // s since the episode's start
   // the depth image (H x W, row-major, metres, clipped at camera->clip); null when not needed
   const float* depth{nullptr};
   const CameraConfig* camera{nullptr};
-  // proprioception of the tier: [vx, vy, wz, h, roll, pitch, last command (5)] (both tiers)
+  // proprioception of the tier, by NavProprioception: [vx, vy, wz, h, roll, pitch, last command (5)]
+  // (both tiers)
   std::vector<float> proprioception;
   // the imu's body angular velocity (wx, wy, wz) and the low level's motion estimate x_m_hat (vx,
   // vy, vz, h, roll; NavTier::motion_estimate): the student's o_p^H and x_m_hat (both tiers)

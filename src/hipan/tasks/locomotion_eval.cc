@@ -18,17 +18,23 @@ namespace {
 // the nominal command: the curriculum's start (standing still at the trained stance height)
 const std::array<double, kCommandDim> kNominal = CurriculumConfig{}.start;
 
-// flat ground, no curricula; the student's history when the policy is a student
-LocomotionConfig eval_env_config(const PolicyFile& policy, const std::string& dr, double episode_s) {
-  LocomotionConfig c;
+// `c` for a policy that holds commands set from outside: no curricula, no resampling, the policy's
+// gait prior, and the student's history when the policy is a student
+LocomotionConfig held_command_env(LocomotionConfig c, const PolicyFile& policy) {
   c.student_history = locomotion_student_history(policy.layout());
   c.gait = GaitPrior::from_json(policy.metadata("gait", "{}"), "policy");
-  c.flat = true;
-  c.dr_preset = dr;
   c.command_curriculum = false;
   c.terrain_curriculum = false;
-  c.episode_s = episode_s + 1.0;  // our episodes end by themselves, not by the env's clock
   c.resample_s = 1e9;
+  return c;
+}
+
+// the sweeps' env: flat ground, held commands
+LocomotionConfig eval_env_config(const PolicyFile& policy, const std::string& dr, double episode_s) {
+  LocomotionConfig c = held_command_env(LocomotionConfig{}, policy);
+  c.flat = true;
+  c.dr_preset = dr;
+  c.episode_s = episode_s + 1.0;  // our episodes end by themselves, not by the env's clock
   return c;
 }
 
@@ -427,7 +433,7 @@ std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, co
 namespace hipan {
 
 double MarginRow::margin() const {
-  const double in = in_place.at("total");
+  const double in = standing.at("total");
   return in > 0 ? walking.at("total") / in - 1.0 : 0.0;
 }
 
@@ -436,15 +442,10 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
   const double h0 = CurriculumConfig{}.start[kCmdHeight];
   // one run of every robot holding `command`: each term's mean per robot step, and the clipped total
   auto run = [&](bool terrain, double vx, double* dt) {
-    LocomotionConfig c = training_env;
-    c.student_history = locomotion_student_history(policy.layout());
-    c.gait = GaitPrior::from_json(policy.metadata("gait", "{}"), "policy");
+    LocomotionConfig c = held_command_env(training_env, policy);
     c.flat = !terrain;
-    c.command_curriculum = false;
-    c.terrain_curriculum = false;
     c.random_initial_age = false;
     c.max_init_level = mc.max_level;
-    c.resample_s = 1e9;
     c.rewards.penalty_start = 1.0;  // the penalties at full weight, where the penalty curriculum ends
     LocomotionEnv env(c, mc.robots, mc.seed);
     policy.require_layout(env.obs_layout());
@@ -477,11 +478,11 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
       row.terrain = terrain;
       row.command = vx;
       row.walking = run(terrain, vx, &dt);
-      row.in_place = standing;
+      row.standing = standing;
       const double r1 = rc.weights[0] * reward_velocity_tracking(vx, 0.0, 0.0, 0.0, rc.sigma[0], rc.squared_tracking_kernels) *
                         (rc.scale_by_dt ? dt : 1.0);
-      row.in_place["total"] += r1 - row.in_place["r1_velocity"];
-      row.in_place["r1_velocity"] = r1;
+      row.standing["total"] += r1 - row.standing["r1_velocity"];
+      row.standing["r1_velocity"] = r1;
       rows.push_back(std::move(row));
     }
   }

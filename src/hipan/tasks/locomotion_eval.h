@@ -136,8 +136,7 @@ struct MarginConfig {
 struct MarginRow {
   bool terrain{false};
   double command{0};
-  std::map<std::string, double> walking, in_place;  // reward term -> mean per step, and "total";
-                                                    // in_place: standing still
+  std::map<std::string, double> walking, standing;  // reward term -> mean per step, and "total"
   double margin() const;                            // walking / standing - 1, of the totals
 };
 std::vector<MarginRow> reward_margins(const PolicyFile& policy, const LocomotionConfig& training_env,
