@@ -20,7 +20,7 @@
 #include "hipan/core/parallel.h"
 #include "hipan/core/rng.h"
 #include "hipan/deploy/low_level_controller.h"
-#include "hipan/eval/physics_tier.h"
+#include "hipan/tier/physics_tier.h"
 #include "hipan/nav/hipan_student.h"
 #include "hipan/rl/nav_student.h"
 #include "hipan/rl/safetensors.h"

@@ -31,7 +31,6 @@ void add_figure_commands(CLI::App& app, Action& action);
 void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action);
 
 /// Refuses a --dr that names no preset of configs/sim/domain_randomization.yaml (UsageError).
-void check_dr(const std::string& dr);
 
 /// Parses "x,y" (throws UsageError naming the option).
 Vec2 parse_xy(const std::string& text, const std::string& option);

@@ -1,7 +1,9 @@
 // hipan eval locomotion | hipan eval reward-margin | hipan play locomotion
 #include <fmt/format.h>
 
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -10,6 +12,7 @@
 #include "hipan/core/files.h"
 #include "hipan/rl/policy_file.h"
 #include "hipan/tasks/locomotion_eval.h"
+#include "hipan/tier/physics_tier.h"
 #include "hipan/viz/plot.h"
 
 namespace hipan::cli {
@@ -35,11 +38,47 @@ struct LocoArgs {
   bool json{false}, calibrate{false};
 };
 
-const std::array<const char*, kCommandDim> kUnits{"m/s", "m/s", "rad/s", "m", "rad"};
+const std::array<const char*, kNumCommands> kUnits{"m/s", "m/s", "rad/s", "m", "rad"};
+
+// the motion estimator's error for the response file: the last row's motion_rmse/* of the
+// student's training metrics beside the policy (student-metrics.csv of a shipped model, metrics.csv
+// of a run folder); false when there is none
+bool read_motion_estimate_error(const fs::path& policy, ResponseModel& m) {
+  for (const char* name : {"student-metrics.csv", "metrics.csv"}) {
+    const fs::path csv = policy.parent_path() / name;
+    std::ifstream in(csv);
+    std::string header, line, last;
+    if (!in || !std::getline(in, header)) continue;
+    while (std::getline(in, line)) {
+      if (!line.empty()) last = line;
+    }
+    auto split = [](const std::string& text) {
+      std::vector<std::string> f;
+      std::stringstream ss(text);
+      for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+      return f;
+    };
+    const std::vector<std::string> keys = split(header), values = split(last);
+    const std::array<const char*, 5> channels{"motion_rmse/vx", "motion_rmse/vy", "motion_rmse/vz", "motion_rmse/h",
+                                              "motion_rmse/roll"};
+    std::array<double, 5> e{};
+    int found = 0;
+    for (size_t i = 0; i < keys.size() && i < values.size(); ++i) {
+      for (int k = 0; k < 5; ++k) {
+        if (keys[i] == channels[k] && !values[i].empty()) e[k] = std::stod(values[i]), ++found;
+      }
+    }
+    if (found != 5) continue;
+    m.motion_estimate_error = e;
+    m.motion_estimate_source = fmt::format("{}, last row, motion_rmse/*", csv.string());
+    return true;
+  }
+  return false;
+}
 
 
 void run_eval(const LocoArgs& a) {
-  check_dr(a.dr);
+  check_dr_preset(a.dr);
   const PolicyFile policy = PolicyFile::load(a.policy);
   LocoEvalConfig c;
   c.dr = a.dr;
@@ -80,9 +119,14 @@ void run_eval(const LocoArgs& a) {
     ResponseModel m = calibrate_locomotion(policy, c, &curves);
     m.posture = calibrate_posture(policy, c);
     m.roll_rate = calibrate_roll_rate(policy, c);
+    if (!read_motion_estimate_error(a.policy, m)) {
+      std::cerr << fmt::format("no motion_rmse/* beside {} (student-metrics.csv or metrics.csv): the body tier's "
+                               "x_m_hat will be the true x_m\n",
+                               a.policy);
+    }
     m.save(a.out);
     std::vector<Panel> panels;
-    for (int k = 0; k < kCommandDim; ++k) {
+    for (int k = 0; k < kNumCommands; ++k) {
       Panel p;
       p.title = fmt::format("{} step responses", names[k]);
       p.x_label = "s after the step";
@@ -103,15 +147,15 @@ void run_eval(const LocoArgs& a) {
   if (!a.out.empty()) require_writable_output(fs::path(a.out) / "results.json");
   const LocoEvalResult r = evaluate_locomotion(policy, c);
   nlohmann::json j;
-  for (int k = 0; k < kCommandDim; ++k) j["rmse"][names[k]] = r.rmse[k];
-  for (int k = 0; k < kCommandDim; ++k) j["gain"][names[k]] = r.gain[k];
-  for (int k = 0; k < kCommandDim; ++k) j["gain_by_side"][names[k]] = {r.gain_by_side[k][0], r.gain_by_side[k][1]};
+  for (int k = 0; k < kNumCommands; ++k) j["rmse"][names[k]] = r.rmse[k];
+  for (int k = 0; k < kNumCommands; ++k) j["gain"][names[k]] = r.gain[k];
+  for (int k = 0; k < kNumCommands; ++k) j["gain_by_side"][names[k]] = {r.gain_by_side[k][0], r.gain_by_side[k][1]};
   j["fall_rate"] = r.fall_rate;
   j["collision_rate"] = r.collision_rate;
   j["power_w"] = r.power_w;
   j["episodes"] = r.episodes;
   j["dr"] = a.dr;
-  for (int k = 0; k < kCommandDim; ++k) j["ranges"][names[k]] = {r.ranges[k][0], r.ranges[k][1]};
+  for (int k = 0; k < kNumCommands; ++k) j["ranges"][names[k]] = {r.ranges[k][0], r.ranges[k][1]};
   std::string md = fmt::format("| policy | dr | vx (m/s) | vy (m/s) | wz (rad/s) | h (m) | roll (rad) | falls | collisions | power (W) |\n"
                                "|---|---|---|---|---|---|---|---|---|---|\n"
                                "| {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.4f} | {:.3f} | {:.1f} % | {:.2f} % | {:.0f} |\n",
@@ -122,12 +166,12 @@ void run_eval(const LocoArgs& a) {
                     "h {:.2f}, roll {:.2f}\n",
                     r.gain[0], r.gain[1], r.gain[2], r.gain[3], r.gain[4]);
   md += "By side of the nominal command (below / above):";
-  for (int k = 0; k < kCommandDim; ++k) {
+  for (int k = 0; k < kNumCommands; ++k) {
     md += fmt::format("{} {} {:.2f} / {:.2f}", k ? "," : "", names[k], r.gain_by_side[k][0], r.gain_by_side[k][1]);
   }
   md += "\n";
   // where the falls happened: the channel each fallen episode's hold varied, and its value
-  std::array<int, kCommandDim> by_channel{};
+  std::array<int, kNumCommands> by_channel{};
   j["falls"] = nlohmann::json::array();
   for (const auto& f : r.falls) {
     ++by_channel[f.channel];
@@ -150,7 +194,7 @@ void run_eval(const LocoArgs& a) {
     }
     write_file_atomic(fs::path(a.out) / "holds.csv", csv);
     std::vector<Panel> panels;
-    for (int k = 0; k < kCommandDim; ++k) {
+    for (int k = 0; k < kNumCommands; ++k) {
       Panel p;
       p.title = fmt::format("{}: RMSE {:.3f} {}, gain {:.2f} ({:.2f} / {:.2f})", names[k], r.rmse[k], kUnits[k], r.gain[k],
                             r.gain_by_side[k][0], r.gain_by_side[k][1]);
@@ -174,9 +218,9 @@ void run_eval(const LocoArgs& a) {
 }
 
 void run_play(const LocoArgs& a) {
-  check_dr(a.dr);
+  check_dr_preset(a.dr);
   require_writable_output(fs::path(a.out) / "trajectory.csv");
-  std::array<double, kCommandDim> cmd{};
+  std::array<double, kNumCommands> cmd{};
   {
     std::vector<double> v;
     size_t at = 0;
@@ -189,7 +233,7 @@ void run_play(const LocoArgs& a) {
       }
       at = comma + 1;
     }
-    if (v.size() != kCommandDim) throw UsageError("--cmd: five numbers vx,vy,wz,h,roll, not '" + a.cmd + "'");
+    if (v.size() != kNumCommands) throw UsageError("--cmd: five numbers vx,vy,wz,h,roll, not '" + a.cmd + "'");
     std::copy(v.begin(), v.end(), cmd.begin());
   }
   const PolicyFile policy = PolicyFile::load(a.policy);
@@ -273,12 +317,6 @@ void run_margin(const MarginArgs& a) {
 }
 
 }  // namespace
-
-void check_dr(const std::string& dr) {
-  if (dr != "train" && dr != "test" && dr != "none") {
-    throw UsageError("--dr: unknown preset '" + dr + "' (known: none, train, test)");
-  }
-}
 
 void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action) {
   auto ea = std::make_shared<LocoArgs>();

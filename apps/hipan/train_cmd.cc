@@ -10,14 +10,10 @@
 #include "hipan/core/config.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
-#include "hipan/eval/physics_tier.h"
-#include "hipan/rl/nav_student.h"
 #include "hipan/rl/policy_file.h"
-#include "hipan/rl/student.h"
-#include "hipan/rl/trainer.h"
+#include "hipan/rl/trainer_registry.h"
 #include "hipan/tasks/registry.h"
 #include "hipan/viz/plot.h"
-#include "hipan/world/family.h"
 
 namespace hipan::cli {
 
@@ -31,43 +27,7 @@ struct TrainArgs {
   int64_t seed{-1};
 };
 
-void on_signal(int) { PpoTrainer::stop_requested() = true; }
-
-// what the tasks need from above them: the navigation task's physics-tier robots (env.physics), one
-// PhysicsWorld (the compiled scene, the low level's weights) per training world, shared by its robots
-TaskHooks task_hooks() {
-  TaskHooks h;
-  h.physics = [](const World& world, const NavPhysicsConfig& c) -> NavTierMaker {
-    PhysicsTierConfig pc = PhysicsTierConfig::for_low_level(c.low_level);
-    pc.dr = c.dr;
-    auto shared = std::make_shared<const PhysicsWorld>(world, pc);
-    return [shared]() -> std::unique_ptr<NavTier> { return std::make_unique<PhysicsTier>(*shared); };
-  };
-  return h;
-}
-
-// the command line's --task, --iterations and --seed over the config's; the recorded config (DIR/config.yaml, the export's metadata)
-// carries the values the run used (issue #23: a --seed 3 run recorded the file's seed)
-void apply_overrides(const TrainArgs& a, RunSettings& run) {
-  if (!a.task.empty()) run.task = a.task;
-  if (a.iterations >= 0) run.iterations = a.iterations;
-  if (a.seed >= 0) run.seed = static_cast<uint64_t>(a.seed);
-  YAML::Node resolved = YAML::Load(run.source_yaml);
-  resolved["task"] = run.task;
-  resolved["iterations"] = run.iterations;
-  resolved["seed"] = run.seed;
-  run.source_yaml = YAML::Dump(resolved) + "\n";
-}
-
-// either trainer: continue from DIR/checkpoint.pt when asked, then train
-template <class Trainer>
-void resume_and_train(const TrainArgs& a, Trainer& trainer) {
-  if (a.resume) {
-    trainer.resume();
-    std::cerr << fmt::format("resumed {} at iteration {}\n", a.out, trainer.iteration());
-  }
-  trainer.train();
-}
+void on_signal(int) { training_stop_requested() = true; }
 
 // `train --from DIR`: the run in DIR again, from its resolved config and the config files it read,
 // as it read them (issue #23)
@@ -93,42 +53,6 @@ std::filesystem::path replay_run(const std::string& dir) {
   return config;
 }
 
-// the config file with each --set KEY.PATH=VALUE applied (the value read as YAML: 0.5, true, [1, 2]);
-// a key the trainer does not know is refused later by check_unknown, as in the file
-ConfigReader load_with_sets(const std::filesystem::path& path, const std::vector<std::string>& sets) {
-  const ConfigReader file = ConfigReader::load(path);  // records the file among the run's inputs
-  if (sets.empty()) return file;
-  YAML::Node root = YAML::Clone(file.node());
-  for (const std::string& set : sets) {
-    const size_t eq = set.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw UsageError(fmt::format("--set {}: expected KEY.PATH=VALUE, e.g. env.physics.share=0.5", set));
-    }
-    std::vector<std::string> keys;
-    std::stringstream path_in(set.substr(0, eq));
-    for (std::string k; std::getline(path_in, k, '.');) {
-      if (k.empty()) throw UsageError(fmt::format("--set {}: an empty key in the path", set));
-      keys.push_back(k);
-    }
-    YAML::Node value;
-    try {
-      value = YAML::Load(set.substr(eq + 1));
-    } catch (const YAML::Exception& e) {
-      throw UsageError(fmt::format("--set {}: the value is not YAML ({})", set, e.msg));
-    }
-    std::vector<YAML::Node> chain{root};
-    for (size_t i = 0; i + 1 < keys.size(); ++i) {
-      YAML::Node next = chain.back()[keys[i]];
-      if (next.IsDefined() && !next.IsMap()) {
-        throw UsageError(fmt::format("--set {}: {} is not a section of {}", set, keys[i], path.string()));
-      }
-      chain.push_back(next);
-    }
-    chain.back()[keys.back()] = value;
-  }
-  return ConfigReader::parse(YAML::Dump(root) + "\n", path.string() + " (with --set)");
-}
-
 void run_train(const TrainArgs& a) {
   std::filesystem::path config_path = a.config;
   if (!a.from.empty()) config_path = replay_run(a.from);
@@ -141,53 +65,18 @@ void run_train(const TrainArgs& a) {
     }
   }
   require_writable_output(std::filesystem::path(a.out) / "metrics.csv");
-  const ConfigReader reader = load_with_sets(config_path, a.sets);
+  const ConfigReader reader = ConfigReader::load_with_sets(config_path, a.sets);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  const std::string algorithm = reader.get_string("algorithm", "ppo");
-  if (algorithm == "dagger" && reader.get_string("task", "") == "navigation") {
-    // the high-level student (issue #21): depth, a recurrent perception estimator, dagger on the teacher
-    NavStudentTrainConfig config = NavStudentTrainConfig::from_config(reader);
-    apply_overrides(a, config);
-    // a relative teacher path reads from the working directory, else from the repository (models/...)
-    if (config.teacher.is_relative() && !std::filesystem::exists(config.teacher)) {
-      config.teacher = config_dir().parent_path() / config.teacher;
-    }
-    auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed, task_hooks());
-    NavStudentTrainer trainer(*env, config, a.out);
-    reader.check_unknown();
-    resume_and_train(a, trainer);
-    std::cout << fmt::format("{}: {} iterations, {} samples, losses c {:.4f} z {:.4f}, success {:.2f}; student in "
-                             "{}/student.safetensors\n",
-                             a.out, trainer.iteration(), trainer.samples(), trainer.last_losses()[0],
-                             trainer.last_losses()[1], trainer.recent_success(), a.out);
-    if (PpoTrainer::stop_requested()) throw Error("stopped by a signal; checkpoint saved, continue with --resume");
-    return;
+  const RunOverrides overrides{a.task, a.iterations, a.seed};
+  auto run = make_training_run(reader, overrides, make_task, a.out);
+  if (a.resume) {
+    run->resume();
+    std::cerr << fmt::format("resumed {} at iteration {}\n", a.out, run->iteration());
   }
-  if (algorithm == "dagger") {
-    StudentTrainConfig config = StudentTrainConfig::from_config(reader);
-    apply_overrides(a, config);
-    auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed, task_hooks());
-    StudentTrainer trainer(*env, config, a.out);
-    reader.check_unknown();  // the trainer and the task have read what they use
-    resume_and_train(a, trainer);
-    std::cout << fmt::format("{}: {} iterations, {} samples, losses a {:.4f} z {:.4f} m {:.4f}; student in "
-                             "{}/student.safetensors, motion estimator in {}/motion_estimator.safetensors\n",
-                             a.out, trainer.iteration(), trainer.samples(), trainer.last_losses()[0],
-                             trainer.last_losses()[1], trainer.last_losses()[2], a.out, a.out);
-    if (PpoTrainer::stop_requested()) throw Error("stopped by a signal; checkpoint saved, continue with --resume");
-    return;
-  }
-  if (algorithm != "ppo") reader.fail("algorithm", "ppo or dagger");
-  TrainConfig config = TrainConfig::from_config(reader);
-  apply_overrides(a, config);
-  auto env = make_task(config.task, reader.child("env"), config.num_envs, config.seed, task_hooks());
-  PpoTrainer trainer(*env, config, a.out);
-  reader.check_unknown();  // the trainer and the task have read what they use
-  resume_and_train(a, trainer);
-  std::cout << fmt::format("{}: {} iterations, {} samples, mean return {:.2f}; policy in {}/policy.safetensors\n",
-                           a.out, trainer.iteration(), trainer.last().samples, trainer.last().mean_return, a.out);
-  if (PpoTrainer::stop_requested()) throw Error("stopped by a signal; checkpoint saved, continue with --resume");
+  run->train();
+  std::cout << run->report() << "\n";
+  if (training_stop_requested()) throw Error("stopped by a signal; checkpoint saved, continue with --resume");
 }
 
 void run_policy_info(const std::string& path) {

@@ -60,9 +60,9 @@ env:
     depth: [45, 80]      # px: the policy's input, the 180 x 320 render (configs/sense.yaml) area-resized
                          # 4x for 2 cores (ours; the paper's cnn reads 180 x 320: docs/navigation-student.md)
     augment: true        # paper §IV-D: random erasing, blur, noise; the mount offset per episode
-    # x_m_hat on the body tier: x_m + the v7 low-level student's measured estimator rmse (vx, vy, vz,
-    # h, roll; models/lowlevel/student-metrics.csv, its last iteration). SPEC Departures: declared
-    motion_noise: [0.073, 0.065, 0.055, 0.021, 0.022]
+    # x_m_hat is the tier's: on the body tier x_m + the low-level student's measured estimator rmse,
+    # from the response file's motion_estimate (models/lowlevel/response.yaml; SPEC Departures 7), the
+    # same source evaluation reads
   physics:               # issue #21, the gap between the tiers: a share of the robots in mujoco with the
     share: 0.0           # low-level student in the loop (their x_m_hat the estimator's, no added noise);
     dr: none             # 0.25 of 16 robots made a dagger iteration's collect ~20 % slower (2026-12-21)

@@ -49,3 +49,6 @@ roll_rate:
   rates: [0, 1, 2, 4, 8]
   fall_rate: [0.0062500000000000003, 0, 0, 0, 0]
   amplitude: 0.67000000000000004
+motion_estimate:
+  error: [0.073, 0.065, 0.055, 0.021, 0.022]
+  source: "the v7 student's last DAgger iteration (models/lowlevel/student-metrics.csv, motion_rmse/vx, vy, vz, h, roll)"

@@ -36,29 +36,35 @@ target_link_libraries(hipan_sim PUBLIC hipan_world hipan_robot ${MUJOCO_LIBRARY}
 add_library(hipan_rl_io STATIC rl/safetensors.cc rl/policy_file.cc rl/blas_check.cc rl/metrics_log.cc)
 target_link_libraries(hipan_rl_io PUBLIC hipan_core)
 add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/runner.cc rl/trainer.cc rl/dagger.cc rl/student.cc
-            rl/nav_student.cc)
+            rl/nav_student.cc rl/trainer_registry.cc)
 target_link_libraries(hipan_rl PUBLIC hipan_rl_io ${TORCH_LIBRARIES})
 target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 
-# the low-level controller: torch-free, below the tasks that train it and the tiers that run it
-add_library(hipan_deploy STATIC deploy/low_level_controller.cc)
+# what runs on a robot, torch-free: the low-level controller (below the tasks that train it and the
+# tiers that run it) and the one writer of the high level's input
+add_library(hipan_deploy STATIC deploy/low_level_controller.cc deploy/high_level_obs.cc)
 target_link_libraries(hipan_deploy PUBLIC hipan_sim hipan_rl_io)
+
+add_library(hipan_body STATIC body/response.cc body/body_model.cc)
+target_link_libraries(hipan_body PUBLIC hipan_world hipan_robot hipan_plan)
+
+# the dynamics tiers a high level drives: the body tier and the physics tier, below training and
+# evaluation alike
+add_library(hipan_tier STATIC tier/body_tier.cc tier/physics_tier.cc)
+target_link_libraries(hipan_tier PUBLIC hipan_body hipan_sim hipan_deploy)
 
 add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc tasks/locomotion_rewards.cc
   tasks/command_curriculum.cc tasks/locomotion.cc tasks/locomotion_eval.cc tasks/navigation_rewards.cc
   tasks/path_curriculum.cc tasks/navigation.cc)
-target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense hipan_rl_io hipan_body hipan_deploy)
-
-add_library(hipan_body STATIC body/response.cc body/body_model.cc body/nav_tier.cc)
-target_link_libraries(hipan_body PUBLIC hipan_world hipan_robot hipan_plan)
+target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense hipan_rl_io hipan_body hipan_deploy hipan_tier)
 
 add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc nav/oracle.cc nav/hipan_teacher.cc
             nav/hipan_student.cc)
-target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense hipan_rl_io)
+target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense hipan_rl_io hipan_deploy)
 
-# the benchmark harness, with the tier as a parameter (body: body/nav_tier.h; physics: here)
-add_library(hipan_eval STATIC eval/evaluation.cc eval/physics_tier.cc)
-target_link_libraries(hipan_eval PUBLIC hipan_nav hipan_sim hipan_deploy hipan_body)
+# the benchmark harness: worlds, the job list, the parallel episodes and the record, on either tier
+add_library(hipan_eval STATIC eval/evaluation.cc eval/benchmark.cc)
+target_link_libraries(hipan_eval PUBLIC hipan_nav hipan_tier)
 
 add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc viz/plot.cc viz/nav_figures.cc
             viz/replay.cc)

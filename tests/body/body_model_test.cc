@@ -138,7 +138,7 @@ TEST(Response, InterpolatesAndRoundTripsItsFile) {
   const auto file = dir / "response.yaml";
   m.save(file);
   const ResponseModel r = ResponseModel::load(file);
-  for (int k = 0; k < kNumChannels; ++k) {
+  for (int k = 0; k < kNumCommands; ++k) {
     ASSERT_EQ(r.channels[k].points.size(), m.channels[k].points.size());
     EXPECT_DOUBLE_EQ(r.channels[k].points[1].tau, m.channels[k].points[1].tau);
   }

@@ -7,7 +7,7 @@
 namespace hipan {
 namespace {
 
-using Errors = std::array<double, kCommandDim>;
+using Errors = std::array<double, kNumCommands>;
 const Errors kGood{0.01, 0.01, 0.01, 0.001, 0.01};
 const Errors kBad{0.5, 0.01, 0.01, 0.001, 0.01};
 
@@ -23,7 +23,7 @@ TEST(CommandCurriculum, StartsWithOneCellAroundTheStartCommand) {
   EXPECT_GT(c.weight(start), 0);
   Rng rng(1);
   for (int k = 0; k < 100; ++k) {
-    std::array<double, kCommandDim> cmd{};
+    std::array<double, kNumCommands> cmd{};
     EXPECT_EQ(c.sample(rng, cmd), start);
     EXPECT_NEAR(cmd[kCmdVx], 0.0, 1.5 / 7 + 1e-9);      // within the middle vx bin
     EXPECT_GE(cmd[kCmdHeight], 0.25 - 1e-9);             // the [0.25, 0.30) height bin
@@ -67,7 +67,7 @@ TEST(CommandCurriculum, MasteredPostureCellsDoNotDrownTheMovingCommands) {
   int moving = 0;
   const int draws = 4000;
   for (int k = 0; k < draws; ++k) {
-    std::array<double, kCommandDim> cmd{};
+    std::array<double, kNumCommands> cmd{};
     moving += c.coords(c.sample(rng, cmd))[kCmdVx] != coords[kCmdVx];
   }
   EXPECT_NEAR(static_cast<double>(moving) / draws, 0.5, 0.04);  // (0.5 + 0.5) / (1 + 0.5 + 0.5); a 5-d draw gives 2 %
@@ -135,7 +135,7 @@ TEST(CommandCurriculum, CellOfClampsToTheGrid) {
   CommandCurriculum c;
   const auto lo = c.coords(c.cell_of({-9, -9, -9, -9, -9}));
   const auto hi = c.coords(c.cell_of({9, 9, 9, 9, 9}));
-  for (int i = 0; i < kCommandDim; ++i) {
+  for (int i = 0; i < kNumCommands; ++i) {
     EXPECT_EQ(lo[i], 0);
     EXPECT_EQ(hi[i], c.config().bins[i] - 1);
   }

@@ -54,9 +54,9 @@ TEST(LocomotionEnv, TeacherLayoutIsTheStateOfSpec4) {
 // sagittal plane (legs swapped, hips, roll, lateral speed and yaw-rate command negated)
 TEST(LocomotionEnv, TheMirrorIsWhatTheMirroredRobotObserves) {
   LocomotionEnv env(flat_config(), 2, 7);
-  const std::array<double, kCommandDim> cmd{0.5, 0.2, 0.3, 0.25, 0.1};
+  const std::array<double, kNumCommands> cmd{0.5, 0.2, 0.3, 0.25, 0.1};
   env.hold_command(0, cmd);
-  env.hold_command(1, std::array<double, kCommandDim>{0.5, -0.2, -0.3, 0.25, -0.1});
+  env.hold_command(1, std::array<double, kNumCommands>{0.5, -0.2, -0.3, 0.25, -0.1});
   RobotState a;
   a.position = {5, 5, 0.6};  // in the air: no contacts, the same ground under both
   a.roll = 0.2, a.pitch = 0.1;
@@ -113,14 +113,14 @@ TEST(LocomotionEnv, RandomInitialAgesSpreadTheFirstEpisodes) {
 
 TEST(LocomotionEnv, ObservationsCarryTheHeldCommandAndTheState) {
   LocomotionEnv env(flat_config(), 2, 7);
-  const std::array<double, kCommandDim> cmd{0.5, -0.2, 0.3, 0.22, 0.1};
+  const std::array<double, kNumCommands> cmd{0.5, -0.2, 0.3, 0.22, 0.1};
   env.hold_command(1, cmd);
   const int d = env.obs_layout().size();
   std::vector<float> obs(2 * d), critic(2 * d);
   env.observe(obs.data(), critic.data());
   EXPECT_EQ(obs, critic);
   const int c0 = env.obs_layout().at("command").offset;
-  for (int k = 0; k < kCommandDim; ++k) EXPECT_FLOAT_EQ(obs[d + c0 + k], static_cast<float>(cmd[k]));
+  for (int k = 0; k < kNumCommands; ++k) EXPECT_FLOAT_EQ(obs[d + c0 + k], static_cast<float>(cmd[k]));
   // x_m's height slot matches the sim's ground ray; the scan reads base height on flat ground
   const int m0 = env.obs_layout().at("motion").offset, s0 = env.obs_layout().at("height_scan").offset;
   EXPECT_NEAR(obs[m0 + 3], env.sim().base_height(0), 1e-5);
@@ -129,7 +129,7 @@ TEST(LocomotionEnv, ObservationsCarryTheHeldCommandAndTheState) {
 
 TEST(LocomotionEnv, StandingStillEarnsTrackingRewardAndNoFalls) {
   LocomotionEnv env(flat_config(), 2, 7);
-  for (int i = 0; i < 2; ++i) env.hold_command(i, std::array<double, kCommandDim>{0, 0, 0, 0.28, 0});
+  for (int i = 0; i < 2; ++i) env.hold_command(i, std::array<double, kNumCommands>{0, 0, 0, 0.28, 0});
   std::vector<float> zeros(2 * kNumJoints, 0.0f);
   StepResult res;
   double total = 0;
@@ -177,7 +177,7 @@ TEST(LocomotionEnv, AStandingShareOfCommandsStandsWithTheirPosture) {
 TEST(LocomotionEnv, TheActionPenaltiesReadDqNotTheRawOutput) {
   // SPEC §4: a = dq, the pd targets are q0 + dq = q0 + action_scale * output
   LocomotionEnv env(flat_config(), 1, 3);
-  env.hold_command(0, std::array<double, kCommandDim>{0, 0, 0, 0.28, 0});
+  env.hold_command(0, std::array<double, kNumCommands>{0, 0, 0, 0.28, 0});
   std::vector<float> ones(kNumJoints, 1.0f), zeros(kNumJoints, 0.0f);
   StepResult res;
   env.step(ones.data(), res);
@@ -210,7 +210,7 @@ TEST(LocomotionEnv, StudentHistoryIsNewestFirstAndTheCriticIsTheTeachersState) {
   LocomotionEnv env(c, 1, 5);
   const int P = proprioception_layout().size();
   ASSERT_EQ(env.obs_layout().name, "locomotion_student");
-  ASSERT_EQ(env.obs_layout().size(), 3 * P + kCommandDim);
+  ASSERT_EQ(env.obs_layout().size(), 3 * P + kNumCommands);
   EXPECT_EQ(locomotion_student_history(env.obs_layout()), 3);
   EXPECT_EQ(locomotion_student_history(env.critic_layout()), 0);
   ASSERT_EQ(env.critic_layout(), locomotion_teacher_layout());
@@ -238,7 +238,7 @@ TEST(LocomotionEnv, StudentHistoryIsNewestFirstAndTheCriticIsTheTeachersState) {
   }
   EXPECT_NE(seen[3], seen[2]);
   const int c0 = env.obs_layout().at("command").offset;
-  for (int k = 0; k < kCommandDim; ++k) EXPECT_FLOAT_EQ(obs[c0 + k], static_cast<float>(env.command(0)[k]));
+  for (int k = 0; k < kNumCommands; ++k) EXPECT_FLOAT_EQ(obs[c0 + k], static_cast<float>(env.command(0)[k]));
 }
 
 // with the prior on, a zero residual trots when commanded to move and stands when not; the
@@ -247,8 +247,8 @@ TEST(LocomotionEnv, TheGaitPriorTrotsUnderAZeroResidual) {
   LocomotionConfig c = flat_config();
   c.gait.enabled = true;
   LocomotionEnv env(c, 2, 7);
-  env.hold_command(0, std::array<double, kCommandDim>{0.5, 0, 0, 0.28, 0});
-  env.hold_command(1, std::array<double, kCommandDim>{0, 0, 0, 0.28, 0});
+  env.hold_command(0, std::array<double, kNumCommands>{0.5, 0, 0, 0.28, 0});
+  env.hold_command(1, std::array<double, kNumCommands>{0, 0, 0, 0.28, 0});
   const auto meta = env.metadata();
   ASSERT_EQ(meta.count("gait"), 1u);
   EXPECT_TRUE(GaitPrior::from_json(meta.at("gait"), "env").enabled);

@@ -152,11 +152,11 @@ TEST(LocomotionEval, EveryFallIsRecordedWithTheHoldItFellUnder) {
     EXPECT_GT(f.t, 0.0);
     EXPECT_LE(f.t, 6.0);
     ASSERT_GE(f.channel, 0);
-    ASSERT_LT(f.channel, kCommandDim);
+    ASSERT_LT(f.channel, kNumCommands);
     // the other channels sit at the nominal command; the varied one lies in its reached range
     EXPECT_GE(f.command[f.channel], r.ranges[f.channel][0]);
     EXPECT_LE(f.command[f.channel], r.ranges[f.channel][1]);
-    for (int k = 0; k < kCommandDim; ++k) {
+    for (int k = 0; k < kNumCommands; ++k) {
       if (k != f.channel) {
         EXPECT_EQ(f.command[k], CurriculumConfig{}.start[k]) << k;
       }

@@ -27,7 +27,7 @@ TEST(NavigationRewards, TermsMatchHandValues) {
   EXPECT_NEAR(reward_desired_speed(1.0, 0.6, 0.8), 1.0, 1e-12);
   EXPECT_NEAR(reward_desired_speed(1.0, 0.3, 0.4), 0.188876, 1e-6);
   // r4: (1 - 0.5)^2 + (0 - 0.2)^2 = 0.29
-  const NavCommand c{1, 0, 0, 0.3, 0}, c1{0.5, 0, 0, 0.3, 0.2}, c2{0.5, 0, 0, 0.3, 0.6};
+  const Command c{1, 0, 0, 0.3, 0}, c1{0.5, 0, 0, 0.3, 0.2}, c2{0.5, 0, 0, 0.3, 0.6};
   EXPECT_NEAR(reward_command_rate(c, c1), 0.29, 1e-12);
   // r5: c - 2 c1 + c2 = (0.5, 0, 0, 0, 0.2) -> 0.25 + 0.04
   EXPECT_NEAR(reward_smooth_command(c, c1, c2), 0.29, 1e-12);
@@ -286,7 +286,7 @@ TEST(NavigationEnv, TheStateCountRisesWhileStandingAndClearsPerEpisode) {
 TEST(NavigationEnv, CommandsAreTheRangesAndBeyondIsFlagged) {
   bool beyond = false;
   const float a[5] = {1, -1, 0, -1, 0.5f};
-  const NavCommand c = command_from_action(a, &beyond);
+  const Command c = command_from_action(a, &beyond);
   EXPECT_FALSE(beyond);
   EXPECT_DOUBLE_EQ(c[0], 1.5);
   EXPECT_DOUBLE_EQ(c[1], -1.0);
@@ -303,7 +303,7 @@ TEST(NavigationEnv, ResponseRandomisationStaysWithinItsBounds) {
   Rng rng(1, 2);
   for (int n = 0; n < 200; ++n) {
     const ResponseModel m = randomize_response(base, 0.25, 0.30, rng);
-    for (int k = 0; k < kNumChannels; ++k) {
+    for (int k = 0; k < kNumCommands; ++k) {
       for (size_t p = 0; p < m.channels[k].points.size(); ++p) {
         const double g = m.channels[k].points[p].gain / base.channels[k].points[p].gain;
         ASSERT_GE(g, 0.75 - 1e-12);
@@ -465,10 +465,14 @@ TEST(NavigationEnv, TheStudentObservesDepthProprioceptionAndTheFinalGoalDetermin
     for (const char* name : {"roll_pitch", "angular_velocity_body", "previous_command"}) {
       for (int k = 0; k < sl.at(name).size; ++k) EXPECT_EQ(o[sl.at(name).offset + k], s[tl.at(name).offset + k]) << name;
     }
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(o[sl.at("goal_body").offset + k], s[tl.at("subgoal_body").offset + k]);
-    // x_m_hat: x_m within five standard deviations of the configured noise, and not equal to it
+    // the goal: the same in the plane; its height over the ground here from the estimated h, as on a robot
+    const std::array<double, 5> error = default_response().motion_estimate_error;
+    for (int k = 0; k < 2; ++k) EXPECT_EQ(o[sl.at("goal_body").offset + k], s[tl.at("subgoal_body").offset + k]);
+    EXPECT_LT(std::abs(o[sl.at("goal_body").offset + 2] - s[tl.at("subgoal_body").offset + 2]), 5 * error[3]);
+    // x_m_hat: x_m within five standard deviations of the response file's measured error, and not equal to it
     const float dv = o[sl.at("linear_velocity_body").offset] - s[tl.at("linear_velocity_body").offset];
-    EXPECT_LT(std::abs(dv), 5 * c.student.motion_noise[0]);
+    EXPECT_GT(error[0], 0.0);
+    EXPECT_LT(std::abs(dv), 5 * error[0]);
     EXPECT_NE(dv, 0.0f);
   }
   // the teacher sees the final goal: no sub-goals without the curriculum

@@ -129,14 +129,14 @@ bool BodyModel::step(const Command& raw, Rng& rng) {
   const double sub_dt = config_.dt / config_.substeps;
   // the low level only knows its trained ranges
   Command cmd = raw;
-  for (int k = 0; k < kNumChannels; ++k) {
+  for (int k = 0; k < kNumCommands; ++k) {
     const auto& r = response_.channels[k].range;
     cmd[k] = std::clamp(std::isfinite(cmd[k]) ? cmd[k] : 0.0, r[0], r[1]);
   }
   // the response to this command, constant over the step's sub-steps
-  std::array<ResponsePoint, kNumChannels> p;
-  std::array<double, kNumChannels> lag{}, rho{};
-  for (int k = 0; k < kNumChannels; ++k) {
+  std::array<ResponsePoint, kNumCommands> p;
+  std::array<double, kNumCommands> lag{}, rho{};
+  for (int k = 0; k < kNumCommands; ++k) {
     p[k] = response_.channels[k].at(cmd[k]);
     lag[k] = 1.0 - std::exp(-sub_dt / p[k].tau);
     rho[k] = std::exp(-sub_dt / std::max(p[k].tau, sub_dt));
@@ -145,8 +145,8 @@ bool BodyModel::step(const Command& raw, Rng& rng) {
   for (int sub = 0; sub < config_.substeps; ++sub) {
     history_.push_back(cmd);
     while (static_cast<int>(history_.size()) > max_delay_steps_) history_.pop_front();
-    std::array<double, kNumChannels> achieved{};
-    for (int k = 0; k < kNumChannels; ++k) {
+    std::array<double, kNumCommands> achieved{};
+    for (int k = 0; k < kNumCommands; ++k) {
       const ChannelResponse& ch = response_.channels[k];
       const int d = std::min(static_cast<int>(history_.size()) - 1, static_cast<int>(std::lround(p[k].delay / sub_dt)));
       const double target = p[k].gain * history_[history_.size() - 1 - d][k];

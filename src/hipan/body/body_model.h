@@ -17,7 +17,6 @@
 
 namespace hipan {
 
-using Command = std::array<double, kNumChannels>;  // vx, vy, wz, h, roll (SPEC §3)
 
 struct BodyConfig {
   double dt{0.1};      // s, one high-level step (SPEC §5: 10 hz)
@@ -74,8 +73,8 @@ class BodyModel {
   ResponseModel response_;
   BodyConfig config_;
   BodyState state_;
-  std::array<double, kNumChannels> mean_{};   // the lagged, noise-free response
-  std::array<double, kNumChannels> noise_{};  // ar(1) tracking noise per channel
+  std::array<double, kNumCommands> mean_{};   // the lagged, noise-free response
+  std::array<double, kNumCommands> noise_{};  // ar(1) tracking noise per channel
   std::deque<Command> history_;               // commands per sub-step, newest last (the delays)
   int max_delay_steps_{0};
   bool fell_{false};

@@ -17,7 +17,7 @@ namespace hipan {
 namespace fs = std::filesystem;
 
 namespace {
-const std::array<const char*, kNumChannels> kNames{"vx", "vy", "wz", "h", "roll"};
+const std::array<const char*, kNumCommands> kNames{"vx", "vy", "wz", "h", "roll"};
 }
 
 ResponsePoint ChannelResponse::at(double command) const {
@@ -83,15 +83,15 @@ ResponseModel ResponseModel::provisional() {
   // 0.1-0.3 s lags), until `hipan eval locomotion --calibrate` measures ours (docs/body.md)
   ResponseModel m;
   m.source = "provisional";
-  const std::array<std::array<double, 2>, kNumChannels> ranges{
+  const std::array<std::array<double, 2>, kNumCommands> ranges{
       {{-1.5, 1.5}, {-1.0, 1.0}, {-1.5, 1.5}, {0.1, 0.4}, {-1.0, 1.0}}};
-  const std::array<double, kNumChannels> accel{3.0, 3.0, 6.0, 1.0, 4.0};
-  const std::array<ResponsePoint, kNumChannels> small{{{0.0, 0.04, 0.20, 0.95, 0.03},
+  const std::array<double, kNumCommands> accel{3.0, 3.0, 6.0, 1.0, 4.0};
+  const std::array<ResponsePoint, kNumCommands> small{{{0.0, 0.04, 0.20, 0.95, 0.03},
                                                         {0.0, 0.04, 0.20, 0.90, 0.03},
                                                         {0.0, 0.04, 0.15, 0.95, 0.05},
                                                         {0.0, 0.04, 0.25, 1.00, 0.005},
                                                         {0.0, 0.04, 0.20, 0.95, 0.02}}};
-  for (int k = 0; k < kNumChannels; ++k) {
+  for (int k = 0; k < kNumCommands; ++k) {
     ChannelResponse& ch = m.channels[k];
     ch.name = kNames[k];
     ch.range = ranges[k];
@@ -114,7 +114,7 @@ ResponseModel ResponseModel::from_config(const ConfigReader& root) {
   ResponseModel m;
   m.source = root.get_string("source", root.file());
   const ConfigReader chs = root.child("channels");
-  for (int k = 0; k < kNumChannels; ++k) {
+  for (int k = 0; k < kNumCommands; ++k) {
     if (!chs.has(kNames[k])) chs.fail(kNames[k], "a channel entry (range, accel, points)");
     const ConfigReader c = chs.child(kNames[k]);
     ChannelResponse& ch = m.channels[k];
@@ -161,6 +161,15 @@ ResponseModel ResponseModel::from_config(const ConfigReader& root) {
       if (!(f >= 0) || !std::isfinite(f)) p.fail("fall_rate", "non-negative falls per second");
     }
   }
+  if (root.has("motion_estimate")) {
+    const ConfigReader p = root.child("motion_estimate");
+    const std::vector<double> e = p.get_doubles("error", {});
+    if (e.size() != 5 || *std::min_element(e.begin(), e.end()) < 0) {
+      p.fail("error", "five non-negative rmse values: vx, vy, vz (m/s), h (m), roll (rad)");
+    }
+    std::copy(e.begin(), e.end(), m.motion_estimate_error.begin());
+    m.motion_estimate_source = p.get_string("source", "");
+  }
   root.check_unknown();
   return m;
 }
@@ -201,6 +210,13 @@ void ResponseModel::save(const fs::path& file) const {
     e << YAML::Key << "rates" << YAML::Value << YAML::Flow << roll_rate.rates;
     e << YAML::Key << "fall_rate" << YAML::Value << YAML::Flow << roll_rate.fall_rate;
     e << YAML::Key << "amplitude" << YAML::Value << roll_rate.amplitude;
+    e << YAML::EndMap;
+  }
+  if (std::any_of(motion_estimate_error.begin(), motion_estimate_error.end(), [](double x) { return x > 0; })) {
+    e << YAML::Key << "motion_estimate" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "error" << YAML::Value << YAML::Flow
+      << std::vector<double>(motion_estimate_error.begin(), motion_estimate_error.end());
+    e << YAML::Key << "source" << YAML::Value << motion_estimate_source;
     e << YAML::EndMap;
   }
   e << YAML::EndMap;

@@ -14,11 +14,11 @@
 
 #include "hipan/core/config.h"
 #include "hipan/plan/planner.h"
+#include "hipan/robot/obs_layout.h"
 
 namespace hipan {
 
 inline constexpr const char* kResponseFormat = "hipan-response/1";
-inline constexpr int kNumChannels = 5;  // vx, vy, wz, h, roll (SPEC §3)
 
 /// The response at one command size |c|.
 struct ResponsePoint {
@@ -72,9 +72,15 @@ struct RollRateHazard {
 
 struct ResponseModel {
   std::string source;  // "provisional", or the policy file it was measured from
-  std::array<ChannelResponse, kNumChannels> channels;
+  std::array<ChannelResponse, kNumCommands> channels;
   PostureTable posture;  // empty: not measured (r8 falls back to its config estimate, no falls)
   RollRateHazard roll_rate;  // empty: not measured (no hazard from roll changes)
+  /// The low-level student's motion estimator's error, rmse of x_m_hat (vx, vy, vz m/s, h m, roll
+  /// rad), measured with the student (its last dagger iteration's motion_rmse/*): the body tier,
+  /// which has no estimator to run, adds noise of this size to x_m, in training and in evaluation
+  /// alike (SPEC Departures 7). All zero: not measured (x_m_hat = x_m).
+  std::array<double, 5> motion_estimate_error{};
+  std::string motion_estimate_source;  // where motion_estimate_error was measured
 
   /// The documented provisional defaults (used until the low level is calibrated).
   static ResponseModel provisional();

@@ -3,13 +3,22 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <mutex>
+#include <sstream>
 
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 
 namespace hipan {
+
+std::filesystem::path config_dir() {
+  if (const char* env = std::getenv("HIPAN_CONFIG_DIR"); env && *env) return std::filesystem::path(env);
+  return std::filesystem::path(HIPAN_SOURCE_DIR) / "configs";
+}
+
+std::filesystem::path repository_dir() { return config_dir().parent_path(); }
 
 namespace {
 std::mutex& loaded_mutex() {
@@ -272,6 +281,42 @@ std::array<double, 2> ConfigReader::get_range(const std::string& key,
   }
   if (v.size() != 2 || !(v[0] <= v[1])) fail(key, "a range [lo, hi] with lo <= hi");
   return {v[0], v[1]};
+}
+
+// the config file with each --set KEY.PATH=VALUE applied (the value read as YAML: 0.5, true, [1, 2]);
+// a key the trainer does not know is refused later by check_unknown, as in the file
+ConfigReader ConfigReader::load_with_sets(const std::filesystem::path& path, const std::vector<std::string>& sets) {
+  const ConfigReader file = load(path);  // records the file among the run's inputs
+  if (sets.empty()) return file;
+  YAML::Node root = YAML::Clone(file.node());
+  for (const std::string& set : sets) {
+    const size_t eq = set.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw UsageError(fmt::format("--set {}: expected KEY.PATH=VALUE, e.g. env.physics.share=0.5", set));
+    }
+    std::vector<std::string> keys;
+    std::stringstream path_in(set.substr(0, eq));
+    for (std::string k; std::getline(path_in, k, '.');) {
+      if (k.empty()) throw UsageError(fmt::format("--set {}: an empty key in the path", set));
+      keys.push_back(k);
+    }
+    YAML::Node value;
+    try {
+      value = YAML::Load(set.substr(eq + 1));
+    } catch (const YAML::Exception& e) {
+      throw UsageError(fmt::format("--set {}: the value is not YAML ({})", set, e.msg));
+    }
+    std::vector<YAML::Node> chain{root};
+    for (size_t i = 0; i + 1 < keys.size(); ++i) {
+      YAML::Node next = chain.back()[keys[i]];
+      if (next.IsDefined() && !next.IsMap()) {
+        throw UsageError(fmt::format("--set {}: {} is not a section of {}", set, keys[i], path.string()));
+      }
+      chain.push_back(next);
+    }
+    chain.back()[keys.back()] = value;
+  }
+  return parse(YAML::Dump(root) + "\n", path.string() + " (with --set)");
 }
 
 }  // namespace hipan

@@ -15,6 +15,12 @@
 
 namespace hipan {
 
+/// The configs/ directory: $HIPAN_CONFIG_DIR, else the source tree's. Defaults name their files
+/// under it (configs/sim/sim.yaml); every such path is a config field that a run may override.
+std::filesystem::path config_dir();
+/// The repository's root beside configs/ (models/ lies there): config_dir()'s parent.
+std::filesystem::path repository_dir();
+
 /// A view of one yaml mapping, remembering which file and field it came from.
 class ConfigReader {
  public:
@@ -31,6 +37,10 @@ class ConfigReader {
   static bool exists(const std::filesystem::path& path);
   /// Parses yaml text; `origin` names it in errors.
   static ConfigReader parse(const std::string& text, const std::string& origin);
+  /// load(path) with each KEY.PATH=VALUE of `sets` applied over it (the value read as yaml: 0.5,
+  /// true, [1, 2]); a malformed one is a UsageError. Keys nobody reads are refused later by
+  /// check_unknown, as in the file.
+  static ConfigReader load_with_sets(const std::filesystem::path& path, const std::vector<std::string>& sets);
 
   ConfigReader(YAML::Node node, std::string file, std::string prefix);
 

@@ -11,6 +11,13 @@ const ObsSlice& ObsLayout::at(const std::string& slice) const {
   throw Error("observation layout '" + name + "' has no slice '" + slice + "'");
 }
 
+bool ObsLayout::has(const std::string& slice) const {
+  for (const ObsSlice& s : slices) {
+    if (s.name == slice) return true;
+  }
+  return false;
+}
+
 ObsLayout ObsLayout::sequential(std::string name, const std::vector<std::pair<std::string, int>>& parts) {
   ObsLayout l;
   l.name = std::move(name);

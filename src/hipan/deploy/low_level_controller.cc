@@ -12,13 +12,13 @@
 
 namespace hipan {
 
-double GaitPrior::gain(const std::array<double, kNumCommands>& cmd) const {
+double GaitPrior::gain(const Command& cmd) const {
   if (!enabled) return 0.0;
   const double g = std::max(std::hypot(cmd[0], cmd[1]) / full_speed, std::abs(cmd[2]) / full_yaw);
   return std::min(1.0, g);
 }
 
-void GaitPrior::offsets(double phase, const std::array<double, kNumCommands>& cmd, double* out) const {
+void GaitPrior::offsets(double phase, const Command& cmd, double* out) const {
   trot.offsets_at_phase(phase, {cmd[0], cmd[1], cmd[2]}, gain(cmd), out);
 }
 
@@ -139,7 +139,7 @@ void LowLevelController::record(int id, const float* o_p) {
   std::copy(o_p, o_p + P, r.history.begin() + static_cast<size_t>(r.head) * P);
 }
 
-void LowLevelController::student_obs(int id, const std::array<double, kNumCommands>& cmd, float* out) const {
+void LowLevelController::student_obs(int id, const Command& cmd, float* out) const {
   const Robot& r = robots_[id];
   const int H = history_, P = proprioception_layout().size();
   for (int age = 0; age < H; ++age) {
@@ -150,7 +150,7 @@ void LowLevelController::student_obs(int id, const std::array<double, kNumComman
   for (int c = 0; c < kNumCommands; ++c) out[static_cast<size_t>(H) * P + c] = static_cast<float>(cmd[c]);
 }
 
-void LowLevelController::map_action(int id, const std::array<double, kNumCommands>& cmd, const float* action,
+void LowLevelController::map_action(int id, const Command& cmd, const float* action,
                                     float* offsets) {
   const float clip = static_cast<float>(map_.action_clip);
   for (int j = 0; j < kNumJoints; ++j) offsets[j] = std::clamp(action[j], -clip, clip);
@@ -166,7 +166,7 @@ void LowLevelController::map_action(int id, const std::array<double, kNumCommand
   if (map_.target_margin >= 0) RobotSpec::go1().clamp_to_joint_range(offsets, 1, map_.target_margin);
 }
 
-void LowLevelController::act(int id, const float* o_p, const std::array<double, kNumCommands>& cmd, float* offsets) {
+void LowLevelController::act(int id, const float* o_p, const Command& cmd, float* offsets) {
   require(policy_ != nullptr, "LowLevelController::act", "no policy loaded");
   Robot& r = robots_[id];
   record(id, o_p);

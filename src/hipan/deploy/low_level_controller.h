@@ -33,9 +33,9 @@ struct GaitPrior {
   double full_speed{0.2};  // m/s: planar commands at least this fast get the full lift
   double full_yaw{0.4};    // rad/s: likewise for yaw-rate commands
   /// The lift: 0 when disabled or standing still, 1 from full_speed or full_yaw on.
-  double gain(const std::array<double, kNumCommands>& cmd) const;
+  double gain(const Command& cmd) const;
   /// Delta q of the prior for robot command `cmd` at `phase` (rad, legged_gym order).
-  void offsets(double phase, const std::array<double, kNumCommands>& cmd, double* out) const;
+  void offsets(double phase, const Command& cmd, double* out) const;
   std::string to_json() const;  // "{}" when disabled
   /// From a policy's "gait" metadata; "" or "{}" is no prior. Throws Error naming `origin`.
   static GaitPrior from_json(const std::string& json, const std::string& origin);
@@ -83,12 +83,12 @@ class LowLevelController {
   /// Pushes the step's o_p (57) into the history ring (newest first).
   void record(int id, const float* o_p);
   /// Writes the student's observation [o_p^H, c] (student_obs_size(H)).
-  void student_obs(int id, const std::array<double, kNumCommands>& cmd, float* out) const;
+  void student_obs(int id, const Command& cmd, float* out) const;
   /// The offsets (12) for a network's action (12) under `cmd`; advances the stride phase.
-  void map_action(int id, const std::array<double, kNumCommands>& cmd, const float* action, float* offsets);
+  void map_action(int id, const Command& cmd, const float* action, float* offsets);
   /// The whole deployed step: records o_p, runs the student and its motion estimator, maps the
   /// action. Needs the policy. Safe to call for different ids from many threads.
-  void act(int id, const float* o_p, const std::array<double, kNumCommands>& cmd, float* offsets);
+  void act(int id, const float* o_p, const Command& cmd, float* offsets);
   /// x̂_m (5: body vx, vy, vz, height, roll; x_m's units) from the last act(); zeros without a
   /// motion estimator.
   const std::array<float, 5>& motion_estimate(int id) const { return robots_[id].motion; }

@@ -96,18 +96,14 @@ void NavWorld::ensure_physics(const PhysicsTierConfig& config) {
   if (!physics) physics = std::make_unique<PhysicsWorld>(world, config);
 }
 
-const std::vector<std::string>& tier_names() {
-  static const std::vector<std::string> names{"body", "physics"};
-  return names;
-}
-
 std::unique_ptr<NavTier> make_tier(const NavWorld& w, const EvalConfig& config) {
   if (config.tier == "body") return std::make_unique<BodyTier>(*w.body, config.response, config.body);
   if (config.tier == "physics") {
     require(w.physics != nullptr, "make_tier", "the physics tier needs NavWorld::ensure_physics first");
     return std::make_unique<PhysicsTier>(*w.physics);
   }
-  throw UsageError(fmt::format("--tier: unknown tier '{}' (known: {})", config.tier, fmt::join(tier_names(), ", ")));
+  check_tier_name(config.tier, "--tier");
+  return nullptr;
 }
 
 const char* outcome_name(Outcome o) {
@@ -241,9 +237,7 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
     for (double c : last) obs.proprioception.push_back(static_cast<float>(c));
     obs.angular_velocity = {static_cast<float>(s.wx), static_cast<float>(s.wy), static_cast<float>(s.wz)};
     obs.motion_estimate = tier.motion_estimate();
-    const double gx = task.goal.x() - s.x, gy = task.goal.y() - s.y;
-    const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
-    obs.goal_body = {c * gx + sn * gy, -sn * gx + c * gy, task.goal.z() - s.z};
+    obs.goal_body = goal_in_body(s, task.goal);
     const double ox = s.x - task.start.x(), oy = s.y - task.start.y();
     obs.odom_x = c0 * ox + s0 * oy, obs.odom_y = -s0 * ox + c0 * oy;
     obs.odom_yaw = std::remainder(s.yaw - task.start.z(), 2 * kPi);

@@ -1,6 +1,6 @@
 // the navigation benchmark harness (SPEC §7, the paper's Table I): episodes
 // of a navigator on a family's fixed benchmark world, on a dynamics tier (the
-// body tier or the physics tier, body/nav_tier.h), with SR, SPL, collisions
+// body tier or the physics tier, tier/nav_tier.h), with SR, SPL, collisions
 // and outcomes, written as episodes.csv, summary.json, table.md and compact
 // trajectories. episodes run in parallel; every episode draws from its own
 // stream, so results do not depend on the thread count.
@@ -16,9 +16,9 @@
 #include <nlohmann/json.hpp>
 
 #include "hipan/body/body_model.h"
-#include "hipan/body/nav_tier.h"
+#include "hipan/tier/body_tier.h"
 #include "hipan/core/config.h"
-#include "hipan/eval/physics_tier.h"
+#include "hipan/tier/physics_tier.h"
 #include "hipan/nav/navigator.h"
 #include "hipan/plan/planner.h"
 #include "hipan/sense/camera.h"
@@ -70,8 +70,6 @@ struct NavWorld {
   void ensure_physics(const PhysicsTierConfig& config);
 };
 
-/// The tiers: "body", "physics".
-const std::vector<std::string>& tier_names();
 /// A fresh tier of kind config.tier for one episode in `world` (the physics tier needs
 /// world.ensure_physics first); an unknown tier is a UsageError listing the known ones.
 std::unique_ptr<NavTier> make_tier(const NavWorld& world, const EvalConfig& config);

@@ -1,6 +1,6 @@
 #include "hipan/nav/classical.h"
 
-#include "hipan/body/nav_tier.h"
+#include "hipan/deploy/high_level_obs.h"
 #include "hipan/core/error.h"
 #include "hipan/plan/planner.h"
 

@@ -6,12 +6,11 @@
 
 #include "hipan/core/error.h"
 #include "hipan/robot/obs_layout.h"
-#include "hipan/world/family.h"
 
 namespace hipan {
 
 std::filesystem::path default_student_policy() {
-  return config_dir().parent_path() / "models" / "highlevel" / "student.safetensors";
+  return repository_dir() / "models" / "highlevel" / "student.safetensors";
 }
 
 std::shared_ptr<const PolicyFile> load_student_policy(const std::filesystem::path& file) {
@@ -45,6 +44,7 @@ HipanStudentNavigator::HipanStudentNavigator(std::shared_ptr<const PolicyFile> p
   const auto [h, w] = policy_->depth_shape();
   preprocess_.out_height = h, preprocess_.out_width = w;
   state_.assign(policy_->obs_dim(), 0.0f);
+  slices_ = HighLevelSlices(policy_->layout());
   memory_.assign(policy_->memory_dim(), 0.0f);
 }
 
@@ -55,36 +55,29 @@ void HipanStudentNavigator::reset(const EpisodeStart&) {
 
 Command HipanStudentNavigator::act(const NavObservation& obs) {
   require(obs.depth != nullptr && obs.camera != nullptr, "hipan", "needs the depth image and its camera");
-  const ObsLayout& l = policy_->layout();
   if (obs.proprioception.size() <= kPropPitch) {
     throw Error("hipan: the observation's proprioception has no height, roll and pitch");
   }
-  const float height = obs.motion_estimate[3];
+  // what the robot knows of itself: the imu's roll, pitch and rates, x_m_hat
+  TierState s;
+  s.roll = obs.proprioception[kPropRoll], s.pitch = obs.proprioception[kPropPitch];
+  s.wx = obs.angular_velocity[0], s.wy = obs.angular_velocity[1], s.wz = obs.angular_velocity[2];
+  s.height = obs.proprioception[kPropHeight];
   // the episode starts at rest: c_{t-1} is a stand in the current posture (as in training)
-  if (first_) last_ = {0, 0, 0, obs.proprioception[kPropHeight], obs.proprioception[kPropRoll]}, first_ = false;
+  if (first_) last_ = stand_command(s), first_ = false;
   // the depth image as in training: clipped at the camera's range, normalised, resized
   preprocess_.clip = obs.camera->clip;
   preprocess_depth(preprocess_, obs.depth, obs.camera->width, obs.camera->height, image_);
-  float* x = state_.data();
-  std::copy(image_.begin(), image_.end(), x + l.at("depth").offset);
-  const int rp = l.at("roll_pitch").offset, av = l.at("angular_velocity_body").offset;
-  x[rp] = obs.proprioception[kPropRoll], x[rp + 1] = obs.proprioception[kPropPitch];
-  std::copy(obs.angular_velocity.begin(), obs.angular_velocity.end(), x + av);
-  const int pc = l.at("previous_command").offset;
-  for (int k = 0; k < kNumCommands; ++k) x[pc + k] = static_cast<float>(last_[k]);
-  // x_m_hat: the tier's estimate (the low level's estimator; the body tier's noisy x_m)
-  const int v = l.at("linear_velocity_body").offset;
-  std::copy(obs.motion_estimate.begin(), obs.motion_estimate.begin() + 3, x + v);
-  x[l.at("height").offset] = height;
-  x[l.at("roll").offset] = obs.motion_estimate[4];
-  // the final goal in the body frame; z as in training: the ground under it against the ground here
-  const int g = l.at("goal_body").offset;
-  x[g] = static_cast<float>(obs.goal_body.x()), x[g + 1] = static_cast<float>(obs.goal_body.y());
-  x[g + 2] = static_cast<float>(obs.goal_body.z() + height);
+  // o = (o_D, o_p^H, x_m_hat, the final goal): the one writer, as in training (deploy/high_level_obs)
+  HighLevelInput in;
+  in.state = s;
+  in.previous = last_;
+  in.goal_body = obs.goal_body;
+  std::copy(obs.motion_estimate.begin(), obs.motion_estimate.end(), in.motion.begin());
+  write_student_obs(policy_->layout(), slices_, in, image_.data(), state_.data());
   const std::vector<float> a = policy_->act(state_, memory_);
   bool beyond = false;
-  const auto c = command_from_action(a.data(), &beyond);
-  std::copy(c.begin(), c.end(), last_.begin());
+  last_ = command_from_action(a.data(), &beyond);
   return last_;
 }
 

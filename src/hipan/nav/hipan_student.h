@@ -28,12 +28,15 @@ class HipanStudentNavigator : public Navigator {
   NavNeeds needs() const override { return {true, false, false}; }
   void reset(const EpisodeStart& start) override;
   Command act(const NavObservation& obs) override;
+  /// The observation o the last act() read (tests: training's and evaluation's inputs agree).
+  const std::vector<float>& last_input() const { return state_; }
   /// The gru's memory (for tests: cleared by reset).
   const std::vector<float>& memory() const { return memory_; }
 
  private:
   std::shared_ptr<const PolicyFile> policy_;
   PreprocessConfig preprocess_;
+  HighLevelSlices slices_;
   Command last_{};
   bool first_{true};
   std::vector<float> state_, memory_, image_;

@@ -25,6 +25,8 @@ class HipanTeacherNavigator : public Navigator {
   NavNeeds needs() const override { return {false, true, true}; }
   void reset(const EpisodeStart& start) override;
   Command act(const NavObservation& obs) override;
+  /// The state s the last act() read (tests: training's and evaluation's inputs agree).
+  const std::vector<float>& last_input() const { return state_; }
 
  private:
   std::shared_ptr<const PolicyFile> policy_;

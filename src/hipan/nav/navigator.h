@@ -4,12 +4,13 @@
 #pragma once
 
 #include <array>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "hipan/body/body_model.h"
-#include "hipan/body/nav_tier.h"
+#include "hipan/deploy/high_level_obs.h"
 #include "hipan/core/math.h"
 #include "hipan/sense/camera.h"
 
@@ -78,8 +79,16 @@ struct NavContext {
 };
 
 /// The registered methods: "oracle", "bug", "wall-following", "goal-wall-following", "hipan-teacher",
-/// "hipan" (the student).
+/// "hipan" (the student). A new method registers in navigator.cc's table; the harness and the cli
+/// take it by name.
 std::vector<std::string> navigator_names();
+/// Refuses an unknown method with the known ones.
+void check_navigator_name(const std::string& name);
+/// A learned method's weights, loaded and checked once: `given`, or its shipped file when empty;
+/// `loaded` (optional) names the file read. nullptr for a method that takes none (then a given
+/// file is a UsageError).
+std::shared_ptr<const PolicyFile> load_navigator_policy(const std::string& name, const std::string& given,
+                                                        std::filesystem::path* loaded = nullptr);
 /// Makes a fresh navigator; an unknown name is a UsageError listing the known ones. A learned
 /// method without context.policy loads its default file.
 std::unique_ptr<Navigator> make_navigator(const std::string& name, const NavContext& context);

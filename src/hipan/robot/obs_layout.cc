@@ -28,8 +28,8 @@ const ObsLayout& domain_parameters_layout() {
   return l;
 }
 
-std::array<double, kNumCommands> command_from_action(const float* action, bool* beyond) {
-  std::array<double, kNumCommands> c{};
+Command command_from_action(const float* action, bool* beyond) {
+  Command c{};
   *beyond = false;
   for (int k = 0; k < kNumCommands; ++k) {
     double a = action[k];

@@ -8,8 +8,10 @@
 
 namespace hipan {
 
-/// The command interface c = [vx, vy, wz, h, roll] and its ranges (SPEC §3), defined once.
+/// The command interface c = [vx, vy, wz, h, roll] and its ranges (SPEC §3), defined once: the
+/// size of every command array, the low level's and the high level's.
 inline constexpr int kNumCommands = 5;
+using Command = std::array<double, kNumCommands>;  // vx, vy, wz (body frame), h, roll (world)
 inline constexpr std::array<std::array<double, 2>, kNumCommands> kCommandRanges{
     {{-1.5, 1.5}, {-1.0, 1.0}, {-1.5, 1.5}, {0.1, 0.4}, {-1.0, 1.0}}};
 
@@ -24,7 +26,7 @@ const ObsLayout& domain_parameters_layout();
 /// The command for a high-level policy's normalised action a (kNumCommands values): per channel
 /// centre + half_width * clip(a, -1, 1) over kCommandRanges; `beyond` is set when a channel lies
 /// outside [-1, 1] or is not finite (r9's flag, SPEC §5).
-std::array<double, kNumCommands> command_from_action(const float* action, bool* beyond);
+Command command_from_action(const float* action, bool* beyond);
 
 /// The high level's proprioception o_p^H (10, SPEC Departures 7): roll and pitch (world), the
 /// body's angular velocity (body frame), the previous command c_{t-1}.

@@ -9,15 +9,15 @@
 
 namespace hipan {
 
-const std::array<const char*, kCommandDim>& command_channel_names() {
-  static const std::array<const char*, kCommandDim> names{"vx", "vy", "wz", "h", "roll"};
+const std::array<const char*, kNumCommands>& command_channel_names() {
+  static const std::array<const char*, kNumCommands> names{"vx", "vy", "wz", "h", "roll"};
   return names;
 }
 
 CurriculumConfig CurriculumConfig::from_config(const ConfigReader& c) {
   CurriculumConfig k;
   const auto& names = command_channel_names();
-  for (int i = 0; i < kCommandDim; ++i) {
+  for (int i = 0; i < kNumCommands; ++i) {
     const ConfigReader ch = c.child(names[i]);
     k.range[i] = ch.get_range("range", k.range[i]);
     k.bins[i] = static_cast<int>(ch.get_int("bins", k.bins[i]));
@@ -36,7 +36,7 @@ CurriculumConfig CurriculumConfig::from_config(const ConfigReader& c) {
 
 CommandCurriculum::CommandCurriculum(const CurriculumConfig& config) : config_(config) {
   int n = 1;
-  for (int i = kCommandDim - 1; i >= 0; --i) {
+  for (int i = kNumCommands - 1; i >= 0; --i) {
     stride_[i] = n;
     n *= config_.bins[i];
   }
@@ -62,27 +62,27 @@ double CommandCurriculum::bin_width(int ch) const {
 }
 double CommandCurriculum::bin_lo(int ch, int b) const { return config_.range[ch][0] + b * bin_width(ch); }
 
-std::array<int, kCommandDim> CommandCurriculum::coords(int cell) const {
-  std::array<int, kCommandDim> c{};
-  for (int i = 0; i < kCommandDim; ++i) c[i] = (cell / stride_[i]) % config_.bins[i];
+std::array<int, kNumCommands> CommandCurriculum::coords(int cell) const {
+  std::array<int, kNumCommands> c{};
+  for (int i = 0; i < kNumCommands; ++i) c[i] = (cell / stride_[i]) % config_.bins[i];
   return c;
 }
 
-int CommandCurriculum::cell_at(const std::array<int, kCommandDim>& c) const {
+int CommandCurriculum::cell_at(const std::array<int, kNumCommands>& c) const {
   int cell = 0;
-  for (int i = 0; i < kCommandDim; ++i) cell += c[i] * stride_[i];
+  for (int i = 0; i < kNumCommands; ++i) cell += c[i] * stride_[i];
   return cell;
 }
 
-int CommandCurriculum::cell_of(const std::array<double, kCommandDim>& cmd) const {
-  std::array<int, kCommandDim> c{};
-  for (int i = 0; i < kCommandDim; ++i) {
+int CommandCurriculum::cell_of(const std::array<double, kNumCommands>& cmd) const {
+  std::array<int, kNumCommands> c{};
+  for (int i = 0; i < kNumCommands; ++i) {
     c[i] = std::clamp(static_cast<int>(std::floor((cmd[i] - config_.range[i][0]) / bin_width(i))), 0, config_.bins[i] - 1);
   }
   return cell_at(c);
 }
 
-int CommandCurriculum::sample(Rng& rng, std::array<double, kCommandDim>& cmd) const {
+int CommandCurriculum::sample(Rng& rng, std::array<double, kNumCommands>& cmd) const {
   // cells are laid out planar-major: the posture cells of one planar cell are contiguous
   const int posture = config_.bins[kCmdHeight] * config_.bins[kCmdRoll];
   const int planar = num_cells() / posture;
@@ -111,11 +111,11 @@ int CommandCurriculum::sample(Rng& rng, std::array<double, kCommandDim>& cmd) co
   const int q = draw(posture, [&](int i) { return weights_[p * posture + i]; });
   const int cell = p * posture + q;
   const auto c = coords(cell);
-  for (int i = 0; i < kCommandDim; ++i) cmd[i] = bin_lo(i, c[i]) + rng.uniform() * bin_width(i);
+  for (int i = 0; i < kNumCommands; ++i) cmd[i] = bin_lo(i, c[i]) + rng.uniform() * bin_width(i);
   return cell;
 }
 
-void CommandCurriculum::update(const std::vector<int>& cells, const std::vector<std::array<double, kCommandDim>>& errors) {
+void CommandCurriculum::update(const std::vector<int>& cells, const std::vector<std::array<double, kNumCommands>>& errors) {
   require(cells.size() == errors.size(), "CommandCurriculum::update", "one error row per cell");
   const bool planar_open = posture_mastery() >= config_.posture_gate;
   auto raise = [&](int cell) { weights_[cell] = std::min(1.0, weights_[cell] + config_.weight_step); };
@@ -123,7 +123,7 @@ void CommandCurriculum::update(const std::vector<int>& cells, const std::vector<
     if (!tracked(errors[k])) continue;
     raise(cells[k]);
     const auto c = coords(cells[k]);
-    for (int i = 0; i < kCommandDim; ++i) {
+    for (int i = 0; i < kNumCommands; ++i) {
       const bool planar = i == kCmdVx || i == kCmdVy || i == kCmdWz;
       if (planar && !planar_open) continue;
       for (int d : {-1, 1}) {
@@ -136,8 +136,8 @@ void CommandCurriculum::update(const std::vector<int>& cells, const std::vector<
   }
 }
 
-bool CommandCurriculum::tracked(const std::array<double, kCommandDim>& error) const {
-  for (int i = 0; i < kCommandDim; ++i) {
+bool CommandCurriculum::tracked(const std::array<double, kNumCommands>& error) const {
+  for (int i = 0; i < kNumCommands; ++i) {
     if (!(error[i] <= config_.tolerance[i])) return false;
   }
   return true;
@@ -156,13 +156,13 @@ double CommandCurriculum::posture_mastery() const {
   return static_cast<double>(mastered) / total;
 }
 
-std::array<std::array<double, 2>, kCommandDim> CommandCurriculum::reached_ranges() const {
-  std::array<std::array<double, 2>, kCommandDim> r;
+std::array<std::array<double, 2>, kNumCommands> CommandCurriculum::reached_ranges() const {
+  std::array<std::array<double, 2>, kNumCommands> r;
   for (auto& x : r) x = {1e9, -1e9};
   for (int cell = 0; cell < num_cells(); ++cell) {
     if (weights_[cell] <= 0) continue;
     const auto c = coords(cell);
-    for (int i = 0; i < kCommandDim; ++i) {
+    for (int i = 0; i < kNumCommands; ++i) {
       r[i][0] = std::min(r[i][0], bin_lo(i, c[i]));
       r[i][1] = std::max(r[i][1], bin_lo(i, c[i]) + bin_width(i));
     }

@@ -53,18 +53,18 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
 
 ObsLayout locomotion_teacher_layout(const LocalMapsConfig& maps) {
   return ObsLayout::sequential("locomotion_teacher", {{"proprioception", proprioception_layout().size()},
-                                                      {"command", kCommandDim},
+                                                      {"command", kNumCommands},
                                                       {"motion", motion_state_layout().size()},
                                                       {"domain", domain_parameters_layout().size()},
                                                       {"height_scan", maps.scan_size()}});
 }
 
-std::array<std::array<double, 2>, kCommandDim> policy_command_ranges(const PolicyFile& policy) {
-  std::array<std::array<double, 2>, kCommandDim> r = CurriculumConfig{}.range;
+std::array<std::array<double, 2>, kNumCommands> policy_command_ranges(const PolicyFile& policy) {
+  std::array<std::array<double, 2>, kNumCommands> r = CurriculumConfig{}.range;
   try {
     const auto j = nlohmann::json::parse(policy.metadata("command_ranges", "{}"));
     const auto& names = command_channel_names();
-    for (int k = 0; k < kCommandDim; ++k) {
+    for (int k = 0; k < kNumCommands; ++k) {
       if (j.contains(names[k])) r[k] = {j[names[k]][0].get<double>(), j[names[k]][1].get<double>()};
     }
   } catch (const std::exception&) {
@@ -75,7 +75,7 @@ std::array<std::array<double, 2>, kCommandDim> policy_command_ranges(const Polic
 
 ObsLayout locomotion_student_layout(int history) {
   return ObsLayout::sequential("locomotion_student",
-                               {{"proprioception_history", history * proprioception_layout().size()}, {"command", kCommandDim}});
+                               {{"proprioception_history", history * proprioception_layout().size()}, {"command", kNumCommands}});
 }
 
 int locomotion_student_history(const ObsLayout& layout) { return student_history(layout); }
@@ -283,7 +283,7 @@ void LocomotionEnv::new_command(int id) {
     if (config_.command_curriculum) {
       r.cell = curriculum_.sample(r.rng, r.cmd);
     } else {
-      for (int k = 0; k < kCommandDim; ++k) r.cmd[k] = r.rng.uniform(config_.commands.range[k][0], config_.commands.range[k][1]);
+      for (int k = 0; k < kNumCommands; ++k) r.cmd[k] = r.rng.uniform(config_.commands.range[k][0], config_.commands.range[k][1]);
       r.cell = curriculum_.cell_of(r.cmd);
     }
     // no draw at share 0: older configs keep their random streams
@@ -295,7 +295,7 @@ void LocomotionEnv::new_command(int id) {
   sim_->set_posture_command(id, r.cmd[kCmdHeight], r.cmd[kCmdRoll]);
 }
 
-void LocomotionEnv::hold_command(int id, const std::optional<std::array<double, kCommandDim>>& command) {
+void LocomotionEnv::hold_command(int id, const std::optional<std::array<double, kNumCommands>>& command) {
   Robot& r = robots_[id];
   r.held = command.has_value();
   if (command) r.cmd = *command;
@@ -305,7 +305,7 @@ void LocomotionEnv::hold_command(int id, const std::optional<std::array<double, 
   sim_->set_posture_command(id, r.cmd[kCmdHeight], r.cmd[kCmdRoll]);
 }
 
-std::array<double, kCommandDim> LocomotionEnv::achieved(int id) const {
+std::array<double, kNumCommands> LocomotionEnv::achieved(int id) const {
   float m[5];
   sim_->motion_state(id, m);
   const mjData* d = sim_->data(id);
@@ -316,11 +316,11 @@ std::array<double, kCommandDim> LocomotionEnv::achieved(int id) const {
 void LocomotionEnv::close_period(int id, bool failed) {
   Robot& r = robots_[id];
   if (config_.command_curriculum && !r.held && (failed || r.period_steps >= min_period_steps_)) {
-    std::array<double, kCommandDim> e{};
+    std::array<double, kNumCommands> e{};
     // the period's mean tracking error: |mean achieved - command|. a trot's velocities, height and roll
     // oscillate within each stride; the mean of |error| counted that as mistracking and no period of
     // the first gait-prior run passed in 2 M samples (docs/TRAINING.md, "v6")
-    for (int k = 0; k < kCommandDim; ++k) e[k] = failed ? 1e9 : std::abs(r.err_sum[k]) / std::max(1, r.period_steps);
+    for (int k = 0; k < kNumCommands; ++k) e[k] = failed ? 1e9 : std::abs(r.err_sum[k]) / std::max(1, r.period_steps);
     scored_cells_.push_back(r.cell);
     scored_errors_.push_back(e);
   }
@@ -359,7 +359,7 @@ void LocomotionEnv::write_obs(int id, float* out) const {
   int k = 0;
   sim_->proprioception(id, out + k);
   k += proprioception_layout().size();
-  for (int c = 0; c < kCommandDim; ++c) out[k++] = static_cast<float>(r.cmd[c]);
+  for (int c = 0; c < kNumCommands; ++c) out[k++] = static_cast<float>(r.cmd[c]);
   sim_->motion_state(id, out + k);
   k += motion_state_layout().size();
   sim_->domain_parameters(id, out + k);
@@ -420,7 +420,7 @@ LocoStep LocomotionEnv::step_state(int i, const float* offsets) {
   s.cmd = r.cmd;
   float m[5];
   sim_->motion_state(i, m);  // one ground ray per step
-  const std::array<double, kCommandDim> a{m[0], m[1], md->qvel[ix.root_dof + 5], m[3], m[4]};
+  const std::array<double, kNumCommands> a{m[0], m[1], md->qvel[ix.root_dof + 5], m[3], m[4]};
   for (int k = 0; k < 3; ++k) s.v_body[k] = m[k], s.w_body[k] = md->qvel[ix.root_dof + 3 + k];
   s.height = a[kCmdHeight];
   const Vec3 e = sim_->euler(i);
@@ -446,7 +446,7 @@ LocoStep LocomotionEnv::step_state(int i, const float* offsets) {
   }
   // the robot's step memory: actions, joint velocities, the period's tracking bias, the path
   r.a2 = r.a1, r.a1 = s.action, r.qd_prev = s.qd;
-  for (int k = 0; k < kCommandDim; ++k) r.err_sum[k] += a[k] - r.cmd[k];  // signed: the period's bias
+  for (int k = 0; k < kNumCommands; ++k) r.err_sum[k] += a[k] - r.cmd[k];  // signed: the period's bias
   ++r.period_steps;
   ++r.steps;
   r.speed_sum += std::hypot(r.cmd[kCmdVx], r.cmd[kCmdVy]);
@@ -579,7 +579,7 @@ std::map<std::string, std::string> LocomotionEnv::metadata() const {
   nlohmann::json ranges;
   const auto rr = curriculum_.reached_ranges();
   const auto& names = command_channel_names();
-  for (int k = 0; k < kCommandDim; ++k) ranges[names[k]] = {rr[k][0], rr[k][1]};
+  for (int k = 0; k < kNumCommands; ++k) ranges[names[k]] = {rr[k][0], rr[k][1]};
   return {{"command_ranges", ranges.dump()}, {"gait", config_.gait.to_json()}};
 }
 

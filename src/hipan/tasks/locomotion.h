@@ -72,7 +72,7 @@ struct LocomotionConfig {
 
 /// Per channel [lo, hi]: the ranges a policy's curriculum reached (its "command_ranges" metadata),
 /// or the paper's full ranges when the file has none.
-std::array<std::array<double, 2>, kCommandDim> policy_command_ranges(const PolicyFile& policy);
+std::array<std::array<double, 2>, kNumCommands> policy_command_ranges(const PolicyFile& policy);
 
 /// The teacher's state layout: proprioception (57), command (5), motion (5), domain (18), height_scan (187).
 ObsLayout locomotion_teacher_layout(const LocalMapsConfig& maps = {});
@@ -114,10 +114,10 @@ class LocomotionEnv : public VecEnv {
 
   // --- for evaluation and tools ---
   /// Holds this command until released (no resampling); nullopt returns the robot to the curriculum.
-  void hold_command(int id, const std::optional<std::array<double, kCommandDim>>& command);
-  const std::array<double, kCommandDim>& command(int id) const { return robots_[id].cmd; }
+  void hold_command(int id, const std::optional<std::array<double, kNumCommands>>& command);
+  const std::array<double, kNumCommands>& command(int id) const { return robots_[id].cmd; }
   /// The five tracked quantities now: body vx, vy, wz, height above ground, world roll.
-  std::array<double, kCommandDim> achieved(int id) const;
+  std::array<double, kNumCommands> achieved(int id) const;
   SimBatch& sim() { return *sim_; }
   const SimBatch& sim() const { return *sim_; }
   const CommandCurriculum& curriculum() const { return curriculum_; }
@@ -132,11 +132,11 @@ class LocomotionEnv : public VecEnv {
  private:
   struct Robot {
     Rng rng;
-    std::array<double, kCommandDim> cmd{};
+    std::array<double, kNumCommands> cmd{};
     bool held{false};
     int cell{0};
     int steps{0}, period_steps{0};
-    std::array<double, kCommandDim> err_sum{};
+    std::array<double, kNumCommands> err_sum{};
     double speed_sum{0};  // commanded planar speed, summed over the episode's steps
     double travelled{0};  // m walked this episode, as terrain_progress counts it
     Vec2 last_xy{0, 0};
@@ -175,7 +175,7 @@ class LocomotionEnv : public VecEnv {
   std::vector<uint8_t> collided_, restarted_, fell_;      // (num_envs)
   std::vector<std::string> term_keys_;                    // "reward/<term>"
   std::vector<int> scored_cells_;
-  std::vector<std::array<double, kCommandDim>> scored_errors_;
+  std::vector<std::array<double, kNumCommands>> scored_errors_;
   double pass_rate_{-1};  // moving share of scored periods that passed (< 0: none scored yet)
   int episode_steps_{1000}, resample_steps_{500}, min_period_steps_{100};
   int64_t episodes_{0}, falls_{0};

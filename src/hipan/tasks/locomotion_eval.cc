@@ -16,7 +16,7 @@ namespace hipan {
 namespace {
 
 // the nominal command: the curriculum's start (standing still at the trained stance height)
-const std::array<double, kCommandDim> kNominal = CurriculumConfig{}.start;
+const std::array<double, kNumCommands> kNominal = CurriculumConfig{}.start;
 
 // `c` for a policy that holds commands set from outside: no curricula, no resampling, the policy's
 // gait prior, and the student's history when the policy is a student
@@ -91,20 +91,20 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   const int n = c.episodes, d = env.obs_layout().size();
   std::vector<float> obs(static_cast<size_t>(n) * d), act(static_cast<size_t>(n) * kNumJoints);
   std::vector<uint8_t> fell(n, 0);
-  std::vector<std::array<double, kCommandDim>> sum(n), cmd(n);
+  std::vector<std::array<double, kNumCommands>> sum(n), cmd(n);
   std::vector<int> count(n, 0);
-  std::array<double, kCommandDim> sq{};
+  std::array<double, kNumCommands> sq{};
   int64_t sq_n = 0, coll = 0, coll_n = 0;
   double power = 0;
   Rng rng(c.seed, 0xe7a1);
   StepResult res;
   // robot i's hold number k varies channel (k + i) mod 5: the channel held at step t
-  auto channel_at = [&](int t, int i) { return (t / hold + i) % kCommandDim; };
+  auto channel_at = [&](int t, int i) { return (t / hold + i) % kNumCommands; };
   auto close_hold = [&](int i, int channel) {
     HoldRecord r;
     r.command = cmd[i];
     r.channel = channel;
-    for (int k = 0; k < kCommandDim; ++k) r.achieved[k] = sum[i][k] / count[i];
+    for (int k = 0; k < kNumCommands; ++k) r.achieved[k] = sum[i][k] / count[i];
     out.holds.push_back(r);
   };
   Progress line("eval locomotion", steps, "steps");
@@ -131,7 +131,7 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
       }
       const auto a = env.achieved(i);
       if (t % hold >= settle) {
-        for (int k = 0; k < kCommandDim; ++k) {
+        for (int k = 0; k < kNumCommands; ++k) {
           sum[i][k] += a[k];
           sq[k] += (a[k] - cmd[i][k]) * (a[k] - cmd[i][k]);
         }
@@ -150,8 +150,8 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   for (int i = 0; i < n; ++i) {
     if (!fell[i] && count[i] > 0) close_hold(i, channel_at(steps - 1, i));
   }
-  for (int k = 0; k < kCommandDim; ++k) out.rmse[k] = sq_n ? std::sqrt(sq[k] / sq_n) : 0.0;
-  for (int k = 0; k < kCommandDim; ++k) {
+  for (int k = 0; k < kNumCommands; ++k) out.rmse[k] = sq_n ? std::sqrt(sq[k] / sq_n) : 0.0;
+  for (int k = 0; k < kNumCommands; ++k) {
     const HoldGains g = hold_gains(out.holds, k, kNominal[k]);
     out.gain[k] = g.overall, out.gain_by_side[k] = {g.below, g.above};
   }
@@ -212,7 +212,7 @@ ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfi
   CalibrationCurves local;
   CalibrationCurves& cv = curves != nullptr ? *curves : local;
   cv.dt = dt;
-  for (int ch = 0; ch < kCommandDim; ++ch) {
+  for (int ch = 0; ch < kNumCommands; ++ch) {
     m.channels[ch].range = ranges[ch];
     // sizes: a third, two thirds and all of the reached range on each side of the nominal value
     std::vector<double> targets;
@@ -323,7 +323,7 @@ PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& c
     const int cell = i / robots;
     const bool stand = rng.uniform() < k.stand_share;
     const double vx = stand ? 0.0 : rng.uniform(k.vx[0], k.vx[1]), wz = stand ? 0.0 : rng.uniform(k.wz[0], k.wz[1]);
-    env.hold_command(i, std::array<double, kCommandDim>{vx, 0.0, wz, t.heights[cell / t.rolls.size()],
+    env.hold_command(i, std::array<double, kNumCommands>{vx, 0.0, wz, t.heights[cell / t.rolls.size()],
                                                         t.rolls[cell % t.rolls.size()]});
   }
   const int d = env.obs_layout().size(), steps = static_cast<int>(std::lround(hold_s / dt));
@@ -372,7 +372,7 @@ RollRateHazard calibrate_roll_rate(const PolicyFile& policy, const LocoEvalConfi
   policy.require_layout(env.obs_layout());
   Rng rng(c.seed, 0x7011);
   // per robot: its walk, and where on the triangle wave between -a and +a its roll command starts
-  std::vector<std::array<double, kCommandDim>> cmd(n);
+  std::vector<std::array<double, kNumCommands>> cmd(n);
   std::vector<double> phase(n);
   for (int i = 0; i < n; ++i) {
     const bool stand = rng.uniform() < k.stand_share;
@@ -408,7 +408,7 @@ RollRateHazard calibrate_roll_rate(const PolicyFile& policy, const LocoEvalConfi
   return h;
 }
 
-std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, const std::array<double, kCommandDim>& command,
+std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, const std::array<double, kNumCommands>& command,
                                                     double seconds, const std::string& dr, uint64_t seed) {
   LocomotionEnv env(eval_env_config(policy, dr, seconds), 1, seed);
   policy.require_layout(env.obs_layout());
@@ -449,7 +449,7 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
     c.rewards.penalty_start = 1.0;  // the penalties at full weight, where the penalty curriculum ends
     LocomotionEnv env(c, mc.robots, mc.seed);
     policy.require_layout(env.obs_layout());
-    for (int i = 0; i < mc.robots; ++i) env.hold_command(i, std::array<double, kCommandDim>{vx, 0.0, 0.0, h0, 0.0});
+    for (int i = 0; i < mc.robots; ++i) env.hold_command(i, std::array<double, kNumCommands>{vx, 0.0, 0.0, h0, 0.0});
     std::vector<float> obs, act;
     obs.resize(static_cast<size_t>(mc.robots) * env.obs_layout().size()), act.resize(static_cast<size_t>(mc.robots) * kNumJoints);
     StepResult res;

@@ -56,7 +56,7 @@ struct LocoEvalConfig {
 };
 
 struct HoldRecord {
-  std::array<double, kCommandDim> command{}, achieved{};  // achieved: the mean after settling
+  std::array<double, kNumCommands> command{}, achieved{};  // achieved: the mean after settling
   int channel{0};  // the channel this hold varied (the others at the nominal command)
 };
 
@@ -71,23 +71,23 @@ HoldGains hold_gains(const std::vector<HoldRecord>& holds, int k, double nominal
 struct FallRecord {
   double t{0};     // s into the episode
   int channel{0};  // the channel the hold varied when the robot fell
-  std::array<double, kCommandDim> command{};
+  std::array<double, kNumCommands> command{};
 };
 
 struct LocoEvalResult {
-  std::array<double, kCommandDim> rmse{};  // vx, vy (m/s), wz (rad/s), h (m), roll (rad)
+  std::array<double, kNumCommands> rmse{};  // vx, vy (m/s), wz (rad/s), h (m), roll (rad)
   // per channel, the least-squares slope of achieved on commanded over the holds that varied it:
   // 1 tracks, 0 ignores the command (a standing policy's rmse is just the commands' rms)
-  std::array<double, kCommandDim> gain{};
+  std::array<double, kNumCommands> gain{};
   // the same per side of the nominal command (below, above), as slopes through the nominal: a walker
   // fast backwards and slow forwards has a fair overall gain and a low one above (v8i: 0.80 overall,
   // forwards saturating at 0.2 m/s; docs/TRAINING.md)
-  std::array<std::array<double, 2>, kCommandDim> gain_by_side{};
+  std::array<std::array<double, 2>, kNumCommands> gain_by_side{};
   double fall_rate{0};       // share of episodes with a fall
   double collision_rate{0};  // share of steps with a non-foot contact
   double power_w{0};         // mean mechanical power sum |tau qdot|
   int episodes{0};
-  std::array<std::array<double, 2>, kCommandDim> ranges{};
+  std::array<std::array<double, 2>, kNumCommands> ranges{};
   std::vector<HoldRecord> holds;
   std::vector<FallRecord> falls;  // one per fallen episode: which held command it fell under
 };
@@ -105,7 +105,7 @@ LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfi
 struct CalibrationCurves {
   double dt{0.02};
   // per channel, per size: the commanded value and the mean response over the robots
-  std::array<std::vector<std::pair<double, std::vector<double>>>, kCommandDim> responses;
+  std::array<std::vector<std::pair<double, std::vector<double>>>, kNumCommands> responses;
 };
 ResponseModel calibrate_locomotion(const PolicyFile& policy, const LocoEvalConfig& config, CalibrationCurves* curves);
 
@@ -144,7 +144,7 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
 
 /// One robot holding `command` for `seconds` on flat ground (or a world file at `at`); rows of
 /// t, x, y, z, roll, pitch, yaw, h, vx, vy, wz.
-std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, const std::array<double, kCommandDim>& command,
+std::vector<std::array<double, 11>> play_locomotion(const PolicyFile& policy, const std::array<double, kNumCommands>& command,
                                                     double seconds, const std::string& dr, uint64_t seed);
 
 }  // namespace hipan

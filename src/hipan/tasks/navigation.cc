@@ -10,6 +10,7 @@
 #include "hipan/core/error.h"
 #include "hipan/core/parallel.h"
 #include "hipan/robot/obs_layout.h"
+#include "hipan/tier/body_tier.h"
 #include "hipan/world/family.h"
 
 namespace hipan {
@@ -17,14 +18,11 @@ namespace hipan {
 namespace {
 
 // where each block of the teacher's state lies (robot/obs_layout)
-struct TeacherSlices {
-  int map3d, map25d, roll_pitch, angular, previous, velocity, height, roll, subgoal, size;
-  TeacherSlices() {
+struct TeacherSlices : HighLevelSlices {
+  int map3d, map25d, size;
+  TeacherSlices() : HighLevelSlices(navigation_teacher_layout()) {
     const ObsLayout& l = navigation_teacher_layout();
     map3d = l.at("map3d").offset, map25d = l.at("map25d").offset;
-    roll_pitch = l.at("roll_pitch").offset, angular = l.at("angular_velocity_body").offset;
-    previous = l.at("previous_command").offset, velocity = l.at("linear_velocity_body").offset;
-    height = l.at("height").offset, roll = l.at("roll").offset, subgoal = l.at("subgoal_body").offset;
     size = l.size();
   }
 };
@@ -113,11 +111,6 @@ NavStudentObsConfig NavStudentObsConfig::from_config(const ConfigReader& c) {
   }
   s.depth_height = static_cast<int>(d[0]), s.depth_width = static_cast<int>(d[1]);
   s.augment = c.get_bool("augment", s.augment);
-  const std::vector<double> m = c.get_doubles("motion_noise", {s.motion_noise.begin(), s.motion_noise.end()});
-  if (m.size() != 5 || *std::min_element(m.begin(), m.end()) < 0) {
-    c.fail("motion_noise", "five non-negative standard deviations: vx, vy, vz (m/s), h (m), roll (rad)");
-  }
-  std::copy(m.begin(), m.end(), s.motion_noise.begin());
   s.sense_file = c.get_string("sense_file", s.sense_file);
   return s;
 }
@@ -126,16 +119,15 @@ NavPhysicsConfig NavPhysicsConfig::from_config(const ConfigReader& c) {
   NavPhysicsConfig p;
   p.share = c.get_nonnegative("share", p.share);
   if (p.share > 1) c.fail("share", "a fraction of the robots in [0, 1]");
-  p.dr = c.get_string("dr", p.dr);
-  if (p.dr != "none" && p.dr != "train" && p.dr != "test") c.fail("dr", "none, train or test");
-  p.low_level = c.get_string("low_level", p.low_level);
+  p.tier.read(c);
+  if (p.tier.dr != "none" && p.tier.dr != "train" && p.tier.dr != "test") c.fail("dr", "none, train or test");
   return p;
 }
 
 ResponseModel randomize_response(const ResponseModel& base, double r, double nominal_height, Rng& rng) {
   ResponseModel m = base;
   if (r <= 0) return m;
-  for (int k = 0; k < kNumChannels; ++k) {
+  for (int k = 0; k < kNumCommands; ++k) {
     ChannelResponse& ch = m.channels[k];
     const double f_delay = rng.uniform(1 - r, 1 + r), f_tau = rng.uniform(1 - r, 1 + r);
     const double f_gain = rng.uniform(1 - r, 1 + r), f_noise = rng.uniform(1 - r, 1 + r);
@@ -158,9 +150,7 @@ ResponseModel randomize_response(const ResponseModel& base, double r, double nom
   return m;
 }
 
-NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed,
-                             const PhysicsTierFactory& physics)
-    : config_(config) {
+NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed) : config_(config) {
   if (num_envs < 1) throw UsageError("navigation: num_envs must be positive");
   config_.rewards.dt = config_.body.dt;  // the rewards' dt is the policy step, whatever the config says
   const LocalMapsConfig& mc = config_.maps;
@@ -239,6 +229,7 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
     sense_.preprocess.out_height = config_.student.depth_height;
     sense_.preprocess.out_width = config_.student.depth_width;
     student_layout_ = navigation_student_layout(config_.student.depth_height, config_.student.depth_width);
+    student_slices_ = HighLevelSlices(student_layout_);
     for (const NavTrainingWorld& w : worlds_) renderers_.push_back(std::make_unique<DepthRenderer>(w.world, sense_.camera));
   }
   // the physics-tier robots, spread evenly over the indices (robot i when floor((i + 1) share) steps up)
@@ -246,13 +237,9 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
   const auto on_physics = [&](int i) { return std::floor((i + 1) * share) > std::floor(i * share); };
   for (int i = 0; i < num_envs; ++i) physics_robots_ += on_physics(i);
   if (physics_robots_ > 0) {
-    if (!physics) {
-      throw UsageError("navigation: physics.share needs the physics tier, which this program does not provide "
-                       "(hipan train does)");
-    }
-    // after worlds_ is complete: a maker holds references into its world
-    for (NavTrainingWorld& w : worlds_) w.physics = physics(w.world, config_.physics);
-    const double tier_dt = worlds_.front().physics()->dt();
+    // after worlds_ is complete: a physics world holds a reference to its world
+    for (NavTrainingWorld& w : worlds_) w.physics = std::make_unique<PhysicsWorld>(w.world, config_.physics.tier);
+    const double tier_dt = worlds_.front().physics->dt();
     if (std::abs(tier_dt - config_.body.dt) > 1e-9) {
       throw UsageError(fmt::format("navigation: the physics tier's step is {} s, body.dt {} s: they must agree",
                                    tier_dt, config_.body.dt));
@@ -308,29 +295,14 @@ int NavigationEnv::count_cell_of(double x, double y) const {
 
 int NavigationEnv::visits(int i) const {
   const Robot& r = robots_.at(i);
-  const TierState s = state_of(r);
+  const TierState& s = r.tier->state();
   return r.visits[count_cell_of(s.x, s.y)];
 }
 
 const BodyState& NavigationEnv::body_state(int i) const {
   const Robot& r = robots_.at(i);
   require(!r.physics, "body_state", "robot on the physics tier (tier_state)");
-  return r.body->state();
-}
-
-TierState NavigationEnv::state_of(const Robot& r) const {
-  if (r.physics) return r.tier->state();
-  const BodyState& b = r.body->state();
-  TierState s;
-  s.x = b.x, s.y = b.y, s.z = b.z, s.yaw = b.yaw;
-  s.vx = b.vx, s.vy = b.vy, s.vz = r.vz;
-  s.wx = r.roll_rate, s.wy = r.pitch_rate, s.wz = b.wz;  // the body tier's rates: differences over the step
-  s.height = b.height, s.roll = b.roll, s.pitch = b.pitch;
-  return s;
-}
-
-double NavigationEnv::ground_at(const Robot& r, double x, double y) const {
-  return r.physics ? r.tier->ground_at(x, y) : r.body->ground_at(x, y);
+  return static_cast<const BodyTier&>(*r.tier).body().state();
 }
 
 void NavigationEnv::clear_counts(Robot& r) const {
@@ -351,22 +323,19 @@ void NavigationEnv::start_episode(Robot& r) {
   const Posture nominal = w.planner->shape().nominal();
   if (r.physics) {
     // a fresh robot in this world's scene; the low level's own response, no randomisation of it
-    r.tier = w.physics();
-    r.tier->reset(p.start.x(), p.start.y(), p.start.z(), nominal, r.rng.next_u64());
+    r.tier = std::make_unique<PhysicsTier>(*w.physics);
   } else {
-    r.body.emplace(*w.body, randomize_response(response_, config_.response_randomisation, nominal.height, r.rng),
-                   config_.body);
-    r.body->reset(p.start.x(), p.start.y(), p.start.z(), nominal);
+    r.tier = std::make_unique<BodyTier>(
+        *w.body, randomize_response(response_, config_.response_randomisation, nominal.height, r.rng), config_.body);
   }
+  r.tier->reset(p.start.x(), p.start.y(), p.start.z(), nominal, r.rng.next_u64());
   begin_episode(config_.curriculum, p.path, r.pgcl);
-  r.c1 = r.c2 = {0, 0, 0, nominal.height, nominal.roll};
+  // the episode starts at rest: c_{t-1} is a stand in the posture the robot is in (as the navigators have it)
+  r.c1 = r.c2 = stand_command(r.tier->state());
   r.v_des = r.rng.uniform(config_.desired_speed[0], config_.desired_speed[1]);
   r.step = 0;
   r.max_steps = std::max(1, static_cast<int>(std::ceil((config_.time_base + config_.time_per_m * p.length) /
                                                         config_.body.dt)));
-  r.vz = r.roll_rate = r.pitch_rate = 0;
-  const TierState s = state_of(r);
-  r.prev_z = s.z, r.prev_roll = s.roll, r.prev_pitch = s.pitch;
   if (!config_.count_per_problem) clear_counts(r);
   if (config_.student.enabled) {
     r.jitter = config_.student.augment ? draw_camera_jitter(sense_.augment, r.rng) : CameraJitter{};
@@ -378,37 +347,39 @@ void NavigationEnv::reset(const std::vector<int>& ids) {
   for (int i : ids) start_episode(robots_.at(i));
 }
 
-void NavigationEnv::write_obs(const Robot& r, float* out) const {
-  const TeacherSlices& sl = slices();
-  const TierState s = state_of(r);
-  const NavTrainingWorld& w = worlds_[r.world];
-  crop_local_maps(w.planner->maps(), config_.maps, PlanarPose{s.x, s.y, s.yaw}, out + sl.map3d, out + sl.map25d);
-  // the body tier's pitch is the ground's slope under it (SPEC Departures 7)
-  out[sl.roll_pitch] = static_cast<float>(s.roll), out[sl.roll_pitch + 1] = static_cast<float>(s.pitch);
-  out[sl.angular] = static_cast<float>(s.wx), out[sl.angular + 1] = static_cast<float>(s.wy);
-  out[sl.angular + 2] = static_cast<float>(s.wz);
-  for (int k = 0; k < kNumChannels; ++k) out[sl.previous + k] = static_cast<float>(r.c1[k]);
-  out[sl.velocity] = static_cast<float>(s.vx), out[sl.velocity + 1] = static_cast<float>(s.vy);
-  out[sl.velocity + 2] = static_cast<float>(s.vz);
-  out[sl.height] = static_cast<float>(s.height), out[sl.roll] = static_cast<float>(s.roll);
-  if (config_.has_proprio_noise() && !r.physics) {  // the physics tier's trunk shakes of itself
-    const auto& pn = config_.proprio_noise;
-    // this step's own stream (observe stays a pure read): roll, pitch, w (3), v (3)
-    Rng rng(derive_seed(r.noise_seed, static_cast<uint64_t>(r.step)), 0x70726f);
-    float* slot[8] = {&out[sl.roll_pitch], &out[sl.roll_pitch + 1], &out[sl.angular],  &out[sl.angular + 1],
-                      &out[sl.angular + 2], &out[sl.velocity],      &out[sl.velocity + 1], &out[sl.velocity + 2]};
-    for (int k = 0; k < 8; ++k) *slot[k] += static_cast<float>(pn[k] * rng.normal());
-  }
+HighLevelInput NavigationEnv::high_level_input(const Robot& r) const {
+  HighLevelInput in;
+  in.state = r.tier->state();
+  in.previous = r.c1;
   const Vec2 g = observed_subgoal(r.pgcl);
-  const double dx = g.x() - s.x, dy = g.y() - s.y, c = std::cos(s.yaw), sn = std::sin(s.yaw);
-  out[sl.subgoal] = static_cast<float>(c * dx + sn * dy);
-  out[sl.subgoal + 1] = static_cast<float>(-sn * dx + c * dy);
-  out[sl.subgoal + 2] = static_cast<float>(ground_at(r, g.x(), g.y()) - ground_at(r, s.x, s.y));
+  in.goal_body = goal_in_body(in.state, {g.x(), g.y(), r.tier->ground_at(g.x(), g.y())});
+  in.motion = true_motion_state(in.state);
+  return in;
 }
 
-void NavigationEnv::write_student_obs(const Robot& r, const float* teacher_state, float* out) const {
+void NavigationEnv::add_proprio_noise(const Robot& r, const HighLevelSlices& sl, float* out) const {
+  if (!config_.has_proprio_noise() || r.physics) return;  // the physics tier's trunk shakes of itself
+  const auto& pn = config_.proprio_noise;
+  // this step's own stream (observe stays a pure read; the teacher's and the student's slots alike):
+  // roll, pitch, w (3), v (3)
+  Rng rng(derive_seed(r.noise_seed, static_cast<uint64_t>(r.step)), 0x70726f);
+  float* slot[8] = {&out[sl.roll_pitch], &out[sl.roll_pitch + 1], &out[sl.angular],  &out[sl.angular + 1],
+                    &out[sl.angular + 2], &out[sl.velocity],      &out[sl.velocity + 1], &out[sl.velocity + 2]};
+  for (int k = 0; k < 8; ++k) *slot[k] += static_cast<float>(pn[k] * rng.normal());
+}
+
+void NavigationEnv::write_obs(const Robot& r, float* out) const {
+  const TeacherSlices& sl = slices();
+  const TierState& s = r.tier->state();
+  const NavTrainingWorld& w = worlds_[r.world];
+  crop_local_maps(w.planner->maps(), config_.maps, PlanarPose{s.x, s.y, s.yaw}, out + sl.map3d, out + sl.map25d);
+  write_teacher_state(high_level_input(r), out + sl.map3d, out + sl.map25d, out);
+  add_proprio_noise(r, sl, out);
+}
+
+void NavigationEnv::write_student_obs(const Robot& r, float* out) const {
   const NavStudentObsConfig& sc = config_.student;
-  const TierState s = state_of(r);
+  const TierState& s = r.tier->state();
   // the depth image from the camera on the trunk (the episode's mount offset), normalised and resized
   BasePose base;
   base.position = {s.x, s.y, s.z};
@@ -420,25 +391,12 @@ void NavigationEnv::write_student_obs(const Robot& r, const float* teacher_state
   // this step's noise stream: the episode's seed and the step (observe stays a pure read)
   Rng rng(derive_seed(r.noise_seed, static_cast<uint64_t>(r.step)), 0x6f6273);
   if (sc.augment) augment_depth(sense_.augment, sc.depth_width, sc.depth_height, image.data(), rng);
-  std::copy(image.begin(), image.end(), out);
-  // o_p^H, x_m and the goal: the teacher's values after its maps, in its order
-  const TeacherSlices& sl = slices();
-  const int pixels = sc.depth_height * sc.depth_width;
-  std::copy(teacher_state + sl.roll_pitch, teacher_state + sl.size, out + pixels);
-  float* m = out + pixels + (sl.velocity - sl.roll_pitch);
-  float* h = out + pixels + (sl.height - sl.roll_pitch);
-  float* roll = out + pixels + (sl.roll - sl.roll_pitch);
-  if (r.physics) {
-    // x_m_hat: the low-level student's motion estimator (vx, vy, vz, h, roll)
-    const std::array<float, 5> e = r.tier->motion_estimate();
-    std::copy(e.begin(), e.begin() + 3, m);
-    *h = e[3], *roll = e[4];
-    return;
-  }
-  // x_m_hat = x_m + the estimator's error (body tier)
-  for (int k = 0; k < 3; ++k) m[k] += static_cast<float>(sc.motion_noise[k] * rng.normal());
-  *h += static_cast<float>(sc.motion_noise[3] * rng.normal());
-  *roll += static_cast<float>(sc.motion_noise[4] * rng.normal());
+  // o_p^H, x_m_hat (the tier's: the low level's estimator, or the body tier's noisy x_m) and the goal
+  HighLevelInput in = high_level_input(r);
+  const std::array<float, 5> e = r.tier->motion_estimate();
+  std::copy(e.begin(), e.end(), in.motion.begin());
+  hipan::write_student_obs(student_layout_, student_slices_, in, image.data(), out);
+  add_proprio_noise(r, student_slices_, out);
 }
 
 void NavigationEnv::observe(float* obs, float* critic) const {
@@ -447,7 +405,7 @@ void NavigationEnv::observe(float* obs, float* critic) const {
     const int ds = student_layout_.size();
     parallel_for(num_envs(), [&](int64_t i) {
       write_obs(robots_[i], critic + i * d);
-      write_student_obs(robots_[i], critic + i * d, obs + i * ds);
+      write_student_obs(robots_[i], obs + i * ds);
     });
     return;
   }
@@ -463,86 +421,87 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
   out.terminated.assign(N, 0);
   out.truncated.assign(N, 0);
   out.final_critic_obs.resize(static_cast<size_t>(N) * d);
-  // per robot, for the log (buffers of the env, sized once): weighted terms, collision, and an
-  // ended episode's level and success
-  StepLog& log = log_;
-  auto& terms = log.terms;
-  auto& hits = log.hits;
-  auto& ended = log.ended;
-  auto& succeeded = log.succeeded;
-  auto& fresh_problem = log.fresh_problem;
-  auto& ended_level = log.ended_level;
-  std::fill(ended.begin(), ended.end(), 0);
-  const double dt = config_.body.dt;
-  parallel_for(N, [&](int64_t i) {
-    Robot& r = robots_[i];
-    bool beyond = false;
-    const NavCommand c = command_from_action(actions + i * kNumChannels, &beyond);
-    const Vec2 observed = observed_subgoal(r.pgcl);
-    const TierState s0 = state_of(r);
-    const double before = (Vec2{s0.x, s0.y} - observed).norm();
-    bool hit = false, tier_fell = false;
-    if (r.physics) {
-      const TierStep ts = r.tier->step(c);
-      hit = ts.collided, tier_fell = ts.fell;
-    } else {
-      hit = r.body->step(c, r.rng);
-      const BodyState& b = r.body->state();
-      r.vz = (b.z - r.prev_z) / dt;
-      r.roll_rate = (b.roll - r.prev_roll) / dt;
-      r.pitch_rate = (b.pitch - r.prev_pitch) / dt;
-      r.prev_z = b.z, r.prev_roll = b.roll, r.prev_pitch = b.pitch;
-    }
-    const TierState s = state_of(r);
-    const Vec2 p{s.x, s.y};
-    const bool reached = reach_subgoal(config_.curriculum, p, r.pgcl);
-    // the state count (SPEC §5 IR): this step's visit included
-    const int cell = count_cell_of(s.x, s.y);
-    uint16_t& eta = r.visits[cell];
-    if (eta == 0) r.touched.push_back(cell);
-    if (eta < 65535) ++eta;
-    NavStep st;
-    st.subgoal_reached = reached;
-    st.subgoal_distance_before = before;
-    st.subgoal_distance = (p - observed).norm();
-    st.visits = eta;
-    st.v_des = r.v_des;
-    st.cmd = c, st.cmd_prev = r.c1, st.cmd_prev2 = r.c2;
-    st.achieved = {s.vx, s.vy, s.wz, s.height, s.roll};
-    st.vz = s.vz, st.roll_rate = s.wx, st.pitch_rate = s.wy;
-    if (config_.posture_cost_measured && !response_.posture.empty()) {
-      st.joint_deviation_sq = response_.posture.deviation(s.height, s.roll);
-    } else {
-      const double dh = s.height - worlds_[r.world].planner->shape().nominal().height;
-      st.joint_deviation_sq = config_.posture_cost_height * dh * dh + config_.posture_cost_roll * s.roll * s.roll;
-    }
-    st.beyond_limit = beyond, st.collision = hit;
-    const bool success = reached_goal(r.pgcl);
-    // a fall (the body tier's measured hazard) ends the episode as a failure, like a time-out for
-    // the curriculum but terminal for the return
-    const bool fell = !success && (r.physics ? tier_fell : r.body->fell());
-    st.fell = fell;
+  std::fill(log_.ended.begin(), log_.ended.end(), 0);
+  parallel_for(N, [&](int64_t i64) {
+    const int i = static_cast<int>(i64);
+    const NavStep st = step_state(i, actions + i64 * kNumCommands);
     const NavReward rw = navigation_reward(st, config_.rewards);
     out.rewards[i] = static_cast<float>(rw.total);
-    terms[i] = rw.terms;
-    hits[i] = hit;
-    r.c2 = r.c1, r.c1 = c;
-    ++r.step;
-    const bool timeout = !success && !fell && r.step >= r.max_steps;
-    fresh_problem[i] = 0;
-    log.fell[i] = fell;
-    if (!success && !timeout && !fell) return;
-    if (timeout) {
-      out.truncated[i] = 1;
-      write_obs(r, out.final_critic_obs.data() + i * d);
-    } else {
-      out.terminated[i] = 1;
-    }
-    ended[i] = 1, succeeded[i] = success, ended_level[i] = r.pgcl.level;
-    const EpisodeOutcome o = end_episode(config_.curriculum, success, problem(static_cast<int>(i)).length, r.pgcl);
-    if (o.new_problem) draw_problem(r), fresh_problem[i] = 1;
-    start_episode(r);
+    log_.terms[i] = rw.terms;
+    log_.hits[i] = st.collision;
+    log_.fell[i] = st.fell;
+    end_of_step(i, st, out);
   }, 8);
+  log_step(out);
+}
+
+NavStep NavigationEnv::step_state(int i, const float* action) {
+  Robot& r = robots_[i];
+  bool beyond = false;
+  const Command c = command_from_action(action, &beyond);
+  const Vec2 observed = observed_subgoal(r.pgcl);
+  const TierState& s = r.tier->state();
+  const double before = (Vec2{s.x, s.y} - observed).norm();
+  const TierStep ts = r.tier->step(c);
+  const Vec2 p{s.x, s.y};  // s is the tier's state, now after the step
+  const bool reached = reach_subgoal(config_.curriculum, p, r.pgcl);
+  // the state count (SPEC §5 IR): this step's visit included
+  const int cell = count_cell_of(s.x, s.y);
+  uint16_t& eta = r.visits[cell];
+  if (eta == 0) r.touched.push_back(cell);
+  if (eta < 65535) ++eta;
+  NavStep st;
+  st.subgoal_reached = reached;
+  st.subgoal_distance_before = before;
+  st.subgoal_distance = (p - observed).norm();
+  st.visits = eta;
+  st.v_des = r.v_des;
+  st.cmd = c, st.cmd_prev = r.c1, st.cmd_prev2 = r.c2;
+  st.achieved = {s.vx, s.vy, s.wz, s.height, s.roll};
+  st.vz = s.vz, st.roll_rate = s.wx, st.pitch_rate = s.wy;
+  if (config_.posture_cost_measured && !response_.posture.empty()) {
+    st.joint_deviation_sq = response_.posture.deviation(s.height, s.roll);
+  } else {
+    const double dh = s.height - worlds_[r.world].planner->shape().nominal().height;
+    st.joint_deviation_sq = config_.posture_cost_height * dh * dh + config_.posture_cost_roll * s.roll * s.roll;
+  }
+  st.beyond_limit = beyond, st.collision = ts.collided;
+  // a fall (the tier's: the body tier's measured hazard, or mujoco's) ends the episode as a failure,
+  // like a time-out for the curriculum but terminal for the return
+  st.fell = !reached_goal(r.pgcl) && ts.fell;
+  r.c2 = r.c1, r.c1 = c;
+  ++r.step;
+  return st;
+}
+
+void NavigationEnv::end_of_step(int i, const NavStep& st, StepResult& out) {
+  Robot& r = robots_[i];
+  const int d = slices().size;
+  const bool success = reached_goal(r.pgcl);
+  const bool timeout = !success && !st.fell && r.step >= r.max_steps;
+  log_.fresh_problem[i] = 0;
+  if (!success && !timeout && !st.fell) return;
+  if (timeout) {
+    out.truncated[i] = 1;
+    write_obs(r, out.final_critic_obs.data() + static_cast<size_t>(i) * d);
+  } else {
+    out.terminated[i] = 1;
+  }
+  log_.ended[i] = 1, log_.succeeded[i] = success, log_.ended_level[i] = r.pgcl.level;
+  const EpisodeOutcome o = end_episode(config_.curriculum, success, problem(i).length, r.pgcl);
+  if (o.new_problem) draw_problem(r), log_.fresh_problem[i] = 1;
+  start_episode(r);
+}
+
+void NavigationEnv::log_step(StepResult& out) {
+  const int N = num_envs();
+  StepLog& log = log_;
+  const auto& terms = log.terms;
+  const auto& hits = log.hits;
+  const auto& ended = log.ended;
+  const auto& succeeded = log.succeeded;
+  const auto& fresh_problem = log.fresh_problem;
+  const auto& ended_level = log.ended_level;
   // the log: running means per step, decayed episode counts
   auto ema = [&](const std::string& key, double value) {
     auto [it, fresh] = stats_.try_emplace(key, value);
@@ -680,9 +639,8 @@ std::map<std::string, std::string> NavigationEnv::metadata() const {
   if (physics_robots_ > 0) {
     md["physics"] = nlohmann::json({{"share", config_.physics.share},
                                     {"robots", physics_robots_},
-                                    {"dr", config_.physics.dr},
-                                    {"low_level", config_.physics.low_level.empty() ? "models/lowlevel/student.safetensors"
-                                                                                    : config_.physics.low_level}})
+                                    {"dr", config_.physics.tier.dr},
+                                    {"low_level", config_.physics.tier.policy.string()}})
                         .dump();
   }
   if (config_.student.enabled) {
@@ -698,9 +656,8 @@ std::map<std::string, std::string> NavigationEnv::metadata() const {
   return md;
 }
 
-std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed,
-                                        const PhysicsTierFactory& physics) {
-  return std::make_unique<NavigationEnv>(NavigationConfig::from_config(env), num_envs, seed, physics);
+std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed) {
+  return std::make_unique<NavigationEnv>(NavigationConfig::from_config(env), num_envs, seed);
 }
 
 }  // namespace hipan

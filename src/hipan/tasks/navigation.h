@@ -17,7 +17,6 @@
 #include <vector>
 
 #include "hipan/body/body_model.h"
-#include "hipan/body/nav_tier.h"
 #include "hipan/core/config.h"
 #include "hipan/core/rng.h"
 #include "hipan/plan/planner.h"
@@ -28,6 +27,8 @@
 #include "hipan/sense/sense_config.h"
 #include "hipan/tasks/navigation_rewards.h"
 #include "hipan/tasks/path_curriculum.h"
+#include "hipan/tier/nav_tier.h"
+#include "hipan/tier/physics_tier.h"
 
 namespace hipan {
 
@@ -37,27 +38,20 @@ struct NavStudentObsConfig {
   bool enabled{false};
   int depth_height{45}, depth_width{80};  // the policy's depth input; rendered at the camera's size, then resized
   bool augment{true};                     // the §5 augmentation and the per-episode mount randomisation
-  // x_m_hat on the body tier: x_m plus gaussian noise of the low-level estimator's measured per-channel
-  // error (vx, vy, vz m/s, h m, roll rad; SPEC Departures: the body tier has no estimator to run)
-  std::array<double, 5> motion_noise = kMotionEstimateError;  // the low-level student's measured error
+  // x_m_hat is the tier's (NavTier::motion_estimate): on the body tier x_m plus the response file's
+  // measured estimator error (motion_estimate), as in evaluation
   std::string sense_file;  // empty: configs/sense.yaml (the camera, the augmentation, the preprocessing)
   static NavStudentObsConfig from_config(const ConfigReader& c);
 };
 
-/// The student's roll-outs on the physics tier (issue #21: the low level embedded in the dynamics, the
-/// paper's way of closing the gap between the tiers): a share of the robots runs in MuJoCo with the
-/// low-level student in the loop instead of the body tier.
+/// Which tier each robot runs on (issue #21: the low level embedded in the dynamics, the paper's way of
+/// closing the gap between the tiers): a share of the robots runs on the physics tier, MuJoCo with the
+/// low-level student in the loop, the rest on the body tier. Each robot holds one NavTier either way.
 struct NavPhysicsConfig {
-  double share{0};         // of the robots, spread evenly over the indices; 0: none
-  std::string dr{"none"};  // the physics tier's randomisation preset (configs/sim/domain_randomization.yaml)
-  std::string low_level;   // the low-level student; empty: models/lowlevel/student.safetensors
+  double share{0};           // of the robots, spread evenly over the indices; 0: none
+  PhysicsTierConfig tier = PhysicsTierConfig::defaults();  // low_level, dr, sim_file, ... (PhysicsTierConfig::read)
   static NavPhysicsConfig from_config(const ConfigReader& c);
 };
-
-/// A maker of physics-tier robots for one world: what they share (the compiled scene, the low level's
-/// weights) captured once. The app layer's (eval/physics_tier.h): tasks/ cannot see eval/.
-using NavTierMaker = std::function<std::unique_ptr<NavTier>()>;
-using PhysicsTierFactory = std::function<NavTierMaker(const World& world, const NavPhysicsConfig& config)>;
 
 struct NavigationConfig {
   std::string family{"train"};
@@ -110,7 +104,7 @@ struct NavTrainingWorld {
   std::unique_ptr<Planner> planner;
   std::unique_ptr<BodyWorld> body;
   std::vector<NavProblem> problems;
-  NavTierMaker physics;  // with a physics share: this world's physics-tier robots
+  std::unique_ptr<PhysicsWorld> physics;  // with a physics share: what this world's physics-tier robots share
 };
 
 /// A response model scaled per channel by factors drawn from rng (delay, lag, gain, noise in
@@ -120,11 +114,10 @@ ResponseModel randomize_response(const ResponseModel& base, double r, double nom
 
 class NavigationEnv : public VecEnv {
  public:
-  /// `physics` builds the physics-tier robots when config.physics.share > 0 (refused without it).
-  NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed, const PhysicsTierFactory& physics = {});
+  NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed);
 
   int num_envs() const override { return static_cast<int>(robots_.size()); }
-  int action_dim() const override { return kNumChannels; }
+  int action_dim() const override { return kNumCommands; }
   const ObsLayout& obs_layout() const override;
   const ObsLayout& critic_layout() const override;
   void reset(const std::vector<int>& ids) override;
@@ -141,9 +134,11 @@ class NavigationEnv : public VecEnv {
   const PathCurriculumState& curriculum(int i) const { return robots_[i].pgcl; }
   /// The state count eta of the cell robot i is in.
   int visits(int i) const;
+  /// Robot i's body-tier state; refused for a physics-tier robot.
   const BodyState& body_state(int i) const;
-  /// Robot i's state on its tier (the body tier's roll and pitch rates as wx, wy).
-  TierState tier_state(int i) const { return state_of(robots_.at(i)); }
+  /// Robot i's tier, and its state there (the body tier's roll and pitch rates as wx, wy).
+  const NavTier& tier(int i) const { return *robots_.at(i).tier; }
+  const TierState& tier_state(int i) const { return robots_.at(i).tier->state(); }
   /// Whether robot i runs on the physics tier.
   bool on_physics(int i) const { return robots_.at(i).physics; }
   const NavProblem& problem(int i) const;
@@ -155,23 +150,28 @@ class NavigationEnv : public VecEnv {
     Rng rng;
     int world{0}, problem{0};
     PathCurriculumState pgcl;
-    std::optional<BodyModel> body;   // the body tier, or
-    std::unique_ptr<NavTier> tier;   // the physics tier (config.physics.share)
+    std::unique_ptr<NavTier> tier;  // the body tier or the physics tier (config.physics.share), per episode
     bool physics{false};
-    NavCommand c1{}, c2{};  // c_{t-1}, c_{t-2}
+    Command c1{}, c2{};  // c_{t-1}, c_{t-2}
     double v_des{0.5};
     int step{0}, max_steps{1};
-    double prev_z{0}, prev_roll{0}, prev_pitch{0};
-    double vz{0}, roll_rate{0}, pitch_rate{0};
     std::vector<uint16_t> visits;  // (cells) the state count over the world
     std::vector<int> touched;      // cells with a count, to clear them
     // the student's observation: the episode's camera mount offset and its noise stream's seed
     CameraJitter jitter;
     uint64_t noise_seed{0};
   };
-  TierState state_of(const Robot& r) const;
-  double ground_at(const Robot& r, double x, double y) const;
-  void write_student_obs(const Robot& r, const float* teacher_state, float* out) const;
+  /// What robot r's high-level input is written from (deploy/high_level_obs): its tier's state, c_{t-1},
+  /// the observed sub-goal and the true x_m.
+  HighLevelInput high_level_input(const Robot& r) const;
+  /// legged_gym's noise_scales on the proprioceptive slots (config.proprio_noise), body tier only.
+  void add_proprio_noise(const Robot& r, const HighLevelSlices& slices, float* out) const;
+  void write_student_obs(const Robot& r, float* out) const;
+  /// The step, as LocomotionEnv's: the tier's step and what it reached (state), the pure reward, the
+  /// episode's end (curriculum, restart), the log.
+  NavStep step_state(int i, const float* action);
+  void end_of_step(int i, const NavStep& st, StepResult& out);
+  void log_step(StepResult& out);
   void draw_problem(Robot& r);
   void start_episode(Robot& r);
   void write_obs(const Robot& r, float* out) const;
@@ -183,6 +183,7 @@ class NavigationEnv : public VecEnv {
   SenseConfig sense_;                                     // the student's camera and augmentation
   std::vector<std::unique_ptr<DepthRenderer>> renderers_;  // per world, with the student
   ObsLayout student_layout_;
+  HighLevelSlices student_slices_;
   std::vector<NavTrainingWorld> worlds_;
   std::vector<Robot> robots_;
   int count_nx_{1}, count_ny_{1};
@@ -198,7 +199,6 @@ class NavigationEnv : public VecEnv {
   int physics_robots_{0};
 };
 
-std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed,
-                                        const PhysicsTierFactory& physics = {});
+std::unique_ptr<VecEnv> make_navigation(const ConfigReader& env, int num_envs, uint64_t seed);
 
 }  // namespace hipan

@@ -13,13 +13,13 @@ double reward_desired_speed(double v_des, double vx, double vy, double sigma) {
   return std::exp(-std::abs(v_des - std::hypot(vx, vy)) / sigma);
 }
 
-double reward_command_rate(const NavCommand& c, const NavCommand& c1) { return squared_difference(c, c1); }
+double reward_command_rate(const Command& c, const Command& c1) { return squared_difference(c, c1); }
 
-double reward_smooth_command(const NavCommand& c, const NavCommand& c1, const NavCommand& c2) {
+double reward_smooth_command(const Command& c, const Command& c1, const Command& c2) {
   return squared_second_difference(c, c1, c2);
 }
 
-double reward_tracking_error(const NavCommand& c, const NavCommand& achieved) {
+double reward_tracking_error(const Command& c, const Command& achieved) {
   return std::sqrt(squared_difference(c, achieved));
 }
 

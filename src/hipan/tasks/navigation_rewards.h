@@ -13,7 +13,6 @@
 
 namespace hipan {
 
-using NavCommand = std::array<double, kNumChannels>;  // vx, vy, wz, h, roll (SPEC §3)
 
 // --- the terms, as in the table; each returns the unweighted value ---
 /// r2: 1 / sqrt(eta), eta >= 1 the visits to the robot's xy cell (this step's included).
@@ -21,11 +20,11 @@ double reward_state_count(int visits);
 /// r3: exp(-|v_des - ||v_xy||| / sigma), sigma = 0.3.
 double reward_desired_speed(double v_des, double vx, double vy, double sigma = 0.3);
 /// r4: ||c_t - c_{t-1}||^2.
-double reward_command_rate(const NavCommand& c, const NavCommand& c1);
+double reward_command_rate(const Command& c, const Command& c1);
 /// r5: ||c_t - 2 c_{t-1} + c_{t-2}||^2.
-double reward_smooth_command(const NavCommand& c, const NavCommand& c1, const NavCommand& c2);
+double reward_smooth_command(const Command& c, const Command& c1, const Command& c2);
 /// r6: ||c - [vx, vy, wz, h, roll]||_2 (the command against what the body achieved).
-double reward_tracking_error(const NavCommand& c, const NavCommand& achieved);
+double reward_tracking_error(const Command& c, const Command& achieved);
 /// r7 (body-tier surrogate): |v_z|^2 + ||w_xy||^2, from the body's vertical speed and its
 /// roll and pitch rates.
 double reward_body_velocity(double vz, double roll_rate, double pitch_rate);
@@ -60,8 +59,8 @@ struct NavStep {
   double subgoal_distance_before{1e9};  // m, xy, before the step, to the same sub-goal
   int visits{1};                  // eta of the cell the body is in after the step
   double v_des{0.5};              // m/s, this episode's desired speed
-  NavCommand cmd{}, cmd_prev{}, cmd_prev2{};  // the (clipped) commands c_t, c_{t-1}, c_{t-2}
-  NavCommand achieved{};                      // vx, vy, wz, h, roll after the step
+  Command cmd{}, cmd_prev{}, cmd_prev2{};  // the (clipped) commands c_t, c_{t-1}, c_{t-2}
+  Command achieved{};                      // vx, vy, wz, h, roll after the step
   double vz{0}, roll_rate{0}, pitch_rate{0};
   double joint_deviation_sq{0};
   bool beyond_limit{false}, collision{false};

@@ -7,18 +7,12 @@
 
 #include "hipan/core/config.h"
 #include "hipan/rl/vec_env.h"
-#include "hipan/tasks/navigation.h"
 
 namespace hipan {
 
 std::vector<std::string> task_names();
-/// What a task may need from the layers above tasks/, given by the program that trains it.
-struct TaskHooks {
-  PhysicsTierFactory physics;  // the navigation task's physics-tier robots (env.physics.share)
-};
 
 /// Makes task `name`; `env` is the config's env section. Unknown names are a UsageError.
-std::unique_ptr<VecEnv> make_task(const std::string& name, const ConfigReader& env, int num_envs, uint64_t seed,
-                                  const TaskHooks& hooks = {});
+std::unique_ptr<VecEnv> make_task(const std::string& name, const ConfigReader& env, int num_envs, uint64_t seed);
 
 }  // namespace hipan

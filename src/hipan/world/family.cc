@@ -47,11 +47,6 @@ FamilyConfig FamilyConfig::load(const fs::path& path) {
   return f;
 }
 
-fs::path config_dir() {
-  if (const char* env = std::getenv("HIPAN_CONFIG_DIR"); env && *env) return fs::path(env);
-  return fs::path(HIPAN_SOURCE_DIR) / "configs";
-}
-
 std::vector<std::string> list_families() {
   std::vector<std::string> names;
   std::error_code ec;

@@ -30,8 +30,6 @@ struct FamilyConfig {
   static FamilyConfig load(const std::filesystem::path& path);
 };
 
-/// The configs/ directory: $HIPAN_CONFIG_DIR, else the source tree's.
-std::filesystem::path config_dir();
 /// Families found in configs/worlds/, sorted.
 std::vector<std::string> list_families();
 /// Loads configs/worlds/<name>.yaml; an unknown name is a UsageError listing the known ones.

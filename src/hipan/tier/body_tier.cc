@@ -1,15 +1,28 @@
-#include "hipan/body/nav_tier.h"
+#include "hipan/tier/body_tier.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "hipan/core/error.h"
 
 namespace hipan {
 
-void high_level_proprioception(const TierState& s, const Command& previous, float* out) {
-  out[0] = static_cast<float>(s.roll), out[1] = static_cast<float>(s.pitch);
-  out[2] = static_cast<float>(s.wx), out[3] = static_cast<float>(s.wy), out[4] = static_cast<float>(s.wz);
-  for (int k = 0; k < kNumChannels; ++k) out[5 + k] = static_cast<float>(previous[k]);
+const std::vector<std::string>& tier_names() {
+  static const std::vector<std::string> names{"body", "physics"};
+  return names;
+}
+
+void check_tier_name(const std::string& name, const std::string& field) {
+  const auto& known = tier_names();
+  if (std::find(known.begin(), known.end(), name) == known.end()) {
+    throw UsageError(fmt::format("{}: unknown tier '{}' (known: {})", field, name, fmt::join(known, ", ")));
+  }
 }
 
 BodyTier::BodyTier(const BodyWorld& world, const ResponseModel& response, const BodyConfig& config)
-    : body_(world, response, config), rng_(0, 0xb0d7), noise_rng_(0, 0x6d6f74) {}
+    : body_(world, response, config), motion_noise_(response.motion_estimate_error), rng_(0, 0xb0d7),
+      noise_rng_(0, 0x6d6f74) {}
 
 void BodyTier::reset(double x, double y, double yaw, const Posture& posture, uint64_t seed) {
   rng_ = Rng(seed, 0xb0d7);
@@ -36,8 +49,8 @@ void BodyTier::sync(bool at_rest) {
   state_.x = b.x, state_.y = b.y, state_.z = b.z, state_.yaw = b.yaw;
   state_.vx = b.vx, state_.vy = b.vy, state_.wz = b.wz;
   state_.height = b.height, state_.roll = b.roll, state_.pitch = b.pitch;
-  const double x_m[5] = {state_.vx, state_.vy, state_.vz, state_.height, state_.roll};
-  for (int k = 0; k < 5; ++k) estimate_[k] = static_cast<float>(x_m[k] + motion_noise[k] * noise_rng_.normal());
+  const std::array<double, 5> x_m = true_motion_state(state_);
+  for (int k = 0; k < 5; ++k) estimate_[k] = static_cast<float>(x_m[k] + motion_noise_[k] * noise_rng_.normal());
 }
 
 }  // namespace hipan

@@ -1,4 +1,4 @@
-#include "hipan/eval/physics_tier.h"
+#include "hipan/tier/physics_tier.h"
 
 #include <gtest/gtest.h>
 
@@ -220,21 +220,15 @@ TEST(PhysicsTier, TheNavigationTaskRunsAShareOfItsRobotsInMujoco) {
   c.student.enabled = true;
   c.proprio_noise = {0.04, 0.04, 0.4, 0.4, 0.2, 0.1, 0.1, 0.1};
   c.physics.share = 0.5;
-  // as hipan train's (apps/hipan/train_cmd.cc): one PhysicsWorld a training world
-  const PhysicsTierFactory physics = [](const World& world, const NavPhysicsConfig& pc) -> NavTierMaker {
-    auto shared = std::make_shared<const PhysicsWorld>(world, PhysicsTierConfig::for_low_level(pc.low_level));
-    return [shared]() -> std::unique_ptr<NavTier> { return std::make_unique<PhysicsTier>(*shared); };
-  };
-  EXPECT_THROW(NavigationEnv(c, 4, 5), UsageError);  // no physics tier to build them with
   const int N = 4, T = 15;
   auto run = [&](int threads, std::vector<float>& obs, std::vector<float>& crit, std::vector<TierState>& start) {
     ThreadLimit limit(threads);
-    NavigationEnv env(c, N, 5, physics);
+    NavigationEnv env(c, N, 5);  // one PhysicsWorld a training world, built by the env itself
     for (int i = 0; i < N; ++i) EXPECT_EQ(env.on_physics(i), i % 2 == 1) << i;  // spread over the indices
     for (int i = 0; i < N; ++i) start.push_back(env.tier_state(i));
     StepResult res;
-    std::vector<float> act(N * kNumChannels, 0.0f);
-    for (int i = 0; i < N; ++i) act[i * kNumChannels] = 0.5f;  // forward, at 3/4 of the vx range
+    std::vector<float> act(N * kNumCommands, 0.0f);
+    for (int i = 0; i < N; ++i) act[i * kNumCommands] = 0.5f;  // forward, at 3/4 of the vx range
     for (int t = 0; t < T; ++t) env.step(act.data(), res);
     EXPECT_TRUE(res.extras.count("nav/success_rate_physics"));
     EXPECT_TRUE(res.extras.count("nav/fall_rate_physics"));

@@ -1,4 +1,4 @@
-#include "hipan/eval/physics_tier.h"
+#include "hipan/tier/physics_tier.h"
 
 #include <chrono>
 #include <cmath>
@@ -7,16 +7,52 @@
 #include "hipan/core/error.h"
 #include "hipan/core/math.h"
 #include "hipan/rl/policy_file.h"
-#include "hipan/world/family.h"
 
 namespace hipan {
 
+void check_dr_preset(const std::string& dr, const std::string& field) {
+  if (dr != "train" && dr != "test" && dr != "none") {
+    throw UsageError(fmt::format("{}: unknown preset '{}' (known: none, train, test)", field, dr));
+  }
+}
+
 PhysicsTierConfig PhysicsTierConfig::defaults() {
   PhysicsTierConfig c;
-  const auto dir = config_dir().parent_path() / "models" / "lowlevel";
+  const auto dir = repository_dir() / "models" / "lowlevel";
   c.policy = dir / "student.safetensors";
   c.motion = dir / "motion_estimator.safetensors";
+  c.sim_file = config_dir() / "sim" / "sim.yaml";
+  c.dr_file = config_dir() / "sim" / "domain_randomization.yaml";
   return c;
+}
+
+void PhysicsTierConfig::read(const ConfigReader& c) {
+  if (c.has("low_level")) {
+    // a student given by name: its motion estimator beside it, if there is one
+    const PhysicsTierConfig given = for_low_level(c.get_string("low_level", ""));
+    policy = given.policy, motion = given.motion;
+  }
+  motion = c.get_string("motion", motion.string());
+  sim_file = c.get_string("sim_file", sim_file.string());
+  dr_file = c.get_string("dr_file", dr_file.string());
+  dr = c.get_string("dr", dr);
+  pushes = c.get_bool("pushes", pushes);
+  settle_s = c.get_nonnegative("settle_s", settle_s);
+  low_level_steps = static_cast<int>(c.get_int("low_level_steps", low_level_steps));
+  if (low_level_steps < 1) c.fail("low_level_steps", "a positive count of 50 hz steps per command");
+}
+
+YAML::Node PhysicsTierConfig::resolved() const {
+  YAML::Node n;
+  n["low_level"] = policy.string();
+  n["motion"] = motion.string();
+  n["sim_file"] = sim_file.string();
+  n["dr_file"] = dr_file.string();
+  n["dr"] = dr;
+  n["pushes"] = pushes;
+  n["settle_s"] = settle_s;
+  n["low_level_steps"] = low_level_steps;
+  return n;
 }
 
 PhysicsTierConfig PhysicsTierConfig::for_low_level(const std::filesystem::path& policy) {
@@ -33,9 +69,9 @@ PhysicsWorld::PhysicsWorld(const World& world, const PhysicsTierConfig& config) 
   policy_ = probe.policy();
   motion_ = probe.motion();
   map_ = probe.action_map();
-  sim_ = SimConfig::load(config_dir() / "sim" / "sim.yaml");
+  sim_ = SimConfig::load(config_.sim_file);
   map_.dt = sim_.decimation * sim_.solver.timestep;
-  dr_ = DomainRandomization::load(config_dir() / "sim" / "domain_randomization.yaml", config_.dr);
+  dr_ = DomainRandomization::load(config_.dr_file, config_.dr);
   if (!config_.pushes) dr_.push_interval = 0;
   model_ = SimModel::build(&world_, sim_.solver);
 }
@@ -49,9 +85,7 @@ PhysicsTier::PhysicsTier(const PhysicsWorld& world)
 
 PhysicsTier::~PhysicsTier() = default;
 
-double PhysicsTier::dt() const {
-  return world_.config().low_level_steps * world_.sim().decimation * world_.sim().solver.timestep;
-}
+double PhysicsTier::dt() const { return world_.dt(); }
 
 double PhysicsTier::ground_at(double x, double y) const { return world_.world().ground_height(x, y); }
 

@@ -8,25 +8,36 @@
 #include <memory>
 #include <string>
 
-#include "hipan/body/nav_tier.h"
 #include "hipan/core/config.h"
 #include "hipan/deploy/low_level_controller.h"
 #include "hipan/sim/sim_batch.h"
+#include "hipan/tier/nav_tier.h"
 #include "hipan/world/world.h"
 
 namespace hipan {
 
 class PolicyFile;
 
+/// Refuses a randomisation preset other than none, train and test (configs/sim/domain_randomization.yaml),
+/// naming `field` (a flag or a config key).
+void check_dr_preset(const std::string& dr, const std::string& field = "--dr");
+
 struct PhysicsTierConfig {
   std::filesystem::path policy;   // the low-level student (default models/lowlevel/student.safetensors)
   std::filesystem::path motion;   // its motion estimator (default beside it; "" for none)
-  std::string dr{"none"};         // the randomisation preset (configs/sim/domain_randomization.yaml)
+  std::filesystem::path sim_file;  // the simulation's settings (default configs/sim/sim.yaml)
+  std::filesystem::path dr_file;   // the randomisation presets (default configs/sim/domain_randomization.yaml)
+  std::string dr{"none"};         // the randomisation preset, one of dr_file's
   bool pushes{false};             // the preset's pushes (off unless asked for)
   double settle_s{0.5};           // s of standing in the start posture before the episode's clock starts
   int low_level_steps{5};         // per high-level step: 50 hz under 10 hz
-  /// The shipped low level, no randomisation.
+  /// The shipped low level and configs/sim's files, no randomisation.
   static PhysicsTierConfig defaults();
+  /// Reads the keys above (policy, motion, sim_file, dr_file, dr, pushes, settle_s,
+  /// low_level_steps) over the current values.
+  void read(const ConfigReader& c);
+  /// The resolved values, as read() takes them.
+  YAML::Node resolved() const;
   /// The low-level student `policy` (empty: the shipped one) with its motion estimator beside it when
   /// there is one, no randomisation.
   static PhysicsTierConfig for_low_level(const std::filesystem::path& policy);
@@ -44,6 +55,8 @@ class PhysicsWorld {
   const SimConfig& sim() const { return sim_; }
   const DomainRandomization& dr() const { return dr_; }
   const PhysicsTierConfig& config() const { return config_; }
+  /// One high-level step: low_level_steps low-level steps of the simulation's decimation.
+  double dt() const { return config_.low_level_steps * sim_.decimation * sim_.solver.timestep; }
   /// A fresh controller for one robot, sharing the loaded weights.
   LowLevelController controller() const;
 

@@ -1,0 +1,70 @@
+// the navigation benchmark as one call (SPEC §7): a method by name from the
+// navigator registry, the families' benchmark worlds (or a given world and
+// tasks), the job list (world x run seed x task), the episodes in parallel on
+// a tier, and the record: episodes.csv, summary.json (with the resolved spec
+// and every input), table.md. `hipan eval nav` parses its flags into a
+// BenchmarkSpec and calls run_benchmark.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "hipan/eval/evaluation.h"
+
+namespace hipan {
+
+/// Corridor, Room, Complex-1, Complex-2 (SPEC §2), in Table I's order.
+const std::vector<std::string>& benchmark_families();
+
+/// What one benchmark run is; its fields are listed once (visit), for the flags' values, the
+/// record in summary.json (`run`) and `--from`'s re-run alike.
+struct BenchmarkSpec {
+  std::string method;
+  std::vector<std::string> families = benchmark_families();
+  std::string tier{"body"};
+  int seeds{1};                   // run seeds, from `seed` on (SPEC §7: mean and std over them)
+  int64_t seed{0};
+  int tasks_per_band{100};        // the first ones of each band of the benchmark set (SPEC §2: 100)
+  int worlds{1};                  // world instances per family: the benchmark seed, then the next ones
+  int task{-1};                   // only this task id (of each world's set); -1: all
+  std::string world_file, tasks_file;  // a given world and its tasks, instead of the families'
+  std::string policy;             // a learned method's file; empty: its shipped one
+  std::string low_level;          // physics tier: the low-level student; empty: the shipped one
+  std::string dr{"none"};         // physics tier: the randomisation preset
+  bool pushes{false};             // physics tier: the preset's pushes
+  bool record_joints{false};      // physics tier: every step's pitch and joints in trajectories/
+
+  template <class Self, class V>
+  static void visit(Self& s, V& v) {
+    v("method", s.method), v("families", s.families), v("tier", s.tier), v("seeds", s.seeds), v("seed", s.seed);
+    v("tasks_per_band", s.tasks_per_band), v("worlds", s.worlds), v("task", s.task);
+    v("world_file", s.world_file), v("tasks_file", s.tasks_file), v("policy", s.policy);
+    v("low_level", s.low_level), v("dr", s.dr), v("pushes", s.pushes), v("record_joints", s.record_joints);
+  }
+  /// Refuses an unknown method, tier or family and physics-tier options on the body tier (UsageError).
+  void validate() const;
+  /// `eval nav --from DIR`: the spec an earlier evaluation recorded, with its config files replayed
+  /// as it read them (ConfigReader::replay_inputs); refused if a file it read besides them changed.
+  static BenchmarkSpec from_record(const std::filesystem::path& dir);
+};
+
+/// A finished benchmark: its episodes, the configuration they ran under, and the record.
+struct BenchmarkResult {
+  std::vector<EpisodeRecord> episodes;
+  EvalConfig config;
+  nlohmann::json run;  // the resolved spec, the command, the files read besides the configs
+};
+
+/// Runs `spec`; checks the method's policy and the low level, and the output folder `out` (when
+/// given), before any episode runs. quiet: the progress line as json, as --json wants it.
+BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const std::filesystem::path& out = {}, bool quiet = false);
+
+/// run_benchmark, then its folder written into `out` (write_evaluation), then the table (or
+/// summary.json with `json`) on stdout: `hipan eval nav`.
+void run_benchmark_into(const BenchmarkSpec& spec, const std::filesystem::path& out, bool json);
+
+}  // namespace hipan
