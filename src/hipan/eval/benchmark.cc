@@ -144,7 +144,9 @@ BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bo
     NavContext probe;
     probe.planner = w->planner.get();
     probe.policy = policy;
-    if (make_navigator(spec.method, probe)->needs().depth) w->ensure_renderer(config.camera);
+    // a learned navigator's depth from the camera it was trained on
+    const NavNeeds needs = make_navigator(spec.method, probe)->needs();
+    if (needs.depth) w->ensure_renderer(fitted_camera(config.camera, needs));
     if (physics) w->ensure_physics(config.physics);
     for (int s = 0; s < spec.seeds; ++s) {
       for (const NavTask& t : w->tasks.tasks) jobs.push_back({w.get(), &t, static_cast<uint64_t>(spec.seed + s)});

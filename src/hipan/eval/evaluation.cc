@@ -166,11 +166,52 @@ std::vector<FamilySummary> summarize(const std::vector<EpisodeRecord>& episodes)
   return out;
 }
 
+EpisodeObserver::EpisodeObserver(const NavWorld& world, const NavNeeds& needs, const EvalConfig& config)
+    : world_(world), needs_(needs), config_(config) {
+  require(!needs.depth || world.renderer != nullptr, "EpisodeObserver", "the navigator needs depth: call ensure_renderer");
+  if (needs.depth) depth_.resize(static_cast<size_t>(world.renderer->pixels()));
+  if (needs.local_maps) map3d_.resize(config.maps.map3d_size()), map25d_.resize(config.maps.map25d_size());
+}
+
+const NavObservation& EpisodeObserver::observe(const NavTier& tier, const NavTask& task, double time,
+                                               const Command& last) {
+  const TierState& s = tier.state();
+  NavObservation& obs = obs_;
+  obs.time = time;
+  if (needs_.depth) {
+    // the camera rides on the trunk: its pose from the tier's position, roll, pitch and yaw
+    const CameraConfig& camera = world_.renderer->camera();
+    BasePose base;
+    base.position = {s.x, s.y, s.z};
+    base.roll = s.roll, base.pitch = s.pitch, base.yaw = s.yaw;
+    world_.renderer->render(camera_pose(camera, base), depth_.data());
+    obs.depth = depth_.data();
+    obs.camera = &camera;
+  }
+  if (needs_.local_maps) {
+    crop_local_maps(world_.planner->maps(), config_.maps, PlanarPose{s.x, s.y, s.yaw}, map3d_.data(), map25d_.data());
+    obs.map3d = map3d_.data(), obs.map25d = map25d_.data();
+  }
+  if (needs_.privileged) obs.true_state = &s;
+  obs.proprioception = {static_cast<float>(s.vx), static_cast<float>(s.vy), static_cast<float>(s.wz),
+                        static_cast<float>(s.height), static_cast<float>(s.roll), static_cast<float>(s.pitch)};
+  static_assert(kPropLastCommand == 6, "NavObservation::proprioception is filled in NavProprioception's order");
+  for (double c : last) obs.proprioception.push_back(static_cast<float>(c));
+  obs.angular_velocity = {static_cast<float>(s.wx), static_cast<float>(s.wy), static_cast<float>(s.wz)};
+  obs.motion_estimate = tier.motion_estimate();
+  obs.goal_body = goal_in_body(s, task.goal);
+  // odometry: the pose in the episode's start frame
+  const double c0 = std::cos(task.start.z()), s0 = std::sin(task.start.z());
+  const double ox = s.x - task.start.x(), oy = s.y - task.start.y();
+  obs.odom_x = c0 * ox + s0 * oy, obs.odom_y = -s0 * ox + c0 * oy;
+  obs.odom_yaw = std::remainder(s.yaw - task.start.z(), 2 * kPi);
+  return obs;
+}
+
 EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, const NavTask& task, uint64_t run_seed,
                           const EvalConfig& config) {
   const Planner& planner = *w.planner;
   const NavNeeds needs = nav.needs();
-  require(!needs.depth || w.renderer != nullptr, "run_episode", "the navigator needs depth: call ensure_renderer");
   EpisodeRecord r;
   r.method = nav.name();
   r.family = w.family;
@@ -191,12 +232,9 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   const auto* physics = config.record_joints ? dynamic_cast<const PhysicsTier*>(&tier) : nullptr;
   const int keep_every =
       physics != nullptr ? 1 : std::max(1, static_cast<int>(std::lround(1.0 / (config.trajectory_hz * dt))));
-  std::vector<float> depth, map3d, map25d;
-  if (needs.depth) depth.resize(static_cast<size_t>(config.camera.width) * config.camera.height);
-  if (needs.local_maps) map3d.resize(config.maps.map3d_size()), map25d.resize(config.maps.map25d_size());
+  EpisodeObserver observer(w, needs, config);
   std::vector<uint8_t> flags;
   Command last{0, 0, 0, nominal.height, nominal.roll};
-  const double c0 = std::cos(task.start.z()), s0 = std::sin(task.start.z());
   auto sample = [&](double t, bool hit) {
     const TierState& s = tier.state();
     r.trajectory.push_back({static_cast<float>(t), static_cast<float>(s.x), static_cast<float>(s.y),
@@ -215,33 +253,7 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   bool success = false, fell = false;
   for (; step < steps; ++step) {
     const TierState& s = tier.state();
-    NavObservation obs;
-    obs.time = step * dt;
-    if (needs.depth) {
-      // the camera rides on the trunk: its pose from the tier's position, roll, pitch and yaw
-      BasePose base;
-      base.position = {s.x, s.y, s.z};
-      base.roll = s.roll, base.pitch = s.pitch, base.yaw = s.yaw;
-      w.renderer->render(camera_pose(config.camera, base), depth.data());
-      obs.depth = depth.data();
-      obs.camera = &config.camera;
-    }
-    if (needs.local_maps) {
-      crop_local_maps(planner.maps(), config.maps, PlanarPose{s.x, s.y, s.yaw}, map3d.data(), map25d.data());
-      obs.map3d = map3d.data(), obs.map25d = map25d.data();
-    }
-    if (needs.privileged) obs.true_state = &s;
-    obs.proprioception = {static_cast<float>(s.vx), static_cast<float>(s.vy), static_cast<float>(s.wz),
-                          static_cast<float>(s.height), static_cast<float>(s.roll), static_cast<float>(s.pitch)};
-    static_assert(kPropLastCommand == 6, "NavObservation::proprioception is filled in NavProprioception's order");
-    for (double c : last) obs.proprioception.push_back(static_cast<float>(c));
-    obs.angular_velocity = {static_cast<float>(s.wx), static_cast<float>(s.wy), static_cast<float>(s.wz)};
-    obs.motion_estimate = tier.motion_estimate();
-    obs.goal_body = goal_in_body(s, task.goal);
-    const double ox = s.x - task.start.x(), oy = s.y - task.start.y();
-    obs.odom_x = c0 * ox + s0 * oy, obs.odom_y = -s0 * ox + c0 * oy;
-    obs.odom_yaw = std::remainder(s.yaw - task.start.z(), 2 * kPi);
-    last = nav.act(obs);
+    last = nav.act(observer.observe(tier, task, step * dt, last));
     const double px = s.x, py = s.y;
     const TierStep done = tier.step(last);
     flags.push_back(done.collided);

@@ -117,6 +117,23 @@ struct FamilySummary {
 /// Per (method, tier, family): SR and SPL per run seed and world, then their mean and std.
 std::vector<FamilySummary> summarize(const std::vector<EpisodeRecord>& episodes);
 
+/// What a navigator sees each step of an episode (NavObservation), from the tier's state: the depth
+/// image from the world's renderer (its camera), the local maps, the proprioception, x_m_hat, the
+/// goal in the body frame (deploy's goal_in_body) and the odometry. Its buffers are sized once.
+class EpisodeObserver {
+ public:
+  EpisodeObserver(const NavWorld& world, const NavNeeds& needs, const EvalConfig& config);
+  /// The observation of `tier` now, `time` s into `task`, after the command `last`.
+  const NavObservation& observe(const NavTier& tier, const NavTask& task, double time, const Command& last);
+
+ private:
+  const NavWorld& world_;
+  NavNeeds needs_;
+  const EvalConfig& config_;
+  std::vector<float> depth_, map3d_, map25d_;
+  NavObservation obs_;
+};
+
 /// One episode of `navigator` on task `task` on `tier`; run_seed varies the noise.
 EpisodeRecord run_episode(const NavWorld& world, Navigator& navigator, NavTier& tier, const NavTask& task,
                           uint64_t run_seed, const EvalConfig& config);

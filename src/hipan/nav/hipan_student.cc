@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 
 #include "hipan/core/error.h"
 #include "hipan/robot/obs_layout.h"
@@ -45,6 +46,20 @@ HipanStudentNavigator::HipanStudentNavigator(std::shared_ptr<const PolicyFile> p
   preprocess_.out_height = h, preprocess_.out_width = w;
   state_.assign(policy_->obs_dim(), 0.0f);
   slices_ = HighLevelSlices(policy_->layout());
+  // the camera of its training (NavigationEnv::metadata), so that evaluation renders what it saw
+  needs_.depth = true;
+  const std::string depth = policy_->metadata("depth", "{}");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(depth);
+    if (j.contains("camera")) {
+      const nlohmann::json& c = j["camera"];
+      needs_.camera_width = c.at("width").get<int>(), needs_.camera_height = c.at("height").get<int>();
+      needs_.hfov_deg = c.at("hfov_deg").get<double>(), needs_.vfov_deg = c.at("vfov_deg").get<double>();
+      needs_.clip = c.at("clip").get<double>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(fmt::format("the student's 'depth' metadata is malformed ({})", e.what()));
+  }
   memory_.assign(policy_->memory_dim(), 0.0f);
 }
 

@@ -25,7 +25,8 @@ class HipanStudentNavigator : public Navigator {
  public:
   explicit HipanStudentNavigator(std::shared_ptr<const PolicyFile> policy);
   std::string name() const override { return "hipan"; }
-  NavNeeds needs() const override { return {true, false, false}; }
+  /// The depth image, rendered by the camera the policy was trained on (its "depth" metadata).
+  NavNeeds needs() const override { return needs_; }
   void reset(const EpisodeStart& start) override;
   Command act(const NavObservation& obs) override;
   /// The observation o the last act() read (tests: training's and evaluation's inputs agree).
@@ -37,6 +38,7 @@ class HipanStudentNavigator : public Navigator {
   std::shared_ptr<const PolicyFile> policy_;
   PreprocessConfig preprocess_;
   HighLevelSlices slices_;
+  NavNeeds needs_;
   Command last_{};
   bool first_{true};
   std::vector<float> state_, memory_, image_;

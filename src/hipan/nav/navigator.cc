@@ -64,6 +64,13 @@ const Entry& entry(const std::string& name) {
 
 }  // namespace
 
+CameraConfig fitted_camera(CameraConfig c, const NavNeeds& needs) {
+  if (needs.camera_width > 0) c.width = needs.camera_width, c.height = needs.camera_height;
+  if (needs.hfov_deg > 0) c.hfov_deg = needs.hfov_deg, c.vfov_deg = needs.vfov_deg;
+  if (needs.clip > 0) c.clip = needs.clip;
+  return c;
+}
+
 std::vector<std::string> navigator_names() {
   std::vector<std::string> names;
   for (const Entry& e : registry()) names.push_back(e.name);

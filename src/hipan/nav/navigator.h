@@ -23,7 +23,14 @@ struct NavNeeds {
   bool depth{false};       // the depth image
   bool local_maps{false};  // the privileged M_3D and M_2.5D (teachers)
   bool privileged{false};  // the planner and the true pose (the oracle)
+  // the depth camera a learned navigator was trained on (its policy's metadata): its image size,
+  // field of view and clip; 0: the harness's camera (fitted_camera)
+  int camera_width{0}, camera_height{0};
+  double hfov_deg{0}, vfov_deg{0}, clip{0};
 };
+
+/// `base` (the harness's camera: its mount and optics) with what `needs` asks for over it.
+CameraConfig fitted_camera(CameraConfig base, const NavNeeds& needs);
 
 /// NavObservation::proprioception's slots: the tier's vx, vy, wz, h, roll, pitch, then the last
 /// command (5).

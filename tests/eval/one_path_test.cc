@@ -1,0 +1,109 @@
+// issue #43: training and evaluation take one path into the high level. On the same tier state, the
+// navigation task's observation (what a policy trains on) and the HiPAN navigators' input (what it
+// runs on in the benchmark: EpisodeObserver, then the navigator) are the same floats, on the body
+// tier and on the physics tier, for the teacher and for the student.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "../test_worlds.h"
+#include "hipan/eval/evaluation.h"
+#include "hipan/nav/hipan_student.h"
+#include "hipan/nav/hipan_teacher.h"
+#include "hipan/robot/obs_layout.h"
+#include "hipan/rl/policy_file.h"
+#include "hipan/tasks/navigation.h"
+
+namespace hipan {
+namespace {
+
+// the env's problem of robot i as a benchmark task (its goal's z: the ground under it)
+NavTask task_of(const NavigationEnv& env, int i) {
+  const NavProblem& p = env.problem(i);
+  NavTask t;
+  t.id = i;
+  t.band = {0, 30};
+  t.start = p.start;
+  t.goal = {p.goal.x(), p.goal.y(), env.tier(i).ground_at(p.goal.x(), p.goal.y())};
+  t.shortest_path_m = p.length;
+  return t;
+}
+
+// runs the env and, beside it, a navigator on each robot's tier through the evaluation's observer,
+// the env driven by the actions the navigators' policy chose; returns the steps compared
+template <class Nav>
+int compare_paths(NavigationConfig c, const std::shared_ptr<const PolicyFile>& policy, bool recurrent) {
+  const EvalConfig eval = EvalConfig::load_default();
+  c.worlds = {testing::walled_world()};
+  c.bands = {{3, 6}};
+  c.problems_per_band = 6;
+  c.curriculum.enabled = false;    // the final goal, as the benchmark gives it
+  c.response_randomisation = 0;
+  c.maps = eval.maps;
+  c.physics.share = 0.5;           // robot 1 in mujoco, robot 0 on the body tier
+  const int N = 2, T = 12;
+  NavigationEnv env(c, N, 11);
+  EXPECT_FALSE(env.on_physics(0));
+  EXPECT_TRUE(env.on_physics(1));
+  TaskSet tasks;
+  tasks.world_family = c.worlds[0].family, tasks.world_seed = c.worlds[0].seed;
+  for (int i = 0; i < N; ++i) tasks.tasks.push_back(task_of(env, i));
+  auto world = NavWorld::from(c.worlds[0], tasks, eval.planner());
+  std::vector<std::unique_ptr<Nav>> navs;
+  std::vector<std::unique_ptr<EpisodeObserver>> observers;
+  std::vector<std::vector<float>> memory(N);
+  for (int i = 0; i < N; ++i) {
+    navs.push_back(std::make_unique<Nav>(policy));
+    if (navs[i]->needs().depth) world->ensure_renderer(fitted_camera(eval.camera, navs[i]->needs()));
+    navs[i]->reset({tasks.tasks[i].start, {tasks.tasks[i].goal.x(), tasks.tasks[i].goal.y()}, 0});
+    observers.push_back(std::make_unique<EpisodeObserver>(*world, navs[i]->needs(), eval));
+    if (recurrent) memory[i].assign(policy->memory_dim(), 0.0f);
+  }
+  const int d = env.obs_layout().size();
+  std::vector<float> obs(static_cast<size_t>(N) * d), critic(static_cast<size_t>(N) * env.critic_layout().size());
+  std::vector<float> actions(N * kNumCommands);
+  Command last{};
+  int compared = 0;
+  StepResult res;
+  for (int t = 0; t < T; ++t) {
+    env.observe(obs.data(), critic.data());
+    for (int i = 0; i < N; ++i) {
+      const NavObservation& o = observers[i]->observe(env.tier(i), tasks.tasks[i], t * 0.1, last);
+      navs[i]->act(o);
+      const std::vector<float> trained(obs.begin() + i * d, obs.begin() + (i + 1) * d);
+      const std::vector<float>& ran = navs[i]->last_input();
+      EXPECT_EQ(ran.size(), trained.size());
+      int differ = 0;
+      for (size_t k = 0; k < std::min(ran.size(), trained.size()); ++k) differ += ran[k] != trained[k];
+      EXPECT_EQ(differ, 0) << "robot " << i << " (" << env.tier(i).name() << " tier), step " << t;
+      ++compared;
+      // the env takes the action the navigator's policy chose on that input
+      const std::vector<float> a = recurrent ? policy->act(ran, memory[i]) : policy->act(ran);
+      std::copy(a.begin(), a.end(), actions.begin() + i * kNumCommands);
+    }
+    env.step(actions.data(), res);
+    const bool ended = std::any_of(res.terminated.begin(), res.terminated.end(), [](uint8_t x) { return x; }) ||
+                       std::any_of(res.truncated.begin(), res.truncated.end(), [](uint8_t x) { return x; });
+    if (ended) break;  // a new episode: the navigators' would have been reset
+  }
+  return compared;
+}
+
+TEST(OnePath, TheTeachersTrainingAndEvaluationInputsAreTheSameOnBothTiers) {
+  NavigationConfig c;
+  EXPECT_GE(compare_paths<HipanTeacherNavigator>(c, load_teacher_policy(default_teacher_policy()), false), 2 * 8);
+}
+
+TEST(OnePath, TheStudentsTrainingAndEvaluationInputsAreTheSameOnBothTiers) {
+  NavigationConfig c;
+  c.student.enabled = true;
+  c.student.augment = false;  // training's augmentation is random by design; without it the image is the render
+  const auto policy = load_student_policy(default_student_policy());
+  const auto [h, w] = policy->depth_shape();
+  c.student.depth_height = h, c.student.depth_width = w;
+  EXPECT_GE(compare_paths<HipanStudentNavigator>(c, policy, true), 2 * 8);
+}
+
+}  // namespace
+}  // namespace hipan
