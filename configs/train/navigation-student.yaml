@@ -28,30 +28,8 @@ dagger:
   network:
     cnn: {channels: [16, 32, 32], kernels: [5, 3, 3], strides: [2, 2, 2], features: 64}   # ours
     memory: 64           # the gru's state (ours)
-env:
-  family: train          # six 20 x 20 m worlds (SPEC §2): the family's training_seeds
-  bands: [2, 10, 10, 20, 20, 30]   # m, euclidean start-goal distance (the task sampler's rules, up to 30 m)
-  problems_per_band: 60
-  body: {dt: 0.1, substeps: 2, noise: true, margin: 0.0, falls: true}   # 10 hz (SPEC §5); falls: the measured hazard
-  response_randomisation: 0.25   # delay, lag, gain, noise, reach each x U(0.75, 1.25) per episode
-  time_base: 30.0        # s, + time_per_m per metre of the problem's path (SPEC Departures 4)
-  time_per_m: 4.0
-  desired_speed: [0.3, 1.2]      # r3's v_des ~ U (SPEC §5)
-  # the teacher's v2 noise on the proprioceptive slots (configs/train/navigation-teacher.yaml): the
-  # student reads the same slots from the physics tier's shaking trunk, and its labels come from the
-  # teacher on the same noisy slots
-  proprio_noise:
-    roll_pitch: 0.04                     # rad
-    angular_velocity: [0.4, 0.4, 0.2]    # rad/s
-    linear_velocity: [0.1, 0.1, 0.1]     # m/s
-  count_cell: 0.5        # m, the state count's cell
-  count_scope: episode
-  # r8's surrogate ||q - q0||^2: the low level's measured steady deviation at the achieved (h, roll)
-  # (response.yaml's posture table, `hipan eval locomotion --calibrate-posture`); without a table,
-  # the estimate a_h (h - 0.30)^2 + a_r roll^2 (docs/navigation-teacher.md)
-  posture_cost_measured: true
-  posture_cost_height: 180.0
-  posture_cost_roll: 4.0
+env:                     # the teacher's task (its config's env section) with what the student needs over it
+  base: navigation-teacher.yaml:env
   curriculum:            # no sub-goals: the teacher labels the student's roll-outs from the final goal,
     enabled: false       # as in its evaluation (issue #21); a new problem every episode
     radius: 0.1          # m: the goal is reached
@@ -66,18 +44,3 @@ env:
   physics:               # issue #21, the gap between the tiers: a share of the robots in mujoco with the
     share: 0.0           # low-level student in the loop (their x_m_hat the estimator's, no added noise);
     dr: none             # 0.25 of 16 robots made a dagger iteration's collect ~20 % slower (2026-12-21)
-  rewards:               # paper Table (high-level rewards)
-    scale_by_dt: true    # every term x 0.1 s (legged_gym's convention; docs/navigation-teacher.md)
-    r1_goal_arrival: 5.0
-    r2_state_count: 0.5
-    r3_desired_speed: 0.25
-    r4_command_rate: -0.1
-    r5_smooth_command: -0.1
-    r6_tracking_error: -0.2
-    r7_body_velocity: -0.1
-    r8_nominal_posture: -0.04
-    r9_command_limit: -2.5
-    r10_collision: -2.5
-    # ours, not in the table (docs/navigation-teacher.md): potential-based progress towards the
-    # observed sub-goal, per metre. at 0 or 2.5 no robot reached a goal in 1.5e5 samples
-    r11_progress: 10.0

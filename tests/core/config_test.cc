@@ -102,6 +102,49 @@ TEST(Config, ARerunReadsTheRecordedTextOfEachFileItRecorded) {
   EXPECT_FALSE(ConfigReader::exists(gone));
 }
 
+// issue #43: a config names its base and lists only what differs; mappings merge field by field
+TEST(Config, ABaseFileOrSectionIsMergedUnderTheFieldsThatDiffer) {
+  ConfigReader::replay_inputs({{"/virtual/teacher.yaml", "ppo: {lr: 1}\nenv: {a: 1, b: {c: 2, d: 3}, l: [1, 2]}\n"},
+                               {"/virtual/student.yaml", "algorithm: dagger\nenv: {base: \"teacher.yaml:env\", b: {d: 4}, l: [5]}\n"},
+                               {"/virtual/whole.yaml", "base: teacher.yaml\nppo: {lr: 2}\n"},
+                               {"/virtual/loop.yaml", "base: loop.yaml\na: 1\n"},
+                               {"/virtual/bad.yaml", "env: {base: \"teacher.yaml:nothing\"}\n"}});
+  const ConfigReader s = ConfigReader::load("/virtual/student.yaml");
+  const ConfigReader env = s.child("env");
+  EXPECT_EQ(env.get_int("a", 0), 1);                     // from the base section
+  EXPECT_EQ(env.child("b").get_int("c", 0), 2);          // merged field by field
+  EXPECT_EQ(env.child("b").get_int("d", 0), 4);          // overridden
+  EXPECT_EQ(env.get_doubles("l", {}), std::vector<double>{5});  // a list is replaced, not merged
+  EXPECT_FALSE(s.has("ppo"));                            // only the section was taken
+  EXPECT_FALSE(env.has("base"));
+  const ConfigReader w = ConfigReader::load("/virtual/whole.yaml");
+  EXPECT_EQ(w.child("ppo").get_int("lr", 0), 2);
+  EXPECT_EQ(w.child("env").child("b").get_int("d", 0), 3);
+  EXPECT_NE(error_of([] { ConfigReader::load("/virtual/loop.yaml"); }).find("8 deep"), std::string::npos);
+  EXPECT_NE(error_of([] { ConfigReader::load("/virtual/bad.yaml"); }).find("no section 'nothing'"), std::string::npos);
+  ConfigReader::replay_inputs({});
+}
+
+// issue #43: the resolved config holds the file and every default a reader used for an absent field
+TEST(Config, TheResolvedConfigHoldsTheDefaultsThatWereUsed) {
+  const ConfigReader c = ConfigReader::parse("a: 1\nsub: {x: 2}\nitems: [{k: 1}]\n", "r.yaml");
+  EXPECT_EQ(c.get_int("a", 9), 1);
+  EXPECT_EQ(c.child("sub").get_int("x", 9), 2);
+  EXPECT_DOUBLE_EQ(c.child("sub").get_double("y", 0.5), 0.5);
+  EXPECT_EQ(c.child("absent").get_string("name", "n"), "n");
+  EXPECT_EQ(c.list("items")[0].get_bool("on", true), true);
+  const YAML::Node r = c.resolved();
+  EXPECT_EQ(r["a"].as<int>(), 1);
+  EXPECT_EQ(r["sub"]["x"].as<int>(), 2);
+  EXPECT_DOUBLE_EQ(r["sub"]["y"].as<double>(), 0.5);
+  EXPECT_EQ(r["absent"]["name"].as<std::string>(), "n");
+  EXPECT_TRUE(r["items"][0]["on"].as<bool>());
+  // read again, it gives the same values with no defaults left to use
+  const ConfigReader again = ConfigReader::parse(YAML::Dump(r), "again.yaml");
+  EXPECT_DOUBLE_EQ(again.child("sub").get_double("y", 7), 0.5);
+  EXPECT_EQ(again.child("absent").get_string("name", "other"), "n");
+}
+
 // issue #23's fuzzing, finding 3: a list used as a mapping key escaped as yaml-cpp's bad conversion
 // when a reader listed the keys; it is refused at parse time, naming the file and the line
 TEST(Config, AListOrAMappingUsedAsAKeyIsRefusedNamingTheLine) {

@@ -64,7 +64,77 @@ ConfigReader ConfigReader::load(const std::filesystem::path& path) {
     const std::lock_guard<std::mutex> lock(loaded_mutex());
     loaded()[path.string()] = text;
   }
-  return parse(text, path.string());
+  ConfigReader r = parse(text, path.string());
+  r.node_ = with_bases(r.node_, path, 0);
+  r.seen_->root = r.node_;
+  return r;
+}
+
+namespace {
+// `over` merged onto `base`: mappings field by field, anything else replaced
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string k = kv.first.as<std::string>();
+    out[k] = out[k] ? merged(out[k], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
+}  // namespace
+
+namespace {
+bool names_a_base(const YAML::Node& node) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if (kv.first.as<std::string>() == "base" || names_a_base(kv.second)) return true;
+    }
+  }
+  return false;
+}
+}  // namespace
+
+YAML::Node ConfigReader::with_bases(const YAML::Node& node, const std::filesystem::path& file, int depth) {
+  if (!names_a_base(node)) return node;  // the file as parsed
+  if (depth > 8) throw Error(file.string() + ": `base` nests more than 8 deep (a cycle?)");
+  YAML::Node own(YAML::NodeType::Map);
+  for (const auto& kv : node) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "base") own[k] = with_bases(kv.second, file, depth);
+  }
+  if (!node["base"]) return own;
+  // base: FILE or FILE:section.path, FILE beside this one
+  if (!node["base"].IsScalar()) throw Error(file.string() + ": field 'base': expected FILE or FILE:section.path");
+  const std::string spec = node["base"].as<std::string>();
+  const size_t colon = spec.find(':');
+  const std::filesystem::path base_file = file.parent_path() / spec.substr(0, colon);
+  if (!exists(base_file)) {
+    throw UsageError(fmt::format("{}: field 'base': {} does not exist", file.string(), base_file.string()));
+  }
+  // the nesting of bases through load(): a file that is its own base, directly or not, stops here
+  static thread_local int nesting = 0;
+  if (nesting > 8) throw Error(file.string() + ": `base` nests more than 8 deep (a cycle?)");
+  ++nesting;
+  ConfigReader base = ConfigReader::parse("{}", "");
+  try {
+    base = load(base_file);
+  } catch (...) {
+    --nesting;
+    throw;
+  }
+  --nesting;
+  YAML::Node section = base.node_;
+  if (colon != std::string::npos) {
+    std::stringstream in(spec.substr(colon + 1));
+    for (std::string k; std::getline(in, k, '.');) {
+      if (!section.IsMap() || !section[k]) {
+        throw UsageError(fmt::format("{}: field 'base': {} has no section '{}'", file.string(), base_file.string(),
+                                     spec.substr(colon + 1)));
+      }
+      section = section[k];
+    }
+  }
+  return merged(with_bases(section, base_file, depth + 1), own);
 }
 
 std::vector<std::pair<std::string, std::string>> ConfigReader::loaded_files() {
@@ -105,9 +175,45 @@ ConfigReader ConfigReader::parse(const std::string& text, const std::string& ori
 }
 
 ConfigReader::ConfigReader(YAML::Node node, std::string file, std::string prefix)
-    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)), seen_(std::make_shared<Seen>()) {}
+    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)), seen_(std::make_shared<Seen>()) {
+  seen_->root = node_;
+}
 
 void ConfigReader::mark(const std::string& key) const { seen_->keys.insert(path_of(key)); }
+
+void ConfigReader::remember(const std::string& key, const YAML::Node& value) const {
+  seen_->defaults.emplace(path_of(key), value);
+}
+
+YAML::Node ConfigReader::resolved() const {
+  YAML::Node out = seen_->root && seen_->root.IsMap() ? YAML::Clone(seen_->root) : YAML::Node(YAML::NodeType::Map);
+  for (const auto& [path, value] : seen_->defaults) {
+    // walk "a.b[2].c": mappings made where missing, list items by index (they exist: list() read them)
+    std::vector<YAML::Node> chain{out};
+    std::string segment;
+    std::stringstream in(path);
+    std::vector<std::string> keys;
+    for (std::string k; std::getline(in, k, '.');) keys.push_back(k);
+    for (size_t i = 0; i < keys.size(); ++i) {
+      std::string k = keys[i];
+      int index = -1;
+      if (const size_t b = k.find('['); b != std::string::npos) {
+        index = std::stoi(k.substr(b + 1));
+        k = k.substr(0, b);
+      }
+      const bool last = i + 1 == keys.size();
+      if (last && index < 0) {
+        chain.back()[k] = value;
+        break;
+      }
+      YAML::Node next = chain.back()[k];
+      if (index >= 0) next.reset(next[static_cast<size_t>(index)]);  // reset rebinds; = would assign into the tree
+      if (last) break;  // a default for a list item as a whole: the list is in the file
+      chain.push_back(next);
+    }
+  }
+  return out;
+}
 
 namespace {
 
@@ -189,7 +295,7 @@ std::vector<ConfigReader> ConfigReader::list(const std::string& key) const {
 }
 
 double ConfigReader::get_double(const std::string& key, double fallback) const {
-  if (!has(key)) return fallback;
+  if (!has(key)) return remember(key, YAML::Node(fallback)), fallback;
   try {
     return node_[key].as<double>();
   } catch (const YAML::Exception&) {
@@ -210,7 +316,7 @@ double ConfigReader::get_nonnegative(const std::string& key, double fallback) co
 }
 
 int64_t ConfigReader::get_int(const std::string& key, int64_t fallback) const {
-  if (!has(key)) return fallback;
+  if (!has(key)) return remember(key, YAML::Node(fallback)), fallback;
   try {
     return node_[key].as<int64_t>();
   } catch (const YAML::Exception&) {
@@ -219,7 +325,7 @@ int64_t ConfigReader::get_int(const std::string& key, int64_t fallback) const {
 }
 
 bool ConfigReader::get_bool(const std::string& key, bool fallback) const {
-  if (!has(key)) return fallback;
+  if (!has(key)) return remember(key, YAML::Node(fallback)), fallback;
   try {
     return node_[key].as<bool>();
   } catch (const YAML::Exception&) {
@@ -228,7 +334,7 @@ bool ConfigReader::get_bool(const std::string& key, bool fallback) const {
 }
 
 std::string ConfigReader::get_string(const std::string& key, const std::string& fallback) const {
-  if (!has(key)) return fallback;
+  if (!has(key)) return remember(key, YAML::Node(fallback)), fallback;
   if (!node_[key].IsScalar()) fail(key, "a string");
   return node_[key].as<std::string>();
 }
@@ -240,7 +346,7 @@ std::string ConfigReader::require_string(const std::string& key) const {
 
 std::vector<std::string> ConfigReader::get_strings(const std::string& key,
                                                    const std::vector<std::string>& fallback) const {
-  if (!has(key)) return fallback;
+  if (!has(key)) return remember(key, YAML::Node(fallback)), fallback;
   try {
     return node_[key].as<std::vector<std::string>>();
   } catch (const YAML::Exception&) {
@@ -250,7 +356,7 @@ std::vector<std::string> ConfigReader::get_strings(const std::string& key,
 
 std::vector<double> ConfigReader::get_doubles(const std::string& key,
                                               const std::vector<double>& fallback) const {
-  if (!has(key)) return fallback;
+  if (!has(key)) return remember(key, YAML::Node(fallback)), fallback;
   try {
     return node_[key].as<std::vector<double>>();
   } catch (const YAML::Exception&) {
@@ -272,7 +378,7 @@ std::vector<double> ConfigReader::get_increasing(const std::string& key, const s
 
 std::array<double, 2> ConfigReader::get_range(const std::string& key,
                                               std::array<double, 2> fallback) const {
-  if (!has(key)) return fallback;
+  if (!has(key)) return remember(key, YAML::Node(std::vector<double>{fallback[0], fallback[1]})), fallback;
   std::vector<double> v;
   try {
     v = node_[key].as<std::vector<double>>();

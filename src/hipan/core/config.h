@@ -8,6 +8,7 @@
 #include <array>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -25,7 +26,10 @@ std::filesystem::path repository_dir();
 class ConfigReader {
  public:
   /// Loads a yaml file; a syntax error names the file and line. Every loaded file is remembered
-  /// (loaded_files) so that a run can record what it read.
+  /// (loaded_files) so that a run can record what it read. A mapping with `base: FILE` (or
+  /// `base: FILE:section.path`; FILE beside this one) starts as that file (or its section), and
+  /// its own fields override the base's, mappings field by field: a config names what it shares
+  /// and lists only what differs.
   static ConfigReader load(const std::filesystem::path& path);
   /// Every yaml file this process loaded so far, by path, with its text (the latest load of each).
   static std::vector<std::pair<std::string, std::string>> loaded_files();
@@ -81,13 +85,23 @@ class ConfigReader {
   /// mapping that no reader of the same file has asked for (a typo, or a field that does nothing).
   /// Call it once the file's consumers have read it.
   void check_unknown() const;
+  /// The values this file's readers used so far: the file, with every field that was asked for and
+  /// absent written in with the default the reader gave (the code's). A run records it, so that
+  /// reading it again gives the same values whatever the code's defaults become (issue #43).
+  YAML::Node resolved() const;
 
  private:
   std::string path_of(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
   void mark(const std::string& key) const;
+  /// `node` with every `base:` in it resolved (load's).
+  static YAML::Node with_bases(const YAML::Node& node, const std::filesystem::path& file, int depth);
+  /// An absent field's default, for resolved().
+  void remember(const std::string& key, const YAML::Node& value) const;
   // the dotted keys asked for, shared by every reader of one file
   struct Seen {
     std::set<std::string> keys;
+    YAML::Node root;                                // the file's top level
+    std::map<std::string, YAML::Node> defaults;     // dotted path -> the default used for an absent field
   };
   YAML::Node node_;
   std::string file_;

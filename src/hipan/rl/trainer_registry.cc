@@ -44,6 +44,14 @@ class Run : public TrainingRun {
   Report report_;
 };
 
+// the run's recorded config: every value it read, the code's defaults included (ConfigReader::resolved),
+// once the trainer and the task have read theirs, with the command line's overrides over them
+template <class Config>
+void record_resolved(const ConfigReader& reader, const RunOverrides& o, Config& config) {
+  config.source_yaml = YAML::Dump(reader.resolved()) + "\n";
+  o.apply(config);
+}
+
 using Maker = std::function<std::unique_ptr<TrainingRun>(const ConfigReader&, const RunOverrides&, const EnvMaker&,
                                                          const std::filesystem::path&)>;
 
@@ -52,6 +60,7 @@ std::unique_ptr<TrainingRun> make_ppo(const ConfigReader& reader, const RunOverr
   TrainConfig config = TrainConfig::from_config(reader);
   o.apply(config);
   auto env = make_env(config.task, reader.child("env"), config.num_envs, config.seed);
+  record_resolved(reader, o, config);
   return std::make_unique<Run<PpoTrainer, TrainConfig>>(
       std::move(env), config, out, [](const PpoTrainer& t, const std::filesystem::path& dir) {
         return fmt::format("{}: {} iterations, {} samples, mean return {:.2f}; policy in {}/policy.safetensors",
@@ -65,6 +74,7 @@ std::unique_ptr<TrainingRun> make_student(const ConfigReader& reader, const RunO
   StudentTrainConfig config = StudentTrainConfig::from_config(reader);
   o.apply(config);
   auto env = make_env(config.task, reader.child("env"), config.num_envs, config.seed);
+  record_resolved(reader, o, config);
   return std::make_unique<Run<StudentTrainer, StudentTrainConfig>>(
       std::move(env), config, out, [](const StudentTrainer& t, const std::filesystem::path& dir) {
         const auto l = t.last_losses();
@@ -84,6 +94,7 @@ std::unique_ptr<TrainingRun> make_nav_student(const ConfigReader& reader, const 
     config.teacher = repository_dir() / config.teacher;
   }
   auto env = make_env(config.task, reader.child("env"), config.num_envs, config.seed);
+  record_resolved(reader, o, config);
   return std::make_unique<Run<NavStudentTrainer, NavStudentTrainConfig>>(
       std::move(env), config, out, [](const NavStudentTrainer& t, const std::filesystem::path& dir) {
         const auto l = t.last_losses();
