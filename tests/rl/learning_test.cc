@@ -98,8 +98,12 @@ TEST(Learning, DaggerDistilsAnMlpTeacherIntoARecurrentStudentOfAPomdp) {
   }
   ASSERT_GT(teacher_return, 400.0);
   DaggerConfig dc;
-  DaggerTrainer student(*partial, label, dc, 7);
-  student.train();
+  const testing::TempDir student_dir("dagger_student");
+  DaggerTrainer student(*partial, label, dc, 7, student_dir);
+  RunSettings run;  // the one training loop, as every trainer runs it
+  run.task = "cartpole-partial", run.iterations = dc.iterations, run.source_yaml = "task: cartpole-partial\n";
+  run_training(student, run, "dagger cartpole-partial", student_dir, false);
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(student_dir) / "checkpoint.pt"));
   const double student_return = student.evaluate(2000);
   std::cout << fmt::format("[ result   ] dagger: teacher {:.1f}, student {:.1f}\n", teacher_return, student_return);
   EXPECT_GE(student_return, 0.9 * teacher_return) << "teacher " << teacher_return << ", student " << student_return;

@@ -2,7 +2,12 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <filesystem>
+
+#include "hipan/rl/student.h"
 
 namespace hipan {
 
@@ -25,15 +30,37 @@ torch::Tensor RecurrentStudentImpl::forward(const torch::Tensor& obs, torch::Ten
   return torch::stack(outs);
 }
 
-DaggerTrainer::DaggerTrainer(VecEnv& env, Teacher teacher, const DaggerConfig& c, uint64_t seed)
-    : env_(env), teacher_(std::move(teacher)), config_(c), gen_(at::make_generator<at::CPUGeneratorImpl>(seed)) {
+DaggerTrainer::DaggerTrainer(VecEnv& env, Teacher teacher, const DaggerConfig& c, uint64_t seed, std::filesystem::path out)
+    : env_(env), teacher_(std::move(teacher)), config_(c), gen_(at::make_generator<at::CPUGeneratorImpl>(seed)),
+      out_(std::move(out)) {
   student_ = RecurrentStudent(env.obs_layout().size(), env.action_dim(), c.memory, c.head, c.latent_dim);
   init_linear_layers(*student_, gen_);
   optimizer_ = std::make_unique<torch::optim::Adam>(student_->parameters(), torch::optim::AdamOptions(c.learning_rate));
   hidden_ = torch::zeros({1, env.num_envs(), c.memory});
 }
 
-DaggerTrainer::Chunk DaggerTrainer::collect(double beta) {
+void DaggerTrainer::collect() {
+  const double beta = config_.beta_start * std::pow(config_.beta_decay, iteration_);
+  dataset_.push_back(collect_chunk(beta));
+  if (static_cast<int>(dataset_.size()) > config_.dataset_chunks) dataset_.pop_front();
+}
+
+std::string DaggerTrainer::close_iteration(const IterationTime& time) {
+  ++iteration_;
+  wall_s_ += time.total();
+  return summary();
+}
+
+std::string DaggerTrainer::summary() const { return fmt::format("loss {:.4f}", last_loss_); }
+
+void DaggerTrainer::save() {
+  std::filesystem::create_directories(out_);
+  DistillationCheckpoint parts;
+  parts.counters = {static_cast<double>(iteration_), wall_s_};
+  save_distillation_checkpoint(out_ / "checkpoint.pt", *student_, *optimizer_, gen_, parts);
+}
+
+DaggerTrainer::Chunk DaggerTrainer::collect_chunk(double beta) {
   const int N = env_.num_envs(), T = config_.steps_per_env, A = env_.action_dim();
   const int od = env_.obs_layout().size(), cd = env_.critic_layout().size();
   std::vector<float> obs(static_cast<size_t>(N) * od), crit(static_cast<size_t>(N) * cd);
@@ -101,15 +128,6 @@ void DaggerTrainer::fit() {
     }
   }
   last_loss_ = n ? total / n : 0;
-}
-
-void DaggerTrainer::train() {
-  for (int it = 0; it < config_.iterations; ++it) {
-    const double beta = config_.beta_start * std::pow(config_.beta_decay, it);
-    dataset_.push_back(collect(beta));
-    if (static_cast<int>(dataset_.size()) > config_.dataset_chunks) dataset_.pop_front();
-    fit();
-  }
 }
 
 double DaggerTrainer::evaluate(int steps) {

@@ -13,6 +13,7 @@
 #include <functional>
 
 #include "hipan/rl/modules.h"
+#include "hipan/rl/runner.h"
 #include "hipan/rl/vec_env.h"
 
 namespace hipan {
@@ -31,7 +32,7 @@ struct RecurrentStudentImpl : torch::nn::Module {
 TORCH_MODULE(RecurrentStudent);
 
 struct DaggerConfig {
-  int iterations{40};
+  int iterations{40};         // for the runner's RunSettings
   int steps_per_env{32};      // one chunk: also the truncated-bptt length
   double beta_start{1.0};     // teacher-action probability at iteration 0
   double beta_decay{0.9};     // beta_k = beta_start * decay^k
@@ -53,11 +54,23 @@ struct TeacherLabels {
 /// The teacher: labels from the critic (privileged) observations (N x critic_dim).
 using Teacher = std::function<TeacherLabels(const torch::Tensor& privileged)>;
 
-class DaggerTrainer {
+/// DAgger for a recurrent student of any env whose critic observation the teacher reads, as an
+/// algorithm of the one training loop (rl/runner.h: run_training).
+class DaggerTrainer : public TrainingAlgorithm {
  public:
-  DaggerTrainer(VecEnv& env, Teacher teacher, const DaggerConfig& config, uint64_t seed);
-  /// Runs the configured iterations; returns the student-only mean return of the last iterations.
-  void train();
+  /// Checkpoints go to out/checkpoint.pt.
+  DaggerTrainer(VecEnv& env, Teacher teacher, const DaggerConfig& config, uint64_t seed, std::filesystem::path out);
+  // --- the runner's algorithm ---
+  /// A chunk of the student's roll-out, the teacher's action mixed in with probability beta_k.
+  void collect() override;
+  /// The student fitted to the aggregated dataset.
+  void learn() override { fit(); }
+  std::string close_iteration(const IterationTime& time) override;
+  /// The student, its optimiser and generator, atomically (save_distillation_checkpoint).
+  void save() override;
+  int iteration() const override { return iteration_; }
+  double wall_s() const override { return wall_s_; }
+  std::string summary() const override;
   /// Mean episode return of the student acting alone (beta = 0) over `steps` env steps.
   double evaluate(int steps);
   double last_loss() const { return last_loss_; }
@@ -70,7 +83,7 @@ class DaggerTrainer {
   struct Chunk {
     torch::Tensor obs, labels, latents, dones, h0;
   };
-  Chunk collect(double beta);
+  Chunk collect_chunk(double beta);
   void fit();
 
   VecEnv& env_;
@@ -82,6 +95,9 @@ class DaggerTrainer {
   torch::Tensor hidden_;  // (1 x N x memory) the acting student's memory
   std::deque<Chunk> dataset_;
   double last_loss_{0}, latent_error_{0};
+  std::filesystem::path out_;
+  int iteration_{0};
+  double wall_s_{0};
 };
 
 }  // namespace hipan
