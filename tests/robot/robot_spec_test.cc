@@ -4,6 +4,9 @@
 
 #include <vector>
 
+#include "hipan/core/error.h"
+#include "hipan/robot/obs_layout.h"
+
 namespace hipan {
 
 TEST(RobotSpec, ClampKeepsTargetsInsideTheJointRange) {
@@ -22,6 +25,37 @@ TEST(RobotSpec, ClampKeepsTargetsInsideTheJointRange) {
   calf[2] = static_cast<float>((-2.2 - 1.1 - s.q0[2]) / s.action_scale);
   s.clamp_to_joint_range(calf.data(), 1, 0.1);
   EXPECT_NEAR(s.q0[2] + s.action_scale * calf[2], -2.718, 1e-5);
+}
+
+}  // namespace hipan
+
+namespace hipan {
+
+// issue #43: the command ranges are SPEC §3's by default and a run's own when it sets them; the
+// mapping a policy trained with is what maps its actions
+TEST(CommandMap, MapsActionsOntoTheRangesAndFlagsWhatLiesBeyond) {
+  bool beyond = false;
+  const float zero[kNumCommands] = {0, 0, 0, 0, 0}, ones[kNumCommands] = {1, -1, 1, -1, 1};
+  const Command c0 = command_from_action(zero, &beyond);
+  EXPECT_FALSE(beyond);
+  EXPECT_DOUBLE_EQ(c0[3], 0.25);  // the middle of h's [0.1, 0.4]
+  const Command c1 = command_from_action(ones, &beyond);
+  EXPECT_DOUBLE_EQ(c1[0], 1.5);
+  EXPECT_DOUBLE_EQ(c1[1], -1.0);
+  EXPECT_DOUBLE_EQ(c1[3], 0.1);
+  const float far[kNumCommands] = {2, 0, 0, 0, 0};
+  EXPECT_DOUBLE_EQ(command_from_action(far, &beyond)[0], 1.5);
+  EXPECT_TRUE(beyond);
+  // a run's own ranges, from its config
+  const ConfigReader c = ConfigReader::parse("command_ranges: {vx: [-0.5, 1.0], h: [0.2, 0.3]}\n", "run.yaml");
+  const CommandRanges r = read_command_ranges(c);
+  EXPECT_EQ(r[0], (std::array<double, 2>{-0.5, 1.0}));
+  EXPECT_EQ(r[1], kCommandRanges[1]);
+  const CommandMap m = CommandMap::of(r);
+  EXPECT_DOUBLE_EQ(command_from_action(ones, m, &beyond)[0], 1.0);
+  EXPECT_DOUBLE_EQ(command_from_action(ones, m, &beyond)[3], 0.2);
+  const ConfigReader bad = ConfigReader::parse("command_ranges: {wz: [1, 1]}\n", "bad.yaml");
+  EXPECT_THROW(read_command_ranges(bad), Error);
 }
 
 }  // namespace hipan

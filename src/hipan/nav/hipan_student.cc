@@ -46,6 +46,7 @@ HipanStudentNavigator::HipanStudentNavigator(std::shared_ptr<const PolicyFile> p
   preprocess_.out_height = h, preprocess_.out_width = w;
   state_.assign(policy_->obs_dim(), 0.0f);
   slices_ = HighLevelSlices(policy_->layout());
+  command_map_ = policy_command_map(*policy_);
   // the camera of its training (NavigationEnv::metadata), so that evaluation renders what it saw
   needs_.depth = true;
   const std::string depth = policy_->metadata("depth", "{}");
@@ -92,7 +93,7 @@ Command HipanStudentNavigator::act(const NavObservation& obs) {
   write_student_obs(policy_->layout(), slices_, in, image_.data(), state_.data());
   const std::vector<float> a = policy_->act(state_, memory_);
   bool beyond = false;
-  last_ = command_from_action(a.data(), &beyond);
+  last_ = command_from_action(a.data(), command_map_, &beyond);
   return last_;
 }
 

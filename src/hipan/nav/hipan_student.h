@@ -39,6 +39,7 @@ class HipanStudentNavigator : public Navigator {
   PreprocessConfig preprocess_;
   HighLevelSlices slices_;
   NavNeeds needs_;
+  CommandMap command_map_;  // the action's mapping it trained with
   Command last_{};
   bool first_{true};
   std::vector<float> state_, memory_, image_;

@@ -40,6 +40,7 @@ HipanTeacherNavigator::HipanTeacherNavigator(std::shared_ptr<const PolicyFile> p
     throw Error("the teacher's 'navigation' metadata is not json");
   }
   state_.assign(navigation_teacher_layout().size(), 0.0f);
+  command_map_ = policy_command_map(*policy_);
 }
 
 void HipanTeacherNavigator::reset(const EpisodeStart&) { first_ = true; }
@@ -58,7 +59,7 @@ Command HipanTeacherNavigator::act(const NavObservation& obs) {
   write_teacher_state(in, obs.map3d, obs.map25d, state_.data());
   const std::vector<float> a = policy_->act(state_);
   bool beyond = false;
-  last_ = command_from_action(a.data(), &beyond);
+  last_ = command_from_action(a.data(), command_map_, &beyond);
   return last_;
 }
 

@@ -30,6 +30,7 @@ class HipanTeacherNavigator : public Navigator {
 
  private:
   std::shared_ptr<const PolicyFile> policy_;
+  CommandMap command_map_;  // the action's mapping it trained with
   Command last_{};
   bool first_{true};
   std::vector<float> state_;

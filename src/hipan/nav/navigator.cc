@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <functional>
+#include <nlohmann/json.hpp>
+
+#include "hipan/rl/policy_file.h"
 
 #include "hipan/core/error.h"
 #include "hipan/nav/classical.h"
@@ -69,6 +72,23 @@ CameraConfig fitted_camera(CameraConfig c, const NavNeeds& needs) {
   if (needs.hfov_deg > 0) c.hfov_deg = needs.hfov_deg, c.vfov_deg = needs.vfov_deg;
   if (needs.clip > 0) c.clip = needs.clip;
   return c;
+}
+
+CommandMap policy_command_map(const PolicyFile& policy) {
+  const std::string md = policy.metadata("navigation", "{}");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(md);
+    if (!j.contains("action")) return CommandMap::spec();
+    const auto centre = j["action"].at("centre").get<std::vector<double>>();
+    const auto half = j["action"].at("half_width").get<std::vector<double>>();
+    if (centre.size() != kNumCommands || half.size() != kNumCommands) throw Error("five channels expected");
+    CommandMap m;
+    std::copy(centre.begin(), centre.end(), m.centre.begin());
+    std::copy(half.begin(), half.end(), m.half_width.begin());
+    return m;
+  } catch (const std::exception& e) {
+    throw Error(fmt::format("{}: its 'navigation' metadata's action mapping is malformed ({})", policy.origin(), e.what()));
+  }
 }
 
 std::vector<std::string> navigator_names() {

@@ -85,6 +85,10 @@ struct NavContext {
   const PostureTable* posture_table{nullptr};
 };
 
+/// The action mapping a learned high-level policy trained with (its "navigation" metadata's action
+/// centre and half width; SPEC §3's when the file has none); a malformed one is an Error naming it.
+CommandMap policy_command_map(const PolicyFile& policy);
+
 /// The registered methods: "oracle", "bug", "wall-following", "goal-wall-following", "hipan-teacher",
 /// "hipan" (the student). A new method registers in navigator.cc's table; the harness and the cli
 /// take it by name.

@@ -69,6 +69,8 @@ class PolicyFile {
   bool has_estimator(const std::string& name) const;
   /// A metadata entry, or `fallback` when absent.
   std::string metadata(const std::string& key, const std::string& fallback = "") const;
+  /// The file it was loaded from (for messages).
+  const std::string& origin() const { return origin_; }
 
  private:
   SafetensorsFile file_;

@@ -28,7 +28,32 @@ const ObsLayout& domain_parameters_layout() {
   return l;
 }
 
-Command command_from_action(const float* action, bool* beyond) {
+CommandMap CommandMap::of(const CommandRanges& ranges) {
+  CommandMap m;
+  for (int k = 0; k < kNumCommands; ++k) {
+    m.centre[k] = 0.5 * (ranges[k][0] + ranges[k][1]);
+    m.half_width[k] = 0.5 * (ranges[k][1] - ranges[k][0]);
+  }
+  return m;
+}
+
+const CommandMap& CommandMap::spec() {
+  static const CommandMap m = of(kCommandRanges);
+  return m;
+}
+
+CommandRanges read_command_ranges(const ConfigReader& c, const CommandRanges& fallback) {
+  static const std::array<const char*, kNumCommands> names{"vx", "vy", "wz", "h", "roll"};
+  CommandRanges r = fallback;
+  const ConfigReader section = c.child("command_ranges");
+  for (int k = 0; k < kNumCommands; ++k) {
+    r[k] = section.get_range(names[k], r[k]);
+    if (!(r[k][1] > r[k][0])) section.fail(names[k], "a range [lo, hi] with lo < hi");
+  }
+  return r;
+}
+
+Command command_from_action(const float* action, const CommandMap& map, bool* beyond) {
   Command c{};
   *beyond = false;
   for (int k = 0; k < kNumCommands; ++k) {
@@ -36,10 +61,13 @@ Command command_from_action(const float* action, bool* beyond) {
     if (!std::isfinite(a)) a = 0, *beyond = true;
     if (std::abs(a) > 1.0) *beyond = true;
     a = std::clamp(a, -1.0, 1.0);
-    const auto& r = kCommandRanges[k];
-    c[k] = 0.5 * (r[0] + r[1]) + 0.5 * (r[1] - r[0]) * a;
+    c[k] = map.centre[k] + map.half_width[k] * a;
   }
   return c;
+}
+
+Command command_from_action(const float* action, bool* beyond) {
+  return command_from_action(action, CommandMap::spec(), beyond);
 }
 
 const ObsLayout& high_level_proprioception_layout() {

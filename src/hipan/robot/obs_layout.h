@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "hipan/core/config.h"
 #include "hipan/core/obs_layout.h"
 
 namespace hipan {
@@ -23,9 +24,28 @@ const ObsLayout& motion_state_layout();
 /// The randomised parameters in x_d (18): payload, com offset, friction, restitution, torque scale.
 const ObsLayout& domain_parameters_layout();
 
+using CommandRanges = std::array<std::array<double, 2>, kNumCommands>;
+
+/// A high-level policy's action mapping: c = centre + half_width * a, per channel. A run may train
+/// on other ranges than SPEC §3's (NavigationConfig::command_ranges); its policy file carries the
+/// mapping it trained with ("navigation" metadata: action.centre, action.half_width), and the
+/// navigators read it from there.
+struct CommandMap {
+  Command centre{}, half_width{};
+  /// The mapping onto [lo, hi] per channel.
+  static CommandMap of(const CommandRanges& ranges);
+  /// SPEC §3's: of(kCommandRanges).
+  static const CommandMap& spec();
+};
+
+/// `c`'s `command_ranges` mapping (vx, vy, wz, h, roll: each a [lo, hi] range), over `fallback`.
+CommandRanges read_command_ranges(const ConfigReader& c, const CommandRanges& fallback = kCommandRanges);
+
 /// The command for a high-level policy's normalised action a (kNumCommands values): per channel
-/// centre + half_width * clip(a, -1, 1) over kCommandRanges; `beyond` is set when a channel lies
-/// outside [-1, 1] or is not finite (r9's flag, SPEC §5).
+/// centre + half_width * clip(a, -1, 1); `beyond` is set when a channel lies outside [-1, 1] or is
+/// not finite (r9's flag, SPEC §5).
+Command command_from_action(const float* action, const CommandMap& map, bool* beyond);
+/// The same over SPEC §3's ranges.
 Command command_from_action(const float* action, bool* beyond);
 
 /// The high level's proprioception o_p^H (10, SPEC Departures 7): roll and pitch (world), the

@@ -74,6 +74,7 @@ NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
   n.time_base = c.get_positive("time_base", n.time_base);
   n.time_per_m = c.get_nonnegative("time_per_m", n.time_per_m);
   n.desired_speed = c.get_range("desired_speed", n.desired_speed);
+  n.command_ranges = read_command_ranges(c, n.command_ranges);
   if (c.has("rewards")) n.rewards = NavRewardConfig::from_config(c.child("rewards"));
   if (c.has("curriculum")) n.curriculum = PathCurriculumConfig::from_config(c.child("curriculum"));
   n.count_cell = c.get_positive("count_cell", n.count_cell);
@@ -150,7 +151,8 @@ ResponseModel randomize_response(const ResponseModel& base, double r, double nom
   return m;
 }
 
-NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed) : config_(config) {
+NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint64_t seed)
+    : config_(config), command_map_(CommandMap::of(config.command_ranges)) {
   if (num_envs < 1) throw UsageError("navigation: num_envs must be positive");
   config_.rewards.dt = config_.body.dt;  // the rewards' dt is the policy step, whatever the config says
   const LocalMapsConfig& mc = config_.maps;
@@ -438,7 +440,7 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
 NavStep NavigationEnv::step_state(int i, const float* action) {
   Robot& r = robots_[i];
   bool beyond = false;
-  const Command c = command_from_action(action, &beyond);
+  const Command c = command_from_action(action, command_map_, &beyond);
   const Vec2 observed = observed_subgoal(r.pgcl);
   const TierState& s = r.tier->state();
   const double before = (Vec2{s.x, s.y} - observed).norm();
@@ -627,7 +629,7 @@ void NavigationEnv::load_state(const std::string& state) {
 
 std::map<std::string, std::string> NavigationEnv::metadata() const {
   nlohmann::json centre = nlohmann::json::array(), half = nlohmann::json::array();
-  for (const auto& r : kCommandRanges) centre.push_back(0.5 * (r[0] + r[1])), half.push_back(0.5 * (r[1] - r[0]));
+  for (int k = 0; k < kNumCommands; ++k) centre.push_back(command_map_.centre[k]), half.push_back(command_map_.half_width[k]);
   std::vector<uint64_t> seeds;
   for (const auto& w : worlds_) seeds.push_back(w.seed);
   std::map<std::string, std::string> md = {{"navigation", nlohmann::json({{"family", config_.family},

@@ -65,6 +65,7 @@ struct NavigationConfig {
   double response_randomisation{0.25};  // each of delay, lag, gain, noise, reach scaled by U(1 -+ this)
   double time_base{30.0}, time_per_m{4.0};  // s: the episode's time-out (SPEC Departures 4)
   std::array<double, 2> desired_speed{0.3, 1.2};  // r3's v_des ~ U (SPEC §5)
+  CommandRanges command_ranges = kCommandRanges;  // the action's mapping (SPEC §3; `command_ranges`), exported with the policy
   NavRewardConfig rewards;
   PathCurriculumConfig curriculum;
   double count_cell{0.5};             // m: the state count's xy cell
@@ -183,6 +184,7 @@ class NavigationEnv : public VecEnv {
   SenseConfig sense_;                                     // the student's camera and augmentation
   std::vector<std::unique_ptr<DepthRenderer>> renderers_;  // per world, with the student
   ObsLayout student_layout_;
+  CommandMap command_map_;  // the action's mapping, from config.command_ranges
   HighLevelSlices student_slices_;
   std::vector<NavTrainingWorld> worlds_;
   std::vector<Robot> robots_;
