@@ -74,26 +74,13 @@ env:
     wz:   {range: [-1.5, 1.5], bins: 7, start: 0.0,  tolerance: 0.3}
     h:    {range: [0.1, 0.4],  bins: 6, start: 0.28, tolerance: 0.03}
     roll: {range: [-1.0, 1.0], bins: 9, start: 0.0,  tolerance: 0.1}
-  rewards:                         # SPEC §4, the paper's low-level reward table
+  rewards:                         # the table (configs/rewards/locomotion.yaml, SPEC §4) with what this run changes
     # dagger does not train on the reward: it is logged as the return, so the weights are the
     # teacher's (the table's four tracking weights x 2.5; docs/TRAINING.md, "v7")
     r1_velocity: 1.0
     r2_yaw_rate: 0.5
     r3_height: 0.5
     r4_roll: 0.5
-    r5_action_rate: -1.0e-2
-    r6_smooth_action: -0.1
-    r7_orientation: -0.5
-    r8_body_velocity: 1.0          # carries w8, w9
-    w8: -0.2
-    w9: -1.0e-3
-    r9_smooth_joint: 1.0           # carries w10, w11
-    w10: -1.0e-4
-    w11: -2.0e-7
-    r10_torque: -1.0e-4
-    r11_joint_limit: -10.0
-    r12_collision: -10.0
-    sigma: [0.25, 0.25, 0.0025, 0.05]
     squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
                                    # gives no signal beyond ~1 cm (docs/TRAINING.md)
     scale_by_dt: true              # legged_gym: every term times dt

@@ -99,7 +99,7 @@ env:
     wz:   {range: [-1.5, 1.5], bins: 7, start: 0.0,  tolerance: 0.3}
     h:    {range: [0.1, 0.4],  bins: 6, start: 0.28, tolerance: 0.03}
     roll: {range: [-1.0, 1.0], bins: 9, start: 0.0,  tolerance: 0.1}
-  rewards:                         # SPEC §4, the paper's low-level reward table
+  rewards:                         # the table (configs/rewards/locomotion.yaml, SPEC §4) with what this run changes
     # the four tracking terms are the table's weights x 2.5 (0.4, 0.2, 0.2, 0.2), so their ratios are
     # the paper's and only tracking against the penalties changed. v6 raised r3 alone from iteration
     # 1776 (standing crouches held 5 cm high) and its forward speed fell from 0.47 to 0.36 m/s at a
@@ -108,23 +108,10 @@ env:
     r2_yaw_rate: 0.5
     r3_height: 0.5
     r4_roll: 0.5
-    r5_action_rate: -1.0e-2
-    r6_smooth_action: -0.1
-    r7_orientation: -0.5
-    r8_body_velocity: 1.0          # carries w8, w9
-    w8: -0.2
-    w9: -1.0e-3
-    r9_smooth_joint: 1.0           # carries w10, w11
-    w10: -1.0e-4
-    w11: -2.0e-7
-    r10_torque: -1.0e-4
-    r11_joint_limit: -10.0
-    r12_collision: -10.0
-    r13_feet_air_time: 0.0         # ours, legged_gym's feet_air_time: not in the table, off since the gait
-                                   # prior (its 0.5 s target pays a 2 hz trot's touch-downs negatively)
+    # r13_feet_air_time stays the table's 0 (ours, legged_gym's feet_air_time): off since the gait
+    # prior, whose 2 hz trot's touch-downs its 0.5 s target pays negatively
     air_time_target: 0.5           # s, r13's touch-down target (SPEC Departures 7, legged_gym's)
     air_time_min_command: 0.1      # m/s, r13 pays nothing below this planar command (legged_gym's)
-    sigma: [0.25, 0.25, 0.0025, 0.05]
     squared_tracking_kernels: true # v8k, departure: r1, r2 as exp(-err^2/sigma) (legged_gym's); under the table's
                                    # exp(-|err|/0.25) standing beats v7's walk at 1 m/s (-9 % flat, -20 % terrain);
                                    # squared with r1 x 2: the walk +20 to +46 % (hipan eval reward-margin)

@@ -75,18 +75,8 @@ env:
     consistent_successes: 2
     demotion: 1
     max_failures: 3
-  rewards:               # paper Table (high-level rewards)
+  rewards:               # the table (configs/rewards/navigation.yaml, SPEC §5) with what this run changes
     scale_by_dt: true    # every term x 0.1 s (legged_gym's convention; docs/navigation-teacher.md)
-    r1_goal_arrival: 5.0
-    r2_state_count: 0.5
-    r3_desired_speed: 0.25
-    r4_command_rate: -0.1
-    r5_smooth_command: -0.1
-    r6_tracking_error: -0.2
-    r7_body_velocity: -0.1
-    r8_nominal_posture: -0.04
-    r9_command_limit: -2.5
-    r10_collision: -2.5
     # ours, not in the table (docs/navigation-teacher.md): potential-based progress towards the
     # observed sub-goal, per metre. at 0 or 2.5 no robot reached a goal in 1.5e5 samples
     r11_progress: 10.0
@@ -94,6 +84,5 @@ env:
     # (the body tier's response is the same both ways); its maps see 1 m behind against 2 m ahead,
     # and the student's camera looks ahead only (docs/navigation-teacher.md, "v2")
     r12_backward: -4.0
-    # ours, 2026-12-22: a fall, on the step that ends the episode in one. 0 for v2 as shipped; the
-    # v2f fine-tune runs with --set env.rewards.r13_fall=-50 (docs/navigation-teacher.md, "r13")
-    r13_fall: 0.0
+    # ours, 2026-12-22: r13_fall, a fall on the step that ends the episode in one, stays the table's 0
+    # for v2 as shipped; the v2f fine-tune runs with --set env.rewards.r13_fall=-50 (docs/navigation-teacher.md, "r13")

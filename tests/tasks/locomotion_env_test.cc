@@ -182,7 +182,7 @@ TEST(LocomotionEnv, TheActionPenaltiesReadDqNotTheRawOutput) {
   StepResult res;
   env.step(ones.data(), res);
   env.step(zeros.data(), res);
-  const LocoRewardConfig& c = LocoRewardConfig{};
+  const LocoRewardConfig& c = LocoRewardConfig::paper();
   const double dq = RobotSpec::go1().action_scale;
   const double want = c.weights[4] * kNumJoints * dq * dq * 0.02 * penalty_scale(c, 1);
   EXPECT_NEAR(res.extras.at("reward/r5_action_rate"), want, 1e-9);

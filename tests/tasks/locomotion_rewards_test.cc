@@ -53,7 +53,7 @@ TEST(LocomotionRewards, WeightedSumScalesByDtAndPenaltyCurriculum) {
   s.v_body = {0.5, 0, 0};
   s.height = 0.3;
   s.collision = true;
-  LocoRewardConfig c;
+  LocoRewardConfig c = LocoRewardConfig::paper();
   c.only_positive = false;
   // perfect tracking: 0.4 + 0.2 + 0.2 + 0.2 = 1; collision -10; times dt 0.02
   const LocoReward full = locomotion_reward(s, c, 1.0);
@@ -72,7 +72,7 @@ TEST(LocomotionRewards, WeightedSumScalesByDtAndPenaltyCurriculum) {
 }
 
 TEST(LocomotionRewards, PenaltyCurriculumRisesToOne) {
-  LocoRewardConfig c;
+  LocoRewardConfig c = LocoRewardConfig::paper();
   EXPECT_NEAR(penalty_scale(c, 0), 0.05, 1e-12);
   // k <- k^0.997 per 24 steps: after 24 steps 0.05^0.997
   EXPECT_NEAR(penalty_scale(c, 24), std::pow(0.05, 0.997), 1e-12);
@@ -100,7 +100,7 @@ TEST(LocomotionRewards, FeetAirTimeRewardsLongStepsAtTouchdownWhileCommandedToMo
   s.cmd = {0.5, 0, 0, 0.28, 0};
   s.air_time = air;
   s.touchdown = {0, 0, 1, 0};
-  LocoRewardConfig c;
+  LocoRewardConfig c = LocoRewardConfig::paper();
   c.only_positive = false;
   EXPECT_EQ(locomotion_reward(s, c, 0.1).terms[12], 0.0);
   c.weights[12] = 0.4;

@@ -59,7 +59,7 @@ TEST(NavigationRewards, WeightedSumUsesTheTablesWeights) {
   s.vz = 1.0;                               // r7 = 1
   s.joint_deviation_sq = 2.0;               // r8 = 2
   s.beyond_limit = true, s.collision = true;
-  NavRewardConfig config;
+  NavRewardConfig config = NavRewardConfig::paper();
   config.scale_by_dt = false;
   const NavReward r = navigation_reward(s, config);
   EXPECT_NEAR(r.terms[0], 5.0, 1e-12);

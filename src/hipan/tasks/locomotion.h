@@ -36,7 +36,7 @@ struct LocomotionConfig {
   bool command_curriculum{true};    // false: commands uniform over the full ranges (commands.range)
   double standing_share{0.0};       // this share of new commands stands: vx = vy = wz = 0, the posture
                                     // kept (Isaac Lab's rel_standing_envs; docs/TRAINING.md, "v7")
-  LocoRewardConfig rewards;
+  LocoRewardConfig rewards = LocoRewardConfig::paper();
   std::string dr_preset{"train"};   // configs/sim/domain_randomization.yaml
   double episode_s{20.0};           // legged_gym's episode length
   double resample_s{10.0};          // commands are redrawn this often

@@ -67,8 +67,9 @@ const std::array<const char*, kNumLocoTerms>& locomotion_term_names() {
   return names;
 }
 
-LocoRewardConfig LocoRewardConfig::from_config(const ConfigReader& c) {
-  LocoRewardConfig r;
+namespace {
+// the table's fields of `c` over r's
+void read_loco_table(const ConfigReader& c, LocoRewardConfig& r) {
   const auto& names = locomotion_term_names();
   for (int k = 0; k < kNumLocoTerms; ++k) r.weights[k] = c.get_double(names[k], r.weights[k]);
   r.w8 = c.get_double("w8", r.w8);
@@ -78,6 +79,29 @@ LocoRewardConfig LocoRewardConfig::from_config(const ConfigReader& c) {
   const std::vector<double> sg = c.get_doubles("sigma", {r.sigma.begin(), r.sigma.end()});
   if (sg.size() != 4 || *std::min_element(sg.begin(), sg.end()) <= 0) c.fail("sigma", "four positive kernel widths");
   std::copy(sg.begin(), sg.end(), r.sigma.begin());
+}
+}  // namespace
+
+const LocoRewardConfig& LocoRewardConfig::paper() {
+  static const LocoRewardConfig table = [] {
+    const ConfigReader c = ConfigReader::load(config_dir() / "rewards" / "locomotion.yaml");
+    for (const char* name : locomotion_term_names()) {
+      if (!c.has(name)) c.fail(name, "the table's weight (every term is written here)");
+    }
+    for (const char* name : {"w8", "w9", "w10", "w11", "sigma"}) {
+      if (!c.has(name)) c.fail(name, "the table's inner weight or kernels");
+    }
+    LocoRewardConfig r;
+    read_loco_table(c, r);
+    c.check_unknown();
+    return r;
+  }();
+  return table;
+}
+
+LocoRewardConfig LocoRewardConfig::from_config(const ConfigReader& c) {
+  LocoRewardConfig r = paper();
+  read_loco_table(c, r);
   r.squared_posture_kernels = c.get_bool("squared_posture_kernels", r.squared_posture_kernels);
   r.squared_tracking_kernels = c.get_bool("squared_tracking_kernels", r.squared_tracking_kernels);
   r.scale_by_dt = c.get_bool("scale_by_dt", r.scale_by_dt);

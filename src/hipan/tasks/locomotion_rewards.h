@@ -63,11 +63,12 @@ struct LocoStep {
 };
 
 struct LocoRewardConfig {
-  // paper Table (low-level rewards): w1..w7, w10-w12 per term; r8 and r9 carry inner weights
-  // r13 (feet air time) is ours and off by default: the table has no such term
-  std::array<double, kNumLocoTerms> weights{0.4, 0.2, 0.2, 0.2, -1e-2, -0.1, -0.5, 1.0, 1.0, -1e-4, -10.0, -10.0, 0.0};
-  double w8{-0.2}, w9{-1e-3}, w10{-1e-4}, w11{-2e-7};
-  std::array<double, 4> sigma{0.25, 0.25, 0.0025, 0.05};  // r1..r4 kernels
+  // the paper's table (low-level rewards): w1..w7, w10-w12 per term, r8 and r9 carrying inner
+  // weights, r1..r4's kernels, and ours r13 (feet air time): written once, in
+  // configs/rewards/locomotion.yaml (paper())
+  std::array<double, kNumLocoTerms> weights{};
+  double w8{0}, w9{0}, w10{0}, w11{0};
+  std::array<double, 4> sigma{};  // r1..r4 kernels
   // r3 and r4 as exp(-err^2 / sigma) (legged_gym's form) instead of the table's exp(-|err| / sigma):
   // with |err| / 0.0025 a height 3 cm off earns e^-12, so crouching is never rewarded (docs/TRAINING.md)
   bool squared_posture_kernels{false};
@@ -87,6 +88,9 @@ struct LocoRewardConfig {
   double air_time_target{0.5};
   double air_time_min_command{0.1};
 
+  /// The table: configs/rewards/locomotion.yaml, every weight required.
+  static const LocoRewardConfig& paper();
+  /// paper(), with the fields `c` (a run's env.rewards) changes.
   static LocoRewardConfig from_config(const ConfigReader& c);
 };
 

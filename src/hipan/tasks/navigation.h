@@ -66,7 +66,7 @@ struct NavigationConfig {
   double time_base{30.0}, time_per_m{4.0};  // s: the episode's time-out (SPEC Departures 4)
   std::array<double, 2> desired_speed{0.3, 1.2};  // r3's v_des ~ U (SPEC §5)
   CommandRanges command_ranges = kCommandRanges;  // the action's mapping (SPEC §3; `command_ranges`), exported with the policy
-  NavRewardConfig rewards;
+  NavRewardConfig rewards = NavRewardConfig::paper();
   PathCurriculumConfig curriculum;
   double count_cell{0.5};             // m: the state count's xy cell
   bool count_per_problem{false};      // the count's scope: per robot and episode (false) or problem

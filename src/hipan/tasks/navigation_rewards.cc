@@ -41,13 +41,32 @@ const std::array<const char*, kNumNavTerms>& navigation_term_names() {
   return names;
 }
 
+const NavRewardConfig& NavRewardConfig::paper() {
+  static const NavRewardConfig table = [] {
+    const ConfigReader c = ConfigReader::load(config_dir() / "rewards" / "navigation.yaml");
+    NavRewardConfig r;
+    for (const char* name : navigation_term_names()) {
+      if (!c.has(name)) c.fail(name, "the table's weight (every term is written here)");
+    }
+    if (!c.has("speed_sigma")) c.fail("speed_sigma", "r3's kernel width");
+    read_table(c, r);
+    c.check_unknown();
+    return r;
+  }();
+  return table;
+}
+
 NavRewardConfig NavRewardConfig::from_config(const ConfigReader& c) {
-  NavRewardConfig r;
+  NavRewardConfig r = paper();
+  read_table(c, r);
+  r.scale_by_dt = c.get_bool("scale_by_dt", r.scale_by_dt);
+  return r;
+}
+
+void NavRewardConfig::read_table(const ConfigReader& c, NavRewardConfig& r) {
   const auto& names = navigation_term_names();
   for (int k = 0; k < kNumNavTerms; ++k) r.weights[k] = c.get_double(names[k], r.weights[k]);
   r.speed_sigma = c.get_positive("speed_sigma", r.speed_sigma);
-  r.scale_by_dt = c.get_bool("scale_by_dt", r.scale_by_dt);
-  return r;
 }
 
 NavReward navigation_reward(const NavStep& s, const NavRewardConfig& c) {

@@ -68,15 +68,20 @@ struct NavStep {
 };
 
 struct NavRewardConfig {
-  // paper Table (high-level rewards), r1..r10; r11 (progress), r12 (backward) and r13 (fall)
-  // are ours, off by default
-  std::array<double, kNumNavTerms> weights{5.0, 0.5, 0.25, -0.1, -0.1, -0.2, -0.1, -0.04, -2.5, -2.5, 0.0, 0.0, 0.0};
-  double speed_sigma{0.3};     // r3's kernel
+  // the paper's table (high-level rewards), r1..r10, and ours r11 (progress), r12 (backward) and
+  // r13 (fall): written once, in configs/rewards/navigation.yaml (paper())
+  std::array<double, kNumNavTerms> weights{};
+  double speed_sigma{0};       // r3's kernel
   // legged_gym multiplies every term by the policy step (here 0.1 s): returns of O(10), whose
   // value loss no longer swamps the policy's gradient under the shared gradient-norm clip
   bool scale_by_dt{true};
   double dt{0.1};              // s; the navigation task sets it to its body tier's step
+  /// The table: configs/rewards/navigation.yaml, every weight required.
+  static const NavRewardConfig& paper();
+  /// paper(), with the fields `c` (a run's env.rewards) changes.
   static NavRewardConfig from_config(const ConfigReader& c);
+  /// The weights and kernel `c` sets, over r's.
+  static void read_table(const ConfigReader& c, NavRewardConfig& r);
 };
 
 struct NavReward {
