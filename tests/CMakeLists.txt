@@ -60,3 +60,7 @@ if(NODE_EXECUTABLE)
 else()
   message(WARNING "node not found: the viewer's browser test is not registered (scripts/setup installs it)")
 endif()
+
+# issue #43: the layering holds (DESIGN.md, "Layers"): no include from a lower layer to a higher one
+add_test(NAME Layers.NoLowerLayerIncludesAHigherOne COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-layers)
+set_tests_properties(Layers.NoLowerLayerIncludesAHigherOne PROPERTIES LABELS fast)

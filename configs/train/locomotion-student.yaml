@@ -1,7 +1,7 @@
 # the low-level student pi_L^S (SPEC §4): dagger on the student's own roll-outs, labelled by the
 # shipped teacher; o = [o_p^50, c], a domain estimator o_p^50 -> z_d_hat, a motion estimator
 # o_p^10 -> x_m_hat and the teacher's backbone form (initialised from it). sized for the issue's
-# 1 h on 2 cores (docs/TRAINING.md, "low-level student"); the paper: 2 h, 300 robots, rtx 4090.
+# 1 h on 2 cores (docs/history/training-log.md, "low-level student"); the paper: 2 h, 300 robots, rtx 4090.
 task: locomotion
 algorithm: dagger
 num_envs: 256
@@ -25,7 +25,7 @@ dagger:
   motion_weight: 1.0
   loss_scale: variance   # v8 (issue #19): each term the share of its label's variance left unexplained,
                          # averaged over its channels; v7's "raw" weighed the action 16x (raw output,
-                         # not dq) and x_m in the teacher's normalised units (docs/TRAINING.md)
+                         # not dq) and x_m in the teacher's normalised units (docs/history/training-log.md)
   motion_channels: [vx, vy, vz, h, roll]   # x_m = [v_B^B, h_B, roll]: names for metrics.csv
   network:
     motion_history: 10            # o_p^10 -> x_m_hat
@@ -38,7 +38,7 @@ env:
   resample_s: 10.0
   min_period_s: 2.0
   action_clip: 10.0
-  target_margin: 0.1               # rad: pd targets kept inside the joint range (ours; docs/TRAINING.md, "v6")
+  target_margin: 0.1               # rad: pd targets kept inside the joint range (ours; docs/history/training-log.md, "v6")
   spawn_jitter: 0.5
   terrain:
     flat: false
@@ -65,7 +65,7 @@ env:
     ranges_from: models/lowlevel/teacher.safetensors
     standing_share: 0.1            # ours (Isaac Lab's rel_standing_envs): 10 % of commands stand,
                                    # planar zero, posture drawn, so the teacher labels stands too
-                                   # (the teacher's share; docs/TRAINING.md, "v7")
+                                   # (the teacher's share; docs/history/training-log.md, "v7")
     curriculum: false
     weight_step: 0.2
     posture_gate: 0.25
@@ -76,14 +76,14 @@ env:
     roll: {range: [-1.0, 1.0], bins: 9, start: 0.0,  tolerance: 0.1}
   rewards:                         # the table (configs/rewards/locomotion.yaml, SPEC §4) with what this run changes
     # dagger does not train on the reward: it is logged as the return, so the weights are the
-    # teacher's (the table's four tracking weights x 2.5; docs/TRAINING.md, "v7")
+    # teacher's (the table's four tracking weights x 2.5; docs/history/training-log.md, "v7")
     r1_velocity: 1.0
     r2_yaw_rate: 0.5
     r3_height: 0.5
     r4_roll: 0.5
     squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
-                                   # gives no signal beyond ~1 cm (docs/TRAINING.md)
+                                   # gives no signal beyond ~1 cm (docs/history/training-log.md)
     scale_by_dt: true              # legged_gym: every term times dt
     only_positive: true            # legged_gym: the sum is clipped at 0
     penalty_start: 0.05            # penalty curriculum (Hwangbo et al. 2019): r5..r12 scaled by k,
-    penalty_decay: 0.997           # k <- k^0.997 per 24 steps; our addition (docs/TRAINING.md)
+    penalty_decay: 0.997           # k <- k^0.997 per 24 steps; our addition (docs/history/training-log.md)

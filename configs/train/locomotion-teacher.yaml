@@ -1,12 +1,12 @@
 # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
-# command curriculum. sized for 2 cpu cores (docs/TRAINING.md, "low-level teacher"); the paper
+# command curriculum. sized for 2 cpu cores (docs/history/training-log.md, "low-level teacher"); the paper
 # trained 12 h with 4096 robots on an rtx 4090. this is v8k (issue #19; v7's: models/lowlevel/
 # teacher-config.yaml; v8i's and v8j's: this file in git): v8i's from scratch (the mirror as a loss
 # on the action mean from the first iteration, promotion by the walk along the command, a ceiling on
 # the action std) with a reward under which walking beats standing (r1 and r2 squared, r1 x 2:
-# `hipan eval reward-margin`, docs/TRAINING.md "v8j"), on today's physics and terrain (issue #18).
+# `hipan eval reward-margin`, docs/history/training-log.md "v8j"), on today's physics and terrain (issue #18).
 # it walks 1.0 m/s but barely turns or crouches and falls 2-4x as often as v7: not shipped
-# (docs/TRAINING.md, "v8k"; its checkpoint: runs-resume/lowlevel-teacher-v8k/)
+# (docs/history/training-log.md, "v8k"; its checkpoint: runs-resume/lowlevel-teacher-v8k/)
 task: locomotion
 num_envs: 256
 iterations: 20000
@@ -34,15 +34,15 @@ ppo:                     # rsl_rl's legged_gym defaults unless noted
     augmentation: false    # v8i: off. with it, mirrored samples far from the policy's mean either widen
                            # the std (rsl_rl's old log-probability: v8f) or, with their own
                            # (old_log_prob: mirrored), blow their ratio up once the std is capped: v8h's
-                           # loss went to nan at 20.4 M samples (docs/TRAINING.md, "v8h")
+                           # loss went to nan at 20.4 M samples (docs/history/training-log.md, "v8h")
     mirror_loss: 0.2       # v8i: the mirror as a loss on the mean, mse(mean(M s), M mean(s)), instead
-                           # (v7 turned left at +0.13 to +0.27 rad/s: docs/TRAINING.md)
+                           # (v7 turned left at +0.13 to +0.27 rad/s: docs/history/training-log.md)
   network:
     actor_hidden: [256, 128, 64]     # the backbone: (o_p, c, x_m, z_d) -> a
     critic_hidden: [256, 128, 64]
     init_std: 1.0
     max_std: 1.0                   # v8h, v8i: the std's ceiling; v8f's and v8g's rear calves' grew to ~6 while the
-                                   # other joints' stayed at 0.6-0.9 (docs/TRAINING.md, "v8h")
+                                   # other joints' stayed at 0.6-0.9 (docs/history/training-log.md, "v8h")
     encoder_slices: [domain, height_scan]  # x_d -> z_d
     encoder_hidden: [128, 64]
     latent: 32                             # z_d in R^32 (paper §IV-A)
@@ -53,9 +53,9 @@ env:
   resample_s: 10.0
   min_period_s: 2.0
   action_clip: 10.0
-  target_margin: 0.1               # rad: pd targets kept inside the joint range (ours; docs/TRAINING.md, "v6")
+  target_margin: 0.1               # rad: pd targets kept inside the joint range (ours; docs/history/training-log.md, "v6")
   spawn_jitter: 0.5
-  random_initial_age: false        # rsl_rl's init_at_random_ep_len: off since v8f (every run with it lost its terrain level; docs/TRAINING.md)
+  random_initial_age: false        # rsl_rl's init_at_random_ep_len: off since v8f (every run with it lost its terrain level; docs/history/training-log.md)
   terrain:
     flat: false
     seed: 1
@@ -76,24 +76,24 @@ env:
     progress: along_command        # v8g: promotion counts the walk along the command, not the sway (v8f: path)
     max_init_level: 1
   gait:                            # ours: the action is a residual on an open-loop trot steered by c
-    enabled: true                  # (docs/TRAINING.md, "v6": without it no run found a gait in 1-4 M samples)
+    enabled: true                  # (docs/history/training-log.md, "v6": without it no run found a gait in 1-4 M samples)
     frequency: 2.0                 # hz (docs/simulation.md, "The open-loop trot")
-    calf: 1.1                      # rad of calf fold at mid-swing (v8 first run: 1.3, its walk went: docs/TRAINING.md)
+    calf: 1.1                      # rad of calf fold at mid-swing (v8 first run: 1.3, its walk went: docs/history/training-log.md)
     stride: 1.0                    # rad of thigh swing per m/s
     lateral: 0.0                   # sideways is left to the policy
     turn: 0.13                     # m
     max_swing: 0.6                 # rad, v7's: v8 and v8b had 0.9 (1.1 m/s open loop at 1 m/s) and their walk
-                                   # went (docs/TRAINING.md, "v8"); v8d restarts from v7's prior
+                                   # went (docs/history/training-log.md, "v8"); v8d restarts from v7's prior
     full_speed: 0.2                # m/s: full foot lift from here; none when standing still
     full_yaw: 0.4                  # rad/s
   commands:                        # SPEC §3 ranges; the grid of the grid-adaptive curriculum
     curriculum: true
     standing_share: 0.1            # ours (Isaac Lab's rel_standing_envs): 10 % of commands stand,
-                                   # planar zero, posture drawn; v7 from iteration 1437 (docs/TRAINING.md)
+                                   # planar zero, posture drawn; v7 from iteration 1437 (docs/history/training-log.md)
     weight_step: 0.2
     posture_gate: 0.25             # higher planar speeds open once 25 % of the posture cells are mastered
     initial_planar_bins: 1         # the planar cells next to the start (|vx| < 0.64, |vy| < 0.6, |wz| < 0.64)
-                                   # are open from the beginning (docs/TRAINING.md: the first run never walked)
+                                   # are open from the beginning (docs/history/training-log.md: the first run never walked)
     vx:   {range: [-1.5, 1.5], bins: 7, start: 0.0,  tolerance: 0.2}
     vy:   {range: [-1.0, 1.0], bins: 5, start: 0.0,  tolerance: 0.2}
     wz:   {range: [-1.5, 1.5], bins: 7, start: 0.0,  tolerance: 0.3}
@@ -103,7 +103,7 @@ env:
     # the four tracking terms are the table's weights x 2.5 (0.4, 0.2, 0.2, 0.2), so their ratios are
     # the paper's and only tracking against the penalties changed. v6 raised r3 alone from iteration
     # 1776 (standing crouches held 5 cm high) and its forward speed fell from 0.47 to 0.36 m/s at a
-    # 0.5 m/s command; v7 scales all four (docs/TRAINING.md, "v7")
+    # 0.5 m/s command; v7 scales all four (docs/history/training-log.md, "v7")
     r1_velocity: 2.0               # v8k: twice the table's ratio to r2-r4 (see squared_tracking_kernels)
     r2_yaw_rate: 0.5
     r3_height: 0.5
@@ -116,8 +116,8 @@ env:
                                    # exp(-|err|/0.25) standing beats v7's walk at 1 m/s (-9 % flat, -20 % terrain);
                                    # squared with r1 x 2: the walk +20 to +46 % (hipan eval reward-margin)
     squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
-                                   # gives no signal beyond ~1 cm (docs/TRAINING.md)
+                                   # gives no signal beyond ~1 cm (docs/history/training-log.md)
     scale_by_dt: true              # legged_gym: every term times dt
     only_positive: true            # legged_gym: the sum is clipped at 0
     penalty_start: 0.05            # penalty curriculum (Hwangbo et al. 2019): r5..r12 scaled by k,
-    penalty_decay: 0.997           # k <- k^0.997 per 24 steps; our addition (docs/TRAINING.md)
+    penalty_decay: 0.997           # k <- k^0.997 per 24 steps; our addition (docs/history/training-log.md)

@@ -1,4 +1,4 @@
-# ppo on gymnasium's Pendulum-v1 (docs/TRAINING.md: run D of the second tuning table). the
+# ppo on gymnasium's Pendulum-v1 (docs/history/training-log.md: run D of the second tuning table). the
 # published setting that solves it reliably (rl-baselines3-zoo's ppo: gamma 0.9, gae 0.95,
 # lr 1e-3, 10 epochs of 64-128-sample mini-batches, no value clipping), with the learning rate
 # annealed to 0 over the run in place of their state-dependent exploration: what a seed reaches

@@ -38,7 +38,7 @@ double train_within(const std::string& task, uint64_t seed, int64_t budget) {
   PpoTrainer t(*env, c, dir);
   t.train(false);
   EXPECT_LE(t.last().samples, budget);
-  // recorded for the per-kernel table (docs/TRAINING.md)
+  // recorded for the per-kernel table (docs/history/training-log.md)
   std::cout << fmt::format("[ result   ] {} seed {}: mean return {:.1f} after {} steps\n", task, seed,
                            t.last().mean_return, t.last().samples);
   return t.last().mean_return;

@@ -21,7 +21,7 @@ namespace hipan {
 
 class PolicyFile;
 
-/// A gait prior (ours, docs/TRAINING.md "v6"): the policy's action is a residual on the open-loop
+/// A gait prior (ours, docs/history/training-log.md "v6"): the policy's action is a residual on the open-loop
 /// trot steered by the command, Delta q = trot(phase, c) + scale * a, after Iscen et al.'s policies
 /// modulating trajectory generators. Each robot's phase starts at random and advances at the
 /// trot's frequency; the foot lift rises from 0 (standing still) to full at the planar speed or

@@ -36,7 +36,7 @@ struct PpoConfig {
   double mirror_loss_coef{0.0};
   // the mirrored samples' old log-probability: false, the original's (rsl_rl's); true, the
   // roll-out policy's at the mirrored state, log pi_old(M a | M s). neither is safe while the
-  // policy is far from symmetric (issue #19, docs/TRAINING.md): with the original's, the mirrored
+  // policy is far from symmetric (issue #19, docs/history/training-log.md): with the original's, the mirrored
   // actions' positive advantages, unclipped below 1 - eps, widen the std; with their own, a
   // narrow std makes their ratios explode above 1 + eps (v8h's loss went to nan). the mirror loss
   // has neither fault

@@ -55,28 +55,34 @@ void record_resolved(const ConfigReader& reader, const RunOverrides& o, Config& 
 using Maker = std::function<std::unique_ptr<TrainingRun>(const ConfigReader&, const RunOverrides&, const EnvMaker&,
                                                          const std::filesystem::path&)>;
 
-std::unique_ptr<TrainingRun> make_ppo(const ConfigReader& reader, const RunOverrides& o, const EnvMaker& make_env,
-                                      const std::filesystem::path& out) {
-  TrainConfig config = TrainConfig::from_config(reader);
+// a Run of trainer T: the overrides applied, the env made, the resolved config recorded
+template <class T, class Config>
+std::unique_ptr<TrainingRun> make_run(Config config, const ConfigReader& reader, const RunOverrides& o,
+                                      const EnvMaker& make_env, const std::filesystem::path& out,
+                                      typename Run<T, Config>::Report report) {
   o.apply(config);
   auto env = make_env(config.task, reader.child("env"), config.num_envs, config.seed);
   record_resolved(reader, o, config);
-  return std::make_unique<Run<PpoTrainer, TrainConfig>>(
-      std::move(env), config, out, [](const PpoTrainer& t, const std::filesystem::path& dir) {
-        return fmt::format("{}: {} iterations, {} samples, mean return {:.2f}; policy in {}/policy.safetensors",
-                           dir.string(), t.iteration(), t.last().samples, t.last().mean_return, dir.string());
-      });
+  return std::make_unique<Run<T, Config>>(std::move(env), config, out, std::move(report));
+}
+
+std::unique_ptr<TrainingRun> make_ppo(const ConfigReader& reader, const RunOverrides& o, const EnvMaker& make_env,
+                                      const std::filesystem::path& out) {
+  return make_run<PpoTrainer>(TrainConfig::from_config(reader), reader, o, make_env, out,
+                              [](const PpoTrainer& t, const std::filesystem::path& dir) {
+                                return fmt::format("{}: {} iterations, {} samples, mean return {:.2f}; policy in "
+                                                   "{}/policy.safetensors",
+                                                   dir.string(), t.iteration(), t.last().samples,
+                                                   t.last().mean_return, dir.string());
+                              });
 }
 
 // the low-level student (SPEC §4): dagger on the locomotion teacher
 std::unique_ptr<TrainingRun> make_student(const ConfigReader& reader, const RunOverrides& o, const EnvMaker& make_env,
                                           const std::filesystem::path& out) {
-  StudentTrainConfig config = StudentTrainConfig::from_config(reader);
-  o.apply(config);
-  auto env = make_env(config.task, reader.child("env"), config.num_envs, config.seed);
-  record_resolved(reader, o, config);
-  return std::make_unique<Run<StudentTrainer, StudentTrainConfig>>(
-      std::move(env), config, out, [](const StudentTrainer& t, const std::filesystem::path& dir) {
+  return make_run<StudentTrainer>(
+      StudentTrainConfig::from_config(reader), reader, o, make_env, out,
+      [](const StudentTrainer& t, const std::filesystem::path& dir) {
         const auto l = t.last_losses();
         return fmt::format("{}: {} iterations, {} samples, losses a {:.4f} z {:.4f} m {:.4f}; student in "
                            "{}/student.safetensors, motion estimator in {}/motion_estimator.safetensors",
@@ -88,15 +94,12 @@ std::unique_ptr<TrainingRun> make_student(const ConfigReader& reader, const RunO
 std::unique_ptr<TrainingRun> make_nav_student(const ConfigReader& reader, const RunOverrides& o,
                                               const EnvMaker& make_env, const std::filesystem::path& out) {
   NavStudentTrainConfig config = NavStudentTrainConfig::from_config(reader);
-  o.apply(config);
   // a relative teacher path reads from the working directory, else from the repository (models/...)
   if (config.teacher.is_relative() && !std::filesystem::exists(config.teacher)) {
     config.teacher = repository_dir() / config.teacher;
   }
-  auto env = make_env(config.task, reader.child("env"), config.num_envs, config.seed);
-  record_resolved(reader, o, config);
-  return std::make_unique<Run<NavStudentTrainer, NavStudentTrainConfig>>(
-      std::move(env), config, out, [](const NavStudentTrainer& t, const std::filesystem::path& dir) {
+  return make_run<NavStudentTrainer>(
+      config, reader, o, make_env, out, [](const NavStudentTrainer& t, const std::filesystem::path& dir) {
         const auto l = t.last_losses();
         return fmt::format("{}: {} iterations, {} samples, losses c {:.4f} z {:.4f}, success {:.2f}; student in "
                            "{}/student.safetensors",

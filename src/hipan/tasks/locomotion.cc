@@ -319,7 +319,7 @@ void LocomotionEnv::close_period(int id, bool failed) {
     std::array<double, kNumCommands> e{};
     // the period's mean tracking error: |mean achieved - command|. a trot's velocities, height and roll
     // oscillate within each stride; the mean of |error| counted that as mistracking and no period of
-    // the first gait-prior run passed in 2 M samples (docs/TRAINING.md, "v6")
+    // the first gait-prior run passed in 2 M samples (docs/history/training-log.md, "v6")
     for (int k = 0; k < kNumCommands; ++k) e[k] = failed ? 1e9 : std::abs(r.err_sum[k]) / std::max(1, r.period_steps);
     scored_cells_.push_back(r.cell);
     scored_errors_.push_back(e);
@@ -414,7 +414,7 @@ LocoStep LocomotionEnv::step_state(int i, const float* offsets) {
   const mjData* md = sim_->data(i);
   const RobotIndex& ix = model_->index();
   // r5 and r6 read a = dq (SPEC §4: the pd targets are q0 + dq), i.e. the offsets times the action
-  // scale; on the raw output they were 16x too strong (docs/TRAINING.md, v3)
+  // scale; on the raw output they were 16x too strong (docs/history/training-log.md, v3)
   const double scale = RobotSpec::go1().action_scale;
   LocoStep s;
   s.cmd = r.cmd;

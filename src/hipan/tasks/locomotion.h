@@ -35,7 +35,7 @@ struct LocomotionConfig {
   CurriculumConfig commands;
   bool command_curriculum{true};    // false: commands uniform over the full ranges (commands.range)
   double standing_share{0.0};       // this share of new commands stands: vx = vy = wz = 0, the posture
-                                    // kept (Isaac Lab's rel_standing_envs; docs/TRAINING.md, "v7")
+                                    // kept (Isaac Lab's rel_standing_envs; docs/history/training-log.md, "v7")
   LocoRewardConfig rewards = LocoRewardConfig::paper();
   std::string dr_preset{"train"};   // configs/sim/domain_randomization.yaml
   double episode_s{20.0};           // legged_gym's episode length
@@ -54,7 +54,7 @@ struct LocomotionConfig {
   double action_clip{10.0};         // |a| bound before the pd targets (legged_gym clips at 100)
   double target_margin{0.1};        // rad: pd targets stay this far inside the joint range (< 0: no
                                     // bound); the gait's calf fold on a crouch drove the calves into
-                                    // their stops (docs/TRAINING.md, "v6")
+                                    // their stops (docs/history/training-log.md, "v6")
   uint64_t terrain_seed{1};
   std::string command_ranges_from;  // a policy file: commands uniform over the ranges its curriculum
                                     // reached (the student's dagger), no command curriculum
@@ -63,7 +63,7 @@ struct LocomotionConfig {
                                     // the critic slot carries the teacher's state s
   bool random_initial_age{false};   // the first episodes start at random ages (rsl_rl's
                                     // init_at_random_ep_len), so that a start or a resume does not
-                                    // end every episode at once (docs/TRAINING.md, "v7": the dips)
+                                    // end every episode at once (docs/history/training-log.md, "v7": the dips)
   std::filesystem::path sim_config; // the physics settings; empty: configs/sim/sim.yaml (the bench's
                                     // reference: configs/sim/reference.yaml)
 

@@ -81,7 +81,7 @@ struct LocoEvalResult {
   std::array<double, kNumCommands> gain{};
   // the same per side of the nominal command (below, above), as slopes through the nominal: a walker
   // fast backwards and slow forwards has a fair overall gain and a low one above (v8i: 0.80 overall,
-  // forwards saturating at 0.2 m/s; docs/TRAINING.md)
+  // forwards saturating at 0.2 m/s; docs/history/training-log.md)
   std::array<std::array<double, 2>, kNumCommands> gain_by_side{};
   double fall_rate{0};       // share of episodes with a fall
   double collision_rate{0};  // share of steps with a non-foot contact
@@ -119,7 +119,7 @@ PostureTable calibrate_posture(const PolicyFile& policy, const LocoEvalConfig& c
 /// rate (the body tier's hazard of changing the roll, RollRateHazard).
 RollRateHazard calibrate_roll_rate(const PolicyFile& policy, const LocoEvalConfig& config);
 
-/// What the reward pays for walking (issue #19, docs/TRAINING.md "v8j"): robots hold a forward
+/// What the reward pays for walking (issue #19, docs/history/training-log.md "v8j"): robots hold a forward
 /// command for `seconds` and walk it; against that, the same robots standing still (the command zero
 /// for the policy and its gait prior), with r1 as standing earns it against the held speed (zero
 /// velocity; the standing run's own speed is a few mm/s). The env is the training config's (its

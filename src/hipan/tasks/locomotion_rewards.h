@@ -70,11 +70,11 @@ struct LocoRewardConfig {
   double w8{0}, w9{0}, w10{0}, w11{0};
   std::array<double, 4> sigma{};  // r1..r4 kernels
   // r3 and r4 as exp(-err^2 / sigma) (legged_gym's form) instead of the table's exp(-|err| / sigma):
-  // with |err| / 0.0025 a height 3 cm off earns e^-12, so crouching is never rewarded (docs/TRAINING.md)
+  // with |err| / 0.0025 a height 3 cm off earns e^-12, so crouching is never rewarded (docs/history/training-log.md)
   bool squared_posture_kernels{false};
   // r1 and r2 the same way (legged_gym's tracking_sigma form), a candidate for v8 (issue #19): under
   // the table's kernels v7's walk earns 5-17 % more than trotting in place (`hipan eval
-  // reward-margin`; docs/TRAINING.md, "v8j")
+  // reward-margin`; docs/history/training-log.md, "v8j")
   bool squared_tracking_kernels{false};
   double dt{0.02};            // the policy step
   bool scale_by_dt{true};     // legged_gym multiplies every term by dt

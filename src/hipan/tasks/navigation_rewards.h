@@ -45,7 +45,7 @@ double reward_backward(double vx);
 /// r13 (ours, not in the paper's table; weight 0 keeps the table): a fall, the step that ends the
 /// episode in one (the body tier's measured hazard, or the physics tier's fallen trunk). The fall
 /// is terminal, so without it a fall costs only the return it cuts short: early in training, when
-/// that return is negative, falling pays (docs/TRAINING.md, "v2"); late, the teacher took a
+/// that return is negative, falling pays (docs/history/training-log.md, "v2"); late, the teacher took a
 /// measured 4-29 % of its benchmark episodes' falls for the postures that lower r8 (issue #20).
 
 inline constexpr int kNumNavTerms = 13;
