@@ -37,7 +37,7 @@ hipan_test(test_body SOURCES body/body_model_test.cc LIBS hipan_body)
 hipan_test(test_nav SOURCES nav/nav_test.cc LIBS hipan_eval)
 hipan_test(test_deploy SOURCES deploy/low_level_controller_test.cc LIBS hipan_deploy hipan_world)
 hipan_test(test_tier SOURCES tier/physics_tier_test.cc LIBS hipan_eval hipan_tasks)
-hipan_test(test_eval SOURCES eval/one_path_test.cc LIBS hipan_eval hipan_tasks)
+hipan_test(test_eval SOURCES eval/one_path_test.cc eval/diagnostics_test.cc LIBS hipan_eval hipan_tasks)
 # issue #23's soak: rss over millions of steps and ten thousand episodes, in one process
 hipan_test(test_soak SOURCES eval/soak_test.cc LIBS hipan_eval hipan_viz LABEL slow)
 hipan_test(test_viz SOURCES viz/world_render_test.cc viz/plot_test.cc viz/replay_test.cc LIBS hipan_viz)

@@ -63,7 +63,7 @@ add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc
 target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense hipan_rl_io hipan_deploy)
 
 # the benchmark harness: worlds, the job list, the parallel episodes and the record, on either tier
-add_library(hipan_eval STATIC eval/evaluation.cc eval/benchmark.cc)
+add_library(hipan_eval STATIC eval/evaluation.cc eval/benchmark.cc eval/diagnostics.cc)
 target_link_libraries(hipan_eval PUBLIC hipan_nav hipan_tier)
 
 add_library(hipan_viz STATIC viz/canvas.cc viz/world_render.cc viz/sense_render.cc viz/plot.cc viz/nav_figures.cc

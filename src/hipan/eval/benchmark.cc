@@ -54,6 +54,9 @@ void BenchmarkSpec::validate() const {
     throw UsageError("--dr, --pushes, --low-level and --record-joints set the physics tier (add --tier physics)");
   }
   if (world_file.empty() != tasks_file.empty()) throw UsageError("--world and --tasks go together");
+  if (!(guide_every >= 0) || !(guide_radius > 0)) {
+    throw UsageError("--guide-every: metres between sub-goals (0: none), --guide-radius: a positive radius");
+  }
 }
 
 BenchmarkSpec BenchmarkSpec::from_record(const fs::path& dir) {
@@ -101,6 +104,7 @@ BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bo
   config.physics.dr = spec.dr;
   config.physics.pushes = spec.pushes;
   config.record_joints = config.record_joints || spec.record_joints;
+  config.guide_every = spec.guide_every, config.guide_radius = spec.guide_radius;
   if (!spec.low_level.empty()) {
     // a student given by hand: its motion estimator beside it, if there is one
     const PhysicsTierConfig given = PhysicsTierConfig::for_low_level(spec.low_level);
@@ -192,7 +196,8 @@ void run_benchmark_into(const BenchmarkSpec& spec, const fs::path& out, bool jso
     std::cout << read_json(out / "summary.json").dump() << "\n";
     return;
   }
-  std::cout << summary_table(summarize(r.episodes));
+  std::cout << summary_table(summarize(r.episodes)) << "\nSR by l / straight, time-outs by kind:\n"
+            << diagnostics_table(r.episodes);
   if (spec.tier == "body") {
     std::cout << fmt::format("{} episodes in {} (body tier, response model: {})\n", r.episodes.size(), out.string(),
                              r.config.response.source);

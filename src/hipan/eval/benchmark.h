@@ -37,6 +37,8 @@ struct BenchmarkSpec {
   std::string dr{"none"};         // physics tier: the randomisation preset
   bool pushes{false};             // physics tier: the preset's pushes
   bool record_joints{false};      // physics tier: every step's pitch and joints in trajectories/
+  double guide_every{0};          // issue #44's diagnostic: privileged sub-goals every D m (0: the goal only)
+  double guide_radius{1.0};       // m: the next sub-goal is taken within this of the current one
 
   template <class Self, class V>
   static void visit(Self& s, V& v) {
@@ -44,6 +46,7 @@ struct BenchmarkSpec {
     v("tasks_per_band", s.tasks_per_band), v("worlds", s.worlds), v("task", s.task);
     v("world_file", s.world_file), v("tasks_file", s.tasks_file), v("policy", s.policy);
     v("low_level", s.low_level), v("dr", s.dr), v("pushes", s.pushes), v("record_joints", s.record_joints);
+    v("guide_every", s.guide_every), v("guide_radius", s.guide_radius);
   }
   /// Refuses an unknown method, tier or family and physics-tier options on the body tier (UsageError).
   void validate() const;

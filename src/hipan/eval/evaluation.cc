@@ -199,7 +199,15 @@ const NavObservation& EpisodeObserver::observe(const NavTier& tier, const NavTas
   for (double c : last) obs.proprioception.push_back(static_cast<float>(c));
   obs.angular_velocity = {static_cast<float>(s.wx), static_cast<float>(s.wy), static_cast<float>(s.wz)};
   obs.motion_estimate = tier.motion_estimate();
-  obs.goal_body = goal_in_body(s, task.goal);
+  Vec3 goal = task.goal;
+  if (!subgoals_.empty()) {
+    while (next_ + 1 < subgoals_.size() && (Vec2{s.x, s.y} - subgoals_[next_]).norm() < guide_radius_) ++next_;
+    if (next_ + 1 < subgoals_.size()) {
+      const Vec2 g = subgoals_[next_];
+      goal = {g.x(), g.y(), tier.ground_at(g.x(), g.y())};
+    }
+  }
+  obs.goal_body = goal_in_body(s, goal);
   // odometry: the pose in the episode's start frame
   const double c0 = std::cos(task.start.z()), s0 = std::sin(task.start.z());
   const double ox = s.x - task.start.x(), oy = s.y - task.start.y();
@@ -208,12 +216,19 @@ const NavObservation& EpisodeObserver::observe(const NavTier& tier, const NavTas
   return obs;
 }
 
+void EpisodeObserver::guide(const NavTask& task, double every, double radius) {
+  subgoals_ = guide_subgoals(*world_.planner, task, every);
+  next_ = 0;
+  guide_radius_ = radius;
+}
+
 EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, const NavTask& task, uint64_t run_seed,
                           const EvalConfig& config) {
   const Planner& planner = *w.planner;
   const NavNeeds needs = nav.needs();
   EpisodeRecord r;
-  r.method = nav.name();
+  // a guided run is a diagnostic, not the method: its rows say so ("hipan-teacher+guide3")
+  r.method = config.guide_every > 0 ? fmt::format("{}+guide{:g}", nav.name(), config.guide_every) : nav.name();
   r.family = w.family;
   r.tier = tier.name();
   r.world_seed = w.world_seed;
@@ -221,6 +236,7 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   r.task_id = task.id;
   r.band_lo = task.band[0], r.band_hi = task.band[1];
   r.shortest_path_m = task.shortest_path_m;
+  r.straight_m = std::hypot(task.goal.x() - task.start.x(), task.goal.y() - task.start.y());
   const Posture nominal = planner.shape().nominal();
   tier.reset(task.start.x(), task.start.y(), task.start.z(), nominal, derive_seed(run_seed, static_cast<uint64_t>(task.id)));
   EpisodeStart start{task.start, {task.goal.x(), task.goal.y()}, derive_seed(run_seed, 1000003ull + task.id)};
@@ -233,6 +249,7 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   const int keep_every =
       physics != nullptr ? 1 : std::max(1, static_cast<int>(std::lround(1.0 / (config.trajectory_hz * dt))));
   EpisodeObserver observer(w, needs, config);
+  if (config.guide_every > 0) observer.guide(task, config.guide_every, config.guide_radius);
   std::vector<uint8_t> flags;
   Command last{0, 0, 0, nominal.height, nominal.roll};
   auto sample = [&](double t, bool hit) {
@@ -272,6 +289,7 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   r.success = success;
   r.fell = fell;
   r.timeout = !success && !fell;
+  if (r.timeout) r.timeout_kind = classify_timeout(r.trajectory);
   r.time_s = step * dt;
   r.collisions = count_collisions(flags);
   r.spl = episode_spl(success, task.shortest_path_m, r.path_length_m);
@@ -364,13 +382,13 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
   fs::create_directories(dir / "trajectories");
   std::string csv =
       "method,family,world_seed,run_seed,task_id,band_lo,band_hi,success,timeout,fell,time_s,path_length_m,"
-      "shortest_path_m,spl,collisions,tier,outcome\n";
+      "shortest_path_m,spl,collisions,tier,outcome,straight_m,timeout_kind\n";
   std::map<std::string, std::string> traj;  // family -> csv
   for (const auto& e : episodes) {
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.3f},{:.3f},{:.4f},{},{},{}\n", e.method, e.family,
-                       e.world_seed, e.run_seed, e.task_id, e.band_lo, e.band_hi, int(e.success), int(e.timeout),
-                       int(e.fell), e.time_s, e.path_length_m, e.shortest_path_m, e.spl, e.collisions, e.tier,
-                       outcome_name(e.outcome()));
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.3f},{:.3f},{:.4f},{},{},{},{:.3f},{}\n", e.method,
+                       e.family, e.world_seed, e.run_seed, e.task_id, e.band_lo, e.band_hi, int(e.success),
+                       int(e.timeout), int(e.fell), e.time_s, e.path_length_m, e.shortest_path_m, e.spl, e.collisions,
+                       e.tier, outcome_name(e.outcome()), e.straight_m, timeout_kind_name(e.timeout_kind));
     std::string& t = traj[e.family];
     if (t.empty()) t = kTrajectoryHeader;
     for (const auto& s : e.trajectory) {
@@ -404,6 +422,7 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
     j["methods"][s.method][s.family] = f;
   }
   if (j.contains("methods") && j["methods"].size() == 1) j["families"] = j["methods"].begin().value();
+  j["diagnostics"] = diagnostics_json(episodes);  // SR by l / straight, time-outs by kind (issue #44)
   j["run"] = run;
   nlohmann::json inputs = nlohmann::json::object();
   for (const auto& [path, text] : ConfigReader::loaded_files()) inputs[path] = text;
@@ -411,7 +430,10 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
   write_json_atomic(dir / "summary.json", j);
   write_file_atomic(dir / "table.md", fmt::format("SR (%) / SPL (x 100), mean ± std over run seeds; tier: {}; "
                                                   "body-tier response: {}\n\n{}",
-                                                  j["tier"].get<std::string>(), response, summary_table(sums)));
+                                                  j["tier"].get<std::string>(), response, summary_table(sums)) +
+                                          "\nSR (%) by the detour a task needs (l / straight, episodes in brackets), and the "
+                                          "time-outs by what they did in their second half (docs/navigation.md):\n\n" +
+                                          diagnostics_table(episodes));
   folder.commit();  // the finished folder replaces the old one
 }
 
@@ -428,10 +450,11 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
     ++row;
     if (line.empty()) continue;
     const std::vector<std::string> f = split_csv(line);
-    // 15 fields before the tier existed (body-tier runs), 17 since
-    if (f.size() != 15 && f.size() != 17) {
-      throw Error(fmt::format("{}: row {} has {} fields, expected 17 (or 15 from before the tiers)", file.string(), row,
-                              f.size()));
+    // 15 fields before the tier existed (body-tier runs), 17 before the diagnostics, 19 since
+    if (f.size() != 15 && f.size() != 17 && f.size() != 19) {
+      throw Error(fmt::format("{}: row {} has {} fields, expected 19 (or 17, 15 from before the diagnostics and the "
+                              "tiers)",
+                              file.string(), row, f.size()));
     }
     try {
       EpisodeRecord e;
@@ -443,7 +466,8 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
       e.time_s = std::stod(f[10]), e.path_length_m = std::stod(f[11]), e.shortest_path_m = std::stod(f[12]);
       e.spl = std::stod(f[13]);
       e.collisions = std::stoi(f[14]);
-      if (f.size() == 17) e.tier = f[15];
+      if (f.size() >= 17) e.tier = f[15];
+      if (f.size() == 19) e.straight_m = std::stod(f[17]), e.timeout_kind = timeout_kind_from_name(f[18]);
       out.push_back(e);
     } catch (const std::exception&) {
       throw Error(fmt::format("{}: row {} has a malformed number", file.string(), row));

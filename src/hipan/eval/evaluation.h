@@ -18,6 +18,7 @@
 #include "hipan/body/body_model.h"
 #include "hipan/tier/body_tier.h"
 #include "hipan/core/config.h"
+#include "hipan/eval/diagnostics.h"
 #include "hipan/tier/physics_tier.h"
 #include "hipan/nav/navigator.h"
 #include "hipan/plan/planner.h"
@@ -41,6 +42,9 @@ struct EvalConfig {
   ResponseModel response{ResponseModel::provisional()};  // the body tier's dynamics
   std::string tier{"body"};    // "body" | "physics" (tier_names())
   PhysicsTierConfig physics;   // the physics tier's low level and randomisation
+  // issue #44's diagnostic: privileged sub-goals every guide_every m along the planner's path (0:
+  // the final goal only, the benchmark); the next is taken within guide_radius m of the current one
+  double guide_every{0}, guide_radius{1.0};
   static EvalConfig from_config(const ConfigReader& c);
   /// The planner for this low level's reach (reach_planner_config of the response's posture table).
   PlannerConfig planner() const { return reach_planner_config(response.posture); }
@@ -96,6 +100,8 @@ struct EpisodeRecord {
   bool success{false}, timeout{false}, fell{false};
   Outcome outcome() const { return success ? Outcome::kReached : fell ? Outcome::kFall : Outcome::kTimeout; }
   double time_s{0}, path_length_m{0}, shortest_path_m{0}, spl{0};
+  double straight_m{0};                          // the start-goal distance (l / straight: the detour a task needs)
+  TimeoutKind timeout_kind{TimeoutKind::kNone};  // what a time-out did in its second half
   int collisions{0};
   std::vector<TrajectorySample> trajectory;
 };
@@ -123,8 +129,12 @@ std::vector<FamilySummary> summarize(const std::vector<EpisodeRecord>& episodes)
 class EpisodeObserver {
  public:
   EpisodeObserver(const NavWorld& world, const NavNeeds& needs, const EvalConfig& config);
-  /// The observation of `tier` now, `time` s into `task`, after the command `last`.
+  /// The observation of `tier` now, `time` s into `task`, after the command `last`. With guide(), its
+  /// goal is the current sub-goal.
   const NavObservation& observe(const NavTier& tier, const NavTask& task, double time, const Command& last);
+  /// Privileged sub-goals along the planner's path every `every` m (guide_subgoals); the next is
+  /// taken once the body is within `radius` m of the current one, and the last is the task's goal.
+  void guide(const NavTask& task, double every, double radius);
 
  private:
   const NavWorld& world_;
@@ -132,6 +142,9 @@ class EpisodeObserver {
   const EvalConfig& config_;
   std::vector<float> depth_, map3d_, map25d_;
   NavObservation obs_;
+  std::vector<Vec2> subgoals_;  // empty: the task's goal
+  size_t next_{0};
+  double guide_radius_{1.0};
 };
 
 /// One episode of `navigator` on task `task` on `tier`; run_seed varies the noise.

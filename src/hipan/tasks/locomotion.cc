@@ -47,6 +47,9 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
   if (const std::string f = c.get_string("sim_config", ""); !f.empty()) {
     l.sim_config = std::filesystem::path(f).is_absolute() ? std::filesystem::path(f) : config_dir() / f;
   }
+  if (const std::string f = c.get_string("dr_file", ""); !f.empty()) {
+    l.dr_file = std::filesystem::path(f).is_absolute() ? std::filesystem::path(f) : config_dir() / f;
+  }
   if (l.student_history < 0) c.fail("student_history", "a frame count >= 0 (0: the teacher's layout)");
   return l;
 }
@@ -195,7 +198,9 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
   const SimConfig sim_config =
       SimConfig::load(config_.sim_config.empty() ? config_dir() / "sim" / "sim.yaml" : config_.sim_config);
   const DomainRandomization dr =
-      DomainRandomization::load(config_dir() / "sim" / "domain_randomization.yaml", config_.dr_preset);
+      DomainRandomization::load(config_.dr_file.empty() ? config_dir() / "sim" / "domain_randomization.yaml"
+                                                        : config_.dr_file,
+                                config_.dr_preset);
   model_ = SimModel::build(&terrain_.world, sim_config.solver);
   sim_ = std::make_unique<SimBatch>(*model_, n, seed, sim_config, dr);
   maps_ = WorldMaps::build(terrain_.world, MapsConfig{terrain_.world.ground.resolution, 2.0});

@@ -37,7 +37,8 @@ struct LocomotionConfig {
   double standing_share{0.0};       // this share of new commands stands: vx = vy = wz = 0, the posture
                                     // kept (Isaac Lab's rel_standing_envs; docs/history/training-log.md, "v7")
   LocoRewardConfig rewards = LocoRewardConfig::paper();
-  std::string dr_preset{"train"};   // configs/sim/domain_randomization.yaml
+  std::string dr_preset{"train"};   // a preset of dr_file
+  std::filesystem::path dr_file;    // the randomisation presets; empty: configs/sim/domain_randomization.yaml
   double episode_s{20.0};           // legged_gym's episode length
   double resample_s{10.0};          // commands are redrawn this often
   double min_period_s{2.0};         // shorter command periods are not scored by the curriculum

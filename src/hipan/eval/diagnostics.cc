@@ -1,0 +1,145 @@
+#include "hipan/eval/diagnostics.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+
+#include "hipan/eval/evaluation.h"
+#include "hipan/plan/path.h"
+#include "hipan/plan/planner.h"
+
+namespace hipan {
+
+const std::array<const char*, kDetourBuckets>& detour_bucket_names() {
+  static const std::array<const char*, kDetourBuckets> names{"<1.1", "1.1-1.3", "1.3-1.6", "1.6-2", ">2"};
+  return names;
+}
+
+int detour_bucket(double ratio) {
+  static const std::array<double, kDetourBuckets - 1> upper{1.1, 1.3, 1.6, 2.0};
+  int b = 0;
+  while (b < kDetourBuckets - 1 && ratio >= upper[b]) ++b;
+  return b;
+}
+
+const char* timeout_kind_name(TimeoutKind k) {
+  switch (k) {
+    case TimeoutKind::kCircling: return "circling";
+    case TimeoutKind::kPinned: return "pinned";
+    case TimeoutKind::kWandering: return "wandering";
+    case TimeoutKind::kNone: break;
+  }
+  return "";
+}
+
+TimeoutKind timeout_kind_from_name(const std::string& name) {
+  for (TimeoutKind k : {TimeoutKind::kCircling, TimeoutKind::kPinned, TimeoutKind::kWandering}) {
+    if (name == timeout_kind_name(k)) return k;
+  }
+  return TimeoutKind::kNone;
+}
+
+TimeoutKind classify_timeout(const std::vector<TrajectorySample>& traj) {
+  if (traj.size() < 2) return TimeoutKind::kPinned;
+  // the second half by time
+  const float half = 0.5f * (traj.front().t + traj.back().t);
+  Vec2 centre{0, 0};
+  int n = 0;
+  for (const auto& s : traj) {
+    if (s.t >= half) centre += Vec2{s.x, s.y}, ++n;
+  }
+  centre /= std::max(n, 1);
+  double farthest = 0, travelled = 0;
+  const TrajectorySample* prev = nullptr;
+  for (const auto& s : traj) {
+    if (s.t < half) continue;
+    farthest = std::max(farthest, (Vec2{s.x, s.y} - centre).norm());
+    if (prev != nullptr) travelled += std::hypot(s.x - prev->x, s.y - prev->y);
+    prev = &s;
+  }
+  if (farthest > kConfinedRadius) return TimeoutKind::kWandering;
+  return travelled >= kCirclingPath ? TimeoutKind::kCircling : TimeoutKind::kPinned;
+}
+
+namespace {
+
+struct Tally {
+  std::array<int, kDetourBuckets> episodes{}, reached{};
+  std::array<int, 4> timeouts{};  // by TimeoutKind
+  int total{0};
+  void add(const EpisodeRecord& e) {
+    const double ratio = e.straight_m > 0 ? e.shortest_path_m / e.straight_m : 1.0;
+    const int b = detour_bucket(ratio);
+    ++episodes[b], ++total;
+    reached[b] += e.success;
+    ++timeouts[static_cast<int>(e.timeout_kind)];
+  }
+  nlohmann::json json() const {
+    nlohmann::json j, buckets = nlohmann::json::object();
+    for (int b = 0; b < kDetourBuckets; ++b) {
+      buckets[detour_bucket_names()[b]] = {{"episodes", episodes[b]},
+                                           {"sr", episodes[b] > 0 ? 100.0 * reached[b] / episodes[b] : 0.0}};
+    }
+    j["sr_by_detour"] = buckets;
+    nlohmann::json t = nlohmann::json::object();
+    for (TimeoutKind k : {TimeoutKind::kCircling, TimeoutKind::kPinned, TimeoutKind::kWandering}) {
+      t[timeout_kind_name(k)] = total > 0 ? 100.0 * timeouts[static_cast<int>(k)] / total : 0.0;
+    }
+    j["timeouts_percent"] = t;
+    return j;
+  }
+};
+
+std::string row_name(const EpisodeRecord& e) { return fmt::format("{} ({})", e.method, e.tier); }
+
+}  // namespace
+
+nlohmann::json diagnostics_json(const std::vector<EpisodeRecord>& episodes) {
+  std::map<std::string, Tally> all;
+  std::map<std::string, std::map<std::string, Tally>> by_family;
+  for (const auto& e : episodes) all[row_name(e)].add(e), by_family[row_name(e)][e.family].add(e);
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [row, tally] : all) {
+    j[row]["all"] = tally.json();
+    for (const auto& [family, t] : by_family[row]) j[row][family] = t.json();
+  }
+  return j;
+}
+
+std::string diagnostics_table(const std::vector<EpisodeRecord>& episodes) {
+  std::map<std::string, Tally> all;
+  std::vector<std::string> order;
+  for (const auto& e : episodes) {
+    if (!all.count(row_name(e))) order.push_back(row_name(e));
+    all[row_name(e)].add(e);
+  }
+  std::string md = "| method (tier) |";
+  for (const char* b : detour_bucket_names()) md += fmt::format(" l/straight {} |", b);
+  md += " time-outs: circling / pinned / wandering (% of episodes) |\n|---|";
+  for (int b = 0; b <= kDetourBuckets; ++b) md += "---|";
+  md += "\n";
+  for (const std::string& row : order) {
+    const Tally& t = all[row];
+    md += "| " + row + " |";
+    for (int b = 0; b < kDetourBuckets; ++b) {
+      md += t.episodes[b] > 0 ? fmt::format(" {:.1f} ({}) |", 100.0 * t.reached[b] / t.episodes[b], t.episodes[b])
+                              : std::string(" – |");
+    }
+    auto share = [&](TimeoutKind k) { return t.total > 0 ? 100.0 * t.timeouts[static_cast<int>(k)] / t.total : 0.0; };
+    md += fmt::format(" {:.1f} / {:.1f} / {:.1f} |\n", share(TimeoutKind::kCircling), share(TimeoutKind::kPinned),
+                      share(TimeoutKind::kWandering));
+  }
+  return md;
+}
+
+std::vector<Vec2> guide_subgoals(const Planner& planner, const NavTask& task, double every) {
+  const Vec2 from{task.start.x(), task.start.y()}, to{task.goal.x(), task.goal.y()};
+  const PlannedPath path = planner.gvd_path(from, to);
+  if (!path.found || path.points.size() < 2) return {to};
+  std::vector<Vec2> subgoals = resample_path(path.points, every);
+  if (subgoals.empty() || (subgoals.back() - to).norm() > 1e-9) subgoals.push_back(to);
+  return subgoals;
+}
+
+}  // namespace hipan

@@ -1,0 +1,109 @@
+// issue #44's diagnostics: SR by the detour a task needs, time-outs by what they did, and
+// privileged sub-goals along the planner's path that turn a greedy walker's dead end into an arrival.
+#include "hipan/eval/diagnostics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../test_worlds.h"
+#include "hipan/eval/evaluation.h"
+
+namespace hipan {
+namespace {
+
+std::vector<TrajectorySample> samples(const std::function<Vec2(double)>& at, double seconds) {
+  std::vector<TrajectorySample> out;
+  for (double t = 0; t <= seconds + 1e-9; t += 0.2) {
+    const Vec2 p = at(t);
+    TrajectorySample s;
+    s.t = static_cast<float>(t), s.x = static_cast<float>(p.x()), s.y = static_cast<float>(p.y());
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(Diagnostics, TimeOutsAreCirclingPinnedOrWandering) {
+  // walks 8 m, then loops a 1 m circle for the rest of the time
+  const auto loops = samples([](double t) {
+    return t < 20 ? Vec2{0.4 * t, 0} : Vec2{8 + std::cos(0.5 * (t - 20)), std::sin(0.5 * (t - 20))};
+  }, 60);
+  EXPECT_EQ(classify_timeout(loops), TimeoutKind::kCircling);
+  // stuck: a few centimetres of jitter against a wall
+  const auto stuck = samples([](double t) { return Vec2{t < 10 ? 0.3 * t : 3 + 0.02 * std::sin(t), 0}; }, 60);
+  EXPECT_EQ(classify_timeout(stuck), TimeoutKind::kPinned);
+  // still going somewhere at the end
+  const auto wanders = samples([](double t) { return Vec2{0.3 * t, 0.1 * t}; }, 60);
+  EXPECT_EQ(classify_timeout(wanders), TimeoutKind::kWandering);
+  EXPECT_EQ(timeout_kind_from_name(timeout_kind_name(TimeoutKind::kPinned)), TimeoutKind::kPinned);
+}
+
+TEST(Diagnostics, SrIsSplitByTheDetourATaskNeeds) {
+  EXPECT_EQ(detour_bucket(1.0), 0);
+  EXPECT_EQ(detour_bucket(1.1), 1);
+  EXPECT_EQ(detour_bucket(1.45), 2);
+  EXPECT_EQ(detour_bucket(1.99), 3);
+  EXPECT_EQ(detour_bucket(3.0), 4);
+  std::vector<EpisodeRecord> eps;
+  auto add = [&](double ratio, bool ok, TimeoutKind kind = TimeoutKind::kNone) {
+    EpisodeRecord e;
+    e.method = "m", e.family = "f", e.straight_m = 10, e.shortest_path_m = 10 * ratio, e.success = ok;
+    e.timeout = !ok, e.timeout_kind = kind;
+    eps.push_back(e);
+  };
+  add(1.05, true), add(1.05, true), add(1.05, false, TimeoutKind::kCircling), add(1.05, true);
+  add(1.8, false, TimeoutKind::kPinned), add(1.8, true);
+  const nlohmann::json j = diagnostics_json(eps)["m (body)"]["all"];
+  EXPECT_EQ(j["sr_by_detour"]["<1.1"]["episodes"], 4);
+  EXPECT_DOUBLE_EQ(j["sr_by_detour"]["<1.1"]["sr"].get<double>(), 75.0);
+  EXPECT_DOUBLE_EQ(j["sr_by_detour"]["1.6-2"]["sr"].get<double>(), 50.0);
+  EXPECT_EQ(j["sr_by_detour"][">2"]["episodes"], 0);
+  EXPECT_NEAR(j["timeouts_percent"]["circling"].get<double>(), 100.0 / 6, 1e-9);
+  const std::string md = diagnostics_table(eps);
+  EXPECT_NE(md.find("75.0 (4)"), std::string::npos) << md;
+}
+
+// walks straight at the goal it is given, turning towards it: no way-finding of its own
+class GreedyNavigator : public Navigator {
+ public:
+  std::string name() const override { return "greedy"; }
+  NavNeeds needs() const override { return {}; }
+  void reset(const EpisodeStart&) override {}
+  Command act(const NavObservation& o) override {
+    const double heading = std::atan2(o.goal_body.y(), o.goal_body.x());
+    return {std::abs(heading) < 0.5 ? 0.5 : 0.0, 0, std::clamp(2.0 * heading, -1.0, 1.0), 0.30, 0};
+  }
+};
+
+TEST(Diagnostics, SubGoalsAlongThePlannersPathSeparateSkillFromWayFinding) {
+  // across the wall of the walled world: the straight line is blocked, the way round is at the top
+  World w = testing::walled_world();
+  TaskSet ts;
+  ts.world_family = w.family, ts.world_seed = w.seed;
+  NavTask t;
+  t.band = {2, 10};
+  t.start = {2.5, 2.0, 0.0};
+  t.goal = {5.5, 2.0, 0.0};
+  t.shortest_path_m = 12.0;
+  ts.tasks.push_back(t);
+  EvalConfig config = EvalConfig::load_default();
+  config.body.noise = false;
+  config.body.falls = false;
+  auto world = NavWorld::from(std::move(w), ts, config.planner());
+  GreedyNavigator nav;
+  const EpisodeRecord alone = run_episode(*world, nav, world->tasks.tasks[0], 0, config);
+  EXPECT_FALSE(alone.success);  // pinned against the wall
+  EXPECT_EQ(alone.timeout_kind, TimeoutKind::kPinned);
+  config.guide_every = 0.5;
+  config.guide_radius = 0.3;  // a wide radius lets a greedy walker cut the corner at the wall's end
+  const EpisodeRecord guided = run_episode(*world, nav, world->tasks.tasks[0], 0, config);
+  EXPECT_TRUE(guided.success) << "ends at " << guided.trajectory.back().x << ", " << guided.trajectory.back().y;
+  EXPECT_EQ(guided.method, "greedy+guide0.5");
+  const std::vector<Vec2> g = guide_subgoals(*world->planner, world->tasks.tasks[0], 1.5);
+  ASSERT_GT(g.size(), 3u);
+  EXPECT_LT((g.back() - Vec2{5.5, 2.0}).norm(), 1e-9);
+  for (const Vec2& p : g) EXPECT_FALSE(p.y() < 6.0 && std::abs(p.x() - 4.0) < 0.15) << p.transpose();
+}
+
+}  // namespace
+}  // namespace hipan
