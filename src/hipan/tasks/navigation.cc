@@ -113,6 +113,11 @@ NavStudentObsConfig NavStudentObsConfig::from_config(const ConfigReader& c) {
   s.depth_height = static_cast<int>(d[0]), s.depth_width = static_cast<int>(d[1]);
   s.augment = c.get_bool("augment", s.augment);
   s.sense_file = c.get_string("sense_file", s.sense_file);
+  if (c.has("motion_noise")) {
+    throw UsageError(c.where("motion_noise") + ": x_m_hat's error is the response file's motion_estimate.error now "
+                                                "(models/lowlevel/response.yaml; issue #43), read by training and "
+                                                "evaluation alike: remove the field");
+  }
   return s;
 }
 
