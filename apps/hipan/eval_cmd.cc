@@ -101,6 +101,8 @@ void add_eval_commands(CLI::App& app, Action& action) {
   nav->add_option("--guide-every", sp.guide_every,
                   "a diagnostic: privileged sub-goals every D m along the planner's path (skill against way-finding)");
   nav->add_option("--guide-radius", sp.guide_radius, "m: with --guide-every, the next sub-goal is taken within this (1)");
+  nav->add_option("--eval-config", sp.eval_file, "the evaluation's settings (default configs/nav/eval.yaml)");
+  nav->add_option("--response", sp.response_file, "the body tier's response model (default models/lowlevel/response.yaml)");
   nav->add_option("--world", sp.world_file, "evaluate on this world file instead (with --tasks)");
   nav->add_option("--tasks", sp.tasks_file, "the tasks file of --world");
   nav->add_option("--out", na->out, "output directory")->required();

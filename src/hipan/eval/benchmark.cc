@@ -99,7 +99,12 @@ BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bo
   fs::path policy_path;  // the file loaded (recorded in summary.json)
   const std::shared_ptr<const PolicyFile> policy = load_navigator_policy(spec.method, spec.policy, &policy_path);
   EvalConfig& config = result.config;
-  config = EvalConfig::load_default();
+  EvalFiles files = EvalFiles::defaults();
+  if (!spec.eval_file.empty()) files.eval = spec.eval_file;
+  if (!spec.sense_file.empty()) files.sense = spec.sense_file;
+  if (!spec.response_file.empty()) files.response = spec.response_file;
+  if (!spec.navigators_file.empty()) files.navigators = spec.navigators_file;
+  config = EvalConfig::load(files);
   config.tier = spec.tier;
   config.physics.dr = spec.dr;
   config.physics.pushes = spec.pushes;
@@ -148,6 +153,7 @@ BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bo
     NavContext probe;
     probe.planner = w->planner.get();
     probe.policy = policy;
+    probe.navigators_file = config.navigators_file;
     // a learned navigator's depth from the camera it was trained on
     const NavNeeds needs = make_navigator(spec.method, probe)->needs();
     if (needs.depth) w->ensure_renderer(fitted_camera(config.camera, needs));
@@ -170,6 +176,7 @@ BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bo
     ctx.camera = config.camera;
     ctx.policy = policy;
     ctx.posture_table = &config.response.posture;
+    ctx.navigators_file = config.navigators_file;
     auto nav = make_navigator(spec.method, ctx);
     records[i] = run_episode(*j.world, *nav, *j.task, j.run_seed, config);
     const int d = ++done, s = ok += records[i].success, f = falls += records[i].fell;
@@ -181,6 +188,8 @@ BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bo
   resolved.policy = policy_path.string();
   resolved.low_level = physics ? config.physics.policy.string() : "";
   resolved.record_joints = config.record_joints;
+  resolved.eval_file = files.eval.string(), resolved.sense_file = files.sense.string();
+  resolved.response_file = files.response.string(), resolved.navigators_file = files.navigators.string();
   result.run = resolved_config(resolved);
   result.run["command"] = "eval nav";
   result.run["files"] = read_files_digests({spec.world_file, spec.tasks_file, policy_path.string(),

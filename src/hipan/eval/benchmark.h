@@ -39,6 +39,9 @@ struct BenchmarkSpec {
   bool record_joints{false};      // physics tier: every step's pitch and joints in trajectories/
   double guide_every{0};          // issue #44's diagnostic: privileged sub-goals every D m (0: the goal only)
   double guide_radius{1.0};       // m: the next sub-goal is taken within this of the current one
+  // the settings' files (EvalFiles); empty: the defaults (configs/nav/eval.yaml, configs/sense.yaml,
+  // models/lowlevel/response.yaml, configs/nav/navigators.yaml); the record names what was read
+  std::string eval_file, sense_file, response_file, navigators_file;
 
   template <class Self, class V>
   static void visit(Self& s, V& v) {
@@ -47,6 +50,8 @@ struct BenchmarkSpec {
     v("world_file", s.world_file), v("tasks_file", s.tasks_file), v("policy", s.policy);
     v("low_level", s.low_level), v("dr", s.dr), v("pushes", s.pushes), v("record_joints", s.record_joints);
     v("guide_every", s.guide_every), v("guide_radius", s.guide_radius);
+    v("eval_file", s.eval_file), v("sense_file", s.sense_file), v("response_file", s.response_file);
+    v("navigators_file", s.navigators_file);
   }
   /// Refuses an unknown method, tier or family and physics-tier options on the body tier (UsageError).
   void validate() const;

@@ -36,13 +36,33 @@ EvalConfig EvalConfig::from_config(const ConfigReader& c) {
   return e;
 }
 
-EvalConfig EvalConfig::load_default() {
-  const ConfigReader c = ConfigReader::load(config_dir() / "nav" / "eval.yaml");
+EvalFiles EvalFiles::defaults() {
+  EvalFiles f;
+  f.eval = config_dir() / "nav" / "eval.yaml";
+  f.sense = config_dir() / "sense.yaml";
+  f.navigators = config_dir() / "nav" / "navigators.yaml";
+  return f;
+}
+
+EvalConfig EvalConfig::load_default() { return load(EvalFiles::defaults()); }
+
+EvalConfig EvalConfig::load(const EvalFiles& files) {
+  const ConfigReader c = ConfigReader::load(files.eval);
   EvalConfig e = from_config(c);
-  const SenseConfig sense = SenseConfig::load(config_dir() / "sense.yaml");
+  const SenseConfig sense = SenseConfig::load(files.sense);
   e.camera = sense.camera;
   e.maps = sense.maps;
-  e.response = default_response();
+  if (files.response.empty()) {
+    e.response = default_response();
+  } else {
+    if (!ConfigReader::exists(files.response)) {
+      throw UsageError(fmt::format("--response: {} does not exist (a hipan-response/1 file from `hipan eval "
+                                   "locomotion --calibrate`)",
+                                   files.response.string()));
+    }
+    e.response = ResponseModel::load(files.response);
+  }
+  e.navigators_file = files.navigators;
   // the scan camera: the d435i's optics at a lower resolution (the range scan needs no more)
   const ConfigReader cam = c.child("camera");
   e.camera.width = static_cast<int>(cam.get_int("width", e.camera.width));

@@ -30,6 +30,16 @@
 
 namespace hipan {
 
+/// The files an evaluation reads its settings from, each a default under configs/ (or the shipped
+/// low level's response) unless a run names its own.
+struct EvalFiles {
+  std::filesystem::path eval;        // configs/nav/eval.yaml: limits, the body tier, the scan camera, the physics tier
+  std::filesystem::path sense;       // configs/sense.yaml: the camera's optics, the local maps
+  std::filesystem::path response;    // empty: models/lowlevel/response.yaml (default_response())
+  std::filesystem::path navigators;  // configs/nav/navigators.yaml: the methods' parameters
+  static EvalFiles defaults();
+};
+
 struct EvalConfig {
   double time_base{30.0};     // s (SPEC Departures 4; configs/nav/eval.yaml: 30 s + 8 s per metre of l)
   double time_per_m{8.0};
@@ -48,7 +58,10 @@ struct EvalConfig {
   static EvalConfig from_config(const ConfigReader& c);
   /// The planner for this low level's reach (reach_planner_config of the response's posture table).
   PlannerConfig planner() const { return reach_planner_config(response.posture); }
-  /// configs/nav/eval.yaml, with the camera's optics from configs/sense.yaml.
+  std::filesystem::path navigators_file;  // the methods' parameters (NavContext::navigators_file)
+  /// `files`: eval.yaml's settings, the camera's optics and the maps from sense.yaml, the response.
+  static EvalConfig load(const EvalFiles& files);
+  /// load(EvalFiles::defaults()).
   static EvalConfig load_default();
 };
 

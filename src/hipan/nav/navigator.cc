@@ -115,7 +115,8 @@ std::shared_ptr<const PolicyFile> load_navigator_policy(const std::string& name,
 std::unique_ptr<Navigator> make_navigator(const std::string& name, const NavContext& context) {
   const Entry& e = entry(name);
   // each method reads its own section, whose every field it must know
-  const ConfigReader root = ConfigReader::load(config_dir() / "nav" / "navigators.yaml");
+  const ConfigReader root = ConfigReader::load(
+      context.navigators_file.empty() ? config_dir() / "nav" / "navigators.yaml" : context.navigators_file);
   const ConfigReader c = root.child(name);
   auto nav = e.make(c, context);
   c.check_unknown();

@@ -83,6 +83,7 @@ struct NavContext {
   // the low level's measured posture table (falls per second by commanded posture), for navigators
   // that choose postures (the oracle); null or empty: not known
   const PostureTable* posture_table{nullptr};
+  std::filesystem::path navigators_file;  // the methods' parameters; empty: configs/nav/navigators.yaml
 };
 
 /// The action mapping a learned high-level policy trained with (its "navigation" metadata's action
