@@ -75,6 +75,8 @@ env:
     consistent_successes: 2
     demotion: 1
     max_failures: 3
+    level_scope: robot   # v1-v2f's: the level carried to the robot's next problem (a departure; issue #44
+                         # measures the paper's `problem`, each new problem at k = 1, against it)
   rewards:               # the table (configs/rewards/navigation.yaml, SPEC §5) with what this run changes
     scale_by_dt: true    # every term x 0.1 s (legged_gym's convention; docs/navigation-teacher.md)
     # ours, not in the table (docs/navigation-teacher.md): potential-based progress towards the

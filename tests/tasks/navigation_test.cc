@@ -140,8 +140,21 @@ TEST(PathCurriculum, LevelsRiseUntilTheFinalLevelThenANewProblemAfterConsistentS
   EXPECT_FALSE(o.new_problem);  // one success at the final level
   o = end_episode(c, true, length, s);
   EXPECT_TRUE(o.new_problem);  // two in a row
-  EXPECT_EQ(s.level, 3);       // the level stays with the robot
+  EXPECT_EQ(s.level, 3);       // until the next problem begins
   EXPECT_EQ(s.final_successes, 0);
+  // the paper's rule (SPEC §5): the level belongs to the problem, so a new one starts at k = 1
+  begin_problem(c, s);
+  EXPECT_EQ(s.level, 1);
+  // the earlier reading (v1-v2f): the level carries over to the robot's next problem
+  PathCurriculumConfig robot = c;
+  robot.level_per_problem = false;
+  s.level = 3, s.failures = 2;
+  begin_problem(robot, s);
+  EXPECT_EQ(s.level, 3);
+  EXPECT_EQ(s.failures, 0);
+  const ConfigReader bad = ConfigReader::parse("level_scope: world\n", "c.yaml");
+  EXPECT_THROW(PathCurriculumConfig::from_config(bad), Error);
+  EXPECT_FALSE(PathCurriculumConfig::from_config(ConfigReader::parse("level_scope: robot\n", "c.yaml")).level_per_problem);
 }
 
 TEST(PathCurriculum, TimeOutsDemoteAndRepeatedTimeOutsDrawANewProblem) {

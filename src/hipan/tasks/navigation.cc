@@ -320,7 +320,7 @@ void NavigationEnv::clear_counts(Robot& r) const {
 void NavigationEnv::draw_problem(Robot& r) {
   r.world = static_cast<int>(r.rng.uniform_int(static_cast<uint64_t>(worlds_.size())));
   r.problem = static_cast<int>(r.rng.uniform_int(static_cast<uint64_t>(worlds_[r.world].problems.size())));
-  r.pgcl.failures = r.pgcl.final_successes = 0;
+  begin_problem(config_.curriculum, r.pgcl);
   if (config_.count_per_problem) clear_counts(r);
 }
 

@@ -15,6 +15,9 @@ PathCurriculumConfig PathCurriculumConfig::from_config(const ConfigReader& c) {
   p.demotion = static_cast<int>(c.get_int("demotion", p.demotion));
   p.max_failures = static_cast<int>(c.get_int("max_failures", p.max_failures));
   p.max_level = static_cast<int>(c.get_int("max_level", p.max_level));
+  const std::string scope = c.get_string("level_scope", p.level_per_problem ? "problem" : "robot");
+  if (scope != "problem" && scope != "robot") c.fail("level_scope", "problem (SPEC §5) or robot");
+  p.level_per_problem = scope == "problem";
   if (p.consistent_successes < 1) c.fail("consistent_successes", "a positive integer");
   if (p.demotion < 0) c.fail("demotion", "an integer >= 0");
   if (p.max_failures < 1) c.fail("max_failures", "a positive integer");
@@ -49,6 +52,11 @@ bool reach_subgoal(const PathCurriculumConfig& c, Vec2 position, PathCurriculumS
   if ((position - s.subgoals[s.next]).norm() >= c.radius) return false;
   ++s.next;
   return true;
+}
+
+void begin_problem(const PathCurriculumConfig& c, PathCurriculumState& s) {
+  s.failures = s.final_successes = 0;
+  if (c.level_per_problem) s.level = 1;
 }
 
 bool reached_goal(const PathCurriculumState& s) { return s.next >= static_cast<int>(s.subgoals.size()); }

@@ -8,8 +8,11 @@
 //  - at the final level (d >= the path's length: only the goal remains), a
 //    problem solved `consistent_successes` times in a row is replaced by a
 //    new one (random start and goal).
+//  - the level belongs to the problem: each new problem starts again at k = 1
+//    (SPEC §5; `level_scope: problem`). v1-v2f trained with `level_scope:
+//    robot`, the level carried over to the robot's next problem (issue #44:
+//    it made the teacher greedy);
 // our declared rules where the paper is silent (docs/navigation-teacher.md):
-//  - the level belongs to the robot and carries over to its next problem;
 //  - a time-out lowers k by `demotion` (not below 1) and retries the same
 //    problem; `max_failures` time-outs in a row on one problem draw a new one.
 // disabled (the "w/o PGCL" ablation): the goal alone, a new problem every episode.
@@ -30,6 +33,7 @@ struct PathCurriculumConfig {
   int demotion{1};                // levels lost by a time-out
   int max_failures{3};            // time-outs in a row on one problem -> a new problem
   int max_level{40};              // d never needs to exceed the longest path (30 m tasks)
+  bool level_per_problem{true};   // `level_scope`: problem (SPEC §5, k = 1 for each new problem) or robot
   static PathCurriculumConfig from_config(const ConfigReader& c);
 };
 
@@ -52,6 +56,9 @@ Vec2 observed_subgoal(const PathCurriculumState& s);
 /// Marks the next sub-goal reached if the robot is within the radius of it (one per step, in
 /// order); returns true if one was reached.
 bool reach_subgoal(const PathCurriculumConfig& c, Vec2 position, PathCurriculumState& s);
+/// A new problem: the paper's level starts again at k = 1 (level_per_problem); the problem's
+/// counters are cleared either way.
+void begin_problem(const PathCurriculumConfig& c, PathCurriculumState& s);
 /// True once every sub-goal (the goal included) is reached.
 bool reached_goal(const PathCurriculumState& s);
 
