@@ -50,7 +50,7 @@ target_link_libraries(hipan_body PUBLIC hipan_world hipan_robot hipan_plan)
 
 # the dynamics tiers a high level drives: the body tier and the physics tier, below training and
 # evaluation alike
-add_library(hipan_tier STATIC tier/body_tier.cc tier/physics_tier.cc)
+add_library(hipan_tier STATIC tier/nav_tier.cc tier/body_tier.cc tier/physics_tier.cc)
 target_link_libraries(hipan_tier PUBLIC hipan_body hipan_sim hipan_deploy)
 
 add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc tasks/locomotion_rewards.cc

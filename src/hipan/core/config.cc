@@ -65,7 +65,7 @@ ConfigReader ConfigReader::load(const std::filesystem::path& path) {
     loaded()[path.string()] = text;
   }
   ConfigReader r = parse(text, path.string());
-  r.node_ = with_bases(r.node_, path, 0);
+  r.node_ = with_bases(r.node_, path);
   r.seen_->root = r.node_;
   return r;
 }
@@ -94,13 +94,12 @@ bool names_a_base(const YAML::Node& node) {
 }
 }  // namespace
 
-YAML::Node ConfigReader::with_bases(const YAML::Node& node, const std::filesystem::path& file, int depth) {
+YAML::Node ConfigReader::with_bases(const YAML::Node& node, const std::filesystem::path& file) {
   if (!names_a_base(node)) return node;  // the file as parsed
-  if (depth > 8) throw Error(file.string() + ": `base` nests more than 8 deep (a cycle?)");
   YAML::Node own(YAML::NodeType::Map);
   for (const auto& kv : node) {
     const std::string k = kv.first.as<std::string>();
-    if (k != "base") own[k] = with_bases(kv.second, file, depth);
+    if (k != "base") own[k] = with_bases(kv.second, file);
   }
   if (!node["base"]) return own;
   // base: FILE or FILE:section.path, FILE beside this one
@@ -114,15 +113,14 @@ YAML::Node ConfigReader::with_bases(const YAML::Node& node, const std::filesyste
   // the nesting of bases through load(): a file that is its own base, directly or not, stops here
   static thread_local int nesting = 0;
   if (nesting > 8) throw Error(file.string() + ": `base` nests more than 8 deep (a cycle?)");
-  ++nesting;
-  ConfigReader base = ConfigReader::parse("{}", "");
-  try {
-    base = load(base_file);
-  } catch (...) {
-    --nesting;
-    throw;
-  }
-  --nesting;
+  struct Nested {
+    Nested() { ++nesting; }
+    ~Nested() { --nesting; }
+  };
+  const ConfigReader base = [&] {
+    const Nested guard;
+    return load(base_file);
+  }();
   YAML::Node section = base.node_;
   if (colon != std::string::npos) {
     std::stringstream in(spec.substr(colon + 1));
@@ -134,7 +132,7 @@ YAML::Node ConfigReader::with_bases(const YAML::Node& node, const std::filesyste
       section = section[k];
     }
   }
-  return merged(with_bases(section, base_file, depth + 1), own);
+  return merged(section, own);  // load() resolved the base's own bases
 }
 
 std::vector<std::pair<std::string, std::string>> ConfigReader::loaded_files() {
@@ -261,6 +259,12 @@ void ConfigReader::fail(const std::string& key, const std::string& expected) con
 bool ConfigReader::has(const std::string& key) const {
   mark(key);
   return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+void ConfigReader::require_fields(const std::vector<std::string>& keys, const std::string& expected) const {
+  for (const std::string& k : keys) {
+    if (!has(k)) fail(k, expected);
+  }
 }
 
 ConfigReader ConfigReader::child(const std::string& key) const {

@@ -49,6 +49,8 @@ class ConfigReader {
   ConfigReader(YAML::Node node, std::string file, std::string prefix);
 
   bool has(const std::string& key) const;
+  /// Fails (naming the first missing key) unless every key is present: a table that must be whole.
+  void require_fields(const std::vector<std::string>& keys, const std::string& expected) const;
   /// The sub-mapping `key`; an empty reader when absent.
   ConfigReader child(const std::string& key) const;
   /// Keys of this mapping, in file order.
@@ -94,7 +96,7 @@ class ConfigReader {
   std::string path_of(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
   void mark(const std::string& key) const;
   /// `node` with every `base:` in it resolved (load's).
-  static YAML::Node with_bases(const YAML::Node& node, const std::filesystem::path& file, int depth);
+  static YAML::Node with_bases(const YAML::Node& node, const std::filesystem::path& file);
   /// An absent field's default, for resolved().
   void remember(const std::string& key, const YAML::Node& value) const;
   // the dotted keys asked for, shared by every reader of one file

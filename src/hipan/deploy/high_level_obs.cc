@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hipan/core/error.h"
+
 namespace hipan {
 
 std::array<double, 5> true_motion_state(const TierState& s) { return {s.vx, s.vy, s.vz, s.height, s.roll}; }
@@ -20,6 +22,7 @@ HighLevelSlices::HighLevelSlices(const ObsLayout& l) {
   previous = l.at("previous_command").offset, velocity = l.at("linear_velocity_body").offset;
   height = l.at("height").offset, roll = l.at("roll").offset;
   goal = l.has("subgoal_body") ? l.at("subgoal_body").offset : l.at("goal_body").offset;
+  if (l.has("depth")) depth = l.at("depth").offset, depth_size = l.at("depth").size;
 }
 
 void write_high_level_state(const HighLevelSlices& sl, const HighLevelInput& in, float* out) {
@@ -40,19 +43,18 @@ void write_high_level_state(const HighLevelSlices& sl, const HighLevelInput& in,
 }
 
 void write_teacher_state(const HighLevelInput& in, const float* map3d, const float* map25d, float* out) {
-  const ObsLayout& l = navigation_teacher_layout();
+  // the layout's slices, looked up once (this runs every step of every training robot)
+  static const ObsLayout& l = navigation_teacher_layout();
   static const HighLevelSlices slices(l);
-  const ObsSlice& m3 = l.at("map3d");
-  const ObsSlice& m25 = l.at("map25d");
+  static const ObsSlice m3 = l.at("map3d"), m25 = l.at("map25d");
   if (map3d != out + m3.offset) std::copy(map3d, map3d + m3.size, out + m3.offset);
   if (map25d != out + m25.offset) std::copy(map25d, map25d + m25.size, out + m25.offset);
   write_high_level_state(slices, in, out);
 }
 
-void write_student_obs(const ObsLayout& layout, const HighLevelSlices& slices, const HighLevelInput& in,
-                       const float* depth, float* out) {
-  const ObsSlice& d = layout.at("depth");
-  if (depth != out + d.offset) std::copy(depth, depth + d.size, out + d.offset);
+void write_student_obs(const HighLevelSlices& slices, const HighLevelInput& in, const float* depth, float* out) {
+  require(slices.depth_size > 0, "write_student_obs", "a layout with a depth slice (navigation_student_layout)");
+  if (depth != out + slices.depth) std::copy(depth, depth + slices.depth_size, out + slices.depth);
   write_high_level_state(slices, in, out);
 }
 

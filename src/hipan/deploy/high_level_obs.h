@@ -46,6 +46,7 @@ struct HighLevelInput {
 /// navigation_student_layout): o_p^H, x_m and the goal ("subgoal_body" or "goal_body").
 struct HighLevelSlices {
   int roll_pitch{0}, angular{0}, previous{0}, velocity{0}, height{0}, roll{0}, goal{0};
+  int depth{0}, depth_size{0};  // the student's depth image (size 0 in the teacher's layout)
   HighLevelSlices() = default;
   explicit HighLevelSlices(const ObsLayout& layout);
 };
@@ -59,10 +60,9 @@ void write_high_level_state(const HighLevelSlices& slices, const HighLevelInput&
 /// crop_local_maps), then write_high_level_state with the true x_m.
 void write_teacher_state(const HighLevelInput& in, const float* map3d, const float* map25d, float* out);
 
-/// The student's observation o (`layout`, a navigation_student_layout): the depth image, already
+/// The student's observation o (`slices` of a navigation_student_layout): the depth image, already
 /// clipped, normalised and resized to the layout's (sense/preprocess_depth), then
 /// write_high_level_state with x_m_hat.
-void write_student_obs(const ObsLayout& layout, const HighLevelSlices& slices, const HighLevelInput& in,
-                       const float* depth, float* out);
+void write_student_obs(const HighLevelSlices& slices, const HighLevelInput& in, const float* depth, float* out);
 
 }  // namespace hipan

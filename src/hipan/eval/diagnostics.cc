@@ -69,11 +69,12 @@ struct Tally {
   std::array<int, 4> timeouts{};  // by TimeoutKind
   int total{0};
   void add(const EpisodeRecord& e) {
-    const double ratio = e.straight_m > 0 ? e.shortest_path_m / e.straight_m : 1.0;
-    const int b = detour_bucket(ratio);
-    ++episodes[b], ++total;
-    reached[b] += e.success;
+    ++total;
     ++timeouts[static_cast<int>(e.timeout_kind)];
+    if (e.straight_m <= 0) return;  // a record from before the diagnostics: its detour is not known
+    const int b = detour_bucket(e.shortest_path_m / e.straight_m);
+    ++episodes[b];
+    reached[b] += e.success;
   }
   nlohmann::json json() const {
     nlohmann::json j, buckets = nlohmann::json::object();

@@ -117,13 +117,13 @@ void NavWorld::ensure_physics(const PhysicsTierConfig& config) {
 }
 
 std::unique_ptr<NavTier> make_tier(const NavWorld& w, const EvalConfig& config) {
+  check_tier_name(config.tier, "--tier");
   if (config.tier == "body") return std::make_unique<BodyTier>(*w.body, config.response, config.body);
   if (config.tier == "physics") {
     require(w.physics != nullptr, "make_tier", "the physics tier needs NavWorld::ensure_physics first");
     return std::make_unique<PhysicsTier>(*w.physics);
   }
-  check_tier_name(config.tier, "--tier");
-  return nullptr;
+  throw Error(fmt::format("make_tier: tier '{}' is named but not built here", config.tier));
 }
 
 const char* outcome_name(Outcome o) {

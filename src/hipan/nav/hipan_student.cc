@@ -90,7 +90,7 @@ Command HipanStudentNavigator::act(const NavObservation& obs) {
   in.previous = last_;
   in.goal_body = obs.goal_body;
   std::copy(obs.motion_estimate.begin(), obs.motion_estimate.end(), in.motion.begin());
-  write_student_obs(policy_->layout(), slices_, in, image_.data(), state_.data());
+  write_student_obs(slices_, in, image_.data(), state_.data());
   const std::vector<float> a = policy_->act(state_, memory_);
   bool beyond = false;
   last_ = command_from_action(a.data(), command_map_, &beyond);

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <nlohmann/json.hpp>
 
 #include "hipan/core/error.h"
 #include "hipan/robot/obs_layout.h"
@@ -35,10 +34,6 @@ std::shared_ptr<const PolicyFile> load_teacher_policy(const std::filesystem::pat
 
 HipanTeacherNavigator::HipanTeacherNavigator(std::shared_ptr<const PolicyFile> policy) : policy_(std::move(policy)) {
   require(policy_ != nullptr, "HipanTeacherNavigator", "no policy");
-  // the command mapping and the step it was trained at; the tier supplies the rates
-  if (!nlohmann::json::accept(policy_->metadata("navigation", "{}"))) {
-    throw Error("the teacher's 'navigation' metadata is not json");
-  }
   state_.assign(navigation_teacher_layout().size(), 0.0f);
   command_map_ = policy_command_map(*policy_);
 }

@@ -119,12 +119,6 @@ const std::map<std::pair<std::string, std::string>, Maker>& registry() {
 
 }  // namespace
 
-std::vector<std::string> trainer_names() {
-  std::vector<std::string> names;
-  for (const auto& [key, maker] : registry()) names.push_back(key.first + " " + key.second);
-  return names;
-}
-
 std::unique_ptr<TrainingRun> make_training_run(const ConfigReader& reader, const RunOverrides& overrides,
                                                const EnvMaker& make_env, const std::filesystem::path& out) {
   const std::string algorithm = reader.get_string("algorithm", "ppo");

@@ -43,8 +43,6 @@ class TrainingRun {
   virtual std::string report() const = 0;
 };
 
-/// The registered (algorithm, task) pairs, "*" for any task: "ppo *", "dagger navigation", "dagger *".
-std::vector<std::string> trainer_names();
 /// The trainer for the run `config` describes (its `algorithm`, default ppo, and `task`), with
 /// `overrides` applied; an unknown algorithm is refused naming the field. Unknown keys are
 /// refused once the trainer and the task have read theirs.

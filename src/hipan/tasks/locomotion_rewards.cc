@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hipan/core/squared.h"
+#include "hipan/tasks/reward_table.h"
 
 namespace hipan {
 
@@ -84,17 +85,9 @@ void read_loco_table(const ConfigReader& c, LocoRewardConfig& r) {
 
 const LocoRewardConfig& LocoRewardConfig::paper() {
   static const LocoRewardConfig table = [] {
-    const ConfigReader c = ConfigReader::load(config_dir() / "rewards" / "locomotion.yaml");
-    for (const char* name : locomotion_term_names()) {
-      if (!c.has(name)) c.fail(name, "the table's weight (every term is written here)");
-    }
-    for (const char* name : {"w8", "w9", "w10", "w11", "sigma"}) {
-      if (!c.has(name)) c.fail(name, "the table's inner weight or kernels");
-    }
-    LocoRewardConfig r;
-    read_loco_table(c, r);
-    c.check_unknown();
-    return r;
+    std::vector<std::string> fields(locomotion_term_names().begin(), locomotion_term_names().end());
+    fields.insert(fields.end(), {"w8", "w9", "w10", "w11", "sigma"});
+    return load_reward_table<LocoRewardConfig>("locomotion", fields, read_loco_table);
   }();
   return table;
 }

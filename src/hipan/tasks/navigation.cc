@@ -126,7 +126,6 @@ NavPhysicsConfig NavPhysicsConfig::from_config(const ConfigReader& c) {
   p.share = c.get_nonnegative("share", p.share);
   if (p.share > 1) c.fail("share", "a fraction of the robots in [0, 1]");
   p.tier.read(c);
-  if (p.tier.dr != "none" && p.tier.dr != "train" && p.tier.dr != "test") c.fail("dr", "none, train or test");
   return p;
 }
 
@@ -402,7 +401,7 @@ void NavigationEnv::write_student_obs(const Robot& r, float* out) const {
   HighLevelInput in = high_level_input(r);
   const std::array<float, 5> e = r.tier->motion_estimate();
   std::copy(e.begin(), e.end(), in.motion.begin());
-  hipan::write_student_obs(student_layout_, student_slices_, in, image.data(), out);
+  hipan::write_student_obs(student_slices_, in, image.data(), out);
   add_proprio_noise(r, student_slices_, out);
 }
 
@@ -502,13 +501,7 @@ void NavigationEnv::end_of_step(int i, const NavStep& st, StepResult& out) {
 
 void NavigationEnv::log_step(StepResult& out) {
   const int N = num_envs();
-  StepLog& log = log_;
-  const auto& terms = log.terms;
-  const auto& hits = log.hits;
-  const auto& ended = log.ended;
-  const auto& succeeded = log.succeeded;
-  const auto& fresh_problem = log.fresh_problem;
-  const auto& ended_level = log.ended_level;
+  const StepLog& log = log_;
   // the log: running means per step, decayed episode counts
   auto ema = [&](const std::string& key, double value) {
     auto [it, fresh] = stats_.try_emplace(key, value);
@@ -517,22 +510,22 @@ void NavigationEnv::log_step(StepResult& out) {
   const auto& names = navigation_term_names();
   for (int k = 0; k < kNumNavTerms; ++k) {
     double m = 0;
-    for (int i = 0; i < N; ++i) m += terms[i][k];
+    for (int i = 0; i < N; ++i) m += log.terms[i][k];
     ema(std::string("reward/") + names[k], m / N);
   }
   double coll = 0, falls = 0;
-  for (int i = 0; i < N; ++i) coll += hits[i], falls += log.fell[i];
+  for (int i = 0; i < N; ++i) coll += log.hits[i], falls += log.fell[i];
   ema("nav/collision_rate", coll / N);
   ema("nav/fall_rate", falls / N);  // falls per robot-step
   for (int b = 0; b < kLevelBuckets; ++b) level_success_[b] *= kLogDecay, level_episodes_[b] *= kLogDecay;
   double ends = 0, wins = 0;
   for (int i = 0; i < N; ++i) {
-    if (!ended[i]) continue;
+    if (!log.ended[i]) continue;
     ++episodes_, ends += 1;
-    new_problems_ += fresh_problem[i];
-    if (succeeded[i]) ++successes_, wins += 1;
-    const int b = level_bucket(ended_level[i]);
-    level_episodes_[b] += 1, level_success_[b] += succeeded[i];
+    new_problems_ += log.fresh_problem[i];
+    if (log.succeeded[i]) ++successes_, wins += 1;
+    const int b = level_bucket(log.ended_level[i]);
+    level_episodes_[b] += 1, level_success_[b] += log.succeeded[i];
   }
   const auto decayed = [&](const std::string& key, double add) {
     double& v = stats_[key];
@@ -547,7 +540,7 @@ void NavigationEnv::log_step(StepResult& out) {
     for (int i = 0; i < N; ++i) {
       if (!robots_[i].physics) continue;
       p_falls += log.fell[i];
-      if (ended[i]) p_ends += 1, p_wins += succeeded[i];
+      if (log.ended[i]) p_ends += 1, p_wins += log.succeeded[i];
     }
     const double p_ep = decayed("_physics_episodes", p_ends), p_win = decayed("_physics_wins", p_wins);
     ema("nav/fall_rate_physics", p_falls / physics_robots_);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hipan/core/squared.h"
+#include "hipan/tasks/reward_table.h"
 
 namespace hipan {
 
@@ -43,15 +44,9 @@ const std::array<const char*, kNumNavTerms>& navigation_term_names() {
 
 const NavRewardConfig& NavRewardConfig::paper() {
   static const NavRewardConfig table = [] {
-    const ConfigReader c = ConfigReader::load(config_dir() / "rewards" / "navigation.yaml");
-    NavRewardConfig r;
-    for (const char* name : navigation_term_names()) {
-      if (!c.has(name)) c.fail(name, "the table's weight (every term is written here)");
-    }
-    if (!c.has("speed_sigma")) c.fail("speed_sigma", "r3's kernel width");
-    read_table(c, r);
-    c.check_unknown();
-    return r;
+    std::vector<std::string> fields(navigation_term_names().begin(), navigation_term_names().end());
+    fields.push_back("speed_sigma");
+    return load_reward_table<NavRewardConfig>("navigation", fields, read_table);
   }();
   return table;
 }

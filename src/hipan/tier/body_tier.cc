@@ -1,24 +1,6 @@
 #include "hipan/tier/body_tier.h"
 
-#include <fmt/format.h>
-
-#include <algorithm>
-
-#include "hipan/core/error.h"
-
 namespace hipan {
-
-const std::vector<std::string>& tier_names() {
-  static const std::vector<std::string> names{"body", "physics"};
-  return names;
-}
-
-void check_tier_name(const std::string& name, const std::string& field) {
-  const auto& known = tier_names();
-  if (std::find(known.begin(), known.end(), name) == known.end()) {
-    throw UsageError(fmt::format("{}: unknown tier '{}' (known: {})", field, name, fmt::join(known, ", ")));
-  }
-}
 
 BodyTier::BodyTier(const BodyWorld& world, const ResponseModel& response, const BodyConfig& config)
     : body_(world, response, config), motion_noise_(response.motion_estimate_error), rng_(0, 0xb0d7),

@@ -36,23 +36,11 @@ void PhysicsTierConfig::read(const ConfigReader& c) {
   sim_file = c.get_string("sim_file", sim_file.string());
   dr_file = c.get_string("dr_file", dr_file.string());
   dr = c.get_string("dr", dr);
+  check_dr_preset(dr, c.where("dr"));
   pushes = c.get_bool("pushes", pushes);
   settle_s = c.get_nonnegative("settle_s", settle_s);
   low_level_steps = static_cast<int>(c.get_int("low_level_steps", low_level_steps));
   if (low_level_steps < 1) c.fail("low_level_steps", "a positive count of 50 hz steps per command");
-}
-
-YAML::Node PhysicsTierConfig::resolved() const {
-  YAML::Node n;
-  n["low_level"] = policy.string();
-  n["motion"] = motion.string();
-  n["sim_file"] = sim_file.string();
-  n["dr_file"] = dr_file.string();
-  n["dr"] = dr;
-  n["pushes"] = pushes;
-  n["settle_s"] = settle_s;
-  n["low_level_steps"] = low_level_steps;
-  return n;
 }
 
 PhysicsTierConfig PhysicsTierConfig::for_low_level(const std::filesystem::path& policy) {
@@ -91,8 +79,9 @@ double PhysicsTier::ground_at(double x, double y) const { return world_.world().
 
 std::array<float, 5> PhysicsTier::motion_estimate() const {
   if (controller_.motion() != nullptr) return controller_.motion_estimate(0);
-  return {static_cast<float>(state_.vx), static_cast<float>(state_.vy), static_cast<float>(state_.vz),
-          static_cast<float>(state_.height), static_cast<float>(state_.roll)};
+  const std::array<double, 5> x_m = true_motion_state(state_);
+  return {static_cast<float>(x_m[0]), static_cast<float>(x_m[1]), static_cast<float>(x_m[2]),
+          static_cast<float>(x_m[3]), static_cast<float>(x_m[4])};
 }
 
 int64_t PhysicsTier::instabilities() const { return instabilities_ + (sim_ ? sim_->instabilities() : 0); }

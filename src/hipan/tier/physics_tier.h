@@ -36,8 +36,6 @@ struct PhysicsTierConfig {
   /// Reads the keys above (policy, motion, sim_file, dr_file, dr, pushes, settle_s,
   /// low_level_steps) over the current values.
   void read(const ConfigReader& c);
-  /// The resolved values, as read() takes them.
-  YAML::Node resolved() const;
   /// The low-level student `policy` (empty: the shipped one) with its motion estimator beside it when
   /// there is one, no randomisation.
   static PhysicsTierConfig for_low_level(const std::filesystem::path& policy);
