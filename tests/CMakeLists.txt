@@ -33,6 +33,7 @@ hipan_test(test_rl SOURCES rl/rl_test.cc rl/nav_student_test.cc LIBS hipan_rl hi
 target_precompile_headers(test_rl REUSE_FROM hipan_rl)
 hipan_test(test_learning SOURCES rl/learning_test.cc LIBS hipan_rl hipan_tasks hipan_world LABEL slow)
 target_precompile_headers(test_learning REUSE_FROM hipan_rl)
+hipan_test(test_task_worlds SOURCES plan/task_world_test.cc LIBS hipan_plan LABEL slow)
 hipan_test(test_body SOURCES body/body_model_test.cc LIBS hipan_body)
 hipan_test(test_nav SOURCES nav/nav_test.cc LIBS hipan_eval)
 hipan_test(test_deploy SOURCES deploy/low_level_controller_test.cc LIBS hipan_deploy hipan_world)

@@ -20,6 +20,17 @@ namespace hipan::cli {
 
 namespace {
 
+// a benchmark family's world at a seed, as the evaluation builds it (generate_task_world's redraw rule)
+World benchmark_world(const std::string& family, uint64_t seed) {
+  World world;
+  std::unique_ptr<Planner> planner;
+  TaskSet tasks;
+  generate_task_world(load_family(family), seed, robot_planner_config(), TaskSamplerConfig::benchmark(), seed, world,
+                      planner, tasks);
+  planner.reset();
+  return world;
+}
+
 struct FigureArgs {
   std::vector<std::string> dirs;
   std::string out, family, world_file, tasks_file;
@@ -72,7 +83,7 @@ void run_trajectories(const FigureArgs& a) {
       if (e.family == families[f] && e.task_id == task && e.run_seed == run_seed) ref = &e, world_seed = e.world_seed;
     }
     if (ref == nullptr) throw UsageError(fmt::format("figure trajectories: task {} is not in {} for {}", task, a.dirs[0], families[f]));
-    worlds[f] = generate_world(load_family(families[f]), world_seed);
+    worlds[f] = benchmark_world(families[f], world_seed);
     TrajectoryPanel p;
     p.world = &worlds[f];
     p.title = fmt::format("{} (world {}), task {}, {} tier: l = {:.1f} m", families[f], world_seed, task, ref->tier,
@@ -156,7 +167,7 @@ void run_view(const FigureArgs& a) {
     world = load_world(a.world_file);
     tasks = load_tasks(a.tasks_file);
   } else {
-    world = generate_world(load_family(family), scene.world_seed);
+    world = benchmark_world(family, scene.world_seed);
   }
   const Planner planner(world, robot_planner_config());
   if (a.world_file.empty()) {

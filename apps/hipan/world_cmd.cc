@@ -43,10 +43,30 @@ void run_generate(const GenerateArgs& a) {
   }
   if (a.seed < 0 && !a.benchmark) throw UsageError("world generate: give --seed N or --benchmark");
   const uint64_t seed = a.benchmark ? f.benchmark_seed : static_cast<uint64_t>(a.seed);
-  const World w = generate_world(f, seed);
+  // the world that yields the benchmark's tasks (issue #44): a seed whose first obstacle placement
+  // cannot fill every band is drawn again (generate_task_world's rule); the file records the draw
+  // (a world too small for the longest band is generated as it comes)
+  World w;
+  const TaskSamplerConfig bands = TaskSamplerConfig::benchmark();
+  double longest = 0;
+  for (const auto& b : bands.bands) longest = std::max(longest, b[0]);
+  if (f.size.norm() < longest) {
+    w = generate_world(f, seed);
+  } else {
+    std::unique_ptr<Planner> planner;
+    TaskSet tasks;
+    try {
+      generate_task_world(f, seed, robot_planner_config(), bands, seed, w, planner, tasks);
+    } catch (const Error& e) {
+      planner.reset();
+      w = generate_world(f, seed);
+      std::cerr << fmt::format("note: {}; the first draw is written\n", e.what());
+    }
+  }
   save_world(w, a.out);
-  std::cout << fmt::format("{}: {} world, seed {}, {} x {} m, {} boxes\n", a.out, w.family, w.seed,
-                           w.size.x(), w.size.y(), w.boxes.size());
+  std::cout << fmt::format("{}: {} world, seed {}{}, {} x {} m, {} boxes\n", a.out, w.family, w.seed,
+                           w.attempt > 0 ? fmt::format(" (placement draw {})", w.attempt) : "", w.size.x(), w.size.y(),
+                           w.boxes.size());
 }
 
 struct TasksArgs {

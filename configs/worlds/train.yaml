@@ -4,6 +4,10 @@ family: train
 description: training worlds, a mix of rough ground, obstructed tiles, dead ends, rooms and overhangs
 benchmark_seed: 11
 training_seeds: [11, 12, 13, 14, 15, 16]
+# held-out validation worlds (issue #44): recipes are chosen and training is watched on these, never
+# trained on (scripts/eval-heldout); 101-102 took the v2f diagnostics. tests/world/family_test.cc
+# holds them apart from the training seeds and every benchmark family's evaluated seeds
+heldout_seeds: [201, 202, 203, 204, 205, 206]
 size: [20, 20]  # m, SPEC §2
 ground: {resolution: 0.1}
 wfc:

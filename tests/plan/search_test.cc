@@ -97,6 +97,40 @@ TEST(Search, SegmentWalkVisitsEveryCrossedCell) {
   EXPECT_EQ(cells, back);  // the same cells walked backwards
 }
 
+// the progress term's potential (issue #44): one dijkstra from the goal gives every cell's cost of
+// the search's own path to the goal, +inf behind a wall
+TEST(Search, CostToGoIsTheSearchsPathCostFromEveryCell) {
+  int compared = 0;
+  for (uint64_t seed = 0; seed < 40; ++seed) {
+    const Traversability t = random_grid(seed, 20, 0.3);
+    Rng rng(seed, 2);
+    const int goal = static_cast<int>(rng.uniform_int(400));
+    const std::vector<float> field = cost_to_go(t, goal);
+    ASSERT_EQ(field.size(), 400u);
+    for (int k = 0; k < 10; ++k) {
+      const int from = static_cast<int>(rng.uniform_int(400));
+      const GridPath d = dijkstra(t, from, goal);
+      if (!t.passable(0, from % 20, from / 20) || !t.passable(0, goal % 20, goal / 20) || !d.found) {
+        if (from != goal) EXPECT_TRUE(std::isinf(field[from])) << "seed " << seed << " cell " << from;
+        continue;
+      }
+      EXPECT_NEAR(field[from], d.cost, 1e-4) << "seed " << seed << " cell " << from;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+  Traversability walled = random_grid(0, 10, 0.0);
+  for (int iy = 0; iy < 10; ++iy) {
+    for (int k = 0; k < 4; ++k) walled.passage[walled.index(k, 5, iy)] = Passage::kBlocked;
+  }
+  const std::vector<float> f = cost_to_go(walled, 0);
+  EXPECT_FLOAT_EQ(f[0], 0.0f);
+  EXPECT_NEAR(f[4], 0.4, 1e-6);  // four cells along x
+  EXPECT_NEAR(f[4 + 4 * 10], 0.4 * std::sqrt(2.0), 1e-6);  // four diagonal moves
+  EXPECT_TRUE(std::isinf(f[9]));  // behind the wall
+  EXPECT_TRUE(std::isinf(cost_to_go(walled, -1)[0]));  // a goal off the grid reaches nothing
+}
+
 TEST(Search, ComponentsSeparateWalledOffRegions) {
   Traversability t = random_grid(0, 10, 0.0);
   for (int iy = 0; iy < 10; ++iy) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "hipan/core/error.h"
@@ -20,6 +21,23 @@ TEST(Family, AllPaperFamiliesExist) {
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
   }
   EXPECT_EQ(load_family("train").training_seeds.size(), 6u);  // SPEC §2: six training worlds
+}
+
+// issue #44: the worlds trained on, the held-out validation worlds and the benchmark's are apart: the
+// benchmark evaluates each family's benchmark seed and the next ones (eval nav --worlds, up to 10)
+TEST(Family, TrainingHeldOutAndBenchmarkSeedsAreDisjoint) {
+  const FamilyConfig train = load_family("train");
+  ASSERT_FALSE(train.heldout_seeds.empty());
+  std::set<uint64_t> benchmark;
+  for (const char* n : {"corridor", "room", "complex-1", "complex-2"}) {
+    for (uint64_t k = 0; k < 10; ++k) benchmark.insert(load_family(n).benchmark_seed + k);
+  }
+  const std::set<uint64_t> trained(train.training_seeds.begin(), train.training_seeds.end());
+  for (uint64_t s : train.training_seeds) EXPECT_EQ(benchmark.count(s), 0u) << "training seed " << s;
+  for (uint64_t s : train.heldout_seeds) {
+    EXPECT_EQ(benchmark.count(s), 0u) << "held-out seed " << s;
+    EXPECT_EQ(trained.count(s), 0u) << "held-out seed " << s;
+  }
 }
 
 TEST(Family, SameFamilyAndSeedGiveByteIdenticalFiles) {

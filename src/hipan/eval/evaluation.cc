@@ -78,12 +78,12 @@ std::unique_ptr<NavWorld> NavWorld::build(const std::string& family, uint64_t wo
   auto w = std::make_unique<NavWorld>();
   w->family = family;
   w->world_seed = world_seed;
-  w->world = generate_world(f, world_seed);
-  w->planner = std::make_unique<Planner>(w->world, planner);
-  w->body = std::make_unique<BodyWorld>(w->planner->maps(), w->planner->shape());
   // always the full benchmark set (SPEC §2: 100 per band), then its first per_band of each band,
-  // so a smaller run is a subset with the same task ids
-  w->tasks = sample_tasks(*w->planner, TaskSamplerConfig::benchmark(), world_seed);
+  // so a smaller run is a subset with the same task ids; a seed whose first obstacle placement
+  // cannot fill the bands is drawn again (generate_task_world's rule, issue #44)
+  generate_task_world(f, world_seed, planner, TaskSamplerConfig::benchmark(), world_seed, w->world, w->planner,
+                      w->tasks);
+  w->body = std::make_unique<BodyWorld>(w->planner->maps(), w->planner->shape());
   std::map<std::pair<double, double>, int> kept;
   std::vector<NavTask> subset;
   for (const NavTask& t : w->tasks.tasks) {

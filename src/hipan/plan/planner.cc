@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "hipan/core/error.h"
 #include "hipan/world/family.h"
@@ -55,6 +56,32 @@ int Planner::cell_of(Vec2 p) const {
   const int ix = maps_.cell_x(p.x()), iy = maps_.cell_y(p.y());
   if (!maps_.in_grid(ix, iy)) return -1;
   return iy * maps_.nx + ix;
+}
+
+double CostToGo::at(Vec2 p) const {
+  // the four cell centres round p: (ix, iy) .. (ix + 1, iy + 1), weights by the position between them
+  const double fx = p.x() / resolution - 0.5, fy = p.y() / resolution - 0.5;
+  const int ix = static_cast<int>(std::floor(fx)), iy = static_cast<int>(std::floor(fy));
+  const double tx = fx - ix, ty = fy - iy;
+  double sum = 0, weight = 0;
+  for (int dy = 0; dy < 2; ++dy) {
+    for (int dx = 0; dx < 2; ++dx) {
+      const int x = ix + dx, y = iy + dy;
+      if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
+      const float v = cells[static_cast<size_t>(y) * nx + x];
+      if (!std::isfinite(v)) continue;
+      const double w = (dx ? tx : 1 - tx) * (dy ? ty : 1 - ty);
+      sum += w * v, weight += w;
+    }
+  }
+  return weight > 1e-9 ? sum / weight : std::numeric_limits<double>::infinity();
+}
+
+CostToGo Planner::cost_to_go(Vec2 goal) const {
+  CostToGo c;
+  c.nx = maps_.nx, c.ny = maps_.ny, c.resolution = maps_.resolution;
+  c.cells = hipan::cost_to_go(trav_, cell_of(goal));
+  return c;
 }
 
 Vec2 Planner::cell_center(int cell) const {

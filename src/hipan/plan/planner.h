@@ -25,6 +25,17 @@ struct PlannerConfig {
   static PlannerConfig load_default();
 };
 
+/// The geodesic cost-to-go to one goal over the planner's move graph (plan/search cost_to_go),
+/// readable at any point.
+struct CostToGo {
+  int nx{0}, ny{0};
+  double resolution{0.1};
+  std::vector<float> cells;  // (ny x nx) metres, +inf where the goal cannot be reached
+  /// Bilinear over the four cell centres round p, renormalised over the finite ones; +inf
+  /// when none of them reaches the goal.
+  double at(Vec2 p) const;
+};
+
 class Planner {
  public:
   explicit Planner(const World& world, const PlannerConfig& config = {});
@@ -49,6 +60,8 @@ class Planner {
   PlannedPath shortest_path(Vec2 from, Vec2 to) const;
   /// A* that keeps to the gvd where it can (SPEC §5, PGCL).
   PlannedPath gvd_path(Vec2 from, Vec2 to) const;
+  /// The geodesic cost-to-go to `goal` from everywhere (the potential of issue #44's progress term).
+  CostToGo cost_to_go(Vec2 goal) const;
 
  private:
   PlannedPath to_path(const GridPath& grid, Vec2 from, Vec2 to) const;

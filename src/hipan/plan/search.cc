@@ -42,25 +42,27 @@ GridPath trace(const Traversability& t, const std::vector<int>& parent, int star
   return p;
 }
 
-// shared best-first search; heuristic_scale 0 gives dijkstra
-GridPath best_first(const Traversability& t, int start, int goal, const std::vector<float>* w,
-                    double heuristic_scale) {
+// shared best-first search from `start`; heuristic_scale 0 gives dijkstra, goal -1 expands every
+// reachable cell. g: the costs in cells, parent: the tree; returns whether the goal was closed
+bool best_first(const Traversability& t, int start, int goal, const std::vector<float>* w, double heuristic_scale,
+                std::vector<double>& g, std::vector<int>& parent) {
   const size_t n = static_cast<size_t>(t.nx) * t.ny;
-  std::vector<double> g(n, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(n, -1);
+  g.assign(n, std::numeric_limits<double>::infinity());
+  parent.assign(n, -1);
   std::vector<uint8_t> closed(n, 0);
   const auto classes = move_classes(t);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  const int gx = goal % t.nx, gy = goal / t.nx;
+  const int gx = goal >= 0 ? goal % t.nx : 0, gy = goal >= 0 ? goal / t.nx : 0;
+  const auto h = [&](int x, int y) { return goal >= 0 ? heuristic_scale * octile(x, y, gx, gy) : 0.0; };
   g[start] = 0;
-  open.push({heuristic_scale * octile(start % t.nx, start / t.nx, gx, gy), start});
+  open.push({h(start % t.nx, start / t.nx), start});
   while (!open.empty()) {
     const int c = open.top().second;
     open.pop();
     if (closed[c]) continue;
     closed[c] = 1;
-    if (c == goal) return trace(t, parent, start, goal, g[c]);
+    if (c == goal) return true;
     const int cx = c % t.nx, cy = c / t.nx;
     for (int m = 0; m < 8; ++m) {
       const int x = cx + kMoves[m][0], y = cy + kMoves[m][1];
@@ -71,11 +73,19 @@ GridPath best_first(const Traversability& t, int start, int goal, const std::vec
       if (g[c] + step < g[nb]) {
         g[nb] = g[c] + step;
         parent[nb] = c;
-        open.push({g[nb] + heuristic_scale * octile(x, y, gx, gy), nb});
+        open.push({g[nb] + h(x, y), nb});
       }
     }
   }
-  return {};
+  return false;
+}
+
+GridPath best_first_path(const Traversability& t, int start, int goal, const std::vector<float>* w,
+                         double heuristic_scale) {
+  std::vector<double> g;
+  std::vector<int> parent;
+  if (!best_first(t, start, goal, w, heuristic_scale, g, parent)) return {};
+  return trace(t, parent, start, goal, g[goal]);
 }
 
 }  // namespace
@@ -126,11 +136,23 @@ bool line_of_sight(const Traversability& t, double x0, double y0, double x1, dou
 }
 
 GridPath astar(const Traversability& t, int start, int goal, const std::vector<float>* w) {
-  return best_first(t, start, goal, w, 1.0);
+  return best_first_path(t, start, goal, w, 1.0);
 }
 
 GridPath dijkstra(const Traversability& t, int start, int goal, const std::vector<float>* w) {
-  return best_first(t, start, goal, w, 0.0);
+  return best_first_path(t, start, goal, w, 0.0);
+}
+
+std::vector<float> cost_to_go(const Traversability& t, int goal) {
+  std::vector<float> out(static_cast<size_t>(t.nx) * t.ny, std::numeric_limits<float>::infinity());
+  if (goal < 0 || goal >= static_cast<int>(out.size())) return out;
+  std::vector<double> g;
+  std::vector<int> parent;
+  best_first(t, goal, -1, nullptr, 0.0, g, parent);  // the moves are symmetric: from the goal is to it
+  for (size_t c = 0; c < out.size(); ++c) {
+    if (std::isfinite(g[c])) out[c] = static_cast<float>(g[c] * t.resolution);
+  }
+  return out;
 }
 
 GridPath any_angle(const Traversability& t, int start, int goal) {

@@ -42,6 +42,11 @@ GridPath astar(const Traversability& t, int start, int goal,
 GridPath dijkstra(const Traversability& t, int start, int goal,
                   const std::vector<float>* weights = nullptr);
 
+/// The geodesic cost-to-go to `goal` from every cell over the same graph, in metres (the
+/// 8-neighbour moves' lengths); +inf where the goal cannot be reached, and everywhere when the
+/// goal is off the grid. The moves are symmetric, so one dijkstra from the goal gives it.
+std::vector<float> cost_to_go(const Traversability& t, int goal);
+
 /// Lazy Theta* (Nash, Koenig & Tovey 2010): any-angle shortest paths.
 GridPath any_angle(const Traversability& t, int start, int goal);
 

@@ -84,4 +84,23 @@ TaskSet sample_tasks(const Planner& planner, const TaskSamplerConfig& config, ui
   return set;
 }
 
+int generate_task_world(const FamilyConfig& family, uint64_t seed, const PlannerConfig& planner_config,
+                        const TaskSamplerConfig& config, uint64_t sample_seed, World& world,
+                        std::unique_ptr<Planner>& planner, TaskSet& tasks, int max_attempts) {
+  std::string shortfall;
+  for (int attempt = 0; attempt < max_attempts; ++attempt) {
+    planner.reset();  // before the world it refers to changes
+    world = generate_world(family, seed, attempt);
+    planner = std::make_unique<Planner>(world, planner_config);
+    try {
+      tasks = sample_tasks(*planner, config, sample_seed);
+      return attempt;
+    } catch (const Error& e) {
+      shortfall = e.what();
+    }
+  }
+  throw Error(fmt::format("world '{}' seed {}: {} placement draws, none yields the tasks (the last: {})", family.name,
+                          seed, max_attempts, shortfall));
+}
+
 }  // namespace hipan

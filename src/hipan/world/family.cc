@@ -17,6 +17,7 @@ FamilyConfig FamilyConfig::from_config(const ConfigReader& c, const fs::path& di
   f.description = c.get_string("description", "");
   f.benchmark_seed = static_cast<uint64_t>(c.get_int("benchmark_seed", 0));
   for (double s : c.get_doubles("training_seeds", {})) f.training_seeds.push_back(static_cast<uint64_t>(s));
+  for (double s : c.get_doubles("heldout_seeds", {})) f.heldout_seeds.push_back(static_cast<uint64_t>(s));
   const auto size = c.get_doubles("size", {20.0, 20.0});
   if (size.size() != 2 || !(size[0] > 0 && size[1] > 0)) {
     c.fail("size", "two positive numbers [x, y] in metres");
@@ -107,10 +108,11 @@ void add_rough(World& w, const TileGeometry& g, double x0, double y0, double siz
 
 }  // namespace
 
-World generate_world(const FamilyConfig& f, uint64_t seed) {
+World generate_world(const FamilyConfig& f, uint64_t seed, int attempt) {
   World w = make_flat_world(f.size, f.ground_resolution);
   w.family = f.name;
   w.seed = seed;
+  w.attempt = attempt;
   const WfcResult tiles = generate_tiles(f, seed);
   const double s = f.tiles.tile_size;
   Rng ground_rng(seed, 2);
@@ -132,7 +134,7 @@ World generate_world(const FamilyConfig& f, uint64_t seed) {
       }
     }
   }
-  Rng place_rng(seed, 3);
+  Rng place_rng(attempt == 0 ? seed : derive_seed(seed, static_cast<uint64_t>(attempt)), 3);
   place_obstacles(w, f.placement, place_rng);
   return w;
 }

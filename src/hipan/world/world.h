@@ -58,6 +58,9 @@ struct Heightfield {
 struct World {
   std::string family{"custom"};
   uint64_t seed{0};
+  // the obstacle placement's draw (generate_world): 0 the first; a later one when the first left the
+  // free space too broken for the benchmark's tasks (plan/task_sampler generate_task_world)
+  int attempt{0};
   Vec2 size{20.0, 20.0};
   Heightfield ground;
   std::vector<Box> boxes;

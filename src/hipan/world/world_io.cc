@@ -22,6 +22,7 @@ json world_to_json(const World& w) {
   return {{"format", kWorldFormat},
           {"family", w.family},
           {"seed", w.seed},
+          {"attempt", w.attempt},
           {"size", {w.size.x(), w.size.y()}},
           {"heightfield",
            {{"resolution", w.ground.resolution},
@@ -42,6 +43,13 @@ World world_from_json(const json& j, const std::string& origin) {
   World w;
   w.family = r.string(r.get(j, "family", "family"), "family");
   w.seed = r.seed(r.get(j, "seed", "seed"), "seed");
+  if (j.contains("attempt")) {  // worlds written before issue #44 have none: the first draw
+    const json& a = j.at("attempt");
+    if (!a.is_number_integer() || a.get<int64_t>() < 0 || a.get<int64_t>() > 1000) {
+      r.fail("attempt", "the placement's draw, an integer in [0, 1000]");
+    }
+    w.attempt = a.get<int>();
+  }
   const auto size = r.numbers(r.get(j, "size", "size"), 2, "size");
   if (!(size[0] > 0 && size[1] > 0)) r.fail("size", "two positive numbers [x, y] in metres");
   w.size = {size[0], size[1]};
@@ -91,7 +99,7 @@ void save_world(const World& world, const std::filesystem::path& path) {
   // one line per box keeps the file readable and diffable
   const json j = world_to_json(world);
   std::string out = "{\n";
-  const char* keys[] = {"format", "family", "seed", "size", "heightfield"};
+  const char* keys[] = {"format", "family", "seed", "attempt", "size", "heightfield"};
   for (const char* k : keys) out += " \"" + std::string(k) + "\": " + j.at(k).dump() + ",\n";
   out += " \"boxes\": [";
   const json& boxes = j.at("boxes");
