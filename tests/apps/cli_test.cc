@@ -16,6 +16,7 @@
 #include <string>
 #include "../test_dirs.h"
 #include "hipan/core/config.h"
+#include "hipan/core/files.h"
 
 namespace {
 
@@ -508,6 +509,69 @@ TEST_F(Cli, ATrainingRunTakesSetOverridesAndRecordsThem) {
   EXPECT_EQ(run("train --task cartpole --iterations 1 --set ppo.epochs --out " + x.string()).code, 2);
   EXPECT_EQ(run("train --task cartpole --iterations 1 --set ppo.no_such_field=1 --out " + x.string()).code, 2);
   EXPECT_EQ(run("train --task cartpole --iterations 1 --set seed.x=1 --out " + x.string()).code, 2);
+}
+
+// issue #44: scripts/eval-heldout evaluates a teacher on held-out train worlds and tabulates them, and
+// scripts/heldout-curve turns a run's snapshots into a curve against samples
+TEST_F(Cli, TheHeldOutScriptsWriteTheirTablesAndCurve) {
+  const fs::path src(HIPAN_SOURCE_DIR), out = kTmp / "heldout";
+  fs::remove_all(out);
+  const std::string env = std::string("HIPAN_BIN=") + HIPAN_BINARY_DIR + "/bin/hipan HIPAN_TASKS_PER_BAND=2 ";
+  const std::string eval = env + (src / "scripts/eval-heldout").string() + " " +
+                           (src / "models/highlevel/teacher.safetensors").string() + " " + out.string() + " 203 > " +
+                           (kTmp / "heldout.txt").string() + " 2>&1";
+  ASSERT_EQ(WEXITSTATUS(std::system(eval.c_str())), 0) << read_text(kTmp / "heldout.txt");
+  const std::string table = read_text(out / "heldout.csv");
+  EXPECT_NE(table.find("world,episodes,sr,spl,detour_episodes,sr_detour,circling\ntrain-203,6,"), std::string::npos) << table;
+  EXPECT_NE(table.find("\nall,6,"), std::string::npos) << table;
+  EXPECT_TRUE(fs::exists(out / "203" / "episodes.csv"));
+  EXPECT_NE(read_text(kTmp / "heldout.txt").find("| train-203 | 6 |"), std::string::npos);
+  // a run with one snapshot: its row takes the samples of the run's metrics.csv at that iteration
+  const fs::path run = kTmp / "heldout-run";
+  fs::create_directories(run / "snapshots" / "7");
+  fs::copy_file(src / "models/highlevel/teacher.safetensors", run / "snapshots" / "7" / "policy.safetensors",
+                fs::copy_options::overwrite_existing);
+  write(run / "metrics.csv", "iteration,samples\n7,86016\n");
+  const std::string curve = env + (src / "scripts/heldout-curve").string() + " " + run.string() + " " +
+                            (kTmp / "heldout-curve").string() + " 203 > " + (kTmp / "curve.txt").string() + " 2>&1";
+  ASSERT_EQ(WEXITSTATUS(std::system(curve.c_str())), 0) << read_text(kTmp / "curve.txt");
+  const std::string rows = read_text(kTmp / "heldout-curve" / "metrics.csv");
+  EXPECT_NE(rows.find("iteration,samples,heldout/sr,heldout/spl,heldout/sr_detour,heldout/circling\n7,86016,"),
+            std::string::npos) << rows;
+  EXPECT_TRUE(fs::exists(kTmp / "heldout-curve" / "curve.png"));
+  EXPECT_NE(WEXITSTATUS(std::system((src / "scripts/eval-heldout").string().append(" > /dev/null 2>&1").c_str())), 0);
+}
+
+// issue #44: snapshot_interval keeps the exported policy every so many iterations, for a held-out curve
+TEST_F(Cli, ATrainingRunKeepsItsSnapshots) {
+  const fs::path dir = kTmp / "snapshots";
+  fs::remove_all(dir);
+  const Result r = run("train --task cartpole --iterations 4 --set snapshot_interval=2 --out " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* it : {"2", "4"}) {
+    const fs::path p = dir / "snapshots" / it / "policy.safetensors";
+    EXPECT_TRUE(fs::exists(p)) << p;
+  }
+  EXPECT_FALSE(fs::exists(dir / "snapshots" / "1"));
+  EXPECT_FALSE(fs::exists(dir / "snapshots" / "3"));
+  // the last one is the run's own export
+  EXPECT_EQ(hipan::read_file(dir / "snapshots" / "4" / "policy.safetensors"), hipan::read_file(dir / "policy.safetensors"));
+  const Result bad = run("train --task cartpole --iterations 1 --set snapshot_interval=-1 --out " + (kTmp / "snap-bad").string());
+  EXPECT_EQ(bad.code, 1);  // a config value out of range, as every other: the file and the field named
+  EXPECT_NE(bad.err.find("snapshot_interval"), std::string::npos) << bad.err;
+}
+
+// issue #44: r11's potential-based shaping needs the return's gamma; a run that names another is refused
+// before anything is built
+TEST_F(Cli, AShapingGammaOtherThanTheReturnsIsRefused) {
+  const fs::path src(HIPAN_SOURCE_DIR);
+  const Result r = run("train --config " + (src / "configs/train/navigation-teacher-v3.yaml").string() +
+                       " --set ppo.gamma=0.995 --set env.rewards.progress_gamma=0.99 --iterations 1 --out " +
+                       (kTmp / "gamma").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("progress_gamma"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("0.995"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(kTmp / "gamma" / "checkpoint.pt"));
 }
 
 // issue #23: a run again from its record alone (train --from DIR) is the same run: the resolved

@@ -26,6 +26,10 @@ TEST(NavigationRewards, TermsMatchHandValues) {
   // r3: |1.0 - ||(0.6, 0.8)||| = 0 -> 1; speed 0.5: exp(-0.5 / 0.3) = 0.18888
   EXPECT_NEAR(reward_desired_speed(1.0, 0.6, 0.8), 1.0, 1e-12);
   EXPECT_NEAR(reward_desired_speed(1.0, 0.3, 0.4), 0.188876, 1e-6);
+  // r3's cap near a sub-goal (ours, issue #44): min(v_des, rate d); rate 0 keeps v_des
+  EXPECT_DOUBLE_EQ(approach_speed(1.0, 0.4, 1.0), 0.4);
+  EXPECT_DOUBLE_EQ(approach_speed(0.5, 3.0, 1.0), 0.5);
+  EXPECT_DOUBLE_EQ(approach_speed(0.8, 0.1, 0.0), 0.8);
   // r4: (1 - 0.5)^2 + (0 - 0.2)^2 = 0.29
   const Command c{1, 0, 0, 0.3, 0}, c1{0.5, 0, 0, 0.3, 0.2}, c2{0.5, 0, 0, 0.3, 0.6};
   EXPECT_NEAR(reward_command_rate(c, c1), 0.29, 1e-12);
@@ -41,6 +45,17 @@ TEST(NavigationRewards, TermsMatchHandValues) {
   // r11 (ours): 0.12 m closer
   EXPECT_NEAR(reward_progress(1.0, 0.88), 0.12, 1e-12);
   EXPECT_NEAR(reward_progress(1.0, 1.05), -0.05, 1e-12);
+  // with the return's gamma it is gamma Phi(s') - Phi(s), Phi = -d: standing still 10 m away
+  // pays (1 - gamma) 10, and a loop's shaping sums to (gamma^T - 1) d, never a profit
+  EXPECT_NEAR(reward_progress(10.0, 10.0, 0.99), 0.1, 1e-12);
+  EXPECT_NEAR(reward_progress(1.0, 0.88, 0.99), 1.0 - 0.99 * 0.88, 1e-12);
+  {
+    const double gamma = 0.99;
+    const std::vector<double> loop{5.0, 4.0, 4.5, 6.0, 5.0};  // out and back to the same distance
+    double discounted = 0, g = 1;
+    for (size_t t = 0; t + 1 < loop.size(); ++t) discounted += g * reward_progress(loop[t], loop[t + 1], gamma), g *= gamma;
+    EXPECT_NEAR(discounted, 5.0 * (1 - std::pow(gamma, 4)), 1e-12);  // = -Phi(s_0) + gamma^T Phi(s_T)
+  }
   // r12 (ours): the backward speed only
   EXPECT_DOUBLE_EQ(reward_backward(-0.4), 0.4);
   EXPECT_DOUBLE_EQ(reward_backward(0.7), 0.0);
@@ -85,6 +100,28 @@ TEST(NavigationRewards, WeightedSumUsesTheTablesWeights) {
   s.fell = false;
   config.scale_by_dt = true;  // legged_gym's convention: every term times the 0.1 s step
   EXPECT_NEAR(navigation_reward(s, config).total, 0.1 * r.total, 1e-12);
+  config.arrival_scaled_by_dt = false;  // v3 (issue #44): r1 pays the table's 5.0 an arrival
+  const NavReward v3 = navigation_reward(s, config);
+  EXPECT_NEAR(v3.terms[0], 5.0, 1e-12);
+  s.approach_distance = 0.3;  // 0.3 m from the sub-goal at a speed of 1: r3 pays exp(-0.7 / 0.3) with the cap
+  config.speed_approach = 1.0;
+  EXPECT_NEAR(navigation_reward(s, config).terms[2], 0.25 * 0.1 * std::exp(-0.7 / 0.3), 1e-12);
+  config.speed_approach = 0.0;
+  EXPECT_NEAR(v3.total, 5.0 + 0.1 * (r.total - 5.0), 1e-12);
+}
+
+TEST(NavigationRewards, TheV3FieldsAreReadAndRefusedWhenMalformed) {
+  const NavRewardConfig old = NavRewardConfig::from_config(ConfigReader::parse("{}", "test"));
+  EXPECT_TRUE(old.arrival_scaled_by_dt);
+  EXPECT_FALSE(old.progress_geodesic);
+  EXPECT_DOUBLE_EQ(old.progress_gamma, 1.0);  // v1-v2f's r11: d - d'
+  const NavRewardConfig v3 = NavRewardConfig::from_config(ConfigReader::parse(
+      "{arrival_scaled_by_dt: false, progress_potential: geodesic, progress_gamma: 0.995}", "test"));
+  EXPECT_FALSE(v3.arrival_scaled_by_dt);
+  EXPECT_TRUE(v3.progress_geodesic);
+  EXPECT_DOUBLE_EQ(v3.progress_gamma, 0.995);
+  EXPECT_THROW(NavRewardConfig::from_config(ConfigReader::parse("{progress_potential: manhattan}", "test")), Error);
+  EXPECT_THROW(NavRewardConfig::from_config(ConfigReader::parse("{progress_gamma: 1.5}", "test")), Error);
 }
 
 std::vector<Vec2> straight(double length) { return {Vec2{0, 0}, Vec2{length, 0}}; }
@@ -419,6 +456,95 @@ TEST(NavigationEnv, StepsDoNotDependOnTheThreadCount) {
     return rewards;
   };
   EXPECT_EQ(run(1), run(2));
+}
+
+// r11 on the geodesic cost-to-go (issue #44): walking straight at the goal in the open is paid what
+// the euclidean version pays, d - gamma d'; the field reaches round the table, where the straight line
+// does not
+TEST(NavigationEnv, GeodesicProgressIsTheCostToGosShapingTerm) {
+  NavigationConfig c = open_world_config();
+  c.rewards.weights[10] = 1.0;
+  c.rewards.scale_by_dt = false;
+  c.rewards.progress_geodesic = true;
+  c.rewards.progress_gamma = 0.99;
+  c.curriculum.enabled = false;
+  NavigationEnv env(c, 1, 4);
+  const NavTrainingWorld& w = env.worlds()[0];
+  const CostToGo field = w.planner->cost_to_go(env.problem(0).goal);
+  const Vec2 goal = env.problem(0).goal;
+  EXPECT_NEAR(field.at(goal), 0.0, 0.1);
+  // a point in the open with a clear line to the goal: the geodesic is the straight line, within the grid's octile error
+  const TierState& s0 = env.tier_state(0);
+  const double d0 = field.at({s0.x, s0.y});
+  ASSERT_TRUE(std::isfinite(d0));
+  EXPECT_GE(d0, (Vec2{s0.x, s0.y} - goal).norm() - 0.15);
+  StepResult res;
+  const float walk[5] = {0.6f, 0, 0, 0.33f, 0};
+  env.step(walk, res);
+  const TierState& s1 = env.tier_state(0);
+  const double d1 = field.at({s1.x, s1.y});
+  // the reward's r11 is this step's d0 - gamma d1 (the other terms are off or known)
+  NavigationConfig only = c;
+  for (int k = 0; k < kNumNavTerms; ++k) only.rewards.weights[k] = k == 10 ? 1.0 : 0.0;
+  NavigationEnv env2(only, 1, 4);
+  StepResult res2;
+  env2.step(walk, res2);
+  EXPECT_NEAR(res2.rewards[0], d0 - 0.99 * d1, 1e-5);
+  // the table's inside is off the graph: the field there is +inf and the step pays nothing
+  EXPECT_TRUE(std::isinf(field.at({4.0, 4.0})) || field.at({4.0, 4.0}) > 0);
+}
+
+// new problems are drawn with the detours weighted (issue #44's rule): the share of robots on problems
+// over detour_above follows w p / (w p + 1 - p), p the share of such problems
+TEST(NavigationEnv, TheDrawWeightsDetours) {
+  NavigationConfig c = open_world_config();
+  c.problems_per_band = 40;
+  c.bands = {{2, 7}};
+  c.detour_above = 1.05;
+  NavigationEnv probe(c, 1, 1);
+  const auto& problems = probe.worlds()[0].problems;
+  int detours = 0;
+  for (const NavProblem& p : problems) {
+    EXPECT_GE(p.detour, 1.0 - 1e-9);
+    detours += p.detour > c.detour_above;
+  }
+  ASSERT_GT(detours, 0) << "the table makes some problems detour";
+  ASSERT_LT(detours, static_cast<int>(problems.size()));
+  const double p = static_cast<double>(detours) / problems.size();
+  const auto drawn_share = [&](double weight) {
+    NavigationConfig k = c;
+    k.detour_weight = weight;
+    NavigationEnv env(k, 2000, 11);  // each robot draws its first problem
+    int over = 0;
+    for (int i = 0; i < env.num_envs(); ++i) over += env.problem(i).detour > c.detour_above;
+    return static_cast<double>(over) / env.num_envs();
+  };
+  EXPECT_NEAR(drawn_share(1.0), p, 0.04);
+  EXPECT_NEAR(drawn_share(6.0), 6 * p / (6 * p + 1 - p), 0.04);
+}
+
+// the time-out (issue #44): time_base + time_per_m per metre of l, the shortest feasible path, as in
+// the evaluation (time_per_m_of: shortest_path), or of the gvd path (v1-v2f)
+TEST(NavigationEnv, TheTimeOutCountsTheChosenPathsMetres) {
+  for (bool shortest : {true, false}) {
+    NavigationConfig c = open_world_config();
+    c.time_base = 1.0, c.time_per_m = 0.5;
+    c.time_from_shortest = shortest;
+    c.body.falls = false;
+    NavigationEnv env(c, 1, 4);
+    const NavProblem p = env.problem(0);
+    EXPECT_GE(p.length, p.shortest - 1e-9);
+    const int expected = static_cast<int>(std::ceil((1.0 + 0.5 * (shortest ? p.shortest : p.length)) / 0.1));
+    const float stand[5] = {0, 0, 0, 0.33f, 0};
+    StepResult res;
+    int steps = 0;
+    do {
+      env.step(stand, res);
+      ++steps;
+    } while (!res.truncated[0] && !res.terminated[0] && steps < 10000);
+    EXPECT_TRUE(res.truncated[0]);
+    EXPECT_EQ(steps, expected) << (shortest ? "shortest" : "gvd");
+  }
 }
 
 TEST(NavigationEnv, SaveAndLoadKeepTheLevelsAndProblems) {

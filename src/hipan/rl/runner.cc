@@ -19,11 +19,28 @@ void RunSettings::read_run_settings(const ConfigReader& c) {
   save_minutes = c.get_positive("save_minutes", save_minutes);
   torch_threads = static_cast<int>(c.get_int("torch_threads", torch_threads));
   max_wall_hours = c.get_positive("max_wall_hours", max_wall_hours);
+  snapshot_interval = static_cast<int>(c.get_int("snapshot_interval", snapshot_interval));
+  if (snapshot_interval < 0) c.fail("snapshot_interval", "iterations between kept policies, 0 for none");
   if (num_envs < 1 || iterations < 0 || save_interval < 1 || torch_threads < 1) {
     c.fail("num_envs", "positive num_envs, save_interval and torch_threads, and iterations >= 0");
   }
   source_yaml = YAML::Dump(c.node());
 }
+
+namespace {
+
+// the exported policies of DIR (its *.safetensors, as the last save wrote them), copied whole into
+// DIR/snapshots/ITER/
+void keep_snapshot(const std::filesystem::path& out, int iteration) {
+  const std::filesystem::path dir = out / "snapshots" / std::to_string(iteration);
+  std::filesystem::create_directories(dir);
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    if (!entry.is_regular_file() || entry.path().extension() != ".safetensors") continue;
+    write_file_atomic(dir / entry.path().filename(), read_file(entry.path()));
+  }
+}
+
+}  // namespace
 
 std::atomic<bool>& training_stop_requested() {
   static std::atomic<bool> flag{false};
@@ -54,10 +71,13 @@ void run_training(TrainingAlgorithm& algo, const RunSettings& s, const std::stri
     const IterationTime time{seconds(start, mid), seconds(mid, clock::now())};
     const std::string note = algo.close_iteration(time);
     line.advance(1, note + wall_cap_note(algo.wall_s(), s.max_wall_hours));
-    if (algo.iteration() % s.save_interval == 0 || seconds(last_save, clock::now()) / 60.0 >= s.save_minutes) {
+    const bool snapshot = s.snapshot_interval > 0 && algo.iteration() % s.snapshot_interval == 0;
+    if (snapshot || algo.iteration() % s.save_interval == 0 ||
+        seconds(last_save, clock::now()) / 60.0 >= s.save_minutes) {
       algo.save();  // a run in progress can be evaluated as it goes
       last_save = clock::now();
     }
+    if (snapshot) keep_snapshot(out, algo.iteration());
   }
   line.finish(algo.summary());
   algo.save();

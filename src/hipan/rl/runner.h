@@ -29,6 +29,9 @@ struct RunSettings {
   double save_minutes{10};  // and at least this often in wall time
   int torch_threads{1};    // libtorch's intra-op threads (the env pool takes the rest)
   double max_wall_hours{1e9};  // the run stops (checkpointed and exported) after this much training wall time
+  // > 0: every this many iterations the exported policies are kept as DIR/snapshots/ITER/*.safetensors
+  // (a curve of held-out results against samples, issue #44: scripts/eval-heldout on each)
+  int snapshot_interval{0};
   std::string source_yaml;  // the fully resolved config, written to DIR/config.yaml
 
   /// Reads the keys above from the run's yaml (the top level), over the current values.

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -66,9 +67,26 @@ std::unique_ptr<TrainingRun> make_run(Config config, const ConfigReader& reader,
   return std::make_unique<Run<T, Config>>(std::move(env), config, out, std::move(report));
 }
 
+// a shaping term's discount must be the return's, or the shaping changes the objective (issue #44): the
+// navigation task's r11 names its gamma, and ppo refuses any other but 1 (the plain difference d - d',
+// v1-v2f's form: shaping plus a cost of (1 - gamma) d' a step, a declared departure where it is used)
+void check_shaping_gamma(const ConfigReader& reader, const TrainConfig& config) {
+  if (!reader.has("env") || !reader.child("env").has("rewards")) return;
+  const ConfigReader rewards = reader.child("env").child("rewards");
+  if (!rewards.has("progress_gamma")) return;
+  const double g = rewards.get_double("progress_gamma", config.ppo.gamma);
+  if (std::abs(g - config.ppo.gamma) > 1e-12 && g != 1.0) {
+    throw UsageError(fmt::format("{}: {} is not ppo.gamma ({}): potential-based shaping needs the return's own "
+                                 "discount, or it changes the objective",
+                                 rewards.where("progress_gamma"), g, config.ppo.gamma));
+  }
+}
+
 std::unique_ptr<TrainingRun> make_ppo(const ConfigReader& reader, const RunOverrides& o, const EnvMaker& make_env,
                                       const std::filesystem::path& out) {
-  return make_run<PpoTrainer>(TrainConfig::from_config(reader), reader, o, make_env, out,
+  const TrainConfig config = TrainConfig::from_config(reader);
+  check_shaping_gamma(reader, config);
+  return make_run<PpoTrainer>(config, reader, o, make_env, out,
                               [](const PpoTrainer& t, const std::filesystem::path& dir) {
                                 return fmt::format("{}: {} iterations, {} samples, mean return {:.2f}; policy in "
                                                    "{}/policy.safetensors",

@@ -67,12 +67,20 @@ NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
   }
   n.problems_per_band = static_cast<int>(c.get_int("problems_per_band", n.problems_per_band));
   if (n.problems_per_band < 1) c.fail("problems_per_band", "a positive integer");
+  if (c.has("problem_draw")) {
+    const ConfigReader d = c.child("problem_draw");
+    n.detour_above = d.get_positive("detour_above", n.detour_above);
+    n.detour_weight = d.get_positive("detour_weight", n.detour_weight);
+  }
   if (c.has("body")) n.body = BodyConfig::from_config(c.child("body"));
   n.response_file = c.get_string("response_file", n.response_file);
   n.response_randomisation = c.get_nonnegative("response_randomisation", n.response_randomisation);
   if (n.response_randomisation >= 1) c.fail("response_randomisation", "a fraction in [0, 1)");
   n.time_base = c.get_positive("time_base", n.time_base);
   n.time_per_m = c.get_nonnegative("time_per_m", n.time_per_m);
+  const std::string per = c.get_string("time_per_m_of", n.time_from_shortest ? "shortest_path" : "gvd_path");
+  if (per != "shortest_path" && per != "gvd_path") c.fail("time_per_m_of", "shortest_path (l, as the evaluation) or gvd_path");
+  n.time_from_shortest = per == "shortest_path";
   n.desired_speed = c.get_range("desired_speed", n.desired_speed);
   n.command_ranges = read_command_ranges(c, n.command_ranges);
   if (c.has("rewards")) n.rewards = NavRewardConfig::from_config(c.child("rewards"));
@@ -211,7 +219,15 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
         const Vec2 from{t.start.x(), t.start.y()}, to{t.goal.x(), t.goal.y()};
         const PlannedPath path = tw.planner->gvd_path(from, to);
         if (!path.found || path.points.size() < 2) continue;
-        tw.problems.push_back({t.start, to, path.points, path.length});
+        // the detour as the evaluation measures it: the shortest feasible path over the straight line
+        const double straight = std::max((to - from).norm(), 1e-6);
+        tw.problems.push_back({t.start, to, path.points, path.length, t.shortest_path_m / straight,
+                                t.shortest_path_m});
+      }
+      double total = 0;
+      for (const NavProblem& p : tw.problems) {
+        total += p.detour > config_.detour_above ? config_.detour_weight : 1.0;
+        tw.draw_weights.push_back(total);
       }
       if (tw.problems.empty()) errors[w] = fmt::format("world seed {}: no problem has a path", tw.seed);
     } catch (const std::exception& e) {
@@ -318,7 +334,14 @@ void NavigationEnv::clear_counts(Robot& r) const {
 
 void NavigationEnv::draw_problem(Robot& r) {
   r.world = static_cast<int>(r.rng.uniform_int(static_cast<uint64_t>(worlds_.size())));
-  r.problem = static_cast<int>(r.rng.uniform_int(static_cast<uint64_t>(worlds_[r.world].problems.size())));
+  const NavTrainingWorld& w = worlds_[r.world];
+  if (config_.detour_weight == 1.0) {
+    r.problem = static_cast<int>(r.rng.uniform_int(static_cast<uint64_t>(w.problems.size())));
+  } else {
+    const double u = r.rng.uniform(0.0, w.draw_weights.back());
+    const auto it = std::upper_bound(w.draw_weights.begin(), w.draw_weights.end(), u);
+    r.problem = static_cast<int>(std::min<size_t>(it - w.draw_weights.begin(), w.problems.size() - 1));
+  }
   begin_problem(config_.curriculum, r.pgcl);
   if (config_.count_per_problem) clear_counts(r);
 }
@@ -336,11 +359,16 @@ void NavigationEnv::start_episode(Robot& r) {
   }
   r.tier->reset(p.start.x(), p.start.y(), p.start.z(), nominal, r.rng.next_u64());
   begin_episode(config_.curriculum, p.path, r.pgcl);
+  if (config_.rewards.progress_geodesic && (r.potential_world != r.world || r.potential_problem != r.problem)) {
+    r.potential = w.planner->cost_to_go(p.goal);  // one dijkstra a new problem (~5 ms)
+    r.potential_world = r.world, r.potential_problem = r.problem;
+  }
   // the episode starts at rest: c_{t-1} is a stand in the posture the robot is in (as the navigators have it)
   r.c1 = r.c2 = stand_command(r.tier->state());
   r.v_des = r.rng.uniform(config_.desired_speed[0], config_.desired_speed[1]);
   r.step = 0;
-  r.max_steps = std::max(1, static_cast<int>(std::ceil((config_.time_base + config_.time_per_m * p.length) /
+  const double metres = config_.time_from_shortest ? p.shortest : p.length;
+  r.max_steps = std::max(1, static_cast<int>(std::ceil((config_.time_base + config_.time_per_m * metres) /
                                                         config_.body.dt)));
   if (!config_.count_per_problem) clear_counts(r);
   if (config_.student.enabled) {
@@ -441,13 +469,17 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
   log_step(out);
 }
 
+double NavigationEnv::progress_distance(const Robot& r, Vec2 p, Vec2 observed) const {
+  return config_.rewards.progress_geodesic ? r.potential.at(p) : (p - observed).norm();
+}
+
 NavStep NavigationEnv::step_state(int i, const float* action) {
   Robot& r = robots_[i];
   bool beyond = false;
   const Command c = command_from_action(action, command_map_, &beyond);
   const Vec2 observed = observed_subgoal(r.pgcl);
   const TierState& s = r.tier->state();
-  const double before = (Vec2{s.x, s.y} - observed).norm();
+  const double before = progress_distance(r, {s.x, s.y}, observed);
   const TierStep ts = r.tier->step(c);
   const Vec2 p{s.x, s.y};  // s is the tier's state, now after the step
   const bool reached = reach_subgoal(config_.curriculum, p, r.pgcl);
@@ -459,9 +491,14 @@ NavStep NavigationEnv::step_state(int i, const float* action) {
   NavStep st;
   st.subgoal_reached = reached;
   st.subgoal_distance_before = before;
-  st.subgoal_distance = (p - observed).norm();
+  st.subgoal_distance = progress_distance(r, p, observed);
+  if (!std::isfinite(before) || !std::isfinite(st.subgoal_distance)) {
+    // off the planner's graph (a cell no posture fits at the robot's margin): no progress either way
+    st.subgoal_distance_before = st.subgoal_distance = 0;
+  }
   st.visits = eta;
   st.v_des = r.v_des;
+  st.approach_distance = (p - observed).norm();
   st.cmd = c, st.cmd_prev = r.c1, st.cmd_prev2 = r.c2;
   st.achieved = {s.vx, s.vy, s.wz, s.height, s.roll};
   st.vz = s.vz, st.roll_rate = s.wx, st.pitch_rate = s.wy;
@@ -547,9 +584,10 @@ void NavigationEnv::log_step(StepResult& out) {
     physics_success = p_ep > 0 ? p_win / p_ep : 0.0;
   }
   std::array<double, kLevelBuckets> hist{};
-  double level = 0, spacing = 0, final_share = 0;
+  double level = 0, spacing = 0, final_share = 0, detour_share = 0;
   for (int i = 0; i < N; ++i) {
     const Robot& r = robots_[i];
+    detour_share += problem(i).detour > config_.detour_above;
     hist[level_bucket(r.pgcl.level)] += 1.0 / N;
     level += r.pgcl.level;
     spacing += subgoal_spacing(config_.curriculum, r.pgcl.level);
@@ -565,6 +603,7 @@ void NavigationEnv::log_step(StepResult& out) {
   out.extras["pgcl/level_mean"] = level / N;
   out.extras["pgcl/spacing_mean"] = spacing / N;
   out.extras["pgcl/final_share"] = final_share / N;
+  out.extras["pgcl/detour_share"] = detour_share / N;  // robots on a problem over detour_above
   for (int b = 0; b < kLevelBuckets; ++b) {
     out.extras[fmt::format("pgcl/robots_level_{}", bucket_name(b))] = hist[b];
     out.extras[fmt::format("pgcl/success_level_{}", bucket_name(b))] =

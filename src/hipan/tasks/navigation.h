@@ -60,10 +60,16 @@ struct NavigationConfig {
   // the problems of each world: the task sampler's rules (SPEC §2 bands, up to 30 m)
   std::vector<std::array<double, 2>> bands{{2, 10}, {10, 20}, {20, 30}};
   int problems_per_band{100};
+  // the draw of a new problem (issue #44): a world uniformly, then its problems weighted, those
+  // whose path is over detour_above times the straight line detour_weight times the rest (1: uniform)
+  double detour_above{1.3}, detour_weight{1.0};
   BodyConfig body;
   std::string response_file;          // empty: models/lowlevel/response.yaml (default_response())
   double response_randomisation{0.25};  // each of delay, lag, gain, noise, reach scaled by U(1 -+ this)
   double time_base{30.0}, time_per_m{4.0};  // s: the episode's time-out (SPEC Departures 4)
+  // the metres time_per_m counts: the problem's gvd path (v1-v2f), or its shortest feasible path l, as
+  // the evaluation (issue #44: its time limit is the evaluation's, so an escape is not cut short)
+  bool time_from_shortest{false};
   std::array<double, 2> desired_speed{0.3, 1.2};  // r3's v_des ~ U (SPEC §5)
   CommandRanges command_ranges = kCommandRanges;  // the action's mapping (SPEC §3; `command_ranges`), exported with the policy
   NavRewardConfig rewards = NavRewardConfig::paper();
@@ -96,6 +102,8 @@ struct NavProblem {
   Vec2 goal{0, 0};
   std::vector<Vec2> path;
   double length{0};
+  double detour{1};  // the shortest feasible path's length l over the straight start-goal distance
+  double shortest{0};  // l, m
 };
 
 /// One training world with what its robots share read-only.
@@ -105,6 +113,7 @@ struct NavTrainingWorld {
   std::unique_ptr<Planner> planner;
   std::unique_ptr<BodyWorld> body;
   std::vector<NavProblem> problems;
+  std::vector<double> draw_weights;  // cumulative, over problems (NavigationConfig::detour_weight)
   std::unique_ptr<PhysicsWorld> physics;  // with a physics share: what this world's physics-tier robots share
 };
 
@@ -158,6 +167,9 @@ class NavigationEnv : public VecEnv {
     int step{0}, max_steps{1};
     std::vector<uint16_t> visits;  // (cells) the state count over the world
     std::vector<int> touched;      // cells with a count, to clear them
+    // r11's geodesic potential (rewards.progress_geodesic): the cost-to-go to this problem's goal
+    CostToGo potential;
+    int potential_world{-1}, potential_problem{-1};
     // the student's observation: the episode's camera mount offset and its noise stream's seed
     CameraJitter jitter;
     uint64_t noise_seed{0};
@@ -174,6 +186,9 @@ class NavigationEnv : public VecEnv {
   void end_of_step(int i, const NavStep& st, StepResult& out);
   void log_step(StepResult& out);
   void draw_problem(Robot& r);
+  /// r11's distance from p: the geodesic cost-to-go to the problem's goal, or the euclidean
+  /// distance to the observed sub-goal (rewards.progress_geodesic).
+  double progress_distance(const Robot& r, Vec2 p, Vec2 observed) const;
   void start_episode(Robot& r);
   void write_obs(const Robot& r, float* out) const;
   void clear_counts(Robot& r) const;

@@ -30,7 +30,7 @@ double reward_body_velocity(double vz, double roll_rate, double pitch_rate) {
 
 double reward_nominal_posture(double joint_deviation_sq) { return joint_deviation_sq; }
 
-double reward_progress(double before, double after) { return before - after; }
+double reward_progress(double before, double after, double gamma) { return before - gamma * after; }
 
 double reward_backward(double vx) { return std::max(0.0, -vx); }
 
@@ -55,6 +55,15 @@ NavRewardConfig NavRewardConfig::from_config(const ConfigReader& c) {
   NavRewardConfig r = paper();
   read_table(c, r);
   r.scale_by_dt = c.get_bool("scale_by_dt", r.scale_by_dt);
+  r.arrival_scaled_by_dt = c.get_bool("arrival_scaled_by_dt", r.arrival_scaled_by_dt);
+  const std::string potential = c.get_string("progress_potential", r.progress_geodesic ? "geodesic" : "euclidean");
+  if (potential != "geodesic" && potential != "euclidean") {
+    c.fail("progress_potential", "geodesic (the cost-to-go to the goal) or euclidean (to the observed sub-goal)");
+  }
+  r.progress_geodesic = potential == "geodesic";
+  r.progress_gamma = c.get_positive("progress_gamma", r.progress_gamma);
+  r.speed_approach = c.get_nonnegative("speed_approach", r.speed_approach);
+  if (r.progress_gamma > 1) c.fail("progress_gamma", "a discount in (0, 1], the ppo's gamma for shaping");
   return r;
 }
 
@@ -64,10 +73,15 @@ void NavRewardConfig::read_table(const ConfigReader& c, NavRewardConfig& r) {
   r.speed_sigma = c.get_positive("speed_sigma", r.speed_sigma);
 }
 
+double approach_speed(double v_des, double distance, double rate) {
+  return rate > 0 ? std::min(v_des, rate * distance) : v_des;
+}
+
 NavReward navigation_reward(const NavStep& s, const NavRewardConfig& c) {
+  const double v_des = approach_speed(s.v_des, s.approach_distance, c.speed_approach);
   const std::array<double, kNumNavTerms> raw{reward_flag(s.subgoal_reached),
                                              reward_state_count(s.visits),
-                                             reward_desired_speed(s.v_des, s.achieved[0], s.achieved[1], c.speed_sigma),
+                                             reward_desired_speed(v_des, s.achieved[0], s.achieved[1], c.speed_sigma),
                                              reward_command_rate(s.cmd, s.cmd_prev),
                                              reward_smooth_command(s.cmd, s.cmd_prev, s.cmd_prev2),
                                              reward_tracking_error(s.cmd, s.achieved),
@@ -75,13 +89,14 @@ NavReward navigation_reward(const NavStep& s, const NavRewardConfig& c) {
                                              reward_nominal_posture(s.joint_deviation_sq),
                                              reward_flag(s.beyond_limit),
                                              reward_flag(s.collision),
-                                             reward_progress(s.subgoal_distance_before, s.subgoal_distance),
+                                             reward_progress(s.subgoal_distance_before, s.subgoal_distance,
+                                                             c.progress_gamma),
                                              reward_backward(s.achieved[0]),
                                              reward_flag(s.fell)};
   NavReward out;
   const double scale = c.scale_by_dt ? c.dt : 1.0;
   for (int k = 0; k < kNumNavTerms; ++k) {
-    out.terms[k] = c.weights[k] * raw[k] * scale;
+    out.terms[k] = c.weights[k] * raw[k] * (k == 0 && !c.arrival_scaled_by_dt ? 1.0 : scale);
     out.total += out.terms[k];
   }
   return out;

@@ -262,6 +262,7 @@ void plot_training_run(const std::filesystem::path& dir, const std::filesystem::
       {"learning rate", "lr", {"learning_rate"}, true},
       {"action std", "action units", {"action_std"}},
       {"training success", "share of ended episodes", {"success_rate", "nav/success_rate", "nav/success_rate_physics"}},
+      {"held-out worlds (scripts/heldout-curve)", "%", {"heldout/*"}},
       {"reward terms (per step, smoothed)", "reward", {"reward/*"}, false, true},
       {"distillation loss (per term)", "loss", {"loss_action", "loss_command", "loss_latent", "loss_motion"}, true},
       {"motion estimate rmse", "m/s, m, rad", {"motion_rmse/*"}, true},
