@@ -31,6 +31,8 @@ hipan_test(test_tasks SOURCES tasks/locomotion_rewards_test.cc tasks/command_cur
 hipan_test(test_metrics_log SOURCES rl/metrics_log_test.cc LIBS hipan_rl_io)
 hipan_test(test_rl SOURCES rl/rl_test.cc rl/nav_student_test.cc LIBS hipan_rl hipan_tasks hipan_nav)
 target_precompile_headers(test_rl REUSE_FROM hipan_rl)
+hipan_test(test_distributed SOURCES rl/distributed_test.cc LIBS hipan_rl hipan_tasks)
+target_precompile_headers(test_distributed REUSE_FROM hipan_rl)
 hipan_test(test_learning SOURCES rl/learning_test.cc LIBS hipan_rl hipan_tasks hipan_world LABEL slow)
 target_precompile_headers(test_learning REUSE_FROM hipan_rl)
 hipan_test(test_task_worlds SOURCES plan/task_world_test.cc LIBS hipan_plan LABEL slow)

@@ -9,7 +9,7 @@ target_link_libraries(hipan_bench_workloads PUBLIC hipan_body hipan_plan hipan_w
   hipan_tasks hipan_eval embree)
 target_precompile_headers(hipan_bench_workloads REUSE_FROM hipan_rl)
 
-add_executable(hipan main.cc world_cmd.cc plan_cmd.cc sense_cmd.cc sim_cmd.cc train_cmd.cc bench_cmd.cc eval_cmd.cc figure_cmd.cc locomotion_cmd.cc)
+add_executable(hipan main.cc world_cmd.cc plan_cmd.cc sense_cmd.cc sim_cmd.cc train_cmd.cc bench_cmd.cc eval_cmd.cc figure_cmd.cc locomotion_cmd.cc launch_cmd.cc)
 target_link_libraries(hipan PRIVATE hipan_eval hipan_nav hipan_rl hipan_tasks hipan_viz hipan_sim hipan_plan hipan_world hipan_bench_workloads CLI11::CLI11)
 # train_cmd.cc runs policies: it shares the rl layer's precompiled torch header
 target_precompile_headers(hipan REUSE_FROM hipan_rl)

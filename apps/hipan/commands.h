@@ -24,6 +24,8 @@ void add_sim_commands(CLI::App& app, Action& action);
 /// `hipan world export-mjcf`, registered under the world group.
 void add_export_mjcf_command(CLI::App& world_app, Action& action);
 void add_train_commands(CLI::App& app, Action& action);
+/// `hipan launch`: N local ranks of a command, torchrun's way (issue #47).
+void add_launch_command(CLI::App& app, Action& action);
 void add_bench_commands(CLI::App& app, Action& action);
 void add_eval_commands(CLI::App& app, Action& action);
 void add_figure_commands(CLI::App& app, Action& action);

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   cli::add_sense_commands(app, action);
   cli::add_sim_commands(app, action);
   cli::add_train_commands(app, action);
+  cli::add_launch_command(app, action);
   cli::add_bench_commands(app, action);
   cli::add_eval_commands(app, action);
   cli::add_figure_commands(app, action);

@@ -10,6 +10,7 @@
 #include "hipan/core/config.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "hipan/rl/distributed.h"
 #include "hipan/rl/policy_file.h"
 #include "hipan/rl/trainer_registry.h"
 #include "hipan/tasks/registry.h"
@@ -70,12 +71,13 @@ void run_train(const TrainArgs& a) {
   std::signal(SIGTERM, on_signal);
   const RunOverrides overrides{a.task, a.iterations, a.seed};
   auto run = make_training_run(reader, overrides, make_task, a.out);
+  const ProcessGroup* group = process_group();  // a distributed run's ranks (issue #47): rank 0 reports
   if (a.resume) {
     run->resume();
-    std::cerr << fmt::format("resumed {} at iteration {}\n", a.out, run->iteration());
+    std::cerr << fmt::format("{}resumed {} at iteration {}\n", rank_prefix(group), a.out, run->iteration());
   }
   run->train();
-  std::cout << run->report() << "\n";
+  if (group == nullptr || group->rank() == 0) std::cout << run->report() << "\n";
   if (training_stop_requested()) throw Error("stopped by a signal; checkpoint saved, continue with --resume");
 }
 

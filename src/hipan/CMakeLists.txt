@@ -36,7 +36,17 @@ target_link_libraries(hipan_sim PUBLIC hipan_world hipan_robot ${MUJOCO_LIBRARY}
 add_library(hipan_rl_io STATIC rl/safetensors.cc rl/policy_file.cc rl/blas_check.cc rl/metrics_log.cc)
 target_link_libraries(hipan_rl_io PUBLIC hipan_core)
 add_library(hipan_rl STATIC rl/modules.cc rl/gae.cc rl/ppo.cc rl/runner.cc rl/trainer.cc rl/dagger.cc rl/student.cc
-            rl/nav_student.cc rl/trainer_registry.cc)
+            rl/nav_student.cc rl/trainer_registry.cc rl/distributed.cc rl/data_parallel.cc)
+# training across processes (issue #47): libtorch's c10d ProcessGroupGloo, whose header needs
+# gloo's (libgloo-dev); without them the build has the one-process path only
+find_path(HIPAN_GLOO_INCLUDE gloo/config.h)
+find_file(HIPAN_C10D_GLOO torch/csrc/distributed/c10d/ProcessGroupGloo.hpp PATHS ${TORCH_INCLUDE_DIRS})
+if(HIPAN_GLOO_INCLUDE AND HIPAN_C10D_GLOO)
+  set_source_files_properties(rl/distributed.cc PROPERTIES COMPILE_DEFINITIONS USE_C10D_GLOO SKIP_PRECOMPILE_HEADERS ON)
+  message(STATUS "hipan: distributed training with c10d/Gloo")
+else()
+  message(STATUS "hipan: no libgloo-dev: distributed training (WORLD_SIZE > 1) is not built, one process only")
+endif()
 target_link_libraries(hipan_rl PUBLIC hipan_rl_io ${TORCH_LIBRARIES})
 target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 

@@ -46,14 +46,18 @@ void NormalizerImpl::update(const torch::Tensor& input) {
   torch::NoGradGuard guard;
   const double n = static_cast<double>(input.size(0));
   if (n == 0) return;
+  const auto x = normalized.defined() ? input.index_select(1, normalized) : input;
+  fold(n, x.mean(0), x.var(0, /*unbiased=*/false));
+}
+
+void NormalizerImpl::fold(double n, const torch::Tensor& batch_mean, const torch::Tensor& batch_var) {
+  torch::NoGradGuard guard;
+  if (n == 0) return;
   const bool part = normalized.defined();
-  const auto x = part ? input.index_select(1, normalized) : input;
   const auto m = part ? mean.index_select(0, normalized) : mean;
   const auto v = part ? var.index_select(0, normalized) : var;
   const double c = count.item<double>();
   const double total = c + n;
-  const auto batch_mean = x.mean(0);
-  const auto batch_var = x.var(0, /*unbiased=*/false);
   const auto delta = batch_mean - m;
   // parallel variance merge (chan et al.)
   const auto new_mean = m + delta * (n / total);

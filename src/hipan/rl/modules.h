@@ -33,6 +33,9 @@ struct NormalizerImpl : torch::nn::Module {
   void keep_identity(const torch::Tensor& dims);
   /// Folds a batch (B x dim) into the running statistics.
   void update(const torch::Tensor& x);
+  /// Folds a batch given by its size and moments over the normalised dims (its population
+  /// variance): what update does once it has them, and what ranks that pooled theirs call.
+  void fold(double n, const torch::Tensor& batch_mean, const torch::Tensor& batch_var);
   torch::Tensor forward(const torch::Tensor& x) const;
   torch::Tensor mean, var, count;
   double eps{1e-2};

@@ -51,19 +51,27 @@ void run_training(TrainingAlgorithm& algo, const RunSettings& s, const std::stri
                   const std::filesystem::path& out, bool progress) {
   using clock = std::chrono::steady_clock;
   auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
-  write_file_atomic(out / "config.yaml", s.source_yaml);
-  // and every config file the run's set-up read (sim.yaml, the randomisation presets, the worlds,
-  // the response model ...), as they were: DIR/inputs.yaml, path -> text (issue #23)
-  YAML::Emitter inputs;
-  inputs << YAML::BeginMap;
-  for (const auto& [path, text] : ConfigReader::loaded_files()) inputs << YAML::Key << path << YAML::Value << YAML::Literal << text;
-  inputs << YAML::EndMap;
-  write_file_atomic(out / "inputs.yaml", std::string(inputs.c_str()) + "\n");
+  const bool writer = algo.rank() == 0;  // a distributed run's files are rank 0's (issue #47)
+  if (writer) {
+    write_file_atomic(out / "config.yaml", s.source_yaml);
+    // and every config file the run's set-up read (sim.yaml, the randomisation presets, the worlds,
+    // the response model ...), as they were: DIR/inputs.yaml, path -> text (issue #23)
+    YAML::Emitter inputs;
+    inputs << YAML::BeginMap;
+    for (const auto& [path, text] : ConfigReader::loaded_files()) inputs << YAML::Key << path << YAML::Value << YAML::Literal << text;
+    inputs << YAML::EndMap;
+    write_file_atomic(out / "inputs.yaml", std::string(inputs.c_str()) + "\n");
+  }
   // a quiet run silences its own line only, not every later one in the process
-  Progress line(label, s.iterations, "it", !progress);
+  Progress line(label, s.iterations, "it", !progress || !writer);
   line.skip(algo.iteration());
   auto last_save = clock::now();
-  while (algo.iteration() < s.iterations && !training_stop_requested() && algo.wall_s() < 3600.0 * s.max_wall_hours) {
+  // every rank runs the same iterations and saves at the same ones: a stop request or the wall cap
+  // on any rank stops them all, a save due on any rank saves them all
+  auto stop_now = [&]() -> bool {
+    return algo.agree({training_stop_requested() || algo.wall_s() >= 3600.0 * s.max_wall_hours})[0];
+  };
+  while (algo.iteration() < s.iterations && !stop_now()) {
     const auto start = clock::now();
     algo.collect();
     const auto mid = clock::now();
@@ -72,12 +80,12 @@ void run_training(TrainingAlgorithm& algo, const RunSettings& s, const std::stri
     const std::string note = algo.close_iteration(time);
     line.advance(1, note + wall_cap_note(algo.wall_s(), s.max_wall_hours));
     const bool snapshot = s.snapshot_interval > 0 && algo.iteration() % s.snapshot_interval == 0;
-    if (snapshot || algo.iteration() % s.save_interval == 0 ||
-        seconds(last_save, clock::now()) / 60.0 >= s.save_minutes) {
+    const bool due = algo.agree({seconds(last_save, clock::now()) / 60.0 >= s.save_minutes})[0];
+    if (snapshot || algo.iteration() % s.save_interval == 0 || due) {
       algo.save();  // a run in progress can be evaluated as it goes
       last_save = clock::now();
     }
-    if (snapshot) keep_snapshot(out, algo.iteration());
+    if (snapshot && writer) keep_snapshot(out, algo.iteration());
   }
   line.finish(algo.summary());
   algo.save();

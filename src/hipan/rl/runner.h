@@ -61,6 +61,11 @@ class TrainingAlgorithm {
   virtual double wall_s() const = 0;
   /// The progress line's last words ("return 12.3").
   virtual std::string summary() const = 0;
+  /// This process's rank in a distributed run (issue #47): rank 0 alone writes the run's files and
+  /// shows the progress line.
+  virtual int rank() const { return 0; }
+  /// The loop's decisions (stop, save) agreed on by every rank: each true if any rank's is.
+  virtual std::vector<bool> agree(const std::vector<bool>& flags) { return flags; }
 };
 
 /// Set from a signal handler: the loop checkpoints and returns.

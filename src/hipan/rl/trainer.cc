@@ -12,6 +12,7 @@
 #include "hipan/core/files.h"
 #include "hipan/core/progress.h"
 #include "hipan/rl/blas_check.h"
+#include "hipan/rl/data_parallel.h"
 #include "hipan/rl/gae.h"
 #include "hipan/rl/policy_file.h"
 #include "hipan/rl/safetensors.h"
@@ -40,6 +41,41 @@ std::string slice_of(const ObsLayout& layout, int index) {
   return "?";
 }
 
+// a checkpoint's world size (1 when it predates issue #47), and the refusal of another one
+void require_world_size(torch::serialize::InputArchive& ar, int world_size, const std::string& origin) {
+  torch::Tensor w;
+  const int written = ar.try_read("world_size", w) ? static_cast<int>(w.item<int64_t>()) : 1;
+  if (written != world_size) {
+    throw UsageError(fmt::format("{}: written by a run of {} rank{}, resumed with {} (WORLD_SIZE): resume with the "
+                                 "same world size (a curriculum's state is per rank)",
+                                 origin, written, written == 1 ? "" : "s", world_size));
+  }
+}
+
+// the episodes' bookkeeping (finished, in flight) and the rng, as a checkpoint holds them
+void read_episodes(torch::serialize::InputArchive& ar, EpisodeTracker& episodes, int num_envs, bool resumes) {
+  torch::Tensor finished, current;
+  ar.read("finished", finished);
+  ar.read("current", current);
+  std::vector<float> returns, lengths;
+  for (int64_t i = 0; i + 1 < finished.numel(); i += 2) {
+    returns.push_back(finished[i].item<float>()), lengths.push_back(finished[i + 1].item<float>());
+  }
+  episodes.restore(returns, lengths);
+  if (current.numel() != 2 * num_envs) throw Error("the checkpoint was written for another number of envs");
+  const auto cur = current.contiguous();
+  const float* c = cur.data_ptr<float>();
+  episodes.restore_current(std::vector<float>(c, c + num_envs), std::vector<float>(c + num_envs, c + 2 * num_envs));
+  if (!resumes) episodes.clear_current();
+}
+
+void write_episodes(torch::serialize::OutputArchive& ar, const EpisodeTracker& episodes) {
+  std::vector<float> ep;
+  for (const auto& [r, l] : episodes.finished()) ep.push_back(r), ep.push_back(l);
+  ar.write("finished", torch::tensor(ep, torch::kFloat32));
+  ar.write("current", torch::cat({torch::tensor(episodes.current_returns()), torch::tensor(episodes.current_lengths())}));
+}
+
 }  // namespace
 
 EncodedSpan encoded_span(const ObsLayout& layout, const ActorCriticConfig& network) {
@@ -61,11 +97,12 @@ EncodedSpan encoded_span(const ObsLayout& layout, const ActorCriticConfig& netwo
   return span;
 }
 
-PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir)
+PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir, ProcessGroup* group)
     : env_(env),
       config_(config),
       out_(std::move(out_dir)),
-      gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)),
+      group_(group),
+      gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed + (group == nullptr ? 0 : group->rank()))),
       episodes_(env.num_envs()),
       metrics_("iteration,samples,wall_s,mean_return,mean_episode_length,surrogate_loss,value_loss,entropy,kl,"
                "learning_rate,action_std,samples_per_s,curriculum,rollout_s,update_s") {
@@ -105,7 +142,18 @@ PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir)
   if (!config.ppo.init_policy.empty()) init_from_policy(config.ppo.init_policy);
   lr_ = config.ppo.learning_rate;
   optimizer_ = std::make_unique<torch::optim::Adam>(policy_->parameters(), torch::optim::AdamOptions(lr_));
+  broadcast_tensors(group_, replicated());  // every replica starts as rank 0's
 }
+
+std::vector<torch::Tensor> PpoTrainer::replicated() const {
+  std::vector<torch::Tensor> t = policy_->parameters();
+  for (const Normalizer* n : {&obs_norm_, &critic_norm_}) {
+    t.push_back((*n)->mean), t.push_back((*n)->var), t.push_back((*n)->count);
+  }
+  return t;
+}
+
+std::vector<bool> PpoTrainer::agree(const std::vector<bool>& flags) { return any_rank(group_, flags); }
 
 void PpoTrainer::init_from_policy(const fs::path& file) {
   if (!fs::exists(file)) throw UsageError(fmt::format("ppo.init_policy: {} does not exist", file.string()));
@@ -185,8 +233,7 @@ void PpoTrainer::rollout() {
         mc = c.index_select(1, mirror_critic_[0]) * mirror_critic_[1];
       }
       if (p.normalize_obs) {
-        obs_norm_->update(o);
-        critic_norm_->update(c);
+        update_normalizers(group_, {&obs_norm_, &critic_norm_}, {o, c});  // every rank's batch (issue #47)
         o = obs_norm_->forward(o);
         c = critic_norm_->forward(c);
         if (symmetric) mo = obs_norm_->forward(mo), mc = critic_norm_->forward(mc);
@@ -227,7 +274,7 @@ void PpoTrainer::rollout() {
   const auto adv_raw = compute_gae(s_rew, s_val, s_done, last_values, p.gamma, p.lambda);
   batch_.returns = (adv_raw + s_val).reshape({-1});
   auto adv = adv_raw.reshape({-1});
-  batch_.advantages = (adv - adv.mean()) / (adv.std() + 1e-8);
+  batch_.advantages = normalize_across_ranks(group_, adv);  // one batch of every rank's samples
   const int64_t B = static_cast<int64_t>(T) * N;
   batch_.obs = s_obs.reshape({B, od});
   batch_.critic = s_crit.reshape({B, cd});
@@ -245,7 +292,7 @@ void PpoTrainer::rollout() {
           gaussian_log_prob(batch_.mirrored_actions, policy_->action_mean(batch_.mirrored_obs), policy_->action_std());
     }
   }
-  samples_ += B;
+  samples_ += B * (group_ == nullptr ? 1 : group_->size());  // the run's samples, every rank's
   last_.extras = extras;
 }
 
@@ -308,12 +355,14 @@ void PpoTrainer::update() {
       const double kl =
           gaussian_kl(b_mu.index_select(0, idx), old_std, mu.slice(0, 0, mb).detach(), sigma.detach()).item<double>();
       const bool warmup = iteration_ < p.critic_warmup;  // the critic alone learns; the actor's kl stays 0
-      if (p.adaptive_lr && !warmup) {
-        lr_ = adapt_learning_rate(lr_, kl, p.desired_kl);
+      auto adapt = [&](double minibatch_kl) {
+        if (!p.adaptive_lr || warmup) return;
+        lr_ = adapt_learning_rate(lr_, minibatch_kl, p.desired_kl);
         for (auto& group : optimizer_->param_groups()) {
           static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
         }
-      }
+      };
+      if (group_ == nullptr) adapt(kl);  // ranks adapt once the kl is every rank's mean, below
       const auto ratio = torch::exp(logp - old_logp);
       if (augment && e == 0 && m == 0) {
         // the share of mirrored samples outside the clip range before the first step (issue #19):
@@ -329,15 +378,19 @@ void PpoTrainer::update() {
         loss = loss + ls - p.entropy_coef * entropy.mean();
         if (mirror_loss) loss = loss + p.mirror_loss_coef * mirror_term;
       }
-      if (!std::isfinite(loss.item<double>())) {
-        // a diverged minibatch (v8h: a ratio overflowed, the loss went to nan and with it every
-        // weight): skipped, counted, never applied
+      const bool finite = std::isfinite(loss.item<double>());
+      optimizer_->zero_grad();
+      if (finite) loss.backward();
+      // a diverged minibatch (v8h: a ratio overflowed, the loss went to nan and with it every
+      // weight): skipped, counted, never applied; with ranks, skipped by all when one diverged
+      double mean_kl = kl;
+      const bool apply = average_gradients(group_, policy_->parameters(), finite, mean_kl);
+      if (!apply) {
         ++nonfinite;
         continue;
       }
+      if (group_ != nullptr) adapt(mean_kl);
       if (mirror_loss) sum_mirror += mirror_term.item<double>();
-      optimizer_->zero_grad();
-      loss.backward();
       torch::nn::utils::clip_grad_norm_(policy_->parameters(), p.max_grad_norm);
       optimizer_->step();
       sum_s += ls.item<double>(), sum_v += lv.item<double>(), sum_e += entropy.mean().item<double>(), sum_kl += kl;
@@ -360,7 +413,9 @@ void PpoTrainer::update() {
   last_.action_std = policy_->action_std().mean().item<double>();
 }
 
-void PpoTrainer::write_logs() const { metrics_.write(out_ / "metrics.csv"); }
+void PpoTrainer::write_logs() const {
+  if (rank() == 0) metrics_.write(out_ / "metrics.csv");
+}
 
 void PpoTrainer::train(bool progress) { run_training(*this, config_, "train " + config_.task, out_, progress); }
 
@@ -374,7 +429,8 @@ std::string PpoTrainer::close_iteration(const IterationTime& time) {
   last_.wall_s = wall_s_;
   last_.mean_return = episodes_.mean_return();
   last_.mean_length = episodes_.mean_length();
-  last_.samples_per_s = static_cast<double>(config_.ppo.steps_per_env) * env_.num_envs() / time.total();
+  last_.samples_per_s = static_cast<double>(config_.ppo.steps_per_env) * env_.num_envs() *
+                        (group_ == nullptr ? 1 : group_->size()) / time.total();
   double level = 0;
   if (last_.extras.count("curriculum")) level = last_.extras.at("curriculum");
   // the env's logged means follow as columns (MetricsLog: first-seen order, new keys last)
@@ -389,6 +445,11 @@ std::string PpoTrainer::close_iteration(const IterationTime& time) {
 }
 
 void PpoTrainer::save() {
+  check_replicas_agree(group_, policy_->parameters());
+  if (rank() != 0) {
+    save_rank_state(out_ / "ranks" / (std::to_string(rank()) + ".pt"));
+    return;
+  }
   save_checkpoint(out_ / "checkpoint.pt");
   export_policy(out_ / "policy.safetensors");
 }
@@ -408,12 +469,10 @@ void PpoTrainer::save_checkpoint(const fs::path& path) const {
   ar.write("generator", gen_.get_state());
   ar.write("counters", torch::tensor({static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_, lr_},
                                      torch::kFloat64));
+  ar.write("world_size", torch::tensor({group_ == nullptr ? 1 : group_->size()}, torch::kInt64));
   ar.write("env_state", bytes_tensor(env_.save_state()));
   ar.write("metrics", bytes_tensor(metrics_.serialize()));
-  std::vector<float> ep;
-  for (const auto& [r, l] : episodes_.finished()) ep.push_back(r), ep.push_back(l);
-  ar.write("finished", torch::tensor(ep, torch::kFloat32));
-  ar.write("current", torch::cat({torch::tensor(episodes_.current_returns()), torch::tensor(episodes_.current_lengths())}));
+  write_episodes(ar, episodes_);
   const fs::path tmp = temp_path_for(path);
   ar.save_to(tmp.string());
   commit_temp_file(tmp, path);
@@ -421,9 +480,20 @@ void PpoTrainer::save_checkpoint(const fs::path& path) const {
 
 void PpoTrainer::load_checkpoint(const fs::path& path) {
   if (!fs::exists(path)) throw Error(path.string() + ": no such checkpoint");
-  torch::serialize::InputArchive ar, model, on, cn, opt;
+  torch::serialize::InputArchive ar;
   try {
     ar.load_from(path.string());
+  } catch (const c10::Error& e) {
+    throw Error(path.string() + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) +
+                ")");
+  }
+  load_archive(ar, path.string());
+}
+
+void PpoTrainer::load_archive(torch::serialize::InputArchive& ar, const std::string& origin) {
+  torch::serialize::InputArchive model, on, cn, opt;
+  require_world_size(ar, group_ == nullptr ? 1 : group_->size(), origin);
+  try {
     ar.read("model", model);
     ar.read("obs_norm", on);
     ar.read("critic_norm", cn);
@@ -433,13 +503,11 @@ void PpoTrainer::load_checkpoint(const fs::path& path) {
     critic_norm_->load(cn);
     keep_identity_dims();
     optimizer_->load(opt);
-    torch::Tensor g, counters, env_state, metrics, finished, current;
+    torch::Tensor g, counters, env_state, metrics;
     ar.read("generator", g);
     ar.read("counters", counters);
     ar.read("env_state", env_state);
     ar.read("metrics", metrics);
-    ar.read("finished", finished);
-    ar.read("current", current);
     gen_.set_state(g);
     iteration_ = static_cast<int>(counters[0].item<double>());
     samples_ = static_cast<int64_t>(counters[1].item<double>());
@@ -447,20 +515,49 @@ void PpoTrainer::load_checkpoint(const fs::path& path) {
     lr_ = counters[3].item<double>();
     for (auto& group : optimizer_->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
     env_.load_state(tensor_bytes(env_state));
-    metrics_.restore(tensor_bytes(metrics), out_ / "metrics.csv");
-    std::vector<float> returns, lengths;
-    for (int64_t i = 0; i + 1 < finished.numel(); i += 2) {
-      returns.push_back(finished[i].item<float>()), lengths.push_back(finished[i + 1].item<float>());
-    }
-    episodes_.restore(returns, lengths);
-    const int N = env_.num_envs();
-    if (current.numel() != 2 * N) throw Error("the checkpoint was written for another number of envs");
-    const auto cur = current.contiguous();
-    const float* c = cur.data_ptr<float>();
-    episodes_.restore_current(std::vector<float>(c, c + N), std::vector<float>(c + N, c + 2 * N));
-    if (!env_.resumes_episodes()) episodes_.clear_current();
+    if (rank() == 0) metrics_.restore(tensor_bytes(metrics), out_ / "metrics.csv");
+    read_episodes(ar, episodes_, env_.num_envs(), env_.resumes_episodes());
   } catch (const c10::Error& e) {
-    throw Error(path.string() + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) +
+    throw Error(origin + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) + ")");
+  }
+}
+
+void PpoTrainer::save_rank_state(const fs::path& path) const {
+  torch::serialize::OutputArchive ar;
+  ar.write("generator", gen_.get_state());
+  ar.write("counters", torch::tensor({static_cast<double>(iteration_)}, torch::kFloat64));
+  ar.write("world_size", torch::tensor({group_ == nullptr ? 1 : group_->size()}, torch::kInt64));
+  ar.write("env_state", bytes_tensor(env_.save_state()));
+  write_episodes(ar, episodes_);
+  fs::create_directories(path.parent_path());
+  const fs::path tmp = temp_path_for(path);
+  ar.save_to(tmp.string());
+  commit_temp_file(tmp, path);
+}
+
+void PpoTrainer::load_rank_state(const fs::path& path) {
+  if (!fs::exists(path)) {
+    throw Error(fmt::format("{}{}: no such file: rank {}'s part of the checkpoint (its env, rng and episodes) is "
+                            "written there by that rank",
+                            rank_prefix(group_), path.string(), rank()));
+  }
+  torch::serialize::InputArchive ar;
+  try {
+    ar.load_from(path.string());
+    require_world_size(ar, group_ == nullptr ? 1 : group_->size(), path.string());
+    torch::Tensor g, counters, env_state;
+    ar.read("generator", g);
+    ar.read("counters", counters);
+    ar.read("env_state", env_state);
+    if (static_cast<int>(counters[0].item<double>()) != iteration_) {
+      throw Error(fmt::format("{}: rank {}'s state is of iteration {}, the checkpoint of iteration {}", path.string(),
+                              rank(), static_cast<int>(counters[0].item<double>()), iteration_));
+    }
+    gen_.set_state(g);
+    env_.load_state(tensor_bytes(env_state));
+    read_episodes(ar, episodes_, env_.num_envs(), env_.resumes_episodes());
+  } catch (const c10::Error& e) {
+    throw Error(path.string() + ": corrupted or incompatible rank state (" + std::string(e.what_without_backtrace()) +
                 ")");
   }
 }
@@ -470,7 +567,30 @@ torch::Tensor PpoTrainer::act_deterministic(const torch::Tensor& obs) {
   return policy_->action_mean(config_.ppo.normalize_obs ? obs_norm_->forward(obs) : obs);
 }
 
-void PpoTrainer::resume() { load_checkpoint(out_ / "checkpoint.pt"); }
+void PpoTrainer::resume() {
+  const fs::path path = out_ / "checkpoint.pt";
+  if (group_ == nullptr) return load_checkpoint(path);
+  // rank 0's checkpoint is every rank's (ranks on other machines have no copy of it), then each
+  // rank > 0 its own part
+  std::string bytes;
+  if (rank() == 0) {
+    if (!fs::exists(path)) throw Error(path.string() + ": no such checkpoint");
+    bytes = read_file(path);
+    group_->publish("hipan/resume/checkpoint", bytes);
+  } else {
+    bytes = group_->fetch("hipan/resume/checkpoint");
+  }
+  torch::serialize::InputArchive ar;
+  try {
+    ar.load_from(bytes.data(), bytes.size());
+  } catch (const c10::Error& e) {
+    throw Error(path.string() + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) +
+                ")");
+  }
+  load_archive(ar, path.string());
+  if (rank() != 0) load_rank_state(out_ / "ranks" / (std::to_string(rank()) + ".pt"));
+  check_replicas_agree(group_, policy_->parameters());
+}
 
 void PpoTrainer::export_policy(const fs::path& path) const {
   SafetensorsFile f;

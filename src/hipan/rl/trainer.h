@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hipan/core/config.h"
+#include "hipan/rl/distributed.h"
 #include "hipan/rl/metrics_log.h"
 #include "hipan/rl/ppo.h"
 #include "hipan/rl/runner.h"
@@ -39,15 +40,24 @@ EncodedSpan encoded_span(const ObsLayout& layout, const ActorCriticConfig& netwo
 
 class PpoTrainer : public TrainingAlgorithm {
  public:
-  PpoTrainer(VecEnv& env, const TrainConfig& config, std::filesystem::path out_dir);
+  /// group: the run's ranks (issue #47; process_group(), from the launch variables), nullptr for one
+  /// process. Each rank rolls out its own envs with seed + rank; the replicas start from rank 0's
+  /// parameters and stay one model (rl/data_parallel.h).
+  PpoTrainer(VecEnv& env, const TrainConfig& config, std::filesystem::path out_dir,
+             ProcessGroup* group = process_group());
 
   /// Trains until `config.iterations` (or a stop request); checkpoints every save_interval,
   /// at the end and on stop. progress: print the live line.
   void train(bool progress = true);
-  /// Continues from DIR/checkpoint.pt: weights, optimiser, normalisers, rng, env, logs.
+  /// Continues from DIR/checkpoint.pt: weights, optimiser, normalisers, rng, env, logs. Ranks: rank
+  /// 0 reads it and hands it to the others through the store; each rank > 0 then reads its own
+  /// env, rng and episodes from DIR/ranks/RANK.pt. Refused, by name, with another world size.
   void resume();
   void save_checkpoint(const std::filesystem::path& path) const;
   void load_checkpoint(const std::filesystem::path& path);
+  /// A rank > 0's own part of a checkpoint: its env's state (a curriculum's levels), rng, episodes.
+  void save_rank_state(const std::filesystem::path& path) const;
+  void load_rank_state(const std::filesystem::path& path);
   /// The deployment file (safetensors): actor, log-std, normaliser, layout and config metadata.
   void export_policy(const std::filesystem::path& path) const;
 
@@ -71,6 +81,8 @@ class PpoTrainer : public TrainingAlgorithm {
   std::string close_iteration(const IterationTime& time) override;
   void save() override;
   std::string summary() const override;
+  int rank() const override { return group_ == nullptr ? 0 : group_->rank(); }
+  std::vector<bool> agree(const std::vector<bool>& flags) override;
 
   /// Set from a signal handler: the trainer checkpoints and returns (training_stop_requested()).
   static std::atomic<bool>& stop_requested() { return training_stop_requested(); }
@@ -91,10 +103,15 @@ class PpoTrainer : public TrainingAlgorithm {
     torch::Tensor mirrored_obs, mirrored_critic;
   };
   void write_logs() const;
+  /// The checkpoint's archive, shared by the ranks (from a file or rank 0's bytes).
+  void load_archive(torch::serialize::InputArchive& ar, const std::string& origin);
+  /// The parameters and normaliser statistics every replica holds alike.
+  std::vector<torch::Tensor> replicated() const;
 
   VecEnv& env_;
   TrainConfig config_;
   std::filesystem::path out_;
+  ProcessGroup* group_{nullptr};
   torch::Generator gen_;
   ActorCritic policy_{nullptr};
   Normalizer obs_norm_{nullptr}, critic_norm_{nullptr};

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "hipan/core/error.h"
+#include "hipan/rl/distributed.h"
 #include "hipan/rl/nav_student.h"
 #include "hipan/rl/student.h"
 #include "hipan/rl/trainer.h"
@@ -62,7 +63,9 @@ std::unique_ptr<TrainingRun> make_run(Config config, const ConfigReader& reader,
                                       const EnvMaker& make_env, const std::filesystem::path& out,
                                       typename Run<T, Config>::Report report) {
   o.apply(config);
-  auto env = make_env(config.task, reader.child("env"), config.num_envs, config.seed);
+  // a distributed run's ranks each roll out their own robots: the env's seed is seed + rank (issue #47)
+  const ProcessGroup* group = process_group();
+  auto env = make_env(config.task, reader.child("env"), config.num_envs, config.seed + (group ? group->rank() : 0));
   record_resolved(reader, o, config);
   return std::make_unique<Run<T, Config>>(std::move(env), config, out, std::move(report));
 }
