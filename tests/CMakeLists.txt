@@ -51,6 +51,13 @@ hipan_test(test_fuzz_replay SOURCES fuzz/fuzz_replay_test.cc fuzz/fuzz_input.cc 
 target_compile_definitions(test_fuzz_replay PRIVATE HIPAN_FUZZ_REPLAY)
 hipan_test(test_cli SOURCES apps/cli_test.cc LIBS hipan_core)
 add_dependencies(test_cli hipan)
+# training across processes (issue #47), as processes: hipan launch, a killed rank; and to a target
+hipan_test(test_launch SOURCES apps/launch_test.cc)
+hipan_test(test_launch_learning SOURCES apps/launch_learning_test.cc LABEL slow)
+foreach(t test_launch test_launch_learning)
+  add_dependencies(${t} hipan)
+  target_compile_definitions(${t} PRIVATE HIPAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()
 
 # hipan view in a real browser (issue #22): headless chromium driven by playwright-core (node);
 # exits 77, a skip, only when chromium cannot start

@@ -19,8 +19,10 @@
 #include "hipan/core/error.h"
 #include "hipan/rl/data_parallel.h"
 #include "hipan/rl/distributed.h"
+#include "hipan/rl/student.h"
 #include "hipan/rl/trainer.h"
 #include "hipan/tasks/classic.h"
+#include "hipan/tasks/locomotion.h"
 
 using namespace hipan;
 namespace fs = std::filesystem;
@@ -291,4 +293,46 @@ TEST(DataParallel, PpoReplicasStayOneModelAndResumeOnlyWithTheirWorldSize) {
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("written by a run of 2 ranks, resumed with 1"), std::string::npos) << e.what();
   }
+}
+
+TEST(DataParallel, DaggerReplicasStayOneModelAndEachRankKeepsItsCheckpoint) {
+  if (!distributed_available()) GTEST_SKIP() << "built without libgloo-dev";
+  const hipan::testing::TempDir dir("dist_dagger");
+  // a small locomotion teacher of the shipped form, one process
+  LocomotionConfig lc;
+  lc.flat = true;
+  lc.dr_preset = "none";
+  LocomotionEnv teacher_env(lc, 4, 1);
+  TrainConfig tc = cartpole_config(1);
+  tc.task = "locomotion", tc.num_envs = 4, tc.ppo.steps_per_env = 4, tc.ppo.minibatches = 1;
+  tc.ppo.network.encoder_slices = {"domain", "height_scan"}, tc.ppo.network.encoder_hidden = {16};
+  tc.ppo.network.latent = 6, tc.source_yaml = "task: locomotion\n";
+  PpoTrainer(teacher_env, tc, dir / "teacher", nullptr).train(false);
+  lc.student_history = 4;
+  StudentTrainConfig sc;
+  sc.task = "locomotion", sc.teacher = dir / "teacher" / "policy.safetensors", sc.num_envs = 4;
+  sc.steps_per_env = 4, sc.dataset_size = 32, sc.minibatch = 8, sc.updates_per_iteration = 2;
+  sc.network.motion_history = 2, sc.network.domain_hidden = {16}, sc.network.motion_hidden = {8};
+  sc.source_yaml = "task: locomotion\n";
+  std::vector<std::vector<torch::Tensor>> params(2);
+  for (const int iterations : {2, 3}) {  // trained, then resumed
+    run_ranks(2, [&](ProcessGroup& g) {
+      LocomotionEnv env(lc, 4, 2 + g.rank());
+      StudentTrainConfig c = sc;
+      c.iterations = iterations;
+      StudentTrainer st(env, c, dir / ("student" + std::to_string(g.rank())), &g);
+      if (iterations == 3) st.resume();
+      st.train(false);
+      EXPECT_EQ(st.samples(), iterations * 2 * 4 * 4);  // every rank's
+      params[g.rank()].clear();
+      for (const auto& p : st.student()->parameters()) params[g.rank()].push_back(p.detach().clone());
+    });
+    for (size_t i = 0; i < params[0].size(); ++i) EXPECT_TRUE(torch::equal(params[0][i], params[1][i])) << i;
+  }
+  EXPECT_TRUE(fs::exists(dir / "student0" / "student.safetensors"));
+  EXPECT_FALSE(fs::exists(dir / "student1" / "student.safetensors"));
+  EXPECT_TRUE(fs::exists(dir / "student1" / "ranks" / "1.pt"));
+  LocomotionEnv env(lc, 4, 2);
+  StudentTrainer one(env, sc, dir / "student0", nullptr);
+  EXPECT_THROW(one.resume(), UsageError);
 }

@@ -127,6 +127,23 @@ std::vector<bool> any_rank(ProcessGroup* group, const std::vector<bool>& flags) 
   return out;
 }
 
+int world_size_of(const ProcessGroup* group) { return group == nullptr ? 1 : group->size(); }
+int rank_of(const ProcessGroup* group) { return group == nullptr ? 0 : group->rank(); }
+
+std::filesystem::path rank_checkpoint_path(const std::filesystem::path& dir, const ProcessGroup* group) {
+  if (rank_of(group) == 0) return dir / "checkpoint.pt";
+  return dir / "ranks" / (std::to_string(group->rank()) + ".pt");
+}
+
+void require_world_size(int written, const ProcessGroup* group, const std::string& origin) {
+  const int now = world_size_of(group);
+  if (written != now) {
+    throw UsageError(fmt::format("{}: written by a run of {} rank{}, resumed with {} (WORLD_SIZE): resume with the "
+                                 "same world size (a curriculum's state is per rank)",
+                                 origin, written, written == 1 ? "" : "s", now));
+  }
+}
+
 void check_replicas_agree(ProcessGroup* group, const std::vector<torch::Tensor>& params) {
   if (group == nullptr) return;
   const auto buffer = flat(params).to(torch::kFloat64);

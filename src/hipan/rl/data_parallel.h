@@ -6,6 +6,7 @@
 
 #include <torch/torch.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,15 @@ torch::Tensor normalize_across_ranks(ProcessGroup* group, const torch::Tensor& x
 
 /// Any rank's flag: the loop's stop and save decisions, agreed on (one all-reduce).
 std::vector<bool> any_rank(ProcessGroup* group, const std::vector<bool>& flags);
+
+/// The group's size (1 without one) and this process's rank (0).
+int world_size_of(const ProcessGroup* group);
+int rank_of(const ProcessGroup* group);
+/// Where this rank's checkpoint lives: DIR/checkpoint.pt for rank 0 (and one process), DIR/ranks/RANK.pt
+/// for the others (a distillation run's ranks each keep a whole one: model, optimiser, env, rng).
+std::filesystem::path rank_checkpoint_path(const std::filesystem::path& dir, const ProcessGroup* group);
+/// Refuses, by name, a checkpoint written by another number of ranks (UsageError).
+void require_world_size(int written, const ProcessGroup* group, const std::string& origin);
 
 /// Throws Error when the ranks' parameters differ (their sums and sums of squares disagree): a
 /// check at each checkpoint that the replicas stayed one model.

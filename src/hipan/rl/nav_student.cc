@@ -11,6 +11,7 @@
 #include "hipan/core/files.h"
 #include "hipan/core/parallel.h"
 #include "hipan/rl/blas_check.h"
+#include "hipan/rl/data_parallel.h"
 #include "hipan/rl/ppo.h"
 #include "hipan/rl/student.h"
 
@@ -187,11 +188,13 @@ NavStudent initial_nav_student(const PolicyFile& teacher, int h, int w, int rest
   return s;
 }
 
-NavStudentTrainer::NavStudentTrainer(VecEnv& env, const NavStudentTrainConfig& config, fs::path out_dir)
+NavStudentTrainer::NavStudentTrainer(VecEnv& env, const NavStudentTrainConfig& config, fs::path out_dir,
+                                     ProcessGroup* group)
     : env_(env),
       config_(config),
       out_(std::move(out_dir)),
-      gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)),
+      group_(group),
+      gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed + rank_of(group))),
       teacher_(nav_teacher_for(env, config.teacher)),
       metrics_(metrics_header()) {
   warn_if_reference_blas();
@@ -220,7 +223,10 @@ NavStudentTrainer::NavStudentTrainer(VecEnv& env, const NavStudentTrainConfig& c
                       std::make_unique<torch::optim::AdamOptions>(config.learning_rate * config.backbone_lr_scale));
   optimizer_ = std::make_unique<torch::optim::Adam>(std::move(groups), torch::optim::AdamOptions(config.learning_rate));
   memory_ = student_->initial_memory(env.num_envs());
+  broadcast_tensors(group_, student_->parameters());  // every replica starts as rank 0's
 }
+
+std::vector<bool> NavStudentTrainer::agree(const std::vector<bool>& flags) { return any_rank(group_, flags); }
 
 std::string NavStudentTrainer::metrics_header() const {
   return "iteration,samples,wall_s,success_rate,loss_command,loss_latent,beta,samples_per_s,collect_s,fit_s";
@@ -282,7 +288,7 @@ void NavStudentTrainer::collect() {
   }
   dataset_.push_back(std::move(chunk));
   while (static_cast<int>(dataset_.size()) > config_.dataset_chunks) dataset_.pop_front();
-  samples_ += static_cast<int64_t>(T) * N;
+  samples_ += static_cast<int64_t>(T) * N * world_size_of(group_);  // every rank's
   const auto it = extras_.find("nav/success_rate");
   if (it != extras_.end()) success_ = it->second;
   extras_["beta"] = b;
@@ -318,6 +324,8 @@ void NavStudentTrainer::learn() {
     const auto loss = lc + config_.latent_weight * lz;
     optimizer_->zero_grad();
     loss.backward();
+    double unused = 0;
+    average_gradients(group_, student_->parameters(), true, unused);  // the ranks' mean (issue #47)
     torch::nn::utils::clip_grad_norm_(student_->parameters(), config_.max_grad_norm);
     optimizer_->step();
     sum_c += lc.item<double>(), sum_z += lz.item<double>();
@@ -329,12 +337,13 @@ void NavStudentTrainer::learn() {
 std::string NavStudentTrainer::close_iteration(const IterationTime& time) {
   wall_s_ += time.total();
   ++iteration_;
-  const double rate = static_cast<double>(config_.steps_per_env) * env_.num_envs() / time.total();
+  const double rate =
+      static_cast<double>(config_.steps_per_env) * env_.num_envs() * world_size_of(group_) / time.total();
   const std::string row =
       fmt::format("{},{},{:.3f},{:.4f},{:.6g},{:.6g},{:.4f},{:.1f},{:.3f},{:.3f}", iteration_, samples_, wall_s_,
                   success_, losses_[0], losses_[1], extras_["beta"], rate, time.collect_s, time.learn_s);
   metrics_.add(row, extras_, "beta");
-  metrics_.write(out_ / "metrics.csv");
+  if (rank() == 0) metrics_.write(out_ / "metrics.csv");
   return fmt::format("success {:.2f}, loss c {:.3f} z {:.3f}, beta {:.2f}, {:.0f} samples/s", success_, losses_[0],
                      losses_[1], extras_["beta"], rate);
 }
@@ -342,7 +351,11 @@ std::string NavStudentTrainer::close_iteration(const IterationTime& time) {
 std::string NavStudentTrainer::summary() const { return fmt::format("success {:.2f}", success_); }
 
 void NavStudentTrainer::save() {
-  save_checkpoint(out_ / "checkpoint.pt");
+  check_replicas_agree(group_, student_->parameters());
+  const fs::path path = rank_checkpoint_path(out_, group_);
+  fs::create_directories(path.parent_path());
+  save_checkpoint(path);
+  if (rank() != 0) return;
   export_policy(out_ / "student.safetensors");
 }
 
@@ -352,24 +365,28 @@ void NavStudentTrainer::save_checkpoint(const fs::path& path) const {
   save_distillation_checkpoint(
       path, *student_, *optimizer_, gen_,
       {{static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_, success_}, env_.save_state(),
-       metrics_.serialize(), {}});
+       metrics_.serialize(), {}, world_size_of(group_)});
 }
 
 void NavStudentTrainer::load_checkpoint(const fs::path& path) {
   const DistillationCheckpoint c = load_distillation_checkpoint(path, *student_, *optimizer_, gen_);
+  require_world_size(c.world_size, group_, path.string());
   if (c.counters.size() < 4) throw Error(path.string() + ": not a high-level student's checkpoint");
   iteration_ = static_cast<int>(c.counters[0]);
   samples_ = static_cast<int64_t>(c.counters[1]);
   wall_s_ = c.counters[2];
   success_ = c.counters[3];
   env_.load_state(c.env_state);
-  metrics_.restore(c.metrics, out_ / "metrics.csv");
+  if (rank() == 0) metrics_.restore(c.metrics, out_ / "metrics.csv");
   // the dataset is not checkpointed (it refills from the resumed student's roll-outs), and the
   // episodes restart: the acting memory starts cleared
   memory_ = student_->initial_memory(env_.num_envs());
 }
 
-void NavStudentTrainer::resume() { load_checkpoint(out_ / "checkpoint.pt"); }
+void NavStudentTrainer::resume() {
+  load_checkpoint(rank_checkpoint_path(out_, group_));  // each rank its own whole checkpoint
+  check_replicas_agree(group_, student_->parameters());
+}
 
 void NavStudentTrainer::export_policy(const fs::path& path) const {
   std::map<std::string, std::string> md = env_.metadata();

@@ -99,7 +99,9 @@ struct NavStudentTrainConfig : DaggerSettings {
 
 class NavStudentTrainer : public TrainingAlgorithm {
  public:
-  NavStudentTrainer(VecEnv& env, const NavStudentTrainConfig& config, std::filesystem::path out_dir);
+  /// group: the run's ranks (issue #47), as StudentTrainer's.
+  NavStudentTrainer(VecEnv& env, const NavStudentTrainConfig& config, std::filesystem::path out_dir,
+                    ProcessGroup* group = process_group());
   void train(bool progress = true);
   void resume();
   void save_checkpoint(const std::filesystem::path& path) const;
@@ -123,6 +125,8 @@ class NavStudentTrainer : public TrainingAlgorithm {
   std::string close_iteration(const IterationTime& time) override;
   void save() override;
   std::string summary() const override;
+  int rank() const override { return group_ == nullptr ? 0 : group_->rank(); }
+  std::vector<bool> agree(const std::vector<bool>& flags) override;
 
  private:
   struct Chunk {
@@ -133,6 +137,7 @@ class NavStudentTrainer : public TrainingAlgorithm {
   VecEnv& env_;
   NavStudentTrainConfig config_;
   std::filesystem::path out_;
+  ProcessGroup* group_{nullptr};
   torch::Generator gen_;
   std::shared_ptr<const PolicyFile> teacher_;
   NavStudent student_{nullptr};

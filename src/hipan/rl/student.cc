@@ -11,6 +11,7 @@
 #include "hipan/core/files.h"
 #include "hipan/core/progress.h"
 #include "hipan/rl/blas_check.h"
+#include "hipan/rl/data_parallel.h"
 #include "hipan/rl/ppo.h"
 #include "hipan/rl/trainer.h"
 
@@ -173,11 +174,12 @@ TorchTeacher teacher_for(const VecEnv& env, const fs::path& file) {
 }
 }  // namespace
 
-StudentTrainer::StudentTrainer(VecEnv& env, const StudentTrainConfig& config, fs::path out_dir)
+StudentTrainer::StudentTrainer(VecEnv& env, const StudentTrainConfig& config, fs::path out_dir, ProcessGroup* group)
     : env_(env),
       config_(config),
       out_(std::move(out_dir)),
-      gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed)),
+      group_(group),
+      gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed + rank_of(group))),
       teacher_(teacher_for(env, config.teacher)),
       episodes_(env.num_envs()),
       metrics_("iteration,samples,wall_s,mean_return,loss_action,loss_latent,loss_motion,samples_per_s,collect_s,fit_s") {
@@ -220,7 +222,10 @@ StudentTrainer::StudentTrainer(VecEnv& env, const StudentTrainConfig& config, fs
   d_action_ = torch::zeros({D, env.action_dim()});
   d_latent_ = torch::zeros({D, teacher_.latent});
   d_motion_ = torch::zeros({D, teacher_.motion.size});
+  broadcast_tensors(group_, student_->parameters());  // every replica starts as rank 0's
 }
+
+std::vector<bool> StudentTrainer::agree(const std::vector<bool>& flags) { return any_rank(group_, flags); }
 
 double StudentTrainer::recent_return() const { return episodes_.mean_return(); }
 
@@ -252,7 +257,7 @@ void StudentTrainer::collect() {
     episodes_.record(res);
     for (const auto& [k, v] : res.extras) extras_[k] = v;
   }
-  samples_ += static_cast<int64_t>(config_.steps_per_env) * N;
+  samples_ += static_cast<int64_t>(config_.steps_per_env) * N * world_size_of(group_);  // every rank's
   extras_["beta"] = beta;
   extras_["teacher_share"] = teacher_share / config_.steps_per_env;
 }
@@ -280,6 +285,8 @@ void StudentTrainer::fit() {
     const auto loss = la + config_.latent_weight * lz + config_.motion_weight * lm;
     optimizer_->zero_grad();
     loss.backward();
+    double unused = 0;
+    average_gradients(group_, student_->parameters(), true, unused);  // the ranks' mean (issue #47)
     torch::nn::utils::clip_grad_norm_(student_->parameters(), config_.max_grad_norm);
     optimizer_->step();
     sums[0] += la.item<double>(), sums[1] += lz.item<double>(), sums[2] += lm.item<double>();
@@ -299,14 +306,17 @@ void StudentTrainer::fit() {
   }
 }
 
-void StudentTrainer::write_logs() const { metrics_.write(out_ / "metrics.csv"); }
+void StudentTrainer::write_logs() const {
+  if (rank() == 0) metrics_.write(out_ / "metrics.csv");
+}
 
 void StudentTrainer::train(bool progress) { run_training(*this, config_, "dagger " + config_.task, out_, progress); }
 
 std::string StudentTrainer::close_iteration(const IterationTime& time) {
   wall_s_ += time.total();
   ++iteration_;
-  const double rate = static_cast<double>(config_.steps_per_env) * env_.num_envs() / time.total();
+  const double rate =
+      static_cast<double>(config_.steps_per_env) * env_.num_envs() * world_size_of(group_) / time.total();
   const std::string row = fmt::format("{},{},{:.3f},{:.4f},{:.6g},{:.6g},{:.6g},{:.1f},{:.3f},{:.3f}", iteration_,
                                       samples_, wall_s_, recent_return(), losses_[0], losses_[1], losses_[2], rate,
                                       time.collect_s, time.learn_s);
@@ -317,7 +327,11 @@ std::string StudentTrainer::close_iteration(const IterationTime& time) {
 }
 
 void StudentTrainer::save() {
-  save_checkpoint(out_ / "checkpoint.pt");
+  check_replicas_agree(group_, student_->parameters());
+  const fs::path path = rank_checkpoint_path(out_, group_);
+  fs::create_directories(path.parent_path());
+  save_checkpoint(path);
+  if (rank() != 0) return;
   export_policy(out_ / "student.safetensors", out_ / "motion_estimator.safetensors");
 }
 
@@ -335,6 +349,7 @@ void save_distillation_checkpoint(const fs::path& path, const torch::nn::Module&
   ar.write("counters", torch::tensor(parts.counters, torch::kFloat64));
   ar.write("env_state", bytes_tensor(parts.env_state));
   ar.write("metrics", bytes_tensor(parts.metrics));
+  ar.write("world_size", torch::tensor({static_cast<int64_t>(parts.world_size)}, torch::kInt64));
   for (const auto& [name, t] : parts.extra) ar.write(name, t);
   const fs::path tmp = temp_path_for(path);
   ar.save_to(tmp.string());
@@ -363,6 +378,8 @@ DistillationCheckpoint load_distillation_checkpoint(const fs::path& path, torch:
     parts.counters.assign(c.data_ptr<double>(), c.data_ptr<double>() + c.numel());
     parts.env_state = tensor_bytes(env_state);
     parts.metrics = tensor_bytes(metrics);
+    torch::Tensor w;
+    parts.world_size = ar.try_read("world_size", w) ? static_cast<int>(w.item<int64_t>()) : 1;
     for (const std::string& name : extra_names) {
       torch::Tensor t;
       ar.read(name, t);
@@ -382,23 +399,28 @@ void StudentTrainer::save_checkpoint(const fs::path& path) const {
                                {{static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_},
                                 env_.save_state(),
                                 metrics_.serialize(),
-                                {{"finished", torch::tensor(returns, torch::kFloat32)}}});
+                                {{"finished", torch::tensor(returns, torch::kFloat32)}},
+                                world_size_of(group_)});
 }
 
 void StudentTrainer::load_checkpoint(const fs::path& path) {
   const DistillationCheckpoint c = load_distillation_checkpoint(path, *student_, *optimizer_, gen_, {"finished"});
+  require_world_size(c.world_size, group_, path.string());
   if (c.counters.size() < 3) throw Error(path.string() + ": a checkpoint without the student's counters");
   iteration_ = static_cast<int>(c.counters[0]);
   samples_ = static_cast<int64_t>(c.counters[1]);
   wall_s_ = c.counters[2];
   env_.load_state(c.env_state);
-  metrics_.restore(c.metrics, out_ / "metrics.csv");
+  if (rank() == 0) metrics_.restore(c.metrics, out_ / "metrics.csv");
   const auto f = c.extra.at("finished").contiguous();
   episodes_.restore(std::vector<float>(f.data_ptr<float>(), f.data_ptr<float>() + f.numel()), {});
   // the dataset is not checkpointed (a gigabyte): it refills from the resumed student's roll-outs
 }
 
-void StudentTrainer::resume() { load_checkpoint(out_ / "checkpoint.pt"); }
+void StudentTrainer::resume() {
+  load_checkpoint(rank_checkpoint_path(out_, group_));  // each rank its own whole checkpoint
+  check_replicas_agree(group_, student_->parameters());
+}
 
 void StudentTrainer::export_policy(const fs::path& student_path, const fs::path& motion_path) const {
   const PolicyFile teacher = PolicyFile::load(config_.teacher);

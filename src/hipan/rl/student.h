@@ -77,6 +77,7 @@ struct DistillationCheckpoint {
   std::vector<double> counters;
   std::string env_state, metrics;
   std::map<std::string, torch::Tensor> extra;
+  int world_size{1};  // the ranks of the run that wrote it (issue #47; 1 before)
 };
 /// Writes atomically (a temporary file, then a rename).
 void save_distillation_checkpoint(const std::filesystem::path& path, const torch::nn::Module& model,
@@ -122,7 +123,10 @@ struct StudentTrainConfig : DaggerSettings {
 
 class StudentTrainer : public TrainingAlgorithm {
  public:
-  StudentTrainer(VecEnv& env, const StudentTrainConfig& config, std::filesystem::path out_dir);
+  /// group: the run's ranks (issue #47), as PpoTrainer's: each rank its own envs and dataset, the
+  /// gradients averaged; rank 0 writes the run's files, each rank > 0 its checkpoint in DIR/ranks/.
+  StudentTrainer(VecEnv& env, const StudentTrainConfig& config, std::filesystem::path out_dir,
+                 ProcessGroup* group = process_group());
   void train(bool progress = true);
   void resume();
   void save_checkpoint(const std::filesystem::path& path) const;
@@ -149,6 +153,8 @@ class StudentTrainer : public TrainingAlgorithm {
   std::string close_iteration(const IterationTime& time) override;
   void save() override;
   std::string summary() const override;
+  int rank() const override { return group_ == nullptr ? 0 : group_->rank(); }
+  std::vector<bool> agree(const std::vector<bool>& flags) override;
 
  private:
   void write_logs() const;
@@ -156,6 +162,7 @@ class StudentTrainer : public TrainingAlgorithm {
   VecEnv& env_;
   StudentTrainConfig config_;
   std::filesystem::path out_;
+  ProcessGroup* group_{nullptr};
   torch::Generator gen_;
   TorchTeacher teacher_;
   HistoryStudent student_{nullptr};

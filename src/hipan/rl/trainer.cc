@@ -42,14 +42,9 @@ std::string slice_of(const ObsLayout& layout, int index) {
 }
 
 // a checkpoint's world size (1 when it predates issue #47), and the refusal of another one
-void require_world_size(torch::serialize::InputArchive& ar, int world_size, const std::string& origin) {
+void require_world_size(torch::serialize::InputArchive& ar, const ProcessGroup* group, const std::string& origin) {
   torch::Tensor w;
-  const int written = ar.try_read("world_size", w) ? static_cast<int>(w.item<int64_t>()) : 1;
-  if (written != world_size) {
-    throw UsageError(fmt::format("{}: written by a run of {} rank{}, resumed with {} (WORLD_SIZE): resume with the "
-                                 "same world size (a curriculum's state is per rank)",
-                                 origin, written, written == 1 ? "" : "s", world_size));
-  }
+  hipan::require_world_size(ar.try_read("world_size", w) ? static_cast<int>(w.item<int64_t>()) : 1, group, origin);
 }
 
 // the episodes' bookkeeping (finished, in flight) and the rng, as a checkpoint holds them
@@ -492,7 +487,7 @@ void PpoTrainer::load_checkpoint(const fs::path& path) {
 
 void PpoTrainer::load_archive(torch::serialize::InputArchive& ar, const std::string& origin) {
   torch::serialize::InputArchive model, on, cn, opt;
-  require_world_size(ar, group_ == nullptr ? 1 : group_->size(), origin);
+  require_world_size(ar, group_, origin);
   try {
     ar.read("model", model);
     ar.read("obs_norm", on);
@@ -544,7 +539,7 @@ void PpoTrainer::load_rank_state(const fs::path& path) {
   torch::serialize::InputArchive ar;
   try {
     ar.load_from(path.string());
-    require_world_size(ar, group_ == nullptr ? 1 : group_->size(), path.string());
+    require_world_size(ar, group_, path.string());
     torch::Tensor g, counters, env_state;
     ar.read("generator", g);
     ar.read("counters", counters);
