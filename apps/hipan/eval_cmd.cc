@@ -1,13 +1,16 @@
 // hipan eval nav | hipan eval compare
 #include <fmt/format.h>
 
+#include <chrono>
 #include <iostream>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
 #include "hipan/eval/benchmark.h"
+#include "hipan/rl/distributed.h"
 
 namespace hipan::cli {
 
@@ -29,7 +32,35 @@ void run_eval_nav(NavArgs a) {
     spec.families = a.family == "all" ? benchmark_families() : std::vector<std::string>{a.family};
     spec.seeds = a.seeds > 0 ? a.seeds : a.family == "all" ? 10 : 1;
   }
-  run_benchmark_into(spec, a.out, a.json);
+  ProcessGroup* group = process_group();
+  if (group == nullptr) return run_benchmark_into(spec, a.out, a.json);
+  // ranks (issue #47): each runs its share of the jobs, rank 0 gathers them through the store. A
+  // rank is alive while its heartbeat (one count an episode) moves; one silent for the timeout
+  // without its episodes has stopped
+  BenchmarkRanks ranks;
+  ranks.rank = group->rank(), ranks.size = group->size();
+  const std::string beat = fmt::format("hipan/eval/beat/{}", group->rank());
+  ranks.beat = [group, beat] { group->add(beat, 1); };
+  ranks.send = [group](const std::string& bytes) {
+    group->publish(fmt::format("hipan/eval/episodes/{}", group->rank()), bytes);
+  };
+  ranks.receive = [group](int r) {
+    const std::string key = fmt::format("hipan/eval/episodes/{}", r), beat = fmt::format("hipan/eval/beat/{}", r);
+    int64_t last = -1;
+    auto since = std::chrono::steady_clock::now();
+    while (!group->has(key)) {
+      const int64_t now = group->add(beat, 0);
+      if (now != last) last = now, since = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count() > group->env().timeout_s) {
+        throw Error(fmt::format("rank 0 of {}: rank {} sent neither an episode nor its results for "
+                                "HIPAN_DIST_TIMEOUT={} s (after {} episodes): it stopped",
+                                group->size(), r, group->env().timeout_s, std::max<int64_t>(0, last)));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    return group->fetch(key);
+  };
+  run_benchmark_into(spec, a.out, a.json, &ranks);
 }
 
 void run_compare(const std::vector<std::string>& dirs, const std::string& out) {

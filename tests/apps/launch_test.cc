@@ -94,3 +94,20 @@ TEST(Launch, AKilledRankStopsTheOtherWithAMessageWithinTheTimeout) {
   EXPECT_NE(err.find("rank 0 of 2: "), std::string::npos) << err;
   EXPECT_NE(err.find("another rank stopped"), std::string::npos) << err;
 }
+
+TEST(Launch, TheShardedBenchmarkWritesTheOneProcessRunsFolderByteForByte) {
+  const hipan::testing::TempDir dir("launch_eval");
+  const std::string args = "eval nav --method bug --family room --tasks-per-band 2 --seeds 2 --out ";
+  ASSERT_EQ(run(dir, args + (dir / "one").string()).code, 0);
+  const Result r = run(dir, "launch --nproc 2 -- " + args + (dir / "two").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("rank 1 of 2: 6 episodes sent to rank 0"), std::string::npos) << r.err;
+  int files = 0;
+  for (const auto& f : fs::recursive_directory_iterator(dir / "one")) {
+    if (!f.is_regular_file()) continue;
+    const fs::path other = dir / "two" / fs::relative(f.path(), dir / "one");
+    EXPECT_EQ(read_text(f.path()), read_text(other)) << other;
+    ++files;
+  }
+  EXPECT_GE(files, 4);  // episodes.csv, summary.json, table.md and the trajectories
+}

@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include "../test_worlds.h"
+#include "hipan/core/error.h"
+#include "hipan/eval/benchmark.h"
 #include "hipan/eval/evaluation.h"
 
 namespace hipan {
@@ -103,6 +105,52 @@ TEST(Diagnostics, SubGoalsAlongThePlannersPathSeparateSkillFromWayFinding) {
   ASSERT_GT(g.size(), 3u);
   EXPECT_LT((g.back() - Vec2{5.5, 2.0}).norm(), 1e-9);
   for (const Vec2& p : g) EXPECT_FALSE(p.y() < 6.0 && std::abs(p.x() - 4.0) < 0.15) << p.transpose();
+}
+
+TEST(ShardedBenchmark, EpisodesCrossRanksWholeAndMalformedBytesAreRefused) {
+  // issue #47: rank r's share of the records, as bytes, lands in the same slots of rank 0's
+  std::vector<EpisodeRecord> records(5);
+  for (int i = 0; i < 5; ++i) {
+    EpisodeRecord& e = records[i];
+    e.method = "hipan", e.family = i % 2 ? "room" : "complex-2", e.tier = "physics";
+    e.world_seed = 262626 + i, e.run_seed = 7, e.task_id = 10 * i, e.band_lo = 2, e.band_hi = 10;
+    e.success = i == 3, e.timeout = i == 1, e.fell = i == 4, e.time_s = 12.5 + i, e.path_length_m = 1.0 / 3 + i;
+    e.shortest_path_m = std::nextafter(4.0, 5.0), e.spl = 0.1 * i, e.straight_m = 3.25;
+    e.timeout_kind = i == 1 ? TimeoutKind::kCircling : TimeoutKind::kNone, e.collisions = i;
+    for (int k = 0; k < i; ++k) {
+      TrajectorySample s;
+      s.t = 0.1f * k, s.x = 1.5f + k, s.y = -2.0f, s.yaw = 0.25f, s.height = 0.3f, s.roll = 0.01f;
+      s.collision = k % 2, s.has_joints = k == 1, s.pitch = 0.02f, s.joints[11] = 0.7f;
+      e.trajectory.push_back(s);
+    }
+  }
+  const std::string bytes = encode_episodes(records, {1, 3, 4});
+  std::vector<EpisodeRecord> gathered(5);
+  decode_episodes(bytes, gathered);
+  for (int i : {1, 3, 4}) {
+    const EpisodeRecord &a = records[i], &b = gathered[i];
+    EXPECT_EQ(a.method, b.method);
+    EXPECT_EQ(a.family, b.family);
+    EXPECT_EQ(a.tier, b.tier);
+    EXPECT_EQ(a.world_seed, b.world_seed);
+    EXPECT_EQ(a.task_id, b.task_id);
+    EXPECT_EQ(a.success, b.success);
+    EXPECT_EQ(a.fell, b.fell);
+    EXPECT_EQ(a.path_length_m, b.path_length_m);
+    EXPECT_EQ(a.shortest_path_m, b.shortest_path_m);
+    EXPECT_EQ(a.timeout_kind, b.timeout_kind);
+    ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+    for (size_t k = 0; k < a.trajectory.size(); ++k) {
+      EXPECT_EQ(a.trajectory[k].x, b.trajectory[k].x);
+      EXPECT_EQ(a.trajectory[k].has_joints, b.trajectory[k].has_joints);
+      EXPECT_EQ(a.trajectory[k].joints, b.trajectory[k].joints);
+    }
+  }
+  EXPECT_TRUE(gathered[0].method.empty());  // not this rank's
+  EXPECT_THROW(decode_episodes(bytes.substr(0, bytes.size() - 3), gathered), Error);
+  EXPECT_THROW(decode_episodes(bytes + "x", gathered), Error);
+  std::vector<EpisodeRecord> fewer(2);
+  EXPECT_THROW(decode_episodes(bytes, fewer), Error);  // a job this run does not have
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <iostream>
 
 #include "hipan/core/config_visit.h"
@@ -36,7 +37,108 @@ nlohmann::json read_files_digests(const std::vector<std::string>& paths) {
   return d;
 }
 
+// rank r of n's share of `count` jobs: r, r + n, ... (every job without ranks); interleaved, so each
+// rank gets a like mix of bands, families and seeds
+std::vector<int64_t> rank_jobs(int64_t count, const BenchmarkRanks* ranks) {
+  const int r = ranks != nullptr ? ranks->rank : 0, n = ranks != nullptr ? std::max(1, ranks->size) : 1;
+  std::vector<int64_t> out;
+  for (int64_t i = r; i < count; i += n) out.push_back(i);
+  return out;
+}
+
+// the episodes' wire form: fields in order, little-endian as the machine writes them (the ranks of
+// one run share an architecture), strings with their length
+class Wire {
+ public:
+  template <class T>
+  void put(const T& v) {
+    out_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void put(const std::string& s) {
+    put(static_cast<uint64_t>(s.size()));
+    out_ += s;
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+class Unwire {
+ public:
+  explicit Unwire(const std::string& in) : in_(in) {}
+  template <class T>
+  void get(T& v) {
+    need(sizeof v);
+    std::memcpy(&v, in_.data() + at_, sizeof v);
+    at_ += sizeof v;
+  }
+  void get(std::string& s) {
+    uint64_t n = 0;
+    get(n);
+    need(n);
+    s.assign(in_.data() + at_, n);
+    at_ += n;
+  }
+  bool done() const { return at_ == in_.size(); }
+
+ private:
+  void need(size_t n) const {
+    if (at_ + n > in_.size()) throw Error("a rank's episodes: truncated bytes (the ranks run different builds?)");
+  }
+  const std::string& in_;
+  size_t at_{0};
+};
+
+// one visit of a record's fields, for both directions
+template <class F, class R>
+void each_field(R& e, F&& f) {
+  f(e.method), f(e.family), f(e.tier), f(e.world_seed), f(e.run_seed), f(e.task_id), f(e.band_lo), f(e.band_hi);
+  f(e.success), f(e.timeout), f(e.fell), f(e.time_s), f(e.path_length_m), f(e.shortest_path_m), f(e.spl);
+  f(e.straight_m), f(e.timeout_kind), f(e.collisions);
+}
+
+template <class F, class S>
+void each_sample_field(S& s, F&& f) {
+  f(s.t), f(s.x), f(s.y), f(s.yaw), f(s.height), f(s.roll), f(s.collision), f(s.has_joints), f(s.pitch), f(s.joints);
+}
+
 }  // namespace
+
+std::string encode_episodes(const std::vector<EpisodeRecord>& records, const std::vector<int64_t>& indices) {
+  Wire w;
+  w.put(static_cast<uint64_t>(indices.size()));
+  for (const int64_t i : indices) {
+    const EpisodeRecord& e = records.at(static_cast<size_t>(i));
+    w.put(i);
+    each_field(e, [&](const auto& v) { w.put(v); });
+    w.put(static_cast<uint64_t>(e.trajectory.size()));
+    for (const TrajectorySample& s : e.trajectory) each_sample_field(s, [&](const auto& v) { w.put(v); });
+  }
+  return w.take();
+}
+
+void decode_episodes(const std::string& bytes, std::vector<EpisodeRecord>& records) {
+  Unwire u(bytes);
+  uint64_t n = 0;
+  u.get(n);
+  for (uint64_t k = 0; k < n; ++k) {
+    int64_t i = 0;
+    u.get(i);
+    if (i < 0 || static_cast<size_t>(i) >= records.size()) {
+      throw Error(fmt::format("a rank's episodes: job {} is not in this run's {} jobs (the ranks ran different "
+                              "specs?)",
+                              i, records.size()));
+    }
+    EpisodeRecord& e = records[static_cast<size_t>(i)];
+    each_field(e, [&](auto& v) { u.get(v); });
+    uint64_t samples = 0;
+    u.get(samples);
+    e.trajectory.resize(samples);
+    for (TrajectorySample& s : e.trajectory) each_sample_field(s, [&](auto& v) { u.get(v); });
+  }
+  if (!u.done()) throw Error("a rank's episodes: bytes left over (the ranks run different builds?)");
+}
 
 void BenchmarkSpec::validate() const {
   if (method.empty()) throw UsageError("eval nav: --method is required (or --from an earlier evaluation)");
@@ -92,7 +194,7 @@ BenchmarkSpec BenchmarkSpec::from_record(const fs::path& dir) {
   return s;
 }
 
-BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bool quiet) {
+BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bool quiet, const BenchmarkRanks* ranks) {
   spec.validate();
   BenchmarkResult result;
   // a learned method's weights: loaded (and checked) once, shared read-only by every episode
@@ -165,10 +267,16 @@ BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bo
   const std::string family_label = spec.families == benchmark_families() ? "all" : fmt::format("{}", fmt::join(spec.families, ", "));
   std::vector<EpisodeRecord>& records = result.episodes;
   records.resize(jobs.size());
-  Progress line(fmt::format("eval {} ({}, {} tier)", spec.method, family_label, spec.tier),
-                static_cast<int64_t>(jobs.size()), "episodes", quiet);
+  // this rank's jobs (every one without ranks); each episode's stream is its job's, so a share runs
+  // exactly what the one-process run ran for those jobs
+  const std::vector<int64_t> mine = rank_jobs(static_cast<int64_t>(jobs.size()), ranks);
+  Progress line(fmt::format("eval {} ({}, {} tier){}", spec.method, family_label, spec.tier,
+                            ranks != nullptr && ranks->size > 1 ? fmt::format(", rank {} of {}", ranks->rank, ranks->size)
+                                                                : ""),
+                static_cast<int64_t>(mine.size()), "episodes", quiet);
   std::atomic<int> done{0}, ok{0}, falls{0};
-  parallel_for(static_cast<int64_t>(jobs.size()), [&](int64_t i) {
+  parallel_for(static_cast<int64_t>(mine.size()), [&](int64_t k) {
+    const int64_t i = mine[k];
     const Job& j = jobs[i];
     NavContext ctx;
     ctx.planner = j.world->planner.get();
@@ -181,6 +289,7 @@ BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bo
     records[i] = run_episode(*j.world, *nav, *j.task, j.run_seed, config);
     const int d = ++done, s = ok += records[i].success, f = falls += records[i].fell;
     line.advance(1, fmt::format("SR {:.1f} %, falls {:.1f} %", 100.0 * s / d, 100.0 * f / d));
+    if (ranks != nullptr && ranks->beat) ranks->beat();
   });
   line.finish();
   // what ran, resolved: re-running this record on these inputs gives the same episodes
@@ -198,8 +307,19 @@ BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const fs::path& out, bo
   return result;
 }
 
-void run_benchmark_into(const BenchmarkSpec& spec, const fs::path& out, bool json) {
-  const BenchmarkResult r = run_benchmark(spec, out, json);
+void run_benchmark_into(const BenchmarkSpec& spec, const fs::path& out, bool json, const BenchmarkRanks* ranks) {
+  const bool sharded = ranks != nullptr && ranks->size > 1;
+  const bool writer = !sharded || ranks->rank == 0;
+  BenchmarkResult r = run_benchmark(spec, writer ? out : fs::path(), json, sharded ? ranks : nullptr);
+  if (sharded) {
+    const std::vector<int64_t> mine = rank_jobs(static_cast<int64_t>(r.episodes.size()), ranks);
+    if (!writer) {
+      ranks->send(encode_episodes(r.episodes, mine));
+      std::cerr << fmt::format("rank {} of {}: {} episodes sent to rank 0\n", ranks->rank, ranks->size, mine.size());
+      return;
+    }
+    for (int k = 1; k < ranks->size; ++k) decode_episodes(ranks->receive(k), r.episodes);
+  }
   write_evaluation(r.episodes, out, r.config.response.source, r.run);
   if (json) {
     std::cout << read_json(out / "summary.json").dump() << "\n";

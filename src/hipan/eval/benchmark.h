@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -67,12 +68,31 @@ struct BenchmarkResult {
   nlohmann::json run;  // the resolved spec, the command, the files read besides the configs
 };
 
+/// How the ranks of a sharded benchmark meet (issue #47). The job list is the one-process run's;
+/// rank r of n runs its jobs r, r + n, r + 2n, ..., and rank 0 gathers every rank's episodes into
+/// the one folder, byte for byte the one-process run's. apps/ implements it over the process group.
+struct BenchmarkRanks {
+  int rank{0}, size{1};
+  std::function<void()> beat;                        // after each of this rank's episodes: it lives
+  std::function<void(const std::string&)> send;      // rank > 0: its episodes (encode_episodes) to rank 0
+  std::function<std::string(int rank)> receive;      // rank 0: rank r's, waiting while it lives
+};
+
 /// Runs `spec`; checks the method's policy and the low level, and the output folder `out` (when
-/// given), before any episode runs. quiet: the progress line as json, as --json wants it.
-BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const std::filesystem::path& out = {}, bool quiet = false);
+/// given), before any episode runs. quiet: the progress line as json, as --json wants it. With
+/// `ranks`, this rank's share of the jobs only (the others' records stay empty).
+BenchmarkResult run_benchmark(const BenchmarkSpec& spec, const std::filesystem::path& out = {}, bool quiet = false,
+                              const BenchmarkRanks* ranks = nullptr);
 
 /// run_benchmark, then its folder written into `out` (write_evaluation), then the table (or
-/// summary.json with `json`) on stdout: `hipan eval nav`.
-void run_benchmark_into(const BenchmarkSpec& spec, const std::filesystem::path& out, bool json);
+/// summary.json with `json`) on stdout: `hipan eval nav`. With `ranks`, each rank's share, gathered
+/// by rank 0, which alone writes and prints.
+void run_benchmark_into(const BenchmarkSpec& spec, const std::filesystem::path& out, bool json,
+                        const BenchmarkRanks* ranks = nullptr);
+
+/// The episodes at `indices` of `records` as bytes (exact: every field, the trajectories whole),
+/// and back into their slots of `records` (Error on malformed bytes).
+std::string encode_episodes(const std::vector<EpisodeRecord>& records, const std::vector<int64_t>& indices);
+void decode_episodes(const std::string& bytes, std::vector<EpisodeRecord>& records);
 
 }  // namespace hipan

@@ -170,6 +170,18 @@ std::string ProcessGroup::fetch(const std::string& key) {
   return out;
 }
 
+bool ProcessGroup::has(const std::string& key) {
+  bool out = false;
+  guarded(env_, "asking the store", [&] { out = impl_->store->check({key}); });
+  return out;
+}
+
+int64_t ProcessGroup::add(const std::string& key, int64_t delta) {
+  int64_t out = 0;
+  guarded(env_, "counting in the store", [&] { out = impl_->store->add(key, delta); });
+  return out;
+}
+
 #else  // a build without libgloo-dev: the one-process path only
 
 bool distributed_available() { return false; }
@@ -190,6 +202,8 @@ void ProcessGroup::broadcast(double*, size_t, int) {}
 void ProcessGroup::barrier() {}
 void ProcessGroup::publish(const std::string&, const std::string&) {}
 std::string ProcessGroup::fetch(const std::string&) { return {}; }
+bool ProcessGroup::has(const std::string&) { return false; }
+int64_t ProcessGroup::add(const std::string&, int64_t) { return 0; }
 
 #endif
 

@@ -54,6 +54,10 @@ class ProcessGroup {
   /// Bytes through the store: one rank publishes, any other fetches (waiting up to the timeout).
   void publish(const std::string& key, const std::string& bytes);
   std::string fetch(const std::string& key);
+  /// Whether the store holds `key` now (no wait).
+  bool has(const std::string& key);
+  /// The store's counter `key` plus delta, atomically (0 adds nothing: a read); a rank's heartbeat.
+  int64_t add(const std::string& key, int64_t delta);
 
  private:
   struct Impl;
