@@ -318,7 +318,7 @@ json bench_physics(int repeats) {
           {"locomotion_speedup_target", 3.0}};
 }
 
-std::vector<std::string> bench_names() { return {"world", "depth", "physics", "rl", "body", "navigation", "tier", "onboard"}; }
+std::vector<std::string> bench_names() { return {"world", "depth", "physics", "rl", "body", "navigation", "tier", "onboard", "distributed"}; }
 
 json run_bench(const std::string& name, int repeats) {
   if (name == "world") return bench_world(repeats);
@@ -329,6 +329,7 @@ json run_bench(const std::string& name, int repeats) {
   if (name == "navigation") return bench_navigation(repeats);
   if (name == "tier") return bench_tier(repeats);
   if (name == "onboard") return bench_onboard(repeats);
+  if (name == "distributed") return bench_distributed(repeats);
   std::string known;
   for (const auto& n : bench_names()) known += (known.empty() ? "" : ", ") + n;
   throw UsageError("unknown benchmark '" + name + "' (known: " + known + ")");

@@ -75,6 +75,10 @@ nlohmann::json bench_physics(int repeats);
 /// The `rl` benchmark: a ppo update against bare libtorch on the same networks and batch.
 nlohmann::json bench_rl(int repeats);
 
+/// The `distributed` benchmark (issue #47): the gradient all-reduce between two ranks, and the
+/// teachers' training as 1 rank x 2 threads against 2 ranks x 1 thread (`repeats` alternations).
+nlohmann::json bench_distributed(int repeats);
+
 /// The body tier on complex-2: bodies wandering, optionally with the teacher's local maps.
 struct BodyWorkload {
   explicit BodyWorkload(int bodies);

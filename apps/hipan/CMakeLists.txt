@@ -3,7 +3,8 @@ find_package(embree 3 REQUIRED)
 add_library(hipan_bench_workloads STATIC ${CMAKE_SOURCE_DIR}/bench/workloads.cc
   ${CMAKE_SOURCE_DIR}/bench/embree_scene.cc ${CMAKE_SOURCE_DIR}/bench/rl_workload.cc
   ${CMAKE_SOURCE_DIR}/bench/body_workload.cc ${CMAKE_SOURCE_DIR}/bench/navigation_workload.cc
-  ${CMAKE_SOURCE_DIR}/bench/tier_workload.cc ${CMAKE_SOURCE_DIR}/bench/onboard_workload.cc)
+  ${CMAKE_SOURCE_DIR}/bench/tier_workload.cc ${CMAKE_SOURCE_DIR}/bench/onboard_workload.cc
+  ${CMAKE_SOURCE_DIR}/bench/distributed_workload.cc)
 target_include_directories(hipan_bench_workloads PUBLIC ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(hipan_bench_workloads PUBLIC hipan_body hipan_plan hipan_world hipan_sense hipan_sim hipan_rl
   hipan_tasks hipan_eval embree)

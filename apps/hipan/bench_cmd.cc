@@ -44,9 +44,9 @@ void run_bench(const BenchArgs& a) {
 }  // namespace
 
 void add_bench_commands(CLI::App& app, Action& action) {
-  auto* bench = app.add_subcommand("bench", "run a named benchmark (world, depth, physics, rl, body, navigation, tier, onboard)");
+  auto* bench = app.add_subcommand("bench", "run a named benchmark (world, depth, physics, rl, body, navigation, tier, onboard, distributed)");
   auto a = std::make_shared<BenchArgs>();
-  bench->add_option("name", a->name, "benchmark name: world, depth, physics, rl, body, navigation, tier or onboard")->required();
+  bench->add_option("name", a->name, "benchmark name: world, depth, physics, rl, body, navigation, tier, onboard or distributed")->required();
   bench->add_flag("--json", a->json, "print one json object of the figures");
   bench->add_option("--repeats", a->repeats, "timed runs; the median is reported (default 9)")
       ->check(CLI::PositiveNumber);

@@ -74,7 +74,7 @@ TEST_F(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "world", "world generate", "world tasks", "world render", "world info",
                           "plan", "sense", "sense depth", "sense maps", "sense preprocess", "sim",
                           "sim stand", "sim trot", "world export-mjcf", "bench", "eval", "eval nav", "eval compare",
-                          "eval reward-margin", "figure",
+                          "eval reward-margin", "figure", "launch",
                           "figure trajectories", "figure collisions", "view"}) {
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0) << sub;
   }

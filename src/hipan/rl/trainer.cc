@@ -228,7 +228,9 @@ void PpoTrainer::rollout() {
         mc = c.index_select(1, mirror_critic_[0]) * mirror_critic_[1];
       }
       if (p.normalize_obs) {
+        const auto t0 = std::chrono::steady_clock::now();
         update_normalizers(group_, {&obs_norm_, &critic_norm_}, {o, c});  // every rank's batch (issue #47)
+        comm_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         o = obs_norm_->forward(o);
         c = critic_norm_->forward(c);
         if (symmetric) mo = obs_norm_->forward(mo), mc = critic_norm_->forward(mc);
@@ -379,7 +381,9 @@ void PpoTrainer::update() {
       // a diverged minibatch (v8h: a ratio overflowed, the loss went to nan and with it every
       // weight): skipped, counted, never applied; with ranks, skipped by all when one diverged
       double mean_kl = kl;
+      const auto t0 = std::chrono::steady_clock::now();
       const bool apply = average_gradients(group_, policy_->parameters(), finite, mean_kl);
+      comm_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (!apply) {
         ++nonfinite;
         continue;
@@ -394,6 +398,12 @@ void PpoTrainer::update() {
   }
   if (threads != config_.torch_threads) torch::set_num_threads(config_.torch_threads), limit_blas_threads(config_.torch_threads);
   last_.extras["nonfinite_minibatches"] = nonfinite;
+  if (group_ != nullptr) {
+    // the iteration's time in the collectives (the normalisers' per step, the gradients' per
+    // minibatch), waiting for the slowest rank included (docs/PERFORMANCE.md)
+    last_.extras["dist/comm_s"] = comm_s_;
+    comm_s_ = 0;
+  }
   if (updates == 0) {
     throw Error(fmt::format("train: every minibatch's loss of iteration {} is not finite (the run diverged); the "
                             "checkpoint on disk is the last one saved before it",

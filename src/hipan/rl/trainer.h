@@ -112,6 +112,7 @@ class PpoTrainer : public TrainingAlgorithm {
   TrainConfig config_;
   std::filesystem::path out_;
   ProcessGroup* group_{nullptr};
+  double comm_s_{0};  // this iteration's wall time in the ranks' collectives (dist/comm_s)
   torch::Generator gen_;
   ActorCritic policy_{nullptr};
   Normalizer obs_norm_{nullptr}, critic_norm_{nullptr};
