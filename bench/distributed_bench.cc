@@ -1,9 +1,6 @@
 // google benchmark: the gradient all-reduce of data-parallel training (issue #47) between two ranks
 // on the loopback, each with its own c10d/Gloo group; the second rank answers from a thread.
 #include <benchmark/benchmark.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <thread>
 
@@ -11,18 +8,6 @@
 #include "hipan/rl/distributed.h"
 
 namespace {
-
-int loopback_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof a;
-  bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  close(fd);
-  return ntohs(a.sin_port);
-}
 
 hipan::ProcessGroup* group(int rank, int port) {
   hipan::LaunchEnv e;
@@ -36,7 +21,7 @@ void BM_GradientAllReduce(benchmark::State& state) {
     return;
   }
   const int64_t n = state.range(0);
-  const int port = loopback_port();
+  const int port = hipan::free_loopback_port();
   // rank 1 mirrors every all-reduce until the kl it receives says stop
   std::thread peer([&] {
     hipan::ProcessGroup* g = group(1, port);

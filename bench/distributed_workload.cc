@@ -2,8 +2,6 @@
 // loopback, and training as 1 rank x 2 threads against 2 ranks x 1 thread (the navigation and the
 // locomotion teachers, the same samples an iteration), from the runs' own metrics.
 #include <fmt/format.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -30,20 +28,6 @@ double median_of(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
-}
-
-int loopback_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof a;
-  if (bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
-    close(fd);
-    throw Error("bench distributed: no free port on 127.0.0.1");
-  }
-  close(fd);
-  return ntohs(a.sin_port);
 }
 
 // a column of a metrics.csv, from row `skip` on (the first iterations warm up)
@@ -98,7 +82,7 @@ json bench_distributed(int repeats) {
   // the all-reduce of a gradient of n floats between two ranks (threads, their own groups, loopback)
   for (const int n : {1 << 16, 1 << 18, 1 << 20}) {
     std::vector<double> times;
-    const int port = loopback_port();
+    const int port = free_loopback_port();
     std::vector<std::thread> threads;
     for (int r = 0; r < 2; ++r) {
       threads.emplace_back([&, r] {

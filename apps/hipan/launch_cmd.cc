@@ -1,7 +1,5 @@
 // hipan launch: N local ranks of one hipan command, with torchrun's variables (issue #47)
 #include <fmt/format.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,6 +12,7 @@
 
 #include "commands.h"
 #include "hipan/core/error.h"
+#include "hipan/rl/distributed.h"
 
 namespace hipan::cli {
 
@@ -32,32 +31,13 @@ void forward_signal(int sig) {
   for (pid_t p : children) kill(p, sig);
 }
 
-// a free port on the loopback (torchrun --standalone's way: bind port 0, read it back)
-int free_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) throw Error("launch: no socket for a free port");
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  socklen_t len = sizeof a;
-  if (bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
-      getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
-    close(fd);
-    throw Error(fmt::format("launch: no free port on 127.0.0.1 ({})", std::strerror(errno)));
-  }
-  const int port = ntohs(a.sin_port);
-  close(fd);
-  return port;
-}
-
 void run_launch(const LaunchArgs& a) {
   if (a.command.empty()) throw UsageError("launch: give the command after --, e.g. hipan launch --nproc 2 -- train --config FILE --out DIR");
   if (a.node_rank >= a.nnodes) throw UsageError(fmt::format("launch --node-rank {}: expected < --nnodes {}", a.node_rank, a.nnodes));
   if (a.nnodes > 1 && a.master_port == 0) {
     throw UsageError("launch --nnodes > 1: give --master-addr and --master-port, the same on every machine");
   }
-  const int port = a.master_port > 0 ? a.master_port : free_port();
+  const int port = a.master_port > 0 ? a.master_port : free_loopback_port();
   const int world = a.nnodes * a.nproc;
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const int threads = a.threads > 0 ? a.threads : std::max(1, static_cast<int>(cores) / a.nproc);

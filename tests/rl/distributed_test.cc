@@ -3,8 +3,6 @@
 // stay one model, and a rank that stops answering. Ranks are threads here, each with its own
 // group over 127.0.0.1 (tests/apps/launch_test.cc runs them as processes).
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <torch/torch.h>
 #include <unistd.h>
 
@@ -29,22 +27,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int free_port() {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof a;
-  bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  close(fd);
-  return ntohs(a.sin_port);
-}
-
 // fn(group) on `n` ranks, each a thread with its own group; the first rank's exception is rethrown.
 // The groups are left alive (a group whose peer is gone may block in its destructor)
 void run_ranks(int n, const std::function<void(ProcessGroup&)>& fn, double timeout_s = 30) {
-  const int port = free_port();
+  const int port = free_loopback_port();
   std::vector<std::exception_ptr> errors(n);
   std::vector<std::thread> threads;
   for (int r = 0; r < n; ++r) {

@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <cstring>
 #include <cstdlib>
 #include <mutex>
 
@@ -53,6 +58,23 @@ LaunchEnv LaunchEnv::from_environment() {
                                  e.world_size));
   }
   return e;
+}
+
+int free_loopback_port() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) throw Error(fmt::format("no socket for a free port ({})", std::strerror(errno)));
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  if (bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+      getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
+    const std::string why = std::strerror(errno);
+    close(fd);
+    throw Error(fmt::format("no free port on 127.0.0.1 ({})", why));
+  }
+  close(fd);
+  return ntohs(a.sin_port);
 }
 
 std::string rank_prefix(const ProcessGroup* group) {

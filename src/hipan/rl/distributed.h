@@ -69,6 +69,10 @@ class ProcessGroup {
 /// one-process run (WORLD_SIZE unset or 1). A build without Gloo refuses WORLD_SIZE > 1.
 ProcessGroup* process_group();
 
+/// A free tcp port on 127.0.0.1 (torchrun --standalone's way: bind port 0, read it back, close);
+/// Error when there is none.
+int free_loopback_port();
+
 /// "rank R of W: " for a distributed run's messages ("" for one process).
 std::string rank_prefix(const ProcessGroup* group);
 
