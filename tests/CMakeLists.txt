@@ -38,7 +38,8 @@ target_precompile_headers(test_learning REUSE_FROM hipan_rl)
 hipan_test(test_task_worlds SOURCES plan/task_world_test.cc LIBS hipan_plan LABEL slow)
 hipan_test(test_body SOURCES body/body_model_test.cc LIBS hipan_body)
 hipan_test(test_nav SOURCES nav/nav_test.cc LIBS hipan_eval)
-hipan_test(test_deploy SOURCES deploy/low_level_controller_test.cc deploy/safety_test.cc LIBS hipan_deploy hipan_world)
+hipan_test(test_deploy SOURCES deploy/low_level_controller_test.cc deploy/safety_test.cc
+  deploy/input_checks_test.cc LIBS hipan_deploy hipan_world)
 hipan_test(test_tier SOURCES tier/physics_tier_test.cc LIBS hipan_eval hipan_tasks)
 hipan_test(test_eval SOURCES eval/one_path_test.cc eval/diagnostics_test.cc LIBS hipan_eval hipan_tasks)
 # issue #23's soak: rss over millions of steps and ten thousand episodes, in one process

@@ -52,7 +52,8 @@ target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 
 # what runs on a robot, torch-free: the low-level controller (below the tasks that train it and the
 # tiers that run it) and the one writer of the high level's input
-add_library(hipan_deploy STATIC deploy/low_level_controller.cc deploy/high_level_obs.cc deploy/safety.cc)
+add_library(hipan_deploy STATIC deploy/low_level_controller.cc deploy/high_level_obs.cc deploy/safety.cc
+            deploy/input_checks.cc)
 target_link_libraries(hipan_deploy PUBLIC hipan_sim hipan_rl_io)
 
 add_library(hipan_body STATIC body/response.cc body/body_model.cc)

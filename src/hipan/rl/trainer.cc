@@ -452,7 +452,7 @@ std::string PpoTrainer::close_iteration(const IterationTime& time) {
 void PpoTrainer::save() {
   check_replicas_agree(group_, policy_->parameters());
   if (rank() != 0) {
-    save_rank_state(out_ / "ranks" / (std::to_string(rank()) + ".pt"));
+    save_rank_state(rank_checkpoint_path(out_, group_));
     return;
   }
   save_checkpoint(out_ / "checkpoint.pt");
@@ -593,7 +593,7 @@ void PpoTrainer::resume() {
                 ")");
   }
   load_archive(ar, path.string());
-  if (rank() != 0) load_rank_state(out_ / "ranks" / (std::to_string(rank()) + ".pt"));
+  if (rank() != 0) load_rank_state(rank_checkpoint_path(out_, group_));
   check_replicas_agree(group_, policy_->parameters());
 }
 
