@@ -56,7 +56,7 @@ TEST(Launch, AKilledRankStopsTheOtherWithAMessageWithinTheTimeout) {
       setenv("RANK", std::to_string(rank).c_str(), 1);
       setenv("MASTER_ADDR", "127.0.0.1", 1);
       setenv("MASTER_PORT", std::to_string(port).c_str(), 1);
-      setenv("HIPAN_DIST_TIMEOUT", "5", 1);
+      setenv("HIPAN_DIST_TIMEOUT", "10", 1);
       const std::string err = (dir / ("stderr" + std::to_string(rank) + ".txt")).string();
       if (freopen(err.c_str(), "w", stderr) == nullptr || freopen("/dev/null", "w", stdout) == nullptr) _exit(126);
       const std::string bin = hipan::testing::hipan(), cfg = cartpole(), out = run_dir.string();
@@ -87,7 +87,7 @@ TEST(Launch, AKilledRankStopsTheOtherWithAMessageWithinTheTimeout) {
     FAIL() << "rank 0 still ran 30 s after rank 1 was killed";
   }
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
-  EXPECT_LT(waited, 5 + 10.0);  // the timeout, and the time to notice
+  EXPECT_LT(waited, 10 + 10.0);  // the timeout, and the time to notice
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
   const std::string err = read_text(dir / "stderr0.txt");

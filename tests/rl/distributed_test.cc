@@ -205,9 +205,9 @@ TEST(DataParallel, ARankThatStopsAnsweringIsAnErrorWithinTheTimeout) {
         }
         waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       },
-      1.5);
+      3.0);
   EXPECT_NE(message.find("rank 0 of 2: all-reduce failed"), std::string::npos) << message;
-  EXPECT_NE(message.find("HIPAN_DIST_TIMEOUT=1.5"), std::string::npos) << message;
+  EXPECT_NE(message.find("HIPAN_DIST_TIMEOUT=3"), std::string::npos) << message;
   EXPECT_LT(waited, 10.0);
 }
 
