@@ -24,12 +24,6 @@ namespace {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 // a column of a metrics.csv, from row `skip` on (the first iterations warm up)
 std::vector<double> column(const fs::path& csv, const std::string& name, int skip) {
   std::ifstream in(csv);

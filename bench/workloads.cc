@@ -221,12 +221,13 @@ double env_physics_steps_per_s(const SimModel& model, const std::vector<Vec3>& s
   return static_cast<double>(policy_steps) * config.decimation * spawns.size() / wall;
 }
 
+}  // namespace
+
 double median_of(std::vector<double> v) {
+  if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
-
-}  // namespace
 
 namespace {
 mjtNum clock_us() {

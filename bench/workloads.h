@@ -23,6 +23,9 @@
 
 namespace hipan::bench {
 
+/// The median of v (0 when empty).
+double median_of(std::vector<double> v);
+
 /// Median wall time (s) of `repeats` runs of fn, after one warm-up run.
 double median_seconds(const std::function<void()>& fn, int repeats);
 

@@ -75,8 +75,7 @@ void run_launch(const LaunchArgs& a) {
   int code = 0;
   size_t left = children.size();
   auto first_failure = std::chrono::steady_clock::time_point::max();
-  const char* timeout = std::getenv("HIPAN_DIST_TIMEOUT");
-  const double grace_s = (timeout != nullptr ? std::atof(timeout) : 120.0) + 30.0;
+  const double grace_s = LaunchEnv::from_environment().timeout_s + 30.0;  // HIPAN_DIST_TIMEOUT, checked
   while (left > 0) {
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);

@@ -9,21 +9,19 @@
 namespace hipan {
 namespace {
 
-DepthImage image_u16(const std::vector<uint16_t>& px, uint32_t w, uint32_t h) {
+// an image of w x h pixels of type T (uint16_t: 16UC1, float: 32FC1), rows unpadded
+template <class T>
+DepthImage image(const std::vector<T>& px, uint32_t w, uint32_t h) {
   DepthImage im;
-  im.encoding = "16UC1", im.width = w, im.height = h, im.step = 2 * w;
-  im.data.resize(px.size() * 2);
+  im.encoding = sizeof(T) == 2 ? "16UC1" : "32FC1", im.width = w, im.height = h;
+  im.step = static_cast<uint32_t>(sizeof(T)) * w;
+  im.data.resize(px.size() * sizeof(T));
   std::memcpy(im.data.data(), px.data(), im.data.size());
   return im;
 }
 
-DepthImage image_f32(const std::vector<float>& px, uint32_t w, uint32_t h) {
-  DepthImage im;
-  im.encoding = "32FC1", im.width = w, im.height = h, im.step = 4 * w;
-  im.data.resize(px.size() * 4);
-  std::memcpy(im.data.data(), px.data(), im.data.size());
-  return im;
-}
+DepthImage image_u16(const std::vector<uint16_t>& px, uint32_t w, uint32_t h) { return image(px, w, h); }
+DepthImage image_f32(const std::vector<float>& px, uint32_t w, uint32_t h) { return image(px, w, h); }
 
 bool refused_with(const InputCheck& c, const std::string& words) {
   return !c.ok && c.reason.find(words) != std::string::npos;

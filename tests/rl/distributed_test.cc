@@ -239,35 +239,33 @@ TEST(DataParallel, PpoReplicasStayOneModelAndResumeOnlyWithTheirWorldSize) {
   const hipan::testing::TempDir dir("dist_ppo");
   std::vector<std::vector<torch::Tensor>> params(2);
   std::vector<int64_t> samples(2);
-  run_ranks(2, [&](ProcessGroup& g) {
-    ClassicConfig ec;
-    ec.num_envs = 8;
-    ec.seed = 3 + g.rank();
-    auto env = make_cartpole(ec);
-    PpoTrainer t(*env, cartpole_config(4), dir / std::to_string(g.rank()), &g);
-    t.train(false);
-    params[g.rank()] = parameters_of(t);
-    samples[g.rank()] = t.last().samples;
-  });
-  for (size_t i = 0; i < params[0].size(); ++i) EXPECT_TRUE(torch::equal(params[0][i], params[1][i])) << i;
+  // `iterations` by two ranks, resumed from the folders first when asked (rank 1 gets rank 0's
+  // checkpoint through the store, its own part from its folder)
+  auto train = [&](int iterations, bool resume) {
+    run_ranks(2, [&](ProcessGroup& g) {
+      ClassicConfig ec;
+      ec.num_envs = 8;
+      ec.seed = 3 + g.rank();
+      auto env = make_cartpole(ec);
+      PpoTrainer t(*env, cartpole_config(iterations), dir / std::to_string(g.rank()), &g);
+      if (resume) {
+        t.resume();
+        EXPECT_EQ(t.iteration(), 4);
+      }
+      t.train(false);
+      params[g.rank()] = parameters_of(t);
+      samples[g.rank()] = t.last().samples;
+    });
+    for (size_t i = 0; i < params[0].size(); ++i) EXPECT_TRUE(torch::equal(params[0][i], params[1][i])) << i;
+  };
+  train(4, false);
   EXPECT_EQ(samples[0], 2 * 4 * 8 * 24);  // every rank's samples
   EXPECT_TRUE(fs::exists(dir / "0" / "checkpoint.pt"));
   EXPECT_FALSE(fs::exists(dir / "1" / "checkpoint.pt"));  // rank 0 alone writes the run's files
   EXPECT_TRUE(fs::exists(dir / "1" / "ranks" / "1.pt"));  // and rank 1 its own part
   EXPECT_FALSE(fs::exists(dir / "1" / "metrics.csv"));
-  // resumed by two ranks: rank 1 gets rank 0's checkpoint through the store, its own part from its folder
-  run_ranks(2, [&](ProcessGroup& g) {
-    ClassicConfig ec;
-    ec.num_envs = 8;
-    ec.seed = 3 + g.rank();
-    auto env = make_cartpole(ec);
-    PpoTrainer t(*env, cartpole_config(6), dir / std::to_string(g.rank()), &g);
-    t.resume();
-    EXPECT_EQ(t.iteration(), 4);
-    t.train(false);
-    params[g.rank()] = parameters_of(t);
-  });
-  for (size_t i = 0; i < params[0].size(); ++i) EXPECT_TRUE(torch::equal(params[0][i], params[1][i])) << i;
+  train(6, true);
+  EXPECT_EQ(samples[0], 2 * 6 * 8 * 24);
   // by one process: refused, by name
   ClassicConfig ec;
   ec.num_envs = 8;

@@ -10,9 +10,9 @@ namespace hipan {
 
 namespace {
 
-torch::Tensor flat(const std::vector<torch::Tensor>& tensors) {
+torch::Tensor flat(const std::vector<torch::Tensor>& tensors, torch::Dtype type = torch::kFloat32) {
   std::vector<torch::Tensor> parts;
-  for (const auto& t : tensors) parts.push_back(t.detach().reshape({-1}).to(torch::kFloat32));
+  for (const auto& t : tensors) parts.push_back(t.detach().reshape({-1}).to(type));
   return torch::cat(parts).contiguous();
 }
 
@@ -39,9 +39,7 @@ void broadcast_tensors(ProcessGroup* group, const std::vector<torch::Tensor>& te
     unflat(buffer, singles);
   }
   if (!doubles.empty()) {
-    std::vector<torch::Tensor> parts;
-    for (const auto& t : doubles) parts.push_back(t.detach().reshape({-1}));
-    auto buffer = torch::cat(parts).contiguous();
+    auto buffer = flat(doubles, torch::kFloat64);
     group->broadcast(buffer.data_ptr<double>(), static_cast<size_t>(buffer.numel()));
     unflat(buffer, doubles);
   }
@@ -127,9 +125,6 @@ std::vector<bool> any_rank(ProcessGroup* group, const std::vector<bool>& flags) 
   return out;
 }
 
-int world_size_of(const ProcessGroup* group) { return group == nullptr ? 1 : group->size(); }
-int rank_of(const ProcessGroup* group) { return group == nullptr ? 0 : group->rank(); }
-
 std::filesystem::path rank_checkpoint_path(const std::filesystem::path& dir, const ProcessGroup* group) {
   if (rank_of(group) == 0) return dir / "checkpoint.pt";
   return dir / "ranks" / (std::to_string(group->rank()) + ".pt");
@@ -146,7 +141,7 @@ void require_world_size(int written, const ProcessGroup* group, const std::strin
 
 void check_replicas_agree(ProcessGroup* group, const std::vector<torch::Tensor>& params) {
   if (group == nullptr) return;
-  const auto buffer = flat(params).to(torch::kFloat64);
+  const auto buffer = flat(params, torch::kFloat64);
   // (sum, sum of squares) and their negatives: the max of each pair over the ranks gives max and -min
   double v[4] = {buffer.sum().item<double>(), buffer.pow(2).sum().item<double>(), 0, 0};
   v[2] = -v[0], v[3] = -v[1];

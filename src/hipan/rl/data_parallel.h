@@ -35,9 +35,6 @@ torch::Tensor normalize_across_ranks(ProcessGroup* group, const torch::Tensor& x
 /// Any rank's flag: the loop's stop and save decisions, agreed on (one all-reduce).
 std::vector<bool> any_rank(ProcessGroup* group, const std::vector<bool>& flags);
 
-/// The group's size (1 without one) and this process's rank (0).
-int world_size_of(const ProcessGroup* group);
-int rank_of(const ProcessGroup* group);
 /// Where this rank's checkpoint lives: DIR/checkpoint.pt for rank 0 (and one process), DIR/ranks/RANK.pt
 /// for the others (a distillation run's ranks each keep a whole one: model, optimiser, env, rng).
 std::filesystem::path rank_checkpoint_path(const std::filesystem::path& dir, const ProcessGroup* group);

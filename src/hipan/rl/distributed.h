@@ -65,6 +65,10 @@ class ProcessGroup {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The group's size (1 without one) and this process's rank (0 without one).
+inline int world_size_of(const ProcessGroup* group) { return group == nullptr ? 1 : group->size(); }
+inline int rank_of(const ProcessGroup* group) { return group == nullptr ? 0 : group->rank(); }
+
 /// The process's group, formed on the first call from the launch variables; nullptr for a
 /// one-process run (WORLD_SIZE unset or 1). A build without Gloo refuses WORLD_SIZE > 1.
 ProcessGroup* process_group();

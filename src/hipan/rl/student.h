@@ -153,7 +153,7 @@ class StudentTrainer : public TrainingAlgorithm {
   std::string close_iteration(const IterationTime& time) override;
   void save() override;
   std::string summary() const override;
-  int rank() const override { return group_ == nullptr ? 0 : group_->rank(); }
+  int rank() const override { return rank_of(group_); }
   std::vector<bool> agree(const std::vector<bool>& flags) override;
 
  private:

@@ -97,7 +97,7 @@ PpoTrainer::PpoTrainer(VecEnv& env, const TrainConfig& config, fs::path out_dir,
       config_(config),
       out_(std::move(out_dir)),
       group_(group),
-      gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed + (group == nullptr ? 0 : group->rank()))),
+      gen_(at::make_generator<at::CPUGeneratorImpl>(config.seed + rank_of(group))),
       episodes_(env.num_envs()),
       metrics_("iteration,samples,wall_s,mean_return,mean_episode_length,surrogate_loss,value_loss,entropy,kl,"
                "learning_rate,action_std,samples_per_s,curriculum,rollout_s,update_s") {
@@ -289,7 +289,7 @@ void PpoTrainer::rollout() {
           gaussian_log_prob(batch_.mirrored_actions, policy_->action_mean(batch_.mirrored_obs), policy_->action_std());
     }
   }
-  samples_ += B * (group_ == nullptr ? 1 : group_->size());  // the run's samples, every rank's
+  samples_ += B * world_size_of(group_);  // the run's samples, every rank's
   last_.extras = extras;
 }
 
@@ -435,7 +435,7 @@ std::string PpoTrainer::close_iteration(const IterationTime& time) {
   last_.mean_return = episodes_.mean_return();
   last_.mean_length = episodes_.mean_length();
   last_.samples_per_s = static_cast<double>(config_.ppo.steps_per_env) * env_.num_envs() *
-                        (group_ == nullptr ? 1 : group_->size()) / time.total();
+                        world_size_of(group_) / time.total();
   double level = 0;
   if (last_.extras.count("curriculum")) level = last_.extras.at("curriculum");
   // the env's logged means follow as columns (MetricsLog: first-seen order, new keys last)
@@ -474,7 +474,7 @@ void PpoTrainer::save_checkpoint(const fs::path& path) const {
   ar.write("generator", gen_.get_state());
   ar.write("counters", torch::tensor({static_cast<double>(iteration_), static_cast<double>(samples_), wall_s_, lr_},
                                      torch::kFloat64));
-  ar.write("world_size", torch::tensor({group_ == nullptr ? 1 : group_->size()}, torch::kInt64));
+  ar.write("world_size", torch::tensor({world_size_of(group_)}, torch::kInt64));
   ar.write("env_state", bytes_tensor(env_.save_state()));
   ar.write("metrics", bytes_tensor(metrics_.serialize()));
   write_episodes(ar, episodes_);
@@ -513,15 +513,18 @@ void PpoTrainer::load_archive(torch::serialize::InputArchive& ar, const std::str
     ar.read("counters", counters);
     ar.read("env_state", env_state);
     ar.read("metrics", metrics);
-    gen_.set_state(g);
     iteration_ = static_cast<int>(counters[0].item<double>());
     samples_ = static_cast<int64_t>(counters[1].item<double>());
     wall_s_ = counters[2].item<double>();
     lr_ = counters[3].item<double>();
     for (auto& group : optimizer_->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr_);
-    env_.load_state(tensor_bytes(env_state));
-    if (rank() == 0) metrics_.restore(tensor_bytes(metrics), out_ / "metrics.csv");
-    read_episodes(ar, episodes_, env_.num_envs(), env_.resumes_episodes());
+    if (rank() == 0) {
+      // rank 0's own envs, rng and episodes (a rank > 0 reads its own: load_rank_state)
+      gen_.set_state(g);
+      env_.load_state(tensor_bytes(env_state));
+      metrics_.restore(tensor_bytes(metrics), out_ / "metrics.csv");
+      read_episodes(ar, episodes_, env_.num_envs(), env_.resumes_episodes());
+    }
   } catch (const c10::Error& e) {
     throw Error(origin + ": corrupted or incompatible checkpoint (" + std::string(e.what_without_backtrace()) + ")");
   }
@@ -531,7 +534,7 @@ void PpoTrainer::save_rank_state(const fs::path& path) const {
   torch::serialize::OutputArchive ar;
   ar.write("generator", gen_.get_state());
   ar.write("counters", torch::tensor({static_cast<double>(iteration_)}, torch::kFloat64));
-  ar.write("world_size", torch::tensor({group_ == nullptr ? 1 : group_->size()}, torch::kInt64));
+  ar.write("world_size", torch::tensor({world_size_of(group_)}, torch::kInt64));
   ar.write("env_state", bytes_tensor(env_.save_state()));
   write_episodes(ar, episodes_);
   fs::create_directories(path.parent_path());

@@ -81,7 +81,7 @@ class PpoTrainer : public TrainingAlgorithm {
   std::string close_iteration(const IterationTime& time) override;
   void save() override;
   std::string summary() const override;
-  int rank() const override { return group_ == nullptr ? 0 : group_->rank(); }
+  int rank() const override { return rank_of(group_); }
   std::vector<bool> agree(const std::vector<bool>& flags) override;
 
   /// Set from a signal handler: the trainer checkpoints and returns (training_stop_requested()).

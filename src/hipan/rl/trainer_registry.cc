@@ -65,7 +65,7 @@ std::unique_ptr<TrainingRun> make_run(Config config, const ConfigReader& reader,
   o.apply(config);
   // a distributed run's ranks each roll out their own robots: the env's seed is seed + rank (issue #47)
   const ProcessGroup* group = process_group();
-  auto env = make_env(config.task, reader.child("env"), config.num_envs, config.seed + (group ? group->rank() : 0));
+  auto env = make_env(config.task, reader.child("env"), config.num_envs, config.seed + rank_of(group));
   record_resolved(reader, o, config);
   return std::make_unique<Run<T, Config>>(std::move(env), config, out, std::move(report));
 }
