@@ -24,7 +24,7 @@ hipan_test(test_robot SOURCES robot/robot_shape_test.cc robot/robot_spec_test.cc
 hipan_test(test_plan SOURCES plan/search_test.cc plan/traversability_test.cc plan/planner_test.cc
   plan/path_test.cc LIBS hipan_plan)
 hipan_test(test_sense SOURCES sense/depth_renderer_test.cc sense/local_maps_test.cc
-  sense/augment_test.cc sense/preprocess_test.cc LIBS hipan_sense hipan_bench_workloads)
+  sense/augment_test.cc sense/preprocess_test.cc sense/visit_counts_test.cc LIBS hipan_sense hipan_bench_workloads)
 hipan_test(test_sim SOURCES sim/sim_test.cc sim/hfield_contacts_test.cc LIBS hipan_sim)
 hipan_test(test_tasks SOURCES tasks/locomotion_rewards_test.cc tasks/command_curriculum_test.cc
   tasks/locomotion_env_test.cc tasks/locomotion_eval_test.cc tasks/navigation_test.cc LIBS hipan_tasks)

@@ -20,7 +20,7 @@ target_link_libraries(hipan_plan PUBLIC hipan_world hipan_robot)
 
 add_library(hipan_sense STATIC
   sense/camera.cc sense/scene_mesh.cc sense/depth_renderer.cc sense/local_maps.cc sense/augment.cc
-  sense/preprocess.cc sense/sense_config.cc)
+  sense/preprocess.cc sense/sense_config.cc sense/visit_counts.cc)
 target_link_libraries(hipan_sense PUBLIC hipan_world hipan_robot)
 
 # debian's mujoco cmake package names an include path (libqhull_r) that its -dev package

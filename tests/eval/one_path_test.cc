@@ -6,13 +6,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "../test_worlds.h"
 #include "hipan/eval/evaluation.h"
 #include "hipan/nav/hipan_student.h"
 #include "hipan/nav/hipan_teacher.h"
 #include "hipan/robot/obs_layout.h"
+#include "hipan/core/rng.h"
 #include "hipan/rl/policy_file.h"
+#include "hipan/rl/safetensors.h"
 #include "hipan/tasks/navigation.h"
 
 namespace hipan {
@@ -56,7 +59,7 @@ int compare_paths(NavigationConfig c, const std::shared_ptr<const PolicyFile>& p
   for (int i = 0; i < N; ++i) {
     navs.push_back(std::make_unique<Nav>(policy));
     if (navs[i]->needs().depth) world->ensure_renderer(fitted_camera(eval.camera, navs[i]->needs()));
-    navs[i]->reset({tasks.tasks[i].start, {tasks.tasks[i].goal.x(), tasks.tasks[i].goal.y()}, 0});
+    navs[i]->reset({tasks.tasks[i].start, {tasks.tasks[i].goal.x(), tasks.tasks[i].goal.y()}, 0, c.worlds[0].size});
     observers.push_back(std::make_unique<EpisodeObserver>(*world, navs[i]->needs(), eval));
     if (recurrent) memory[i].assign(policy->memory_dim(), 0.0f);
   }
@@ -65,6 +68,7 @@ int compare_paths(NavigationConfig c, const std::shared_ptr<const PolicyFile>& p
   std::vector<float> actions(N * kNumCommands);
   Command last{};
   int compared = 0;
+  bool saw_visits = false;  // the visits channel (if the layout has it) held counts at some step
   StepResult res;
   for (int t = 0; t < T; ++t) {
     env.observe(obs.data(), critic.data());
@@ -77,6 +81,11 @@ int compare_paths(NavigationConfig c, const std::shared_ptr<const PolicyFile>& p
       int differ = 0;
       for (size_t k = 0; k < std::min(ran.size(), trained.size()); ++k) differ += ran[k] != trained[k];
       EXPECT_EQ(differ, 0) << "robot " << i << " (" << env.tier(i).name() << " tier), step " << t;
+      if (env.obs_layout().has("visits25d")) {
+        const ObsSlice& v = env.obs_layout().at("visits25d");
+        saw_visits = saw_visits || std::any_of(trained.begin() + v.offset, trained.begin() + v.offset + v.size,
+                                               [](float x) { return x > 0; });
+      }
       ++compared;
       // the env takes the action the navigator's policy chose on that input
       const std::vector<float> a = recurrent ? policy->act(ran, memory[i]) : policy->act(ran);
@@ -87,12 +96,54 @@ int compare_paths(NavigationConfig c, const std::shared_ptr<const PolicyFile>& p
                        std::any_of(res.truncated.begin(), res.truncated.end(), [](uint8_t x) { return x; });
     if (ended) break;  // a new episode: the navigators' would have been reset
   }
+  if (env.obs_layout().has("visits25d")) EXPECT_TRUE(saw_visits) << "the visits channel stayed empty";
   return compared;
 }
 
 TEST(OnePath, TheTeachersTrainingAndEvaluationInputsAreTheSameOnBothTiers) {
   NavigationConfig c;
   EXPECT_GE(compare_paths<HipanTeacherNavigator>(c, load_teacher_policy(default_teacher_policy()), false), 2 * 8);
+}
+
+// the shipped teacher widened by the visits channel (issue #44), torch-free: M_2.5D's first
+// convolution gets a second input channel with weights of its own, so that the counts steer it
+std::shared_ptr<const PolicyFile> teacher_with_visits() {
+  SafetensorsFile f = PolicyFile::load(default_teacher_policy()).file();
+  const ObsLayout& plain = navigation_teacher_layout();
+  const ObsLayout& vl = navigation_teacher_visits_layout();
+  const int at = vl.at("visits25d").offset, added = vl.at("visits25d").size;
+  Rng rng(3, 9);
+  for (NamedTensor& t : f.tensors) {
+    if (t.name == "spatial.map25d.0.weight") {
+      const int64_t out = t.shape[0], k = t.shape[2] * t.shape[3];
+      std::vector<float> w;
+      for (int64_t o = 0; o < out; ++o) {
+        w.insert(w.end(), t.data.begin() + o * k, t.data.begin() + (o + 1) * k);
+        for (int64_t j = 0; j < k; ++j) w.push_back(static_cast<float>(rng.uniform(-0.5, 0.5)));
+      }
+      t.data = w, t.shape[1] = 2;
+    } else if (t.name == "obs_norm.mean" || t.name == "obs_norm.var") {
+      t.data.insert(t.data.begin() + at, added, t.name == "obs_norm.var" ? 1.0f : 0.0f);
+      t.shape[0] += added;
+    }
+  }
+  nlohmann::json arch = nlohmann::json::parse(f.metadata.at("architecture"));
+  arch["obs_dim"] = vl.size();
+  arch["encoder"]["size"] = arch["spatial"]["size"] = plain.at("map3d").size + 2 * plain.at("map25d").size;
+  arch["spatial"]["channels2d"] = 2;
+  f.metadata["architecture"] = arch.dump();
+  nlohmann::json slices = nlohmann::json::array();
+  for (const ObsSlice& sl : vl.slices) slices.push_back({{"name", sl.name}, {"offset", sl.offset}, {"size", sl.size}});
+  f.metadata["obs_layout"] = nlohmann::json({{"name", vl.name}, {"slices", slices}}).dump();
+  return std::make_shared<const PolicyFile>(PolicyFile::parse(safetensors_bytes(f), "teacher with visits"));
+}
+
+TEST(OnePath, TheTeacherWithVisitsCountsAsTrainingDid) {
+  NavigationConfig c;
+  c.visit_channel = true;
+  const auto policy = teacher_with_visits();
+  EXPECT_EQ(policy->obs_dim(), navigation_teacher_visits_layout().size());
+  EXPECT_GE(compare_paths<HipanTeacherNavigator>(c, policy, false), 2 * 8);
 }
 
 TEST(OnePath, TheStudentsTrainingAndEvaluationInputsAreTheSameOnBothTiers) {

@@ -577,6 +577,68 @@ TEST(Trainer, ASpatialPolicyExportsAndRunsWithoutTorch) {
   EXPECT_THROW(load_teacher_policy(dir / "missing.safetensors"), UsageError);
 }
 
+// issue #44: the teacher with memory, the visits channel read as M_2.5D's second channel; resumed
+// from a checkpoint without it (ppo.resume_widening), it acts as that checkpoint did, whatever the
+// channel holds; trained on, its export runs the two-channel convolution as libtorch does
+TEST(Trainer, AVisitsChannelWidensACheckpointAndExportsAsLibtorchRunsIt) {
+  const testing::TempDir dir("rl_widen_visits");
+  SmallTeacher plain = small_teacher();
+  PpoTrainer before(*plain.env, plain.config, dir / "plain");
+  before.train(false);
+  NavigationConfig nc = plain.env->config();
+  nc.visit_channel = true;
+  NavigationEnv env(nc, 4, 1);
+  ASSERT_EQ(&env.obs_layout(), &navigation_teacher_visits_layout());
+  TrainConfig wide = plain.config;
+  wide.ppo.network.spatial.extra2d = {"visits25d"};
+  wide.ppo.network.encoder_slices = {"map3d", "map25d", "visits25d"};
+  wide.ppo.resume_widening = {"visits25d"};
+  wide.ppo.unnormalized_slices.push_back("visits25d");  // in [0, 1], as the maps
+  wide.iterations = 3;
+  std::filesystem::create_directories(dir / "wide");
+  std::filesystem::copy_file(dir / "plain" / "checkpoint.pt", dir / "wide" / "checkpoint.pt");
+  PpoTrainer after(env, wide, dir / "wide");
+  after.resume();
+  // the same state in both layouts, the visits channel random
+  const ObsLayout &pl = navigation_teacher_layout(), &vl = navigation_teacher_visits_layout();
+  std::vector<float> all(4 * pl.size()), all_crit(4 * pl.size());
+  plain.env->observe(all.data(), all_crit.data());
+  Rng rng(7, 8);
+  const std::vector<float> narrow(all.begin(), all.begin() + pl.size());
+  std::vector<float> widened(vl.size());
+  for (const ObsSlice& sl : vl.slices) {
+    for (int k = 0; k < sl.size; ++k) {
+      widened[sl.offset + k] = sl.name == "visits25d" ? static_cast<float>(rng.uniform(0, 1)) : narrow[pl.at(sl.name).offset + k];
+    }
+  }
+  const auto a0 = before.act_deterministic(torch::tensor(narrow).unsqueeze(0));
+  const auto a1 = after.act_deterministic(torch::tensor(widened).unsqueeze(0));
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(a1[0][k].item<float>(), a0[0][k].item<float>(), 1e-5) << "channel " << k;
+  // a checkpoint of neither size is refused by name
+  TrainConfig other = wide;
+  other.ppo.resume_widening = {"map25d"};
+  std::filesystem::create_directories(dir / "other");
+  std::filesystem::copy_file(dir / "plain" / "checkpoint.pt", dir / "other" / "checkpoint.pt");
+  PpoTrainer refused(env, other, dir / "other");
+  EXPECT_THROW(refused.resume(), Error);
+  // trained on: the channel's weights move, and the exported file runs as libtorch
+  after.train(false);
+  const PolicyFile p = PolicyFile::load(dir / "wide" / "policy.safetensors");
+  p.require_layout(vl);
+  const NamedTensor& w = p.file().at("spatial.map25d.0.weight");
+  ASSERT_EQ(w.shape[1], 2);
+  float moved = 0;
+  for (int64_t o = 0; o < w.shape[0]; ++o) {
+    for (int k = 0; k < 9; ++k) moved = std::max(moved, std::abs(w.data[(o * 2 + 1) * 9 + k]));
+  }
+  EXPECT_GT(moved, 0.0f) << "the visits channel's weights stayed at zero";
+  const torch::Tensor x = normalised_input(p, widened);
+  const auto ref = after.policy()->action_mean(x);
+  const auto mine = p.act(widened);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(mine[k], ref[0][k].item<float>(), 2e-4) << "channel " << k;
+  EXPECT_NO_THROW(load_teacher_policy(dir / "wide" / "policy.safetensors"));
+}
+
 TEST(Student, StartsAsTheTeacherAndItsExportsMatchLibtorch) {
   const testing::TempDir dir("rl_student");
   LocomotionConfig lc;

@@ -333,6 +333,42 @@ TEST(NavigationEnv, TheStateCountRisesWhileStandingAndClearsPerEpisode) {
   EXPECT_GE(fresh, 2) << "a walk enters new cells";
 }
 
+// issue #44: with visit_channel the teacher observes its state count beside M_2.5D, the count of
+// the cell it stands in at the map's centre
+TEST(NavigationEnv, TheVisitsChannelShowsTheStateCount) {
+  NavigationConfig c = open_world_config();
+  c.visit_channel = true;
+  NavigationEnv env(c, 2, 4);
+  const ObsLayout& l = env.obs_layout();
+  ASSERT_EQ(&l, &navigation_teacher_visits_layout());
+  EXPECT_EQ(&env.critic_layout(), &l);
+  const ObsSlice& v = l.at("visits25d");
+  EXPECT_EQ(v.offset, l.at("map25d").offset + 651);  // right after M_2.5D: its second channel
+  EXPECT_EQ(l.size(), navigation_teacher_layout().size() + 651);
+  StepResult res;
+  std::vector<float> obs(2 * l.size()), crit(2 * l.size());
+  env.observe(obs.data(), crit.data());
+  EXPECT_TRUE(std::all_of(obs.begin() + v.offset, obs.begin() + v.offset + v.size, [](float x) { return x == 0; }));
+  const float stand[10] = {0, 0, 0, 0.33f, 0, 0, 0, 0, 0.33f, 0};
+  for (int k = 1; k <= 5; ++k) env.step(stand, res);
+  env.observe(obs.data(), crit.data());
+  const LocalMapsConfig mc;
+  const int centre = 10 * mc.map25d_y.n + 10;  // (lx, ly) = (0, 0)
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(env.visits(i), 5);
+    EXPECT_EQ(obs[i * l.size() + v.offset + centre], visit_channel_value(5)) << "robot " << i;
+  }
+  // the other slices are the plain layout's
+  NavigationEnv plain(open_world_config(), 2, 4);
+  for (int k = 1; k <= 5; ++k) plain.step(stand, res);
+  const ObsLayout& pl = plain.obs_layout();
+  std::vector<float> pobs(2 * pl.size()), pcrit(2 * pl.size());
+  plain.observe(pobs.data(), pcrit.data());
+  for (const ObsSlice& sl : pl.slices) {
+    for (int k = 0; k < sl.size; ++k) ASSERT_EQ(obs[l.at(sl.name).offset + k], pobs[sl.offset + k]) << sl.name;
+  }
+}
+
 TEST(NavigationEnv, CommandsAreTheRangesAndBeyondIsFlagged) {
   bool beyond = false;
   const float a[5] = {1, -1, 0, -1, 0.5f};

@@ -42,14 +42,31 @@ void write_high_level_state(const HighLevelSlices& sl, const HighLevelInput& in,
   out[sl.goal + 2] = static_cast<float>(in.goal_body.z() + m[3]);
 }
 
+namespace {
+// a teacher layout's slices, looked up once (this runs every step of every training robot)
+struct TeacherSlices {
+  explicit TeacherSlices(const ObsLayout& l)
+      : high(l), map3d(l.at("map3d")), map25d(l.at("map25d")), visits(l.has("visits25d") ? l.at("visits25d") : ObsSlice{}) {}
+  HighLevelSlices high;
+  ObsSlice map3d, map25d, visits;
+};
+void copy_into(const float* from, const ObsSlice& slice, float* out) {
+  if (from != out + slice.offset) std::copy(from, from + slice.size, out + slice.offset);
+}
+}  // namespace
+
+void write_teacher_state(const HighLevelInput& in, const float* map3d, const float* map25d, const float* visits25d,
+                         float* out) {
+  static const TeacherSlices plain(navigation_teacher_layout()), with_visits(navigation_teacher_visits_layout());
+  const TeacherSlices& sl = visits25d ? with_visits : plain;
+  copy_into(map3d, sl.map3d, out);
+  copy_into(map25d, sl.map25d, out);
+  if (visits25d) copy_into(visits25d, sl.visits, out);
+  write_high_level_state(sl.high, in, out);
+}
+
 void write_teacher_state(const HighLevelInput& in, const float* map3d, const float* map25d, float* out) {
-  // the layout's slices, looked up once (this runs every step of every training robot)
-  static const ObsLayout& l = navigation_teacher_layout();
-  static const HighLevelSlices slices(l);
-  static const ObsSlice m3 = l.at("map3d"), m25 = l.at("map25d");
-  if (map3d != out + m3.offset) std::copy(map3d, map3d + m3.size, out + m3.offset);
-  if (map25d != out + m25.offset) std::copy(map25d, map25d + m25.size, out + m25.offset);
-  write_high_level_state(slices, in, out);
+  write_teacher_state(in, map3d, map25d, nullptr, out);
 }
 
 void write_student_obs(const HighLevelSlices& slices, const HighLevelInput& in, const float* depth, float* out) {

@@ -59,6 +59,10 @@ void write_high_level_state(const HighLevelSlices& slices, const HighLevelInput&
 /// The teacher's state s (navigation_teacher_layout): the local maps M_3D and M_2.5D (sense/
 /// crop_local_maps), then write_high_level_state with the true x_m.
 void write_teacher_state(const HighLevelInput& in, const float* map3d, const float* map25d, float* out);
+/// The same into either teacher layout (navigation_teacher_layout(visits)): with the visits channel
+/// (sense/VisitCounts::crop) after M_2.5D when `visits25d` is given, which the layout must then have.
+void write_teacher_state(const HighLevelInput& in, const float* map3d, const float* map25d, const float* visits25d,
+                         float* out);
 
 /// The student's observation o (`slices` of a navigation_student_layout): the depth image, already
 /// clipped, normalised and resized to the layout's (sense/preprocess_depth), then

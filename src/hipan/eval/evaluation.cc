@@ -259,7 +259,8 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   r.straight_m = std::hypot(task.goal.x() - task.start.x(), task.goal.y() - task.start.y());
   const Posture nominal = planner.shape().nominal();
   tier.reset(task.start.x(), task.start.y(), task.start.z(), nominal, derive_seed(run_seed, static_cast<uint64_t>(task.id)));
-  EpisodeStart start{task.start, {task.goal.x(), task.goal.y()}, derive_seed(run_seed, 1000003ull + task.id)};
+  EpisodeStart start{task.start, {task.goal.x(), task.goal.y()}, derive_seed(run_seed, 1000003ull + task.id),
+                     w.world.size};
   nav.reset(start);
   const double dt = tier.dt();
   const double limit = config.time_base + config.time_per_m * task.shortest_path_m;

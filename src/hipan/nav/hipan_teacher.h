@@ -2,13 +2,15 @@
 // policy file (torch-free, its spatial encoder included) over the privileged
 // state s = (x_M, o_p^H, x_m, p_g^B). at evaluation it gets the maps and the
 // final goal, and no sub-goals. the weights are loaded once and shared
-// read-only by every episode's navigator.
+// read-only by every episode's navigator. a teacher trained with the visits
+// channel (issue #44) keeps its episode's state count here, as training did.
 #pragma once
 
 #include <memory>
 
 #include "hipan/nav/navigator.h"
 #include "hipan/rl/policy_file.h"
+#include "hipan/sense/visit_counts.h"
 
 namespace hipan {
 
@@ -34,6 +36,11 @@ class HipanTeacherNavigator : public Navigator {
   Command last_{};
   bool first_{true};
   std::vector<float> state_;
+  // the visits channel's memory (a policy trained with it, issue #44): this episode's state count
+  bool visits_{false};
+  double count_cell_{0.5};
+  VisitCounts counts_;
+  std::vector<float> visits25d_;
 };
 
 }  // namespace hipan

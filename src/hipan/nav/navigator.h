@@ -61,6 +61,7 @@ struct EpisodeStart {
   Vec3 start{Vec3::Zero()};  // x, y, yaw in the world
   Vec2 goal{0, 0};
   uint64_t seed{0};          // the episode's own stream (navigators with noise draw from it)
+  Vec2 world_size{0, 0};     // m, the world's extent from (0, 0) (a teacher's visit counts); 0: not given
 };
 
 class Navigator {

@@ -203,9 +203,9 @@ SpatialEncoderImpl::SpatialEncoderImpl(const SpatialEncoderConfig& c) : config(c
   const auto& a = c.shape3d;
   const auto& b = c.shape2d;
   size3d = a[0] * a[1] * a[2];
-  size2d = b[0] * b[1];
+  size2d = c.channels2d() * b[0] * b[1];
   map3d = register_module("map3d", ConvEncoder2d(a[2], a[0], a[1], c.map3d));
-  map25d = register_module("map25d", ConvEncoder2d(1, b[0], b[1], c.map25d));
+  map25d = register_module("map25d", ConvEncoder2d(c.channels2d(), b[0], b[1], c.map25d));
   fuse = register_module("fuse", torch::nn::Linear(c.map3d.latent + c.map25d.latent, c.latent));
 }
 
@@ -216,7 +216,8 @@ torch::Tensor SpatialEncoderImpl::forward(const torch::Tensor& maps) {
   // (B, x, y, z) -> (B, z, x, y): height as channels, and in memory already channels-last, the
   // layout the encoders run in (channels_last)
   const auto m3 = maps.narrow(1, 0, size3d).contiguous().view({B, a[0], a[1], a[2]}).permute({0, 3, 1, 2});
-  const auto m2 = maps.narrow(1, size3d, size2d).contiguous().view({B, 1, b[0], b[1]});
+  // M_2.5D and any further channels after it: (B, channels, x, y)
+  const auto m2 = maps.narrow(1, size3d, size2d).contiguous().view({B, config.channels2d(), b[0], b[1]});
   const auto f = torch::cat({torch::elu(map3d->forward(m3)), torch::elu(map25d->forward(m2))}, 1);
   return fuse->forward(f);
 }

@@ -57,12 +57,16 @@ struct ConvEncoderConfig {
 /// cpu (docs/navigation-teacher.md).
 struct SpatialEncoderConfig {
   std::string slice3d, slice2d;     // the two map slices (contiguous, M_3D first) of the observation
+  // further M_2.5D-shaped slices right after slice2d, read as more channels of its convolution (the
+  // teacher's visits channel, issue #44)
+  std::vector<std::string> extra2d;
   std::array<int, 3> shape3d{14, 11, 11};  // (x, y, z), x-major as the slice is laid out
   std::array<int, 2> shape2d{31, 21};      // (x, y)
   ConvEncoderConfig map3d{{16, 16}, {3, 3}, {1, 2}, 64};
   ConvEncoderConfig map25d{{8, 16, 16}, {3, 3, 3}, {2, 2, 1}, 64};
   int latent{32};                   // z_s in R^32 (paper Fig. 3)
   bool enabled() const { return !slice3d.empty(); }
+  int channels2d() const { return 1 + static_cast<int>(extra2d.size()); }
 };
 
 struct ActorCriticConfig {

@@ -117,15 +117,16 @@ PolicyFile PolicyFile::parse(const std::string& bytes, const std::string& origin
     est.offset = sp.value("offset", -1);
     est.size = sp.value("size", 0);
     const auto a = sp.value("shape3d", std::vector<int>{}), b = sp.value("shape2d", std::vector<int>{});
-    if (a.size() != 3 || b.size() != 2 || est.offset < 0 || est.offset + est.size > p.obs_dim_ ||
-        a[0] * a[1] * a[2] + b[0] * b[1] != est.size) {
+    const int channels2d = sp.value("channels2d", 1);  // M_2.5D and the channels after it (files before issue #44: 1)
+    if (a.size() != 3 || b.size() != 2 || channels2d < 1 || est.offset < 0 || est.offset + est.size > p.obs_dim_ ||
+        a[0] * a[1] * a[2] + channels2d * b[0] * b[1] != est.size) {
       fail("the spatial encoder's map shapes do not match its span of the observation");
     }
     if (sp.value("map3d_encoding", "") != "height_channels") fail("spatial.map3d_encoding must be height_channels");
     auto net = std::make_shared<Spatial>();
     // M_3D as (z, x, y): the height cells are the channels of a 2d convolution over (x, y)
     const int f3 = conv_net("spatial.map3d", sp.value("map3d", json::object()), {a[2], 1, a[0], a[1]}, net->net3d);
-    const int f2 = conv_net("spatial.map25d", sp.value("map25d", json::object()), {1, 1, b[0], b[1]}, net->net2d);
+    const int f2 = conv_net("spatial.map25d", sp.value("map25d", json::object()), {channels2d, 1, b[0], b[1]}, net->net2d);
     if (!p.file_.has("spatial.fuse.weight") || !p.file_.has("spatial.fuse.bias")) fail("missing tensor spatial.fuse");
     net->fuse_w = &p.file_.at("spatial.fuse.weight"), net->fuse_b = &p.file_.at("spatial.fuse.bias");
     if (net->fuse_w->shape.size() != 2 || net->fuse_w->shape[1] != f3 + f2) fail("spatial.fuse does not take both halves");

@@ -36,6 +36,7 @@ PpoConfig PpoConfig::from_config(const ConfigReader& c) {
     p.mirrored_old_log_prob = old_logp == "mirrored";
   }
   p.init_policy = c.get_string("init_policy", p.init_policy);
+  p.resume_widening = c.get_strings("resume_widening", p.resume_widening);
   p.critic_warmup = static_cast<int>(c.get_int("critic_warmup", p.critic_warmup));
   if (p.critic_warmup < 0) c.fail("critic_warmup", "a number of iterations >= 0");
   if (p.critic_warmup > 0 && p.init_policy.empty()) c.fail("critic_warmup", "0 unless init_policy names a policy");
@@ -56,6 +57,7 @@ PpoConfig PpoConfig::from_config(const ConfigReader& c) {
   if (p.network.spatial.enabled()) {
     if (!p.network.encoder_slices.empty()) n.fail("encoder_slices", "no encoder_slices beside a spatial encoder");
     p.network.encoder_slices = {p.network.spatial.slice3d, p.network.spatial.slice2d};
+    for (const std::string& e : p.network.spatial.extra2d) p.network.encoder_slices.push_back(e);
   }
   return p;
 }
@@ -75,8 +77,12 @@ ConvEncoderConfig conv_encoder_config(const ConfigReader& c, ConvEncoderConfig e
 SpatialEncoderConfig spatial_encoder_config(const ConfigReader& c) {
   SpatialEncoderConfig s;
   const std::vector<std::string> slices = c.get_strings("slices", {});
-  if (slices.size() != 2) c.fail("slices", "two slice names, [M_3D's, M_2.5D's], e.g. [map3d, map25d]");
+  if (slices.size() < 2) {
+    c.fail("slices", "the map slice names, [M_3D's, M_2.5D's, further M_2.5D channels], e.g. [map3d, map25d] or "
+                     "[map3d, map25d, visits25d]");
+  }
   s.slice3d = slices[0], s.slice2d = slices[1];
+  s.extra2d.assign(slices.begin() + 2, slices.end());
   const std::vector<int> a = layer_sizes(c, "shape3d", {s.shape3d.begin(), s.shape3d.end()});
   const std::vector<int> b = layer_sizes(c, "shape2d", {s.shape2d.begin(), s.shape2d.end()});
   if (a.size() != 3) c.fail("shape3d", "three sizes (x, y, z)");

@@ -45,6 +45,11 @@ struct PpoConfig {
   // policy's, the critic fresh; for the first critic_warmup iterations only the critic learns, so
   // that a critic that knows nothing yet does not steer the actor (issue #19, v8j)
   std::string init_policy;
+  // slices of the observation that the checkpoint resumed from was written without (issue #44: the
+  // teacher's visits channel beside M_2.5D): its weights carry over, the inputs from these slices
+  // start at zero weight, so the widened policy acts as the checkpoint's; the optimiser starts afresh.
+  // used only when the checkpoint's observation is the narrower one (a later resume is a plain one)
+  std::vector<std::string> resume_widening;
   int critic_warmup{0};
   int update_threads{0};      // torch threads in the update (0: the run's torch_threads); the roll-out
                               // keeps torch_threads, beside the env's pool

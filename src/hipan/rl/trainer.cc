@@ -10,6 +10,7 @@
 
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "hipan/core/log.h"
 #include "hipan/core/progress.h"
 #include "hipan/rl/blas_check.h"
 #include "hipan/rl/data_parallel.h"
@@ -495,6 +496,96 @@ void PpoTrainer::load_checkpoint(const fs::path& path) {
   load_archive(ar, path.string());
 }
 
+namespace {
+// the dims of `layout` outside `slices` (those a narrower observation had), in order
+torch::Tensor dims_without(const ObsLayout& layout, const std::vector<std::string>& slices) {
+  std::vector<int64_t> keep;
+  for (const ObsSlice& sl : layout.slices) {
+    if (std::find(slices.begin(), slices.end(), sl.name) != slices.end()) continue;
+    for (int k = 0; k < sl.size; ++k) keep.push_back(sl.offset + k);
+  }
+  return torch::tensor(keep, torch::kInt64);
+}
+
+// a normaliser's saved size, without loading it
+int64_t saved_dim(torch::serialize::InputArchive& norm) {
+  torch::Tensor mean;
+  norm.read("mean", mean, /*is_buffer=*/true);
+  return mean.numel();
+}
+}  // namespace
+
+bool PpoTrainer::load_widened(torch::serialize::InputArchive& model, torch::serialize::InputArchive& on,
+                              torch::serialize::InputArchive& cn, const std::string& origin) {
+  const std::vector<std::string>& added = config_.ppo.resume_widening;
+  const ObsLayout &ol = env_.obs_layout(), &cl = env_.critic_layout();
+  const torch::Tensor keep_obs = dims_without(ol, added), keep_critic = dims_without(cl, added);
+  const int64_t saved = saved_dim(on);
+  if (added.empty() || saved == ol.size()) return false;
+  const auto& extra = config_.ppo.network.spatial.extra2d;
+  for (const std::string& name : added) {
+    if (std::find(extra.begin(), extra.end(), name) == extra.end()) {
+      throw Error(fmt::format("{}: ppo.resume_widening names '{}', which is not a channel the spatial encoder adds after "
+                              "M_2.5D (ppo.network.spatial.slices after the first two)",
+                              origin, name));
+    }
+  }
+  if (saved != keep_obs.numel() || saved_dim(cn) != keep_critic.numel()) {
+    throw Error(fmt::format("{}: its observation has {} values; this run's has {}, or {} without ppo.resume_widening's "
+                            "slices",
+                            origin, saved, ol.size(), keep_obs.numel()));
+  }
+  // the network the checkpoint was written from: this one without the added slices
+  ActorCriticConfig narrow = config_.ppo.network;
+  auto drop = [&](std::vector<std::string>& names) {
+    names.erase(std::remove_if(names.begin(), names.end(),
+                               [&](const std::string& n) { return std::find(added.begin(), added.end(), n) != added.end(); }),
+                names.end());
+  };
+  drop(narrow.spatial.extra2d);
+  drop(narrow.encoder_slices);
+  EncodedSpan span = policy_->encoded;
+  span.size -= ol.size() - static_cast<int>(keep_obs.numel());
+  ActorCritic old(static_cast<int>(keep_obs.numel()), static_cast<int>(keep_critic.numel()), env_.action_dim(), narrow,
+                  span);
+  old->load(model);
+  Normalizer old_obs(static_cast<int>(keep_obs.numel())), old_critic(static_cast<int>(keep_critic.numel()));
+  old_obs->load(on);
+  old_critic->load(cn);
+  // every weight carries over; a layer that reads the added inputs takes its old ones on the leading
+  // input channels and zero on the new (the added slices follow the ones they widen)
+  torch::NoGradGuard guard;
+  const auto from = old->named_parameters();
+  for (auto& item : policy_->named_parameters()) {
+    const std::string& name = item.key();
+    torch::Tensor& p = item.value();
+    const torch::Tensor* o = from.find(name);
+    if (o == nullptr) throw Error(fmt::format("{}: no tensor {} to widen from", origin, name));
+    if (o->sizes() == p.sizes()) {
+      p.copy_(*o);
+      continue;
+    }
+    bool widens = o->dim() == p.dim() && p.dim() >= 2 && o->size(1) < p.size(1);
+    for (int64_t d = 0; widens && d < p.dim(); ++d) widens = d == 1 || o->size(d) == p.size(d);
+    if (!widens) {
+      throw Error(fmt::format("{}: tensor {} cannot widen from ({}) to ({})", origin, name, fmt::join(o->sizes(), " x "),
+                              fmt::join(p.sizes(), " x ")));
+    }
+    p.zero_();
+    p.narrow(1, 0, o->size(1)).copy_(*o);
+  }
+  // the normalisers: the old dims where they now lie, the added at identity (keep_identity_dims)
+  for (auto [into, old_norm, keep] : {std::tuple{&obs_norm_, &old_obs, &keep_obs}, {&critic_norm_, &old_critic, &keep_critic}}) {
+    (*into)->mean.zero_(), (*into)->var.fill_(1.0);
+    (*into)->mean.index_copy_(0, *keep, (*old_norm)->mean);
+    (*into)->var.index_copy_(0, *keep, (*old_norm)->var);
+    (*into)->count.copy_((*old_norm)->count);
+  }
+  spdlog::warn("{}: widened by {} input values (ppo.resume_widening: {}); the optimiser starts afresh", origin,
+               ol.size() - keep_obs.numel(), fmt::join(added, ", "));
+  return true;
+}
+
 void PpoTrainer::load_archive(torch::serialize::InputArchive& ar, const std::string& origin) {
   torch::serialize::InputArchive model, on, cn, opt;
   require_world_size(ar, group_, origin);
@@ -503,11 +594,14 @@ void PpoTrainer::load_archive(torch::serialize::InputArchive& ar, const std::str
     ar.read("obs_norm", on);
     ar.read("critic_norm", cn);
     ar.read("optimizer", opt);
-    policy_->load(model);
-    obs_norm_->load(on);
-    critic_norm_->load(cn);
+    const bool widened = load_widened(model, on, cn, origin);
+    if (!widened) {
+      policy_->load(model);
+      obs_norm_->load(on);
+      critic_norm_->load(cn);
+    }
     keep_identity_dims();
-    optimizer_->load(opt);
+    if (!widened) optimizer_->load(opt);
     torch::Tensor g, counters, env_state, metrics;
     ar.read("generator", g);
     ar.read("counters", counters);
@@ -634,7 +728,7 @@ void PpoTrainer::export_policy(const fs::path& path) const {
     arch["spatial"] = {{"offset", policy_->encoded.offset}, {"size", policy_->encoded.size},
                        {"shape3d", sc.shape3d},         {"shape2d", sc.shape2d},
                        {"map3d", conv(sc.map3d)},       {"map25d", conv(sc.map25d)},
-                       {"map3d_encoding", "height_channels"},
+                       {"map3d_encoding", "height_channels"}, {"channels2d", sc.channels2d()},
                        {"latent", sc.latent}};
   }
   f.metadata["architecture"] = arch.dump();

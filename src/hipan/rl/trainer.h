@@ -90,6 +90,10 @@ class PpoTrainer : public TrainingAlgorithm {
  private:
   /// ppo.init_policy: the actor, encoder, log-std and observation normaliser from an exported file.
   void init_from_policy(const std::filesystem::path& file);
+  /// ppo.resume_widening: loads a checkpoint written without those slices into this wider network
+  /// (their inputs at zero weight); false when the checkpoint is of this network's size.
+  bool load_widened(torch::serialize::InputArchive& model, torch::serialize::InputArchive& obs_norm,
+                    torch::serialize::InputArchive& critic_norm, const std::string& origin);
   /// ppo.unnormalized_slices: the normalisers keep those dims at mean 0, variance 1.
   void keep_identity_dims();
   struct Batch {

@@ -100,6 +100,16 @@ const ObsLayout& navigation_teacher_layout() {
   return l;
 }
 
+const ObsLayout& navigation_teacher_visits_layout() {
+  static const ObsLayout l = high_level_layout(
+      "s_high_teacher_visits", {{"map3d", 14 * 11 * 11}, {"map25d", 31 * 21}, {"visits25d", 31 * 21}}, "subgoal_body");
+  return l;
+}
+
+const ObsLayout& navigation_teacher_layout(bool visits) {
+  return visits ? navigation_teacher_visits_layout() : navigation_teacher_layout();
+}
+
 ObsLayout navigation_student_layout(int depth_height, int depth_width) {
   return high_level_layout("o_high_student", {{"depth", depth_height * depth_width}}, "goal_body");
 }

@@ -54,6 +54,12 @@ const ObsLayout& high_level_proprioception_layout();
 /// The high-level teacher's state s = (x_M, o_p^H, x_m, p_gs^B) (SPEC §5): M_3D (14 x 11 x 11,
 /// x-major), M_2.5D (31 x 21), o_p^H (10), x_m (5), the next sub-goal in the body frame (3).
 const ObsLayout& navigation_teacher_layout();
+/// The teacher's state with its memory (issue #44, a declared departure): navigation_teacher_layout
+/// with a visits channel beside M_2.5D, "visits25d" (31 x 21, sense/VisitCounts::crop) right after
+/// "map25d", so that the spatial encoder reads M_2.5D as two channels.
+const ObsLayout& navigation_teacher_visits_layout();
+/// One of the two by whether it has the visits channel.
+const ObsLayout& navigation_teacher_layout(bool visits);
 /// The high-level student's observation o = (o_D, o_p^H, x_m_hat, p_g^B) (SPEC §5): the normalised
 /// depth image (height x width, row-major), then the teacher's o_p^H and x_m slices, then the
 /// final goal in the body frame (goal_body): the non-map part in the teacher's order.

@@ -17,18 +17,18 @@ namespace hipan {
 
 namespace {
 
-// where each block of the teacher's state lies (robot/obs_layout)
+// where each block of the teacher's state lies (robot/obs_layout), for either teacher layout
 struct TeacherSlices : HighLevelSlices {
-  int map3d, map25d, size;
-  TeacherSlices() : HighLevelSlices(navigation_teacher_layout()) {
-    const ObsLayout& l = navigation_teacher_layout();
+  int map3d, map25d, visits, size;
+  explicit TeacherSlices(const ObsLayout& l) : HighLevelSlices(l) {
     map3d = l.at("map3d").offset, map25d = l.at("map25d").offset;
+    visits = l.has("visits25d") ? l.at("visits25d").offset : -1;
     size = l.size();
   }
 };
-const TeacherSlices& slices() {
-  static const TeacherSlices s;
-  return s;
+const TeacherSlices& slices(const ObsLayout* layout) {
+  static const TeacherSlices plain(navigation_teacher_layout()), with_visits(navigation_teacher_visits_layout());
+  return layout == &navigation_teacher_visits_layout() ? with_visits : plain;
 }
 
 // level buckets of the log: 1, 2-3, 4-7, 8-15, 16+
@@ -86,6 +86,7 @@ NavigationConfig NavigationConfig::from_config(const ConfigReader& c) {
   if (c.has("rewards")) n.rewards = NavRewardConfig::from_config(c.child("rewards"));
   if (c.has("curriculum")) n.curriculum = PathCurriculumConfig::from_config(c.child("curriculum"));
   n.count_cell = c.get_positive("count_cell", n.count_cell);
+  n.visit_channel = c.get_bool("visit_channel", n.visit_channel);
   const std::string scope = c.get_string("count_scope", n.count_per_problem ? "problem" : "episode");
   if (scope != "episode" && scope != "problem") c.fail("count_scope", "episode or problem");
   n.count_per_problem = scope == "problem";
@@ -168,7 +169,8 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
   if (num_envs < 1) throw UsageError("navigation: num_envs must be positive");
   config_.rewards.dt = config_.body.dt;  // the rewards' dt is the policy step, whatever the config says
   const LocalMapsConfig& mc = config_.maps;
-  const ObsLayout& layout = navigation_teacher_layout();
+  teacher_layout_ = &navigation_teacher_layout(config_.visit_channel);
+  const ObsLayout& layout = *teacher_layout_;
   if (mc.map3d_size() != layout.at("map3d").size || mc.map25d_size() != layout.at("map25d").size) {
     throw UsageError(fmt::format("navigation: the local maps ({} and {} cells) do not match the teacher's layout "
                                  "(M_3D 14 x 11 x 11, M_2.5D 31 x 21)",
@@ -268,13 +270,11 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
     }
   }
   const Vec2 size = worlds_.front().world.size;
-  count_nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / config_.count_cell)));
-  count_ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / config_.count_cell)));
   robots_.reserve(num_envs);
   for (int i = 0; i < num_envs; ++i) {
     Robot r;
     r.rng = Rng(derive_seed(seed, static_cast<uint64_t>(i)), 0x6e6176);
-    r.visits.assign(static_cast<size_t>(count_nx_) * count_ny_, 0);
+    r.visits = VisitCounts(size, config_.count_cell);
     r.physics = on_physics(i);
     robots_.push_back(std::move(r));
   }
@@ -290,10 +290,10 @@ NavigationEnv::NavigationEnv(const NavigationConfig& config, int num_envs, uint6
 }
 
 const ObsLayout& NavigationEnv::obs_layout() const {
-  return config_.student.enabled ? student_layout_ : navigation_teacher_layout();
+  return config_.student.enabled ? student_layout_ : *teacher_layout_;
 }
 
-const ObsLayout& NavigationEnv::critic_layout() const { return navigation_teacher_layout(); }
+const ObsLayout& NavigationEnv::critic_layout() const { return *teacher_layout_; }
 
 const NavProblem& NavigationEnv::problem(int i) const {
   return worlds_[robots_[i].world].problems[robots_[i].problem];
@@ -309,16 +309,10 @@ void NavigationEnv::set_problem(int i, int world, int p) {
   start_episode(r);
 }
 
-int NavigationEnv::count_cell_of(double x, double y) const {
-  const int cx = std::clamp(static_cast<int>(x / config_.count_cell), 0, count_nx_ - 1);
-  const int cy = std::clamp(static_cast<int>(y / config_.count_cell), 0, count_ny_ - 1);
-  return cy * count_nx_ + cx;
-}
-
 int NavigationEnv::visits(int i) const {
   const Robot& r = robots_.at(i);
   const TierState& s = r.tier->state();
-  return r.visits[count_cell_of(s.x, s.y)];
+  return r.visits.at(s.x, s.y);
 }
 
 const BodyState& NavigationEnv::body_state(int i) const {
@@ -327,10 +321,7 @@ const BodyState& NavigationEnv::body_state(int i) const {
   return static_cast<const BodyTier&>(*r.tier).body().state();
 }
 
-void NavigationEnv::clear_counts(Robot& r) const {
-  for (int c : r.touched) r.visits[c] = 0;
-  r.touched.clear();
-}
+void NavigationEnv::clear_counts(Robot& r) const { r.visits.clear(); }
 
 void NavigationEnv::draw_problem(Robot& r) {
   r.world = static_cast<int>(r.rng.uniform_int(static_cast<uint64_t>(worlds_.size())));
@@ -403,11 +394,14 @@ void NavigationEnv::add_proprio_noise(const Robot& r, const HighLevelSlices& sl,
 }
 
 void NavigationEnv::write_obs(const Robot& r, float* out) const {
-  const TeacherSlices& sl = slices();
+  const TeacherSlices& sl = slices(teacher_layout_);
   const TierState& s = r.tier->state();
   const NavTrainingWorld& w = worlds_[r.world];
-  crop_local_maps(w.planner->maps(), config_.maps, PlanarPose{s.x, s.y, s.yaw}, out + sl.map3d, out + sl.map25d);
-  write_teacher_state(high_level_input(r), out + sl.map3d, out + sl.map25d, out);
+  const PlanarPose pose{s.x, s.y, s.yaw};
+  crop_local_maps(w.planner->maps(), config_.maps, pose, out + sl.map3d, out + sl.map25d);
+  float* visits = sl.visits >= 0 ? out + sl.visits : nullptr;
+  if (visits) r.visits.crop(config_.maps, pose, visits);
+  write_teacher_state(high_level_input(r), out + sl.map3d, out + sl.map25d, visits, out);
   add_proprio_noise(r, sl, out);
 }
 
@@ -434,7 +428,7 @@ void NavigationEnv::write_student_obs(const Robot& r, float* out) const {
 }
 
 void NavigationEnv::observe(float* obs, float* critic) const {
-  const int d = slices().size;
+  const int d = slices(teacher_layout_).size;
   if (config_.student.enabled) {
     const int ds = student_layout_.size();
     parallel_for(num_envs(), [&](int64_t i) {
@@ -450,7 +444,7 @@ void NavigationEnv::observe(float* obs, float* critic) const {
 }
 
 void NavigationEnv::step(const float* actions, StepResult& out) {
-  const int N = num_envs(), d = slices().size;
+  const int N = num_envs(), d = slices(teacher_layout_).size;
   out.rewards.assign(N, 0.0f);
   out.terminated.assign(N, 0);
   out.truncated.assign(N, 0);
@@ -484,10 +478,7 @@ NavStep NavigationEnv::step_state(int i, const float* action) {
   const Vec2 p{s.x, s.y};  // s is the tier's state, now after the step
   const bool reached = reach_subgoal(config_.curriculum, p, r.pgcl);
   // the state count (SPEC §5 IR): this step's visit included
-  const int cell = count_cell_of(s.x, s.y);
-  uint16_t& eta = r.visits[cell];
-  if (eta == 0) r.touched.push_back(cell);
-  if (eta < 65535) ++eta;
+  const int eta = r.visits.add(s.x, s.y);
   NavStep st;
   st.subgoal_reached = reached;
   st.subgoal_distance_before = before;
@@ -519,7 +510,7 @@ NavStep NavigationEnv::step_state(int i, const float* action) {
 
 void NavigationEnv::end_of_step(int i, const NavStep& st, StepResult& out) {
   Robot& r = robots_[i];
-  const int d = slices().size;
+  const int d = slices(teacher_layout_).size;
   const bool success = reached_goal(r.pgcl);
   const bool timeout = !success && !st.fell && r.step >= r.max_steps;
   log_.fresh_problem[i] = 0;
@@ -673,7 +664,8 @@ std::map<std::string, std::string> NavigationEnv::metadata() const {
                                          {"world_seeds", seeds},
                                          {"response", response_.source},
                                          {"action", {{"centre", centre}, {"half_width", half}}},
-                                         {"dt", config_.body.dt}})
+                                         {"dt", config_.body.dt},
+                                         {"count_cell", config_.count_cell}})
                              .dump()}};
   if (physics_robots_ > 0) {
     md["physics"] = nlohmann::json({{"share", config_.physics.share},

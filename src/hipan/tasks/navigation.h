@@ -25,6 +25,7 @@
 #include "hipan/sense/depth_renderer.h"
 #include "hipan/sense/local_maps.h"
 #include "hipan/sense/sense_config.h"
+#include "hipan/sense/visit_counts.h"
 #include "hipan/tasks/navigation_rewards.h"
 #include "hipan/tasks/path_curriculum.h"
 #include "hipan/tier/nav_tier.h"
@@ -76,6 +77,9 @@ struct NavigationConfig {
   PathCurriculumConfig curriculum;
   double count_cell{0.5};             // m: the state count's xy cell
   bool count_per_problem{false};      // the count's scope: per robot and episode (false) or problem
+  // ours (issue #44, a declared departure): the teacher observes its state count as a channel beside
+  // M_2.5D (navigation_teacher_visits_layout), its memory of where it has been this episode
+  bool visit_channel{false};
   LocalMapsConfig maps;
   // r8's surrogate ||q - q0||^2: the response file's measured posture table (its steady joint
   // deviation at the achieved h and roll) when it has one and posture_cost_measured; else the
@@ -165,8 +169,7 @@ class NavigationEnv : public VecEnv {
     Command c1{}, c2{};  // c_{t-1}, c_{t-2}
     double v_des{0.5};
     int step{0}, max_steps{1};
-    std::vector<uint16_t> visits;  // (cells) the state count over the world
-    std::vector<int> touched;      // cells with a count, to clear them
+    VisitCounts visits;  // the state count over the world (and the visits channel's memory)
     // r11's geodesic potential (rewards.progress_geodesic): the cost-to-go to this problem's goal
     CostToGo potential;
     int potential_world{-1}, potential_problem{-1};
@@ -192,7 +195,6 @@ class NavigationEnv : public VecEnv {
   void start_episode(Robot& r);
   void write_obs(const Robot& r, float* out) const;
   void clear_counts(Robot& r) const;
-  int count_cell_of(double x, double y) const;
 
   NavigationConfig config_;
   ResponseModel response_;
@@ -203,7 +205,7 @@ class NavigationEnv : public VecEnv {
   HighLevelSlices student_slices_;
   std::vector<NavTrainingWorld> worlds_;
   std::vector<Robot> robots_;
-  int count_nx_{1}, count_ny_{1};
+  const ObsLayout* teacher_layout_{nullptr};  // navigation_teacher_layout(config.visit_channel)
   // running means for the log (per step, exponential)
   std::map<std::string, double> stats_;
   struct StepLog {
