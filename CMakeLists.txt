@@ -51,6 +51,7 @@ add_compile_definitions(HIPAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_subdirectory(src/hipan)
 add_subdirectory(apps/hipan)
+add_subdirectory(apps/hipan_ros)
 
 if(HIPAN_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -39,8 +39,9 @@ hipan_test(test_task_worlds SOURCES plan/task_world_test.cc LIBS hipan_plan LABE
 hipan_test(test_body SOURCES body/body_model_test.cc LIBS hipan_body)
 hipan_test(test_nav SOURCES nav/nav_test.cc LIBS hipan_eval)
 hipan_test(test_deploy SOURCES deploy/low_level_controller_test.cc deploy/safety_test.cc
-  deploy/input_checks_test.cc LIBS hipan_deploy hipan_world)
+  deploy/input_checks_test.cc deploy/robot_proprioception_test.cc deploy/runtime_test.cc LIBS hipan_deploy hipan_world)
 hipan_test(test_tier SOURCES tier/physics_tier_test.cc LIBS hipan_eval hipan_tasks)
+hipan_test(test_sim_to_sim SOURCES tier/sim_to_sim_test.cc LIBS hipan_eval)
 hipan_test(test_eval SOURCES eval/one_path_test.cc eval/diagnostics_test.cc LIBS hipan_eval hipan_tasks)
 # issue #23's soak: rss over millions of steps and ten thousand episodes, in one process
 hipan_test(test_soak SOURCES eval/soak_test.cc LIBS hipan_eval hipan_viz LABEL slow)
@@ -75,3 +76,10 @@ endif()
 # issue #43: the layering holds (DESIGN.md, "Layers"): no include from a lower layer to a higher one
 add_test(NAME Layers.NoLowerLayerIncludesAHigherOne COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-layers)
 set_tests_properties(Layers.NoLowerLayerIncludesAHigherOne PROPERTIES LABELS fast)
+# issue #48: the robot node and its simulated robot through ros 1 (a rosmaster on 127.0.0.1, in
+# real time); built with them (apps/hipan_ros: c++17, as ros 1's message headers need)
+if(TARGET hipan_ros AND TARGET hipan_sim_serve)
+  hipan_test(test_ros SOURCES apps/ros_test.cc LIBS hipan_ros_bridge LABEL slow)
+  set_target_properties(test_ros PROPERTIES CXX_STANDARD 17)
+  add_dependencies(test_ros hipan_ros hipan_sim_serve)
+endif()

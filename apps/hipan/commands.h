@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "hipan/core/math.h"
 
@@ -21,6 +22,9 @@ void add_world_commands(CLI::App& app, Action& action);
 void add_plan_commands(CLI::App& app, Action& action);
 void add_sense_commands(CLI::App& app, Action& action);
 void add_sim_commands(CLI::App& app, Action& action);
+/// `hipan sim serve ARGS`: runs the ros program hipan_sim_serve beside this binary in this process's
+/// place with ARGS (issue #48; built when ros 1 is found, else a UsageError saying so).
+[[noreturn]] void run_sim_serve(const std::vector<std::string>& args);
 /// `hipan world export-mjcf`, registered under the world group.
 void add_export_mjcf_command(CLI::App& world_app, Action& action);
 void add_train_commands(CLI::App& app, Action& action);

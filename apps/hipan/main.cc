@@ -31,6 +31,15 @@ Vec2 parse_xy(const std::string& text, const std::string& option) {
 
 int main(int argc, char** argv) {
   using namespace hipan;
+  // `hipan sim serve` is the ros program's, its options its own (apps/hipan_ros/sim_serve.cc)
+  if (argc >= 3 && std::string(argv[1]) == "sim" && std::string(argv[2]) == "serve") {
+    try {
+      cli::run_sim_serve(std::vector<std::string>(argv + 3, argv + argc));
+    } catch (const Error& e) {
+      std::fprintf(stderr, "hipan: error: %s\n", e.what());
+      return e.exit_code();
+    }
+  }
   CLI::App app{"hipan: hierarchical posture-adaptive navigation for quadruped robots"};
   app.require_subcommand(1);
   cli::Globals globals;

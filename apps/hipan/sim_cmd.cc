@@ -1,8 +1,13 @@
 // hipan sim stand | hipan sim trot | hipan world export-mjcf
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <nlohmann/json.hpp>
@@ -18,6 +23,8 @@
 #include "hipan/world/world_io.h"
 
 namespace hipan::cli {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -180,6 +187,38 @@ void run_stand(const StandArgs& a) {
 
 }  // namespace
 
+void run_sim_serve(const std::vector<std::string>& args) {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path serve = self.parent_path() / "hipan_sim_serve";
+  if (ec || !fs::exists(serve)) {
+    throw UsageError(fmt::format("sim serve needs ROS 1: the build found no roscpp, so {} was not built (scripts/setup "
+                                 "installs libroscpp-dev and the message packages; then scripts/build)",
+                                 serve.string()));
+  }
+  std::vector<std::string> words{serve.string()};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  execv(serve.c_str(), argv.data());
+  throw Error(fmt::format("sim serve: could not run {} ({})", serve.string(), std::strerror(errno)));
+}
+
+namespace {
+void add_serve_command(CLI::App* sim, Action& action) {
+  auto* serve = sim->add_subcommand(
+      "serve", "a simulated Go1 behind a robot's ROS topics, for the robot node hipan_ros (sim-to-sim; "
+               "docs/deployment.md). Its options: hipan sim serve -- --help");
+  // main hands `hipan sim serve ...` to run_sim_serve before parsing; this entry lists it in the help
+  serve->allow_extras();
+  serve->callback([&action, serve] {
+    const std::vector<std::string> args = serve->remaining();
+    action = [args] { run_sim_serve(args); };
+  });
+}
+}  // namespace
+
 void add_sim_commands(CLI::App& app, Action& action) {
   CLI::App* sim = app.add_subcommand("sim", "the go1 in mujoco");
   sim->require_subcommand(1);
@@ -220,6 +259,7 @@ void add_sim_commands(CLI::App& app, Action& action) {
       run_stand(*t);
     };
   });
+  add_serve_command(sim, action);
 }
 
 void add_export_mjcf_command(CLI::App& world_app, Action& action) {

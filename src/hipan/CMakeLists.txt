@@ -10,7 +10,7 @@ add_library(hipan_world STATIC
   world/family.cc world/tasks.cc world/terrain.cc)
 target_link_libraries(hipan_world PUBLIC hipan_core)
 
-add_library(hipan_robot STATIC robot/robot_shape.cc robot/robot_spec.cc robot/obs_layout.cc)
+add_library(hipan_robot STATIC robot/robot_shape.cc robot/robot_spec.cc robot/obs_layout.cc robot/kinematics.cc)
 target_link_libraries(hipan_robot PUBLIC hipan_core)
 
 add_library(hipan_plan STATIC
@@ -53,7 +53,7 @@ target_precompile_headers(hipan_rl PRIVATE rl/torch_pch.h)
 # what runs on a robot, torch-free: the low-level controller (below the tasks that train it and the
 # tiers that run it) and the one writer of the high level's input
 add_library(hipan_deploy STATIC deploy/low_level_controller.cc deploy/high_level_obs.cc deploy/safety.cc
-            deploy/input_checks.cc)
+            deploy/input_checks.cc deploy/robot_proprioception.cc deploy/runtime.cc)
 target_link_libraries(hipan_deploy PUBLIC hipan_sim hipan_rl_io)
 
 add_library(hipan_body STATIC body/response.cc body/body_model.cc)
@@ -61,8 +61,8 @@ target_link_libraries(hipan_body PUBLIC hipan_world hipan_robot hipan_plan)
 
 # the dynamics tiers a high level drives: the body tier and the physics tier, below training and
 # evaluation alike
-add_library(hipan_tier STATIC tier/nav_tier.cc tier/body_tier.cc tier/physics_tier.cc)
-target_link_libraries(hipan_tier PUBLIC hipan_body hipan_sim hipan_deploy)
+add_library(hipan_tier STATIC tier/nav_tier.cc tier/body_tier.cc tier/physics_tier.cc tier/simulated_robot.cc)
+target_link_libraries(hipan_tier PUBLIC hipan_body hipan_sim hipan_sense hipan_deploy)
 
 add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc tasks/locomotion_rewards.cc
   tasks/command_curriculum.cc tasks/locomotion.cc tasks/locomotion_eval.cc tasks/navigation_rewards.cc
@@ -70,7 +70,7 @@ add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc tasks/locomoti
 target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense hipan_rl_io hipan_body hipan_deploy hipan_tier)
 
 add_library(hipan_nav STATIC nav/navigator.cc nav/range_scan.cc nav/classical.cc nav/oracle.cc nav/hipan_teacher.cc
-            nav/hipan_student.cc)
+            nav/hipan_student.cc nav/runtime_navigator.cc)
 target_link_libraries(hipan_nav PUBLIC hipan_body hipan_plan hipan_sense hipan_rl_io hipan_deploy)
 
 # the benchmark harness: worlds, the job list, the parallel episodes and the record, on either tier

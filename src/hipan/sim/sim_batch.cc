@@ -6,6 +6,7 @@
 
 #include "hipan/core/error.h"
 #include "hipan/core/parallel.h"
+#include "hipan/robot/kinematics.h"
 
 namespace hipan {
 
@@ -62,14 +63,7 @@ double damping_ratio_for(double restitution) {
   return -l / std::sqrt(kPi * kPi + l * l);
 }
 
-Vec3 quat_to_euler(const mjtNum* q) {
-  // R = Rz(yaw) Ry(pitch) Rx(roll), from the unit quaternion (w, x, y, z)
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  const double roll = std::atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  const double pitch = std::asin(std::clamp(2 * (w * y - z * x), -1.0, 1.0));
-  const double yaw = std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
-  return {roll, pitch, yaw};
-}
+Vec3 quat_to_euler(const mjtNum* q) { return euler_xyz_of_quaternion(q[0], q[1], q[2], q[3]); }
 
 void euler_to_quat(double roll, double pitch, double yaw, mjtNum* q) {
   const double cr = std::cos(roll / 2), sr = std::sin(roll / 2), cp = std::cos(pitch / 2),
@@ -189,7 +183,7 @@ bool SimBatch::unstable(int id) const {
          d->warning[mjWARN_BADQVEL].number > 0;
 }
 
-void SimBatch::physics_step(int id) {
+void SimBatch::physics_step(int id, double kp, double kd) {
   Robot& r = robots_[id];
   const mjModel* m = models_[id];
   mjData* d = data_[id];
@@ -197,7 +191,7 @@ void SimBatch::physics_step(int id) {
   const RobotSpec& spec = RobotSpec::go1();
   // pd at the physics rate, scaled per motor, then clipped to the torque limits
   for (int j = 0; j < kNumJoints; ++j) {
-    const double pd = spec.kp * (r.target[j] - d->qpos[ix.qpos[j]]) - spec.kd * d->qvel[ix.dof[j]];
+    const double pd = kp * (r.target[j] - d->qpos[ix.qpos[j]]) - kd * d->qvel[ix.dof[j]];
     r.torque[j] = std::clamp(r.params.torque_scale[j] * pd, -spec.torque_limit[j], spec.torque_limit[j]);
     d->ctrl[ix.actuator[j]] = r.torque[j];
   }
@@ -234,7 +228,7 @@ void SimBatch::step(const std::vector<float>& actions) {
       d->qvel[rd] += r.rng.uniform(-dr_.push_velocity, dr_.push_velocity);
       d->qvel[rd + 1] += r.rng.uniform(-dr_.push_velocity, dr_.push_velocity);
     }
-    for (int k = 0; k < config_.decimation; ++k) physics_step(static_cast<int>(id));
+    for (int k = 0; k < config_.decimation; ++k) physics_step(static_cast<int>(id), spec.kp, spec.kd);
     if (unstable(static_cast<int>(id))) {
       reset_me[id] = 1;
       return;
@@ -248,6 +242,25 @@ void SimBatch::step(const std::vector<float>& actions) {
     reset_one(static_cast<int>(id));
     robots_[id].fell = true;
   }
+}
+
+bool SimBatch::step_pd(int id, const std::array<double, kNumJoints>& targets, double kp, double kd) {
+  for (double t : targets) {
+    if (!std::isfinite(t)) throw Error(fmt::format("SimBatch::step_pd: robot {}'s target is not a finite number", id));
+  }
+  if (!std::isfinite(kp) || !std::isfinite(kd) || kp < 0 || kd < 0) {
+    throw Error(fmt::format("SimBatch::step_pd: gains kp {} and kd {} must be finite and non-negative", kp, kd));
+  }
+  robots_[id].target = targets;
+  physics_step(id, kp, kd);
+  if (unstable(id)) {
+    ++instabilities_;
+    reset_one(id);
+    robots_[id].fell = true;
+    return false;
+  }
+  update_flags(id);
+  return true;
 }
 
 void SimBatch::update_flags(int id) {

@@ -91,6 +91,11 @@ class SimBatch {
   /// One policy step: actions (num_robots x 12) are the joint offsets a (targets q0 + scale a).
   /// NaN actions are refused. Robots that fall or go unstable are flagged (and unstable ones reset).
   void step(const std::vector<float>& actions);
+  /// One physics step (solver.timestep, 200 hz) of robot `id` towards explicit pd targets (rad)
+  /// with the gains given, as a robot's motor controller runs them (issue #48's runtime behind
+  /// `hipan sim serve`). Non-finite targets or gains are refused; an unstable state resets the
+  /// robot, counts and returns false.
+  bool step_pd(int id, const std::array<double, kNumJoints>& targets, double kp, double kd);
 
   // --- per-robot state after a step ---
   /// o_p (57): q, qdot, feet in the body frame (4x3), contacts (4), roll, pitch,
@@ -135,7 +140,7 @@ class SimBatch {
     std::array<double, kNumFeet> foot_force{};
   };
   void reset_one(int id);
-  void physics_step(int id);
+  void physics_step(int id, double kp, double kd);
   /// After every change of state: the contacts' flags, the ground ray, the foot forces, the fall.
   void update_flags(int id);
   bool unstable(int id) const;

@@ -1,0 +1,75 @@
+// issue #48, sim-to-sim without ROS: the on-board runtime (the shipped low-level student at 50 hz,
+// the high-level student at 10 hz, the safety layer at 200 hz) drives a go1 in mujoco through the
+// inputs a robot's drivers would give, and brings it to the goal of a Room task that the in-process
+// evaluation (the physics tier) also solves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "hipan/eval/evaluation.h"
+#include "hipan/nav/navigator.h"
+#include "hipan/nav/runtime_navigator.h"
+#include "hipan/tier/simulated_robot.h"
+#include "hipan/world/family.h"
+
+namespace hipan {
+namespace {
+
+TEST(SimToSim, TheRuntimeBringsTheSimulatedGo1ToARoomGoalTheEvaluationReaches) {
+  EvalConfig eval = EvalConfig::load_default();
+  eval.tier = "physics";
+  auto world = NavWorld::build("room", load_family("room").benchmark_seed, 6, eval.planner());
+  world->ensure_physics(eval.physics);
+  NavContext context;
+  context.camera = eval.camera;
+  // the first short task the evaluation's student reaches on the physics tier
+  const NavTask* task = nullptr;
+  auto evaluated = make_navigator("hipan", context);
+  world->ensure_renderer(fitted_camera(eval.camera, evaluated->needs()));
+  for (const NavTask& t : world->tasks.tasks) {
+    if (t.shortest_path_m > 8) continue;
+    const EpisodeRecord r = run_episode(*world, *evaluated, t, 0, eval);
+    if (r.success) {
+      task = &t;
+      break;
+    }
+  }
+  ASSERT_NE(task, nullptr) << "the evaluation reached no short Room task";
+  // the same task through the runtime: sensors in, pd targets out, at 200 hz
+  RuntimeConfig config = RuntimeConfig::load_default();
+  auto navigator = std::make_unique<RuntimeNavigator>(make_navigator("hipan", context), eval.camera);
+  const CameraConfig camera = fitted_camera(eval.camera, navigator->navigator().needs());
+  OnboardRuntime runtime(config, world->physics->controller(), std::move(navigator));
+  SimulatedRobot robot(*world->physics, camera, config.high_level_every, 7);
+  robot.reset(task->start.x(), task->start.y(), task->start.z());
+  const double dt = 1.0 / config.tick_hz;
+  double now = 0;
+  bool goal_set = false;
+  const double limit = config.safety.soft_start_s + 1 + eval.time_base + eval.time_per_m * task->shortest_path_m;
+  while (now < limit && runtime.status().goal != GoalStatus::kReached) {
+    robot.publish(runtime, now);
+    // the goal once the soft start is over and the robot stands
+    if (!goal_set && now > config.safety.soft_start_s + 0.5) {
+      ASSERT_TRUE(runtime.set_goal({task->goal.x(), task->goal.y()}, now).ok) << runtime.status().last_refusal;
+      goal_set = true;
+    }
+    ASSERT_TRUE(robot.step(runtime.tick(now)));
+    ASSERT_FALSE(robot.fell()) << "at " << now << " s";
+    now += dt;
+  }
+  const RuntimeStatus& s = runtime.status();
+  std::printf("task %d (%.1f m): %s after %.1f s, %lld high-level steps\n", task->id, task->shortest_path_m,
+              goal_status_name(s.goal), now, static_cast<long long>(s.high_level_steps));
+  const Vec2 start{task->start.x(), task->start.y()}, goal{task->goal.x(), task->goal.y()};
+  EXPECT_GT(s.high_level_steps, 10 * (goal - start).norm() / 1.5) << "faster than 1.5 m/s?";
+  EXPECT_EQ(s.goal, GoalStatus::kReached) << goal_status_name(s.goal) << ": " << s.reason << " (task " << task->id
+                                           << ", " << task->shortest_path_m << " m)";
+  EXPECT_EQ(s.safety, SafetyMode::kRun) << s.safety_reason;
+  EXPECT_EQ(s.refused_inputs, 0) << s.last_refusal;
+  const Vec3 p = robot.position();
+  EXPECT_LT(std::hypot(p.x() - task->goal.x(), p.y() - task->goal.y()), config.goal_radius + 0.05);
+}
+
+}  // namespace
+}  // namespace hipan
