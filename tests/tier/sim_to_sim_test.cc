@@ -1,7 +1,8 @@
 // issue #48, sim-to-sim without ROS: the on-board runtime (the shipped low-level student at 50 hz,
 // the high-level student at 10 hz, the safety layer at 200 hz) drives a go1 in mujoco through the
 // inputs a robot's drivers would give, and brings it to the goal of a Room task that the in-process
-// evaluation (the physics tier) also solves.
+// evaluation (the physics tier) also solves; its recorded inputs, replayed into a fresh navigator,
+// give the same command stream.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,27 @@
 
 namespace hipan {
 namespace {
+
+// the runtime's high level, its every input and command kept (a recording of the run)
+struct Recorded : HighLevelPolicy {
+  std::unique_ptr<RuntimeNavigator> inner;
+  Vec3 start{Vec3::Zero()};
+  Vec2 goal{0, 0};
+  std::vector<HighLevelFrame> frames;
+  std::vector<std::vector<float>> depths;
+  std::vector<Command> commands;
+  explicit Recorded(std::unique_ptr<RuntimeNavigator> n) : inner(std::move(n)) {}
+  void reset(const Vec3& s, Vec2 g) override {
+    start = s, goal = g;
+    inner->reset(s, g);
+  }
+  Command act(const HighLevelFrame& f) override {
+    frames.push_back(f);
+    depths.emplace_back(f.depth, f.depth + static_cast<size_t>(f.width) * f.height);
+    commands.push_back(inner->act(f));
+    return commands.back();
+  }
+};
 
 TEST(SimToSim, TheRuntimeBringsTheSimulatedGo1ToARoomGoalTheEvaluationReaches) {
   EvalConfig eval = EvalConfig::load_default();
@@ -40,7 +62,9 @@ TEST(SimToSim, TheRuntimeBringsTheSimulatedGo1ToARoomGoalTheEvaluationReaches) {
   RuntimeConfig config = RuntimeConfig::load_default();
   auto navigator = std::make_unique<RuntimeNavigator>(make_navigator("hipan", context), eval.camera);
   const CameraConfig camera = fitted_camera(eval.camera, navigator->navigator().needs());
-  OnboardRuntime runtime(config, world->physics->controller(), std::move(navigator));
+  auto recorded = std::make_unique<Recorded>(std::move(navigator));
+  Recorded& record = *recorded;
+  OnboardRuntime runtime(config, world->physics->controller(), std::move(recorded));
   SimulatedRobot robot(*world->physics, camera, config.high_level_every, 7);
   robot.reset(task->start.x(), task->start.y(), task->start.z());
   const double dt = 1.0 / config.tick_hz;
@@ -69,6 +93,17 @@ TEST(SimToSim, TheRuntimeBringsTheSimulatedGo1ToARoomGoalTheEvaluationReaches) {
   EXPECT_EQ(s.refused_inputs, 0) << s.last_refusal;
   const Vec3 p = robot.position();
   EXPECT_LT(std::hypot(p.x() - task->goal.x(), p.y() - task->goal.y()), config.goal_radius + 0.05);
+  // the recorded inputs replayed into a fresh navigator give the same command stream, float for float
+  ASSERT_EQ(record.frames.size(), static_cast<size_t>(s.high_level_steps));
+  RuntimeNavigator replay(make_navigator("hipan", context), eval.camera);
+  replay.reset(record.start, record.goal);
+  int differ = 0;
+  for (size_t k = 0; k < record.frames.size(); ++k) {
+    HighLevelFrame f = record.frames[k];
+    f.depth = record.depths[k].data();
+    differ += replay.act(f) != record.commands[k];
+  }
+  EXPECT_EQ(differ, 0) << "of " << record.frames.size() << " commands";
 }
 
 }  // namespace
