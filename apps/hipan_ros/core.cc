@@ -130,8 +130,14 @@ class Node : public NodeCore {
                            {"ticks", s.ticks},
                            {"high_level_steps", s.high_level_steps},
                            {"refused_inputs", s.refused_inputs + own_refused_},
-                           {"last_refusal", last_refusal_}})
+                           {"last_refusal", last_refusal_},
+                           {"latency_ms", latency_json()}})
         .dump();
+  }
+  nlohmann::json latency_json() const {
+    const LatencySummary l = runtime_->latency();
+    return {{"steps", l.steps}, {"median", l.median_ms}, {"p99", l.p99_ms}, {"compute_median", l.compute_median_ms},
+            {"compute_p99", l.compute_p99_ms}};
   }
   double tick_hz() const override { return config_.tick_hz; }
   int high_level_every() const override { return config_.high_level_every; }

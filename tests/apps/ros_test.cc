@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
@@ -119,6 +120,7 @@ TEST(Ros, TheNodeRefusesBadInputThenBringsTheSimulatedGo1ToTheGoal) {
   // the simulated robot's own goal: reached through ros
   EXPECT_TRUE(wait_for("\"goal\":\"reached\"", 45)) << status << "\n" << read_text(logs + "serve.log");
   EXPECT_NE(read_text(logs + "serve.log").find("at the goal"), std::string::npos) << read_text(logs + "serve.log");
+  std::printf("the node's last status: %s\n", status.c_str());  // its latency figures (docs/PERFORMANCE.md)
   spinner.stop();
   ros::shutdown();
 }

@@ -84,6 +84,12 @@ TEST(Runtime, TheLevelsRunAtTheirRatesAndTheFrameHoldsTheGoalInTheBodyFrame) {
   EXPECT_EQ(f.input.previous[0], 0.5);  // c_{t-1}: its own last command
   EXPECT_EQ(rig.policy->frames.front().input.previous[0], 0.0);  // the first: a stand
   EXPECT_EQ(rig.runtime->status().refused_inputs, 0);
+  // the latency: the frame's age at each step (a frame every 6 ticks, 30 ms) plus the compute
+  const LatencySummary l = rig.runtime->latency();
+  EXPECT_EQ(l.steps, rig.runtime->status().high_level_steps);
+  EXPECT_GE(l.median_ms, 0.0);
+  EXPECT_LE(l.p99_ms, 30.0 + 5.0);
+  EXPECT_LE(l.compute_median_ms, l.median_ms + 1e-9);
 }
 
 TEST(Runtime, NothingIsCommandedBeforeTheRobotIsMeasuredAndTheSoftStartBeginsWhereItStands) {

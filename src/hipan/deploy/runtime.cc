@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "hipan/core/error.h"
@@ -174,7 +175,12 @@ void OnboardRuntime::high_level_step(double now) {
   std::copy(m.begin(), m.end(), f.input.motion.begin());
   f.depth = depth_.data(), f.width = depth_width_, f.height = depth_height_;
   f.odom_x = odom_x_, f.odom_y = odom_y_, f.odom_yaw = odom_yaw_;
+  const auto t0 = std::chrono::steady_clock::now();
   const Command c = policy_->act(f);
+  const double compute = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (latency_s_.size() < kLatencySteps) latency_s_.push_back(0), compute_s_.push_back(0);
+  latency_s_[latency_next_] = now - depth_at_ + compute, compute_s_[latency_next_] = compute;
+  latency_next_ = (latency_next_ + 1) % kLatencySteps;
   ++status_.high_level_steps;
   if (!std::all_of(c.begin(), c.end(), [](double x) { return std::isfinite(x); })) {
     refuse("high-level command", InputCheck::refuse("not finite"));
@@ -195,6 +201,20 @@ void OnboardRuntime::low_level_step() {
     target_[j] = robot_.q0[j] + robot_.action_scale * offsets_[j];
   }
   ++status_.low_level_steps;
+}
+
+LatencySummary OnboardRuntime::latency() const {
+  LatencySummary out;
+  out.steps = static_cast<int>(latency_s_.size());
+  if (latency_s_.empty()) return out;
+  auto quantiles = [](std::vector<double> v, double& median, double& p99) {
+    std::sort(v.begin(), v.end());
+    median = 1e3 * v[v.size() / 2];
+    p99 = 1e3 * v[std::min(v.size() - 1, static_cast<size_t>(std::ceil(0.99 * v.size())) - 1)];
+  };
+  quantiles(latency_s_, out.median_ms, out.p99_ms);
+  quantiles(compute_s_, out.compute_median_ms, out.compute_p99_ms);
+  return out;
 }
 
 const JointCommand& OnboardRuntime::tick(double now) {

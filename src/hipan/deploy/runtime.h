@@ -77,6 +77,14 @@ struct RuntimeStatus {
   std::string last_refusal;
 };
 
+/// The high level's latency over its recent steps (the last 1024): from the arrival of the depth
+/// frame a step used to its command (the frame's age at the step plus the step's compute), and the
+/// compute alone; medians and 99th percentiles, ms.
+struct LatencySummary {
+  int steps{0};
+  double median_ms{0}, p99_ms{0}, compute_median_ms{0}, compute_p99_ms{0};
+};
+
 /// What to send to the robot this tick (the safety layer's output).
 struct JointCommand {
   std::array<double, kNumJoints> q{};  // pd targets, rad
@@ -110,6 +118,7 @@ class OnboardRuntime {
   /// One tick at `now`: the high level and the low level when theirs is due, then the safety layer.
   const JointCommand& tick(double now);
   const RuntimeStatus& status() const { return status_; }
+  LatencySummary latency() const;
   const SafetyLayer& safety() const { return safety_; }
 
  private:
@@ -140,6 +149,10 @@ class OnboardRuntime {
   bool controller_started_{false}, high_level_first_{true};
   std::array<double, kNumJoints> target_{}, previous_action_{};
   std::vector<float> o_p_, offsets_;
+  // the high level's recent latencies and computes (s), rings of kLatencySteps
+  static constexpr int kLatencySteps = 1024;
+  std::vector<double> latency_s_, compute_s_;
+  int latency_next_{0};
 };
 
 }  // namespace hipan
