@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -99,6 +100,21 @@ TEST(Ros, TheNodeRefusesBadInputThenBringsTheSimulatedGo1ToTheGoal) {
   rgb.header.stamp = ros::Time::now(), rgb.encoding = "rgb8", rgb.width = 4, rgb.height = 2, rgb.step = 12;
   rgb.data.assign(24, 0);
   depth.publish(rgb);
+  EXPECT_TRUE(wait_for("\"last_refusal\":\"depth: depth encoding 'rgb8'", 5)) << status;
+  // an all-zero frame (no return anywhere), then one stamped before the last accepted (out of order);
+  // the node logs each kind of refusal at most once a second
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  sensor_msgs::Image zeros;
+  zeros.header.stamp = ros::Time::now(), zeros.encoding = "16UC1", zeros.width = 320, zeros.height = 180;
+  zeros.step = 640, zeros.data.assign(640 * 180, 0);
+  depth.publish(zeros);
+  EXPECT_TRUE(wait_for("no valid pixel", 5)) << status;
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  sensor_msgs::Image old = zeros;
+  old.header.stamp = ros::Time(1.0);
+  for (size_t i = 0; i < old.data.size(); i += 2) old.data[i + 1] = 0x07;  // 1.79 m everywhere
+  depth.publish(old);
+  EXPECT_TRUE(wait_for("out of order", 5)) << status;
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   sensor_msgs::JointState eleven;
   eleven.header.stamp = ros::Time::now();
@@ -117,10 +133,27 @@ TEST(Ros, TheNodeRefusesBadInputThenBringsTheSimulatedGo1ToTheGoal) {
   const std::string node_log = read_text(logs + "node.log");
   EXPECT_NE(node_log.find("refused depth: "), std::string::npos) << node_log;
   EXPECT_NE(node_log.find("refused joint state: "), std::string::npos) << node_log;
-  // the simulated robot's own goal: reached through ros
+  // the simulated robot's own goal: reached through ros (the in-process evaluation reaches it too:
+  // test_sim_to_sim, and `hipan eval nav` below)
   EXPECT_TRUE(wait_for("\"goal\":\"reached\"", 45)) << status << "\n" << read_text(logs + "serve.log");
   EXPECT_NE(read_text(logs + "serve.log").find("at the goal"), std::string::npos) << read_text(logs + "serve.log");
   std::printf("the node's last status: %s\n", status.c_str());  // its latency figures (docs/PERFORMANCE.md)
+  const std::string eval = home + "/eval";
+  ASSERT_EQ(std::system((bin("hipan") + " eval nav --method hipan --tier physics --family room --tasks-per-band 6 "
+                         "--seeds 1 --out " + eval + " > /dev/null 2>&1").c_str()), 0);
+  const std::string episodes = read_text(eval + "/episodes.csv");
+  std::istringstream rows(episodes);
+  std::string header, row;
+  std::getline(rows, header);
+  bool solved = false;
+  while (std::getline(rows, row)) {
+    // method,family,world_seed,run_seed,task_id,band_lo,band_hi,success,...
+    std::vector<std::string> f;
+    std::stringstream cells(row);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    if (f.size() > 7 && f[4] == "0") solved = f[7] == "1";
+  }
+  EXPECT_TRUE(solved) << "the in-process evaluation did not reach Room's task 0:\n" << episodes;
   spinner.stop();
   ros::shutdown();
 }
