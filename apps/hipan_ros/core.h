@@ -91,7 +91,7 @@ struct SimOptions {
   int64_t world_seed{-1};
   int task{0}, per_band{100};
   std::string dr{"none"}, policy;
-  double depth_hz{10};
+  double depth_hz{30};  // the realsense streams depth at 30 fps: a frame is at most 33 ms old at a step
   uint64_t seed{0};
 };
 

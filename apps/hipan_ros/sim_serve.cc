@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   app.add_option("--per-band", a.sim.per_band, "tasks a band in the task set");
   app.add_option("--dr", a.sim.dr, "the randomisation preset: none, train, test");
   app.add_option("--policy", a.sim.policy, "the high-level student the node runs: its training camera is rendered");
-  app.add_option("--depth-hz", a.sim.depth_hz, "camera frames a second")->check(CLI::Range(1.0, 200.0));
+  app.add_option("--depth-hz", a.sim.depth_hz, "camera frames a second (default 30, the RealSense's)")->check(CLI::Range(1.0, 200.0));
   app.add_option("--seed", a.sim.seed, "the robot's randomisation seed");
   app.add_option("--encoding", a.encoding, "the depth image's encoding: 16UC1 (mm, as the RealSense) or 32FC1 (m)")
       ->check(CLI::IsMember({"16UC1", "32FC1"}));
