@@ -78,8 +78,12 @@ add_test(NAME Layers.NoLowerLayerIncludesAHigherOne COMMAND ${CMAKE_SOURCE_DIR}/
 set_tests_properties(Layers.NoLowerLayerIncludesAHigherOne PROPERTIES LABELS fast)
 # issue #48: the robot node and its simulated robot through ros 1 (a rosmaster on 127.0.0.1, in
 # real time); built with them (apps/hipan_ros: c++17, as ros 1's message headers need)
+# in real time: run alone (RUN_SERIAL), so that a parallel test does not starve the simulated robot
 if(TARGET hipan_ros AND TARGET hipan_sim_serve)
-  hipan_test(test_ros SOURCES apps/ros_test.cc LIBS hipan_ros_bridge LABEL slow)
+  add_executable(test_ros apps/ros_test.cc)
+  target_link_libraries(test_ros PRIVATE hipan_ros_bridge GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_ros PRIVATE HIPAN_BINARY_DIR="${CMAKE_BINARY_DIR}")
   set_target_properties(test_ros PROPERTIES CXX_STANDARD 17)
-  add_dependencies(test_ros hipan_ros hipan_sim_serve)
+  add_dependencies(test_ros hipan_ros hipan_sim_serve hipan)
+  gtest_discover_tests(test_ros PROPERTIES LABELS slow RUN_SERIAL TRUE TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endif()
