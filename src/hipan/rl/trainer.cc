@@ -518,10 +518,11 @@ int64_t saved_dim(torch::serialize::InputArchive& norm) {
 bool PpoTrainer::load_widened(torch::serialize::InputArchive& model, torch::serialize::InputArchive& on,
                               torch::serialize::InputArchive& cn, const std::string& origin) {
   const std::vector<std::string>& added = config_.ppo.resume_widening;
+  if (added.empty()) return false;
   const ObsLayout &ol = env_.obs_layout(), &cl = env_.critic_layout();
-  const torch::Tensor keep_obs = dims_without(ol, added), keep_critic = dims_without(cl, added);
   const int64_t saved = saved_dim(on);
-  if (added.empty() || saved == ol.size()) return false;
+  if (saved == ol.size()) return false;
+  const torch::Tensor keep_obs = dims_without(ol, added), keep_critic = dims_without(cl, added);
   const auto& extra = config_.ppo.network.spatial.extra2d;
   for (const std::string& name : added) {
     if (std::find(extra.begin(), extra.end(), name) == extra.end()) {

@@ -1,6 +1,7 @@
 #include "hipan/sense/visit_counts.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "hipan/core/error.h"
@@ -41,9 +42,12 @@ void VisitCounts::clear() {
 
 void VisitCounts::crop(const LocalMapsConfig& c, const PlanarPose& pose, float* out) const {
   const double cs = std::cos(pose.yaw), sn = std::sin(pose.yaw);
-  // the channel's value per count, for the counts a short episode reaches
-  float value[64];
-  for (int v = 0; v < 64; ++v) value[v] = visit_channel_value(v);
+  // the channel's value per count, once, for the counts a short episode reaches
+  static const std::array<float, 64> value = [] {
+    std::array<float, 64> v{};
+    for (int k = 0; k < 64; ++k) v[k] = visit_channel_value(k);
+    return v;
+  }();
   for (int ix = 0; ix < c.map25d_x.n; ++ix) {
     const double lx = c.map25d_x.at(ix);
     for (int iy = 0; iy < c.map25d_y.n; ++iy) {
