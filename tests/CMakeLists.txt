@@ -27,7 +27,8 @@ hipan_test(test_sense SOURCES sense/depth_renderer_test.cc sense/local_maps_test
   sense/augment_test.cc sense/preprocess_test.cc sense/visit_counts_test.cc LIBS hipan_sense hipan_bench_workloads)
 hipan_test(test_sim SOURCES sim/sim_test.cc sim/hfield_contacts_test.cc LIBS hipan_sim)
 hipan_test(test_tasks SOURCES tasks/locomotion_rewards_test.cc tasks/command_curriculum_test.cc
-  tasks/locomotion_env_test.cc tasks/locomotion_eval_test.cc tasks/navigation_test.cc LIBS hipan_tasks)
+  tasks/locomotion_env_test.cc tasks/locomotion_eval_test.cc tasks/locomotion_scenarios_test.cc tasks/navigation_test.cc
+  LIBS hipan_tasks)
 hipan_test(test_metrics_log SOURCES rl/metrics_log_test.cc LIBS hipan_rl_io)
 hipan_test(test_rl SOURCES rl/rl_test.cc rl/nav_student_test.cc LIBS hipan_rl hipan_tasks hipan_nav)
 target_precompile_headers(test_rl REUSE_FROM hipan_rl)

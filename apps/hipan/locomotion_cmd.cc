@@ -12,6 +12,7 @@
 #include "hipan/core/files.h"
 #include "hipan/rl/policy_file.h"
 #include "hipan/tasks/locomotion_eval.h"
+#include "hipan/tasks/locomotion_scenarios.h"
 #include "hipan/tier/physics_tier.h"
 #include "hipan/viz/plot.h"
 
@@ -35,7 +36,7 @@ struct LocoArgs {
   int episodes{32};
   int64_t seed{12345};
   double seconds{10};
-  bool json{false}, calibrate{false};
+  bool json{false}, calibrate{false}, scenarios{false}, episodes_set{false};
 };
 
 const std::array<const char*, kNumCommands> kUnits{"m/s", "m/s", "rad/s", "m", "rad"};
@@ -77,9 +78,44 @@ bool read_motion_estimate_error(const fs::path& policy, ResponseModel& m) {
 }
 
 
+// the contact scenarios (issue #45): a row per case into OUT/scenarios.{json,md}
+void run_scenarios(const LocoArgs& a, const PolicyFile& policy) {
+  ScenarioConfig sc = ScenarioConfig::load_default();
+  if (a.episodes_set) sc.robots = a.episodes;
+  if (!a.out.empty()) require_writable_output(fs::path(a.out) / "scenarios.json");
+  const std::vector<ScenarioResult> rs = evaluate_scenarios(policy, sc, a.dr, static_cast<uint64_t>(a.seed));
+  nlohmann::json j = {{"policy", a.policy}, {"dr", a.dr}, {"seed", a.seed}, {"robots_per_case", sc.robots},
+                      {"cases", nlohmann::json::array()}};
+  for (const ScenarioResult& r : rs) {
+    nlohmann::json causes;
+    for (int k = 1; k < kNumFallCauses; ++k) causes[fall_cause_name(static_cast<FallCause>(k))] = r.causes[k];
+    j["cases"].push_back({{"case", r.name}, {"episodes", r.episodes}, {"falls", r.falls},
+                          {"fall_percent", r.fall_percent()}, {"fall_causes", causes},
+                          {"contact_episodes", r.contact_episodes}, {"contact_steps", r.contact_steps},
+                          {"walked_m", r.walked_m}, {"passed", r.passed}});
+  }
+  const std::string md = fmt::format("Contact scenarios of {} ({} preset, pushes off, seed {}; "
+                                     "configs/locomotion-scenarios.yaml)\n\n",
+                                     a.policy, a.dr, a.seed) +
+                         scenario_table(rs);
+  if (!a.out.empty()) {
+    fs::create_directories(a.out);
+    write_json_atomic(fs::path(a.out) / "scenarios.json", j);
+    write_file_atomic(fs::path(a.out) / "scenarios.md", md);
+  }
+  std::cout << (a.json ? j.dump() + "\n" : md);
+}
+
 void run_eval(const LocoArgs& a) {
   check_dr_preset(a.dr);
   const PolicyFile policy = PolicyFile::load(a.policy);
+  if (a.scenarios) {
+    if (a.calibrate || !a.posture_into.empty() || !a.roll_rate_into.empty()) {
+      throw UsageError("--scenarios: alone, not with --calibrate, --calibrate-posture or --calibrate-roll-rate");
+    }
+    run_scenarios(a, policy);
+    return;
+  }
   LocoEvalConfig c;
   c.dr = a.dr;
   c.episodes = a.episodes;
@@ -333,7 +369,13 @@ void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action) {
                  "measure the posture sweep only (r8's ||q - q0||^2, the fall hazard, the reach) into this response file");
   ev->add_option("--calibrate-roll-rate", ea->roll_rate_into,
                  "measure the roll-rate sweep only (the body tier's hazard of changing the roll) into this response file");
-  ev->callback([ea, &action] { action = [ea] { run_eval(*ea); }; });
+  ev->add_flag("--scenarios", ea->scenarios,
+               "the contact scenarios instead (configs/locomotion-scenarios.yaml): walking into a wall at 0, 30 and 60 "
+               "deg, brushing along it, crouching under a bar; --episodes sets the robots per case");
+  ev->callback([ea, ev, &action] {
+    ea->episodes_set = ev->count("--episodes") > 0;
+    action = [ea] { run_eval(*ea); };
+  });
   auto ma = std::make_shared<MarginArgs>();
   CLI::App* mg = eval.add_subcommand(
       "reward-margin", "what a training config's reward pays a low-level policy for walking a held command, against "

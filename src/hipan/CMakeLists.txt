@@ -65,7 +65,8 @@ add_library(hipan_tier STATIC tier/nav_tier.cc tier/body_tier.cc tier/physics_ti
 target_link_libraries(hipan_tier PUBLIC hipan_body hipan_sim hipan_sense hipan_deploy)
 
 add_library(hipan_tasks STATIC tasks/classic.cc tasks/registry.cc tasks/locomotion_rewards.cc
-  tasks/command_curriculum.cc tasks/locomotion.cc tasks/locomotion_eval.cc tasks/navigation_rewards.cc
+  tasks/command_curriculum.cc tasks/locomotion.cc tasks/locomotion_eval.cc tasks/locomotion_scenarios.cc
+  tasks/navigation_rewards.cc
   tasks/path_curriculum.cc tasks/navigation.cc)
 target_link_libraries(hipan_tasks PUBLIC hipan_core hipan_sim hipan_sense hipan_rl_io hipan_body hipan_deploy hipan_tier)
 

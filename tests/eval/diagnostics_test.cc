@@ -63,6 +63,25 @@ TEST(Diagnostics, SrIsSplitByTheDetourATaskNeeds) {
   EXPECT_NEAR(j["timeouts_percent"]["circling"].get<double>(), 100.0 / 6, 1e-9);
   const std::string md = diagnostics_table(eps);
   EXPECT_NE(md.find("75.0 (4)"), std::string::npos) << md;
+  EXPECT_EQ(j["falls_percent"].size(), 0u);
+  EXPECT_NE(md.find("| – |"), std::string::npos) << md;
+}
+
+// falls are split by why the tier ended them (the physics tier's FallCause, the body tier's hazard);
+// a record read from a file older than the causes counts as "unknown"
+TEST(Diagnostics, FallsAreSplitByTheirCause) {
+  std::vector<EpisodeRecord> eps(10);
+  for (auto& e : eps) e.method = "m", e.family = "f", e.tier = "physics", e.straight_m = 10, e.shortest_path_m = 10;
+  eps[0].fell = eps[1].fell = eps[2].fell = true;
+  eps[0].fall_cause = eps[1].fall_cause = "trunk_contact";
+  eps[2].fall_cause = "roll";
+  eps[3].fell = true;  // from before the causes
+  const nlohmann::json j = diagnostics_json(eps)["m (physics)"]["all"];
+  EXPECT_DOUBLE_EQ(j["falls_percent"]["trunk_contact"].get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(j["falls_percent"]["roll"].get<double>(), 10.0);
+  EXPECT_DOUBLE_EQ(j["falls_percent"]["unknown"].get<double>(), 10.0);
+  const std::string md = diagnostics_table(eps);
+  EXPECT_NE(md.find("trunk_contact 20.0, roll 10.0, unknown 10.0"), std::string::npos) << md;
 }
 
 // walks straight at the goal it is given, turning towards it: no way-finding of its own

@@ -102,9 +102,11 @@ TEST(Sim, ACommandedLowBodyIsNotAFall) {
   sim.set_posture_command(0, 0.12, 0.0);
   sim.set_state(0, s);
   EXPECT_FALSE(sim.fell(0));
+  EXPECT_EQ(sim.fall_cause(0), FallCause::kNone);
   s.roll = 0.9;  // far beyond the commanded roll: a fall
   sim.set_state(0, s);
   EXPECT_TRUE(sim.fell(0));
+  EXPECT_EQ(sim.fall_cause(0), FallCause::kRoll);
   sim.set_posture_command(0, 0.2, 0.8);  // the same roll, commanded: fine
   sim.set_state(0, s);
   EXPECT_FALSE(sim.fell(0));
@@ -386,26 +388,39 @@ TEST(Sim, CollisionClassesKeepTheFeetOnTheGroundAndTheLegsOffIt) {
 TEST(Sim, ObstacleCollisionsLeaveTheGroundOut) {
   World w = rough_world();
   w.boxes.push_back(testing::make_box(BoxKind::kWall, 5.0, 3.0, -0.05, 1.0, 0.2, 1.0));
+  const double under = w.ground_height(2.0, 5.0) + 0.32 + 0.058 - 0.02;
+  w.boxes.push_back(testing::make_box(BoxKind::kFloating, 2.0, 5.0, under, under + 0.1, 0.3, 0.3));
   const auto model = SimModel::build(&w);
   const RobotIndex& ix = model->index();
   EXPECT_TRUE(ix.is_ground_geom[mj_name2id(model->model(), mjOBJ_GEOM, "terrain")]);
   EXPECT_FALSE(ix.is_ground_geom[mj_name2id(model->model(), mjOBJ_GEOM, "wall_0")]);
   for (int g : ix.robot_geoms) EXPECT_FALSE(ix.is_ground_geom[g]);
-  SimBatch sim(*model, 2, 1);
+  SimBatch sim(*model, 3, 1);
   // robot 0 lies on its side on the ground; robot 1 stands with its nose in the wall (face at x = 4.8)
   RobotState lying, nose;
   lying.position = {2.0, 3.0, w.ground_height(2.0, 3.0) + 0.1};
   lying.roll = 1.5;
   lying.q = nose.q = RobotSpec::go1().q0;
   nose.position = {4.65, 3.0, w.ground_height(4.65, 3.0) + 0.32};
+  // robot 2 stands under a floating box whose underside is 2 cm below its trunk's top
+  RobotState flank = nose;
+  flank.position = {2.0, 5.0, w.ground_height(2.0, 5.0) + 0.32};
   sim.set_state(0, lying);
   sim.set_state(1, nose);
-  const std::vector<float> zeros(2 * kNumJoints, 0.0f);
+  sim.set_state(2, flank);
+  const std::vector<float> zeros(3 * kNumJoints, 0.0f);
   sim.step(zeros);
   EXPECT_TRUE(sim.collided(0));
   EXPECT_FALSE(sim.obstacle_collided(0));
   EXPECT_TRUE(sim.collided(1));
   EXPECT_TRUE(sim.obstacle_collided(1));
+  // why they fell: the one on its side rolled over; the one under the box has its trunk in it
+  // (legged_gym's base contact). (A flank pressed on a wall meets it with the hips and legs, which
+  // stand out of the trunk: a trunk contact is a head-on or overhead one.)
+  EXPECT_EQ(sim.fall_cause(0), FallCause::kRoll);
+  EXPECT_TRUE(sim.obstacle_collided(2));
+  EXPECT_EQ(sim.fall_cause(2), FallCause::kTrunkContact);
+  EXPECT_STREQ(fall_cause_name(sim.fall_cause(2)), "trunk_contact");
 }
 
 // issue #23: the owners of mujoco's raw models and data cannot be copied (a copy would free twice)
@@ -424,6 +439,8 @@ TEST(Sim, UnstableRobotsAreResetAndCounted) {
   EXPECT_EQ(sim.instabilities(), 1);
   EXPECT_LT(sim.base_position(1).x(), 1.0);  // back at its spawn
   EXPECT_FALSE(sim.fell(0));
+  EXPECT_TRUE(sim.fell(1));
+  EXPECT_EQ(sim.fall_cause(1), FallCause::kUnstable);
 }
 
 // the legs must be fast enough to step: under legged_gym's pd gains a 2 hz trot's thigh swing

@@ -162,6 +162,9 @@ TEST(PhysicsTier, AKnockOverIsDetectedAndRecordedAsAFall) {
   ASSERT_EQ(back.size(), 1u);
   EXPECT_TRUE(back[0].fell);
   EXPECT_EQ(back[0].tier, "physics");
+  // why: it rolled over (the roll is checked before a trunk contact, which follows it)
+  EXPECT_EQ(r.fall_cause, "roll");
+  EXPECT_EQ(back[0].fall_cause, r.fall_cause);
   std::ifstream in(dir.path() / "episodes.csv");
   std::string header, row;
   std::getline(in, header), std::getline(in, row);

@@ -1,7 +1,9 @@
 #include "hipan/eval/diagnostics.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -67,10 +69,12 @@ namespace {
 struct Tally {
   std::array<int, kDetourBuckets> episodes{}, reached{};
   std::array<int, 4> timeouts{};  // by TimeoutKind
+  std::map<std::string, int> falls;  // by cause ("unknown": a record from before the causes)
   int total{0};
   void add(const EpisodeRecord& e) {
     ++total;
     ++timeouts[static_cast<int>(e.timeout_kind)];
+    if (e.fell) ++falls[e.fall_cause.empty() ? "unknown" : e.fall_cause];
     if (e.straight_m <= 0) return;  // a record from before the diagnostics: its detour is not known
     const int b = detour_bucket(e.shortest_path_m / e.straight_m);
     ++episodes[b];
@@ -88,7 +92,19 @@ struct Tally {
       t[timeout_kind_name(k)] = total > 0 ? 100.0 * timeouts[static_cast<int>(k)] / total : 0.0;
     }
     j["timeouts_percent"] = t;
+    nlohmann::json f = nlohmann::json::object();
+    for (const auto& [cause, n] : falls) f[cause] = total > 0 ? 100.0 * n / total : 0.0;
+    j["falls_percent"] = f;
     return j;
+  }
+  /// "trunk_contact 3.0, roll 1.3" (% of episodes, the most first); "–" without falls.
+  std::string falls_text() const {
+    std::vector<std::pair<int, std::string>> v;
+    for (const auto& [cause, n] : falls) v.emplace_back(-n, cause);
+    std::sort(v.begin(), v.end());
+    std::vector<std::string> parts;
+    for (const auto& [n, cause] : v) parts.push_back(fmt::format("{} {:.1f}", cause, total > 0 ? -100.0 * n / total : 0.0));
+    return parts.empty() ? "–" : fmt::format("{}", fmt::join(parts, ", "));
   }
 };
 
@@ -117,8 +133,8 @@ std::string diagnostics_table(const std::vector<EpisodeRecord>& episodes) {
   }
   std::string md = "| method (tier) |";
   for (const char* b : detour_bucket_names()) md += fmt::format(" l/straight {} |", b);
-  md += " time-outs: circling / pinned / wandering (% of episodes) |\n|---|";
-  for (int b = 0; b <= kDetourBuckets; ++b) md += "---|";
+  md += " time-outs: circling / pinned / wandering (% of episodes) | falls by cause (% of episodes) |\n|---|";
+  for (int b = 0; b <= kDetourBuckets + 1; ++b) md += "---|";
   md += "\n";
   for (const std::string& row : order) {
     const Tally& t = all[row];
@@ -128,8 +144,8 @@ std::string diagnostics_table(const std::vector<EpisodeRecord>& episodes) {
                               : std::string(" – |");
     }
     auto share = [&](TimeoutKind k) { return t.total > 0 ? 100.0 * t.timeouts[static_cast<int>(k)] / t.total : 0.0; };
-    md += fmt::format(" {:.1f} / {:.1f} / {:.1f} |\n", share(TimeoutKind::kCircling), share(TimeoutKind::kPinned),
-                      share(TimeoutKind::kWandering));
+    md += fmt::format(" {:.1f} / {:.1f} / {:.1f} | {} |\n", share(TimeoutKind::kCircling), share(TimeoutKind::kPinned),
+                      share(TimeoutKind::kWandering), t.falls_text());
   }
   return md;
 }

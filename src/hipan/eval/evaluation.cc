@@ -29,10 +29,9 @@ EvalConfig EvalConfig::from_config(const ConfigReader& c) {
   e.trajectory_hz = c.get_positive("trajectory_hz", e.trajectory_hz);
   e.record_joints = c.get_bool("record_joints", e.record_joints);
   e.physics = PhysicsTierConfig::defaults();
-  const ConfigReader p = c.child("physics");
-  e.physics.settle_s = p.get_nonnegative("settle_s", e.physics.settle_s);
-  e.physics.low_level_steps = static_cast<int>(p.get_int("low_level_steps", e.physics.low_level_steps));
-  if (e.physics.low_level_steps < 1) p.fail("low_level_steps", "a positive count of 50 hz steps per command");
+  // the tier's keys (low_level, motion, sim_file, dr_file, dr, pushes, settle_s, low_level_steps);
+  // the command line's --low-level, --dr and --pushes go over them
+  e.physics.read(c.child("physics"));
   return e;
 }
 
@@ -302,6 +301,7 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
         !done.fell && std::hypot(task.goal.x() - tier.state().x, task.goal.y() - tier.state().y) < config.success_radius;
     if (reached || done.fell) {
       success = reached, fell = done.fell;
+      if (fell) r.fall_cause = done.fall_cause;
       ++step;
       if (step % keep_every != 0) sample(t, done.collided);
       break;
@@ -403,13 +403,13 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
   fs::create_directories(dir / "trajectories");
   std::string csv =
       "method,family,world_seed,run_seed,task_id,band_lo,band_hi,success,timeout,fell,time_s,path_length_m,"
-      "shortest_path_m,spl,collisions,tier,outcome,straight_m,timeout_kind\n";
+      "shortest_path_m,spl,collisions,tier,outcome,straight_m,timeout_kind,fall_cause\n";
   std::map<std::string, std::string> traj;  // family -> csv
   for (const auto& e : episodes) {
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.3f},{:.3f},{:.4f},{},{},{},{:.3f},{}\n", e.method,
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.3f},{:.3f},{:.4f},{},{},{},{:.3f},{},{}\n", e.method,
                        e.family, e.world_seed, e.run_seed, e.task_id, e.band_lo, e.band_hi, int(e.success),
                        int(e.timeout), int(e.fell), e.time_s, e.path_length_m, e.shortest_path_m, e.spl, e.collisions,
-                       e.tier, outcome_name(e.outcome()), e.straight_m, timeout_kind_name(e.timeout_kind));
+                       e.tier, outcome_name(e.outcome()), e.straight_m, timeout_kind_name(e.timeout_kind), e.fall_cause);
     std::string& t = traj[e.family];
     if (t.empty()) t = kTrajectoryHeader;
     for (const auto& s : e.trajectory) {
@@ -471,10 +471,11 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
     ++row;
     if (line.empty()) continue;
     const std::vector<std::string> f = split_csv(line);
-    // 15 fields before the tier existed (body-tier runs), 17 before the diagnostics, 19 since
-    if (f.size() != 15 && f.size() != 17 && f.size() != 19) {
-      throw Error(fmt::format("{}: row {} has {} fields, expected 19 (or 17, 15 from before the diagnostics and the "
-                              "tiers)",
+    // 15 fields before the tier existed (body-tier runs), 17 before the diagnostics, 19 before the
+    // fall's cause, 20 since
+    if (f.size() != 15 && f.size() != 17 && f.size() != 19 && f.size() != 20) {
+      throw Error(fmt::format("{}: row {} has {} fields, expected 20 (or 19, 17, 15 from before the fall causes, the "
+                              "diagnostics and the tiers)",
                               file.string(), row, f.size()));
     }
     try {
@@ -488,7 +489,8 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
       e.spl = std::stod(f[13]);
       e.collisions = std::stoi(f[14]);
       if (f.size() >= 17) e.tier = f[15];
-      if (f.size() == 19) e.straight_m = std::stod(f[17]), e.timeout_kind = timeout_kind_from_name(f[18]);
+      if (f.size() >= 19) e.straight_m = std::stod(f[17]), e.timeout_kind = timeout_kind_from_name(f[18]);
+      if (f.size() == 20) e.fall_cause = f[19];
       out.push_back(e);
     } catch (const std::exception&) {
       throw Error(fmt::format("{}: row {} has a malformed number", file.string(), row));

@@ -111,6 +111,7 @@ struct EpisodeRecord {
   int task_id{0};
   double band_lo{0}, band_hi{0};
   bool success{false}, timeout{false}, fell{false};
+  std::string fall_cause;  // a fall's: TierStep::fall_cause ("" otherwise, and in files from before it)
   Outcome outcome() const { return success ? Outcome::kReached : fell ? Outcome::kFall : Outcome::kTimeout; }
   double time_s{0}, path_length_m{0}, shortest_path_m{0}, spl{0};
   double straight_m{0};                          // the start-goal distance (l / straight: the detour a task needs)

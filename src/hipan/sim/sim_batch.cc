@@ -241,6 +241,7 @@ void SimBatch::step(const std::vector<float>& actions) {
     ++instabilities_;
     reset_one(static_cast<int>(id));
     robots_[id].fell = true;
+    robots_[id].fall_cause = FallCause::kUnstable;
   }
 }
 
@@ -257,6 +258,7 @@ bool SimBatch::step_pd(int id, const std::array<double, kNumJoints>& targets, do
     ++instabilities_;
     reset_one(id);
     robots_[id].fell = true;
+    robots_[id].fall_cause = FallCause::kUnstable;
     return false;
   }
   update_flags(id);
@@ -296,8 +298,24 @@ void SimBatch::update_flags(int id) {
   // still rolling towards a new command is not one (a step from 0 to 1 rad was a "fall" at once)
   const double roll_lo = std::min(0.0, r.command_roll) - f.roll_margin;
   const double roll_hi = std::max(0.0, r.command_roll) + f.roll_margin;
-  r.fell = base_height(id) < f.min_height || e.x() < roll_lo || e.x() > roll_hi || std::abs(e.y()) > f.max_pitch ||
-           (f.trunk_contact && trunk_contact);
+  r.fall_cause = base_height(id) < f.min_height          ? FallCause::kLow
+                 : e.x() < roll_lo || e.x() > roll_hi     ? FallCause::kRoll
+                 : std::abs(e.y()) > f.max_pitch          ? FallCause::kPitch
+                 : f.trunk_contact && trunk_contact       ? FallCause::kTrunkContact
+                                                          : FallCause::kNone;
+  r.fell = r.fall_cause != FallCause::kNone;
+}
+
+const char* fall_cause_name(FallCause cause) {
+  switch (cause) {
+    case FallCause::kNone: return "none";
+    case FallCause::kLow: return "low";
+    case FallCause::kRoll: return "roll";
+    case FallCause::kPitch: return "pitch";
+    case FallCause::kTrunkContact: return "trunk_contact";
+    case FallCause::kUnstable: return "unstable";
+  }
+  return "none";
 }
 
 Vec3 SimBatch::base_position(int id) const {

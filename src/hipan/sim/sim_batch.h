@@ -47,6 +47,15 @@ struct FallLimits {
   bool operator==(const FallLimits&) const = default;
 };
 
+/// Why a robot fell (the first limit it crossed, in this order): the trunk too low, rolled or pitched
+/// beyond the limits, or the trunk touching the world while upright (FallLimits::trunk_contact:
+/// legged_gym's base contact, which on the navigation tiers is a shoulder brushing a wall), or a
+/// numerical instability (the robot reset and counted as a fall).
+enum class FallCause : uint8_t { kNone, kLow, kRoll, kPitch, kTrunkContact, kUnstable };
+inline constexpr int kNumFallCauses = 6;
+/// "none", "low", "roll", "pitch", "trunk_contact", "unstable".
+const char* fall_cause_name(FallCause cause);
+
 struct SimConfig {
   SolverConfig solver;
   int decimation{4};  // physics steps per policy step: 50 hz policy at dt = 0.005
@@ -119,6 +128,8 @@ class SimBatch {
   bool obstacle_collided(int id) const { return robots_[id].obstacle_collision; }
   bool joint_limit(int id) const { return robots_[id].joint_limit; }
   bool fell(int id) const { return robots_[id].fell; }
+  /// Why it fell (kNone while it stands).
+  FallCause fall_cause(int id) const { return robots_[id].fall_cause; }
   const DrawnParameters& parameters(int id) const { return robots_[id].params; }
   /// Count of robots reset for numerical instability since construction.
   int64_t instabilities() const { return instabilities_; }
@@ -135,6 +146,7 @@ class SimBatch {
     double command_roll{0}, command_height{0.3};
     double time_since_push{0};
     bool collision{false}, obstacle_collision{false}, joint_limit{false}, fell{false};
+    FallCause fall_cause{FallCause::kNone};
     // measured once per state (update_flags): the ground ray and the feet's contact forces
     double height{0};
     std::array<double, kNumFeet> foot_force{};

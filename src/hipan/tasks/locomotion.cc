@@ -185,7 +185,15 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
       curriculum_(config.commands),
       controller_(1, ActionMap{}) {
   require(n > 0, "locomotion", "num_envs must be positive");
-  if (config_.flat) {
+  if (config_.world) {
+    terrain_.config = config_.terrain;
+    terrain_.config.levels = 1;
+    terrain_.config.types = {TerrainType::kFlat};
+    terrain_.config.border = 0.0;
+    terrain_.config.tile_size = std::min(config_.world->size.x(), config_.world->size.y());
+    terrain_.world = *config_.world;
+    config_.terrain_curriculum = false;
+  } else if (config_.flat) {
     terrain_.config = config_.terrain;
     terrain_.config.levels = 1;
     terrain_.config.types = {TerrainType::kFlat};
@@ -197,10 +205,11 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
   }
   const SimConfig sim_config =
       SimConfig::load(config_.sim_config.empty() ? config_dir() / "sim" / "sim.yaml" : config_.sim_config);
-  const DomainRandomization dr =
+  DomainRandomization dr =
       DomainRandomization::load(config_.dr_file.empty() ? config_dir() / "sim" / "domain_randomization.yaml"
                                                         : config_.dr_file,
                                 config_.dr_preset);
+  if (!config_.pushes) dr.push_interval = 0.0;
   model_ = SimModel::build(&terrain_.world, sim_config.solver);
   sim_ = std::make_unique<SimBatch>(*model_, n, seed, sim_config, dr);
   maps_ = WorldMaps::build(terrain_.world, MapsConfig{terrain_.world.ground.resolution, 2.0});
@@ -223,6 +232,7 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
   frame_.assign(static_cast<size_t>(n) * proprioception_layout().size(), 0.0f);
   terms_.resize(n);
   collided_.assign(n, 0), restarted_.assign(n, 0), fell_.assign(n, 0);
+  fall_causes_.assign(n, FallCause::kNone);
   for (const char* name : locomotion_term_names()) term_keys_.push_back(std::string("reward/") + name);
   std::vector<int> all(n);
   for (int i = 0; i < n; ++i) all[i] = i;
@@ -252,13 +262,23 @@ void LocomotionEnv::place(int id, int level, int column) {
   reset({id});
 }
 
+void LocomotionEnv::set_spawn_pose(int id, Vec2 xy, double yaw) {
+  robots_[id].fixed_spawn = std::pair{xy, yaw};
+  reset({id});
+}
+
 void LocomotionEnv::reset(const std::vector<int>& ids) {
   for (int id : ids) {
     Robot& r = robots_[id];
-    const Vec2 c = terrain_.tile_center(r.level, r.column);
-    const double j = config_.spawn_jitter;
-    r.spawn = {c.x() + r.rng.uniform(-j, j), c.y() + r.rng.uniform(-j, j)};
-    const double yaw = r.rng.uniform(-kPi, kPi);
+    double yaw = 0;
+    if (r.fixed_spawn) {
+      r.spawn = r.fixed_spawn->first, yaw = r.fixed_spawn->second;
+    } else {
+      const Vec2 c = terrain_.tile_center(r.level, r.column);
+      const double j = config_.spawn_jitter;
+      r.spawn = {c.x() + r.rng.uniform(-j, j), c.y() + r.rng.uniform(-j, j)};
+      yaw = r.rng.uniform(-kPi, kPi);
+    }
     const double ground = terrain_.world.ground_height(r.spawn.x(), r.spawn.y());
     sim_->set_spawn(id, Vec3(r.spawn.x(), r.spawn.y(), ground + RobotSpec::go1().nominal_height + 0.04), yaw);
     sim_->reset({id});
@@ -470,6 +490,7 @@ void LocomotionEnv::end_of_step(StepResult& out) {
   scored_errors_.clear();
   std::fill(restarted_.begin(), restarted_.end(), 0);
   std::fill(fell_.begin(), fell_.end(), 0);
+  std::fill(fall_causes_.begin(), fall_causes_.end(), FallCause::kNone);
   for (int i = 0; i < n; ++i) {
     Robot& r = robots_[i];
     const Vec3 p = sim_->base_position(i);
@@ -479,6 +500,7 @@ void LocomotionEnv::end_of_step(StepResult& out) {
     if (sim_->fell(i)) {
       out.terminated[i] = 1;
       fell_[i] = 1;
+      fall_causes_[i] = sim_->fall_cause(i);
       end_episode(i, true);
       restarted_[i] = 1;
     } else if (r.steps >= episode_steps_ || outside) {

@@ -32,6 +32,10 @@ double progress_along_command(Vec2 delta, double yaw, double vx, double vy);
 struct LocomotionConfig {
   TerrainConfig terrain;
   bool flat{false};                 // a flat 30 x 30 m ground instead of the terrain grid
+  // a given world instead of either (the scenarios of `eval locomotion --scenarios`: flat ground
+  // with walls and bars): one tile, no terrain curriculum; robots spawn where set_spawn_pose puts them
+  std::shared_ptr<const World> world;
+  bool pushes{true};                // false: the preset's pushes off (its push_interval 0)
   CurriculumConfig commands;
   bool command_curriculum{true};    // false: commands uniform over the full ranges (commands.range)
   double standing_share{0.0};       // this share of new commands stands: vx = vy = wz = 0, the posture
@@ -127,8 +131,12 @@ class LocomotionEnv : public VecEnv {
   /// Per-episode counts since construction.
   int64_t episodes() const { return episodes_; }
   int64_t falls() const { return falls_; }
+  /// Why robot `id` fell in the last step (kNone if it did not): read before its reset cleared it.
+  FallCause last_fall_cause(int id) const { return fall_causes_[id]; }
   /// Moves robot `id` to a spawn on tile (level, column) and resets it.
   void place(int id, int level, int column);
+  /// Robot `id`'s spawn from now on: (x, y) on the ground, heading yaw (no jitter); then resets it.
+  void set_spawn_pose(int id, Vec2 xy, double yaw);
 
  private:
   struct Robot {
@@ -143,6 +151,7 @@ class LocomotionEnv : public VecEnv {
     Vec2 last_xy{0, 0};
     int level{0}, column{0};
     Vec2 spawn{0, 0};
+    std::optional<std::pair<Vec2, double>> fixed_spawn;  // set_spawn_pose's (x, y) and yaw
     JointVec a1{}, a2{}, qd_prev{};
     std::array<double, kNumFeet> air_time{};  // s since each foot last touched the ground
     std::array<uint8_t, kNumFeet> last_contact{};
@@ -174,6 +183,7 @@ class LocomotionEnv : public VecEnv {
   std::vector<float> frame_;                             // (num_envs x 57) o_p after the step
   std::vector<std::array<double, kNumLocoTerms>> terms_;  // (num_envs)
   std::vector<uint8_t> collided_, restarted_, fell_;      // (num_envs)
+  std::vector<FallCause> fall_causes_;                   // (num_envs) the last step's
   std::vector<std::string> term_keys_;                    // "reward/<term>"
   std::vector<int> scored_cells_;
   std::vector<std::array<double, kNumCommands>> scored_errors_;

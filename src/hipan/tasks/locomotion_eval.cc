@@ -13,13 +13,6 @@
 
 namespace hipan {
 
-namespace {
-
-// the nominal command: the curriculum's start (standing still at the trained stance height)
-const std::array<double, kNumCommands> kNominal = CurriculumConfig{}.start;
-
-// `c` for a policy that holds commands set from outside: no curricula, no resampling, the policy's
-// gait prior, and the student's history when the policy is a student
 LocomotionConfig held_command_env(LocomotionConfig c, const PolicyFile& policy) {
   c.student_history = locomotion_student_history(policy.layout());
   c.gait = GaitPrior::from_json(policy.metadata("gait", "{}"), "policy");
@@ -28,6 +21,12 @@ LocomotionConfig held_command_env(LocomotionConfig c, const PolicyFile& policy) 
   c.resample_s = 1e9;
   return c;
 }
+
+namespace {
+
+// the nominal command: the curriculum's start (standing still at the trained stance height)
+const std::array<double, kNumCommands> kNominal = CurriculumConfig{}.start;
+
 
 // the sweeps' env: flat ground, held commands
 LocomotionConfig eval_env_config(const PolicyFile& policy, const std::string& dr, double episode_s) {

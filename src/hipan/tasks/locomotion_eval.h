@@ -92,13 +92,17 @@ struct LocoEvalResult {
   std::vector<FallRecord> falls;  // one per fallen episode: which held command it fell under
 };
 
-/// The sweep: each hold varies one channel uniformly over its reached range, the others at the
-/// nominal command (the curriculum's start, 0, 0, 0, 0.28, 0); channels take turns. Flat ground, the preset's pushes.
+/// `c` for a policy that holds commands set from outside: no curricula, no resampling, the policy's
+/// gait prior, and the student's history when the policy is a student.
+LocomotionConfig held_command_env(LocomotionConfig c, const PolicyFile& policy);
+
 /// One policy step of every robot: observe, the policy's mean action (robots in parallel), step.
 /// obs and act are scratch of num_envs x obs_dim and num_envs x 12.
 void policy_step(LocomotionEnv& env, const PolicyFile& policy, std::vector<float>& obs, std::vector<float>& act,
                  StepResult& res);
 
+/// The sweep: each hold varies one channel uniformly over its reached range, the others at the
+/// nominal command (the curriculum's start, 0, 0, 0, 0.28, 0); channels take turns. Flat ground, the preset's pushes.
 LocoEvalResult evaluate_locomotion(const PolicyFile& policy, const LocoEvalConfig& config);
 
 /// Step responses per channel at several command sizes, fitted to delay, tau, gain and noise.

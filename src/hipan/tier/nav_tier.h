@@ -23,6 +23,9 @@ namespace hipan {
 struct TierStep {
   bool collided{false};
   bool fell{false};
+  // why it fell (a static name; "" while it stands): the physics tier's FallCause ("low", "roll",
+  // "pitch", "trunk_contact", "unstable"), the body tier's "hazard" (its measured fall hazard)
+  const char* fall_cause{""};
 };
 
 class NavTier {

@@ -130,6 +130,7 @@ TierStep PhysicsTier::step(const Command& command) {
   for (int k = 0; k < world_.config().low_level_steps; ++k) {
     if (!low_level_step(command, &out.collided)) {
       out.fell = true;
+      out.fall_cause = fall_cause_name(sim_->fall_cause(0));
       break;
     }
     const auto v = velocities();
