@@ -11,7 +11,7 @@ save_interval: 20
 save_minutes: 10
 torch_threads: 2          # 1 until 2026-12-23: openmp's spinning pool against the env's threads made the step 30x
                           # slower (docs/navigation-student.md); with its workers passive (main.cc) 2 gives +10 % samples/s
-max_wall_hours: 3.0
+max_wall_hours: 2.0       # issue #44: the re-distillation from the teacher v3, <= 2 h (the v2f student: 3 h)
 dagger:
   teacher: models/highlevel/teacher.safetensors
   steps_per_env: 32      # one chunk per iteration and the truncated-bptt length (3.2 s at 10 hz)
@@ -28,8 +28,9 @@ dagger:
   network:
     cnn: {channels: [16, 32, 32], kernels: [5, 3, 3], strides: [2, 2, 2], features: 64}   # ours
     memory: 64           # the gru's state (ours)
-env:                     # the teacher's task (its config's env section) with what the student needs over it
-  base: navigation-teacher.yaml:env
+env:                     # the teacher's task (its config's env section) with what the student needs over it:
+  base: navigation-teacher-v3-visits.yaml:env   # the teacher v3's (issue #44): its problem draw, its time limit,
+                         # and its visits channel, which the env writes into the teacher's state for its labels
   curriculum:            # no sub-goals: the teacher labels the student's roll-outs from the final goal,
     enabled: false       # as in its evaluation (issue #21); a new problem every episode
     radius: 0.1          # m: the goal is reached

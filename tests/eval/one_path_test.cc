@@ -13,7 +13,6 @@
 #include "hipan/nav/hipan_student.h"
 #include "hipan/nav/hipan_teacher.h"
 #include "hipan/robot/obs_layout.h"
-#include "hipan/core/rng.h"
 #include "hipan/rl/policy_file.h"
 #include "hipan/rl/safetensors.h"
 #include "hipan/tasks/navigation.h"
@@ -100,48 +99,49 @@ int compare_paths(NavigationConfig c, const std::shared_ptr<const PolicyFile>& p
   return compared;
 }
 
-TEST(OnePath, TheTeachersTrainingAndEvaluationInputsAreTheSameOnBothTiers) {
-  NavigationConfig c;
-  EXPECT_GE(compare_paths<HipanTeacherNavigator>(c, load_teacher_policy(default_teacher_policy()), false), 2 * 8);
-}
-
-// the shipped teacher widened by the visits channel (issue #44), torch-free: M_2.5D's first
-// convolution gets a second input channel with weights of its own, so that the counts steer it
-std::shared_ptr<const PolicyFile> teacher_with_visits() {
+// the shipped teacher (v3, issue #44) reads the visits channel; a teacher without it (v1-v2f's
+// layout) is the same file narrowed: M_2.5D's first convolution keeps its first input channel's
+// weights, and the channel's dims leave the normaliser and the layout
+std::shared_ptr<const PolicyFile> teacher_without_visits() {
   SafetensorsFile f = PolicyFile::load(default_teacher_policy()).file();
   const ObsLayout& plain = navigation_teacher_layout();
   const ObsLayout& vl = navigation_teacher_visits_layout();
   const int at = vl.at("visits25d").offset, added = vl.at("visits25d").size;
-  Rng rng(3, 9);
   for (NamedTensor& t : f.tensors) {
     if (t.name == "spatial.map25d.0.weight") {
+      EXPECT_EQ(t.shape[1], 2);
       const int64_t out = t.shape[0], k = t.shape[2] * t.shape[3];
       std::vector<float> w;
-      for (int64_t o = 0; o < out; ++o) {
-        w.insert(w.end(), t.data.begin() + o * k, t.data.begin() + (o + 1) * k);
-        for (int64_t j = 0; j < k; ++j) w.push_back(static_cast<float>(rng.uniform(-0.5, 0.5)));
-      }
-      t.data = w, t.shape[1] = 2;
+      for (int64_t o = 0; o < out; ++o) w.insert(w.end(), t.data.begin() + o * 2 * k, t.data.begin() + o * 2 * k + k);
+      t.data = w, t.shape[1] = 1;
     } else if (t.name == "obs_norm.mean" || t.name == "obs_norm.var") {
-      t.data.insert(t.data.begin() + at, added, t.name == "obs_norm.var" ? 1.0f : 0.0f);
-      t.shape[0] += added;
+      t.data.erase(t.data.begin() + at, t.data.begin() + at + added);
+      t.shape[0] -= added;
     }
   }
   nlohmann::json arch = nlohmann::json::parse(f.metadata.at("architecture"));
-  arch["obs_dim"] = vl.size();
-  arch["encoder"]["size"] = arch["spatial"]["size"] = plain.at("map3d").size + 2 * plain.at("map25d").size;
-  arch["spatial"]["channels2d"] = 2;
+  arch["obs_dim"] = plain.size();
+  arch["encoder"]["size"] = arch["spatial"]["size"] = plain.at("map3d").size + plain.at("map25d").size;
+  arch["spatial"]["channels2d"] = 1;
   f.metadata["architecture"] = arch.dump();
   nlohmann::json slices = nlohmann::json::array();
-  for (const ObsSlice& sl : vl.slices) slices.push_back({{"name", sl.name}, {"offset", sl.offset}, {"size", sl.size}});
-  f.metadata["obs_layout"] = nlohmann::json({{"name", vl.name}, {"slices", slices}}).dump();
-  return std::make_shared<const PolicyFile>(PolicyFile::parse(safetensors_bytes(f), "teacher with visits"));
+  for (const ObsSlice& sl : plain.slices) slices.push_back({{"name", sl.name}, {"offset", sl.offset}, {"size", sl.size}});
+  f.metadata["obs_layout"] = nlohmann::json({{"name", plain.name}, {"slices", slices}}).dump();
+  return std::make_shared<const PolicyFile>(PolicyFile::parse(safetensors_bytes(f), "teacher without visits"));
 }
 
+TEST(OnePath, TheTeachersTrainingAndEvaluationInputsAreTheSameOnBothTiers) {
+  NavigationConfig c;
+  const auto policy = teacher_without_visits();
+  EXPECT_EQ(policy->obs_dim(), navigation_teacher_layout().size());
+  EXPECT_GE(compare_paths<HipanTeacherNavigator>(c, policy, false), 2 * 8);
+}
+
+// the shipped teacher keeps the episode's state count as training did (issue #44)
 TEST(OnePath, TheTeacherWithVisitsCountsAsTrainingDid) {
   NavigationConfig c;
   c.visit_channel = true;
-  const auto policy = teacher_with_visits();
+  const auto policy = load_teacher_policy(default_teacher_policy());
   EXPECT_EQ(policy->obs_dim(), navigation_teacher_visits_layout().size());
   EXPECT_GE(compare_paths<HipanTeacherNavigator>(c, policy, false), 2 * 8);
 }

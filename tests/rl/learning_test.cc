@@ -261,7 +261,8 @@ TEST(Learning, NavigationStudentDaggerRunLowersItsLoss) {
   // term 0.18 -> 0.27: it rises as beta falls and the student's own states are harder); with v2 at
   // iteration ~1300 the same world gave 1.79 -> 0.70. the arrivals moved 16 -> 18 of 60 benchmark
   // tasks in 16k samples, too little to be a bar: that is the 3 h run's question
-  // (docs/navigation-student.md).
+  // (docs/navigation-student.md). with the teacher v3 (visits channel, its env; 2026-12-25):
+  // 1.76 -> 0.76 (the latent term 1.71 -> 0.59).
   const ConfigReader reader = ConfigReader::load(config_dir() / "train" / "navigation-student.yaml");
   NavStudentTrainConfig c = NavStudentTrainConfig::from_config(reader);
   c.teacher = config_dir().parent_path() / "models" / "highlevel" / "teacher.safetensors";
