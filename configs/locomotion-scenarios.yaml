@@ -1,8 +1,10 @@
 # `hipan eval locomotion --scenarios` (issue #45; docs/TRAINING.md, "The low level"): what a navigator
 # does near walls, scripted. Flat ground, a wall and a bar; each case's robots start where the case
 # puts them (x, y jittered by `jitter`, the heading by `jitter_yaw`), stand `settle_s` in the case's
-# posture, then hold its command for `seconds`, wz steering them along the case's line. The randomisation is --dr's (test by default), its
-# pushes off: a fall here is the contact's. None of these numbers is the paper's (it has no such test).
+# posture, then hold its command for `seconds`, wz steering them along the case's line. The
+# randomisation is --dr's (test by default), its pushes off: a fall here is the contact's or the
+# walker's own (the open-ground case tells which). None of these numbers is the paper's (it has no
+# such test).
 robots: 32             # per case
 seconds: 8.0           # s the case's command is held after the settle
 settle_s: 1.0          # s standing in the case's posture first
