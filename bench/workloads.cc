@@ -321,13 +321,14 @@ json bench_physics(int repeats) {
 
 std::vector<std::string> bench_names() { return {"world", "depth", "physics", "rl", "body", "navigation", "tier", "onboard", "distributed"}; }
 
-json run_bench(const std::string& name, int repeats) {
+json run_bench(const std::string& name, int repeats, const std::string& tier) {
+  if (!tier.empty() && name != "navigation") throw UsageError("--tier: only the navigation benchmark has a tier");
   if (name == "world") return bench_world(repeats);
   if (name == "depth") return bench_depth(repeats);
   if (name == "physics") return bench_physics(repeats);
   if (name == "rl") return bench_rl(repeats);
   if (name == "body") return bench_body(repeats);
-  if (name == "navigation") return bench_navigation(repeats);
+  if (name == "navigation") return bench_navigation(repeats, tier.empty() ? "body" : tier);
   if (name == "tier") return bench_tier(repeats);
   if (name == "onboard") return bench_onboard(repeats);
   if (name == "distributed") return bench_distributed(repeats);

@@ -102,8 +102,9 @@ struct BodyWorkload {
 /// The `body` benchmark: one high-level step (teacher local maps included) per core.
 nlohmann::json bench_body(int repeats);
 
-/// The `navigation` benchmark: the high-level teacher's roll-out and update, and where the time goes.
-nlohmann::json bench_navigation(int repeats);
+/// The `navigation` benchmark: the high-level teacher's roll-out and update, and where the time goes,
+/// on the body tier or, with tier "physics", every robot in mujoco (issue #46).
+nlohmann::json bench_navigation(int repeats, const std::string& tier = "body");
 
 /// The `tier` benchmark: the oracle's episodes on the physics tier against the body tier, and where
 /// the physics tier's time goes.
@@ -137,6 +138,7 @@ nlohmann::json bench_onboard(int repeats);
 
 /// Names of the benchmarks `hipan bench` runs.
 std::vector<std::string> bench_names();
-nlohmann::json run_bench(const std::string& name, int repeats);
+/// tier: the dynamics tier of the benchmarks that have one (navigation); "" for the default.
+nlohmann::json run_bench(const std::string& name, int repeats, const std::string& tier = "");
 
 }  // namespace hipan::bench

@@ -18,11 +18,12 @@ struct BenchArgs {
   std::string name;
   bool json{false};
   int repeats{9};
+  std::string tier;
 };
 
 void run_bench(const BenchArgs& a) {
   Progress::set_quiet(true);
-  nlohmann::json figures = bench::run_bench(a.name, a.repeats);
+  nlohmann::json figures = bench::run_bench(a.name, a.repeats, a.tier);
   // the settings libtorch's parallel work ran under (main.cc: PASSIVE and 4 unless the user chose)
   for (const auto& [key, name] :
        {std::pair{"omp_wait_policy", "OMP_WAIT_POLICY"},
@@ -50,6 +51,9 @@ void add_bench_commands(CLI::App& app, Action& action) {
   bench->add_flag("--json", a->json, "print one json object of the figures");
   bench->add_option("--repeats", a->repeats, "timed runs; the median is reported (default 9)")
       ->check(CLI::PositiveNumber);
+  bench->add_option("--tier", a->tier,
+                    "navigation: the dynamics tier, body (default) or physics (every robot in mujoco with the "
+                    "low-level student)");
   bench->callback([&action, a] { action = [a] { run_bench(*a); }; });
 }
 

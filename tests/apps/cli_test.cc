@@ -101,6 +101,12 @@ TEST_F(Cli, UsageErrorsExitTwoAndNameTheProblem) {
   EXPECT_EQ(r.code, 2);
   r = run("bench nothing");
   EXPECT_EQ(r.code, 2);
+  r = run("bench world --tier physics");  // only the navigation benchmark has a tier
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--tier"), std::string::npos) << r.err;
+  r = run("bench navigation --tier mars");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--tier"), std::string::npos) << r.err;
   const fs::path src(HIPAN_SOURCE_DIR);
   r = run("eval reward-margin --policy " + (src / "models/lowlevel/teacher.safetensors").string() + " --config " +
           (src / "configs/train/navigation-teacher.yaml").string());
