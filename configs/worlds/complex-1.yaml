@@ -3,6 +3,10 @@
 family: complex-1
 description: dense clutter, overhangs, dead ends and rooms
 benchmark_seed: 3001
+# held-out worlds of this family (SPEC Departures 11, issue #44): a recipe is checked and chosen on
+# these, never on the benchmark's own seeds (benchmark_seed and the next 9, `eval nav --worlds`);
+# scripts/eval-heldout with HIPAN_FAMILY=complex-1. tests/world/family_test.cc holds them apart
+heldout_seeds: [3101, 3102, 3103, 3104, 3105, 3106]
 size: [20, 20]
 ground: {resolution: 0.1}
 wfc:

@@ -2,6 +2,10 @@
 family: complex-2
 description: denser clutter, more overhangs, dead ends and rooms
 benchmark_seed: 4001
+# held-out worlds of this family (SPEC Departures 11, issue #44): a recipe is checked and chosen on
+# these, never on the benchmark's own seeds (benchmark_seed and the next 9, `eval nav --worlds`);
+# scripts/eval-heldout with HIPAN_FAMILY=complex-2. tests/world/family_test.cc holds them apart
+heldout_seeds: [4101, 4102, 4103, 4104, 4105, 4106]
 size: [20, 20]
 ground: {resolution: 0.1}
 wfc:

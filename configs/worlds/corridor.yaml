@@ -6,6 +6,10 @@
 family: corridor
 description: walls across the direct path and dead-end corridors
 benchmark_seed: 1001
+# held-out worlds of this family (SPEC Departures 11, issue #44): a recipe is checked and chosen on
+# these, never on the benchmark's own seeds (benchmark_seed and the next 9, `eval nav --worlds`);
+# scripts/eval-heldout with HIPAN_FAMILY=corridor. tests/world/family_test.cc holds them apart
+heldout_seeds: [1101, 1102, 1103, 1104, 1105, 1106]
 size: [20, 20]
 ground: {resolution: 0.1}
 wfc:

@@ -3,6 +3,10 @@
 family: room
 description: semi-enclosed rooms and overhangs in the middle of the map
 benchmark_seed: 2001
+# held-out worlds of this family (SPEC Departures 11, issue #44): a recipe is checked and chosen on
+# these, never on the benchmark's own seeds (benchmark_seed and the next 9, `eval nav --worlds`);
+# scripts/eval-heldout with HIPAN_FAMILY=room. tests/world/family_test.cc holds them apart
+heldout_seeds: [2101, 2102, 2103, 2104, 2105, 2106]
 size: [20, 20]
 ground: {resolution: 0.1}
 wfc:

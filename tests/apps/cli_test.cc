@@ -546,6 +546,17 @@ TEST_F(Cli, TheHeldOutScriptsWriteTheirTablesAndCurve) {
             std::string::npos) << rows;
   EXPECT_TRUE(fs::exists(kTmp / "heldout-curve" / "curve.png"));
   EXPECT_NE(WEXITSTATUS(std::system((src / "scripts/eval-heldout").string().append(" > /dev/null 2>&1").c_str())), 0);
+  // another family's held-out worlds (HIPAN_FAMILY): its first heldout_seed by default is not a
+  // benchmark seed, and the rows name the family; an unknown family is refused
+  const fs::path c2 = kTmp / "heldout-c2";
+  fs::remove_all(c2);
+  const std::string fam = "HIPAN_FAMILY=complex-2 " + env + (src / "scripts/eval-heldout").string() + " " +
+                          (src / "models/highlevel/teacher.safetensors").string() + " " + c2.string() + " 4101 > " +
+                          (kTmp / "heldout-c2.txt").string() + " 2>&1";
+  ASSERT_EQ(WEXITSTATUS(std::system(fam.c_str())), 0) << read_text(kTmp / "heldout-c2.txt");
+  EXPECT_NE(read_text(c2 / "heldout.csv").find("\ncomplex-2-4101,6,"), std::string::npos) << read_text(c2 / "heldout.csv");
+  const std::string bad = "HIPAN_FAMILY=mars " + (src / "scripts/eval-heldout").string() + " x y > /dev/null 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
 }
 
 // issue #44: snapshot_interval keeps the exported policy every so many iterations, for a held-out curve

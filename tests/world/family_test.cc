@@ -38,6 +38,16 @@ TEST(Family, TrainingHeldOutAndBenchmarkSeedsAreDisjoint) {
     EXPECT_EQ(benchmark.count(s), 0u) << "held-out seed " << s;
     EXPECT_EQ(trained.count(s), 0u) << "held-out seed " << s;
   }
+  // every benchmark family has held-out worlds of its own (SPEC Departures 11), apart from every
+  // benchmark range and the training seeds
+  for (const char* n : {"corridor", "room", "complex-1", "complex-2"}) {
+    const FamilyConfig f = load_family(n);
+    EXPECT_GE(f.heldout_seeds.size(), 6u) << n;
+    for (uint64_t s : f.heldout_seeds) {
+      EXPECT_EQ(benchmark.count(s), 0u) << n << " held-out seed " << s;
+      EXPECT_EQ(trained.count(s), 0u) << n << " held-out seed " << s;
+    }
+  }
 }
 
 TEST(Family, SameFamilyAndSeedGiveByteIdenticalFiles) {

@@ -19,7 +19,7 @@ struct FamilyConfig {
   std::string description;
   uint64_t benchmark_seed{0};          // the fixed benchmark world of this family
   std::vector<uint64_t> training_seeds;  // the train family's six worlds (SPEC §2)
-  std::vector<uint64_t> heldout_seeds;   // the train family's validation worlds (issue #44): never trained on
+  std::vector<uint64_t> heldout_seeds;   // validation worlds (issue #44, SPEC Departures 11): never trained on, nor the benchmark's
   Vec2 size{20.0, 20.0};               // m (SPEC §2: 20 x 20 m worlds)
   double ground_resolution{0.1};       // heightfield cell, m
   TileSet tiles;
