@@ -68,7 +68,9 @@ nlohmann::json bench_navigation(int repeats, const std::string& tier) {
       sum.physics_s += p->times().physics_s, sum.controller_s += p->times().controller_s;
       sum.low_level_steps += p->times().low_level_steps;
     }
-    const double per_high = sum.low_level_steps > 0 ? 1.0 / sum.low_level_steps * nc.physics.tier.low_level_steps : 0.0;
+    // per high-level robot step: the sums over every low-level step, times low_level_steps
+    const double per_high =
+        sum.low_level_steps > 0 ? static_cast<double>(nc.physics.tier.low_level_steps) / sum.low_level_steps : 0.0;
     j["physics_us_per_robot_step"] = 1e6 * sum.physics_s * per_high;
     j["controller_us_per_robot_step"] = 1e6 * sum.controller_s * per_high;
     j["env_step_cpu_us_per_robot_step"] = 1e6 * t_step * tbb::info::default_concurrency() / n;

@@ -240,7 +240,6 @@ void SimBatch::step(const std::vector<float>& actions) {
     if (!reset_me[id]) continue;
     ++instabilities_;
     reset_one(static_cast<int>(id));
-    robots_[id].fell = true;
     robots_[id].fall_cause = FallCause::kUnstable;
   }
 }
@@ -257,7 +256,6 @@ bool SimBatch::step_pd(int id, const std::array<double, kNumJoints>& targets, do
   if (unstable(id)) {
     ++instabilities_;
     reset_one(id);
-    robots_[id].fell = true;
     robots_[id].fall_cause = FallCause::kUnstable;
     return false;
   }
@@ -303,7 +301,6 @@ void SimBatch::update_flags(int id) {
                  : std::abs(e.y()) > f.max_pitch          ? FallCause::kPitch
                  : f.trunk_contact && trunk_contact       ? FallCause::kTrunkContact
                                                           : FallCause::kNone;
-  r.fell = r.fall_cause != FallCause::kNone;
 }
 
 const char* fall_cause_name(FallCause cause) {

@@ -127,7 +127,7 @@ class SimBatch {
   /// benchmark's collision, counted as the body tier counts its body against the boxes.
   bool obstacle_collided(int id) const { return robots_[id].obstacle_collision; }
   bool joint_limit(int id) const { return robots_[id].joint_limit; }
-  bool fell(int id) const { return robots_[id].fell; }
+  bool fell(int id) const { return robots_[id].fall_cause != FallCause::kNone; }
   /// Why it fell (kNone while it stands).
   FallCause fall_cause(int id) const { return robots_[id].fall_cause; }
   const DrawnParameters& parameters(int id) const { return robots_[id].params; }
@@ -145,8 +145,8 @@ class SimBatch {
     double spawn_yaw{0};
     double command_roll{0}, command_height{0.3};
     double time_since_push{0};
-    bool collision{false}, obstacle_collision{false}, joint_limit{false}, fell{false};
-    FallCause fall_cause{FallCause::kNone};
+    bool collision{false}, obstacle_collision{false}, joint_limit{false};
+    FallCause fall_cause{FallCause::kNone};  // kNone: standing (fell() is its negation)
     // measured once per state (update_flags): the ground ray and the feet's contact forces
     double height{0};
     std::array<double, kNumFeet> foot_force{};

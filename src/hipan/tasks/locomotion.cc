@@ -231,7 +231,7 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
   offsets_.assign(static_cast<size_t>(n) * kNumJoints, 0.0f);
   frame_.assign(static_cast<size_t>(n) * proprioception_layout().size(), 0.0f);
   terms_.resize(n);
-  collided_.assign(n, 0), restarted_.assign(n, 0), fell_.assign(n, 0);
+  collided_.assign(n, 0), restarted_.assign(n, 0);
   fall_causes_.assign(n, FallCause::kNone);
   for (const char* name : locomotion_term_names()) term_keys_.push_back(std::string("reward/") + name);
   std::vector<int> all(n);
@@ -489,7 +489,6 @@ void LocomotionEnv::end_of_step(StepResult& out) {
   scored_cells_.clear();
   scored_errors_.clear();
   std::fill(restarted_.begin(), restarted_.end(), 0);
-  std::fill(fell_.begin(), fell_.end(), 0);
   std::fill(fall_causes_.begin(), fall_causes_.end(), FallCause::kNone);
   for (int i = 0; i < n; ++i) {
     Robot& r = robots_[i];
@@ -499,7 +498,6 @@ void LocomotionEnv::end_of_step(StepResult& out) {
                          p.y() > terrain_.world.size.y() - margin;
     if (sim_->fell(i)) {
       out.terminated[i] = 1;
-      fell_[i] = 1;
       fall_causes_[i] = sim_->fall_cause(i);
       end_episode(i, true);
       restarted_[i] = 1;
@@ -534,7 +532,7 @@ void LocomotionEnv::log_step(StepResult& out, double penalty) {
     out.extras[term_keys_[k]] = sum / n;
   }
   double level = 0, coll = 0, fell = 0;
-  for (int i = 0; i < n; ++i) level += robots_[i].level, coll += collided_[i], fell += fell_[i];
+  for (int i = 0; i < n; ++i) level += robots_[i].level, coll += collided_[i], fell += fall_causes_[i] != FallCause::kNone;
   out.extras["terrain_level"] = level / n;
   out.extras["collision_rate"] = coll / n;
   out.extras["fall_rate"] = fell / n;

@@ -182,8 +182,8 @@ class LocomotionEnv : public VecEnv {
   std::vector<float> offsets_;                           // (num_envs x 12)
   std::vector<float> frame_;                             // (num_envs x 57) o_p after the step
   std::vector<std::array<double, kNumLocoTerms>> terms_;  // (num_envs)
-  std::vector<uint8_t> collided_, restarted_, fell_;      // (num_envs)
-  std::vector<FallCause> fall_causes_;                   // (num_envs) the last step's
+  std::vector<uint8_t> collided_, restarted_;            // (num_envs)
+  std::vector<FallCause> fall_causes_;                   // (num_envs) the last step's falls (kNone: none)
   std::vector<std::string> term_keys_;                    // "reward/<term>"
   std::vector<int> scored_cells_;
   std::vector<std::array<double, kNumCommands>> scored_errors_;
