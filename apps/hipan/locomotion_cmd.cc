@@ -25,6 +25,7 @@ namespace {
 struct MarginArgs {
   std::string policy, config{"configs/train/locomotion-teacher.yaml"}, out;
   std::vector<double> commands{0.5, 1.0};
+  std::vector<double> turns;
   int robots{64};
   double seconds{10};
   int64_t seed{5};
@@ -311,6 +312,7 @@ void run_margin(const MarginArgs& a) {
   const LocomotionConfig env = LocomotionConfig::from_config(reader.child("env"));
   MarginConfig mc;
   mc.commands = a.commands;
+  mc.turns = a.turns;
   mc.robots = a.robots;
   mc.seconds = a.seconds;
   mc.seed = static_cast<uint64_t>(a.seed);
@@ -324,18 +326,20 @@ void run_margin(const MarginArgs& a) {
     return s;
   };
   std::string md =
-      "| ground | held vx | total: walking / standing | margin | r1 velocity | r2 yaw rate | r3 + r4 posture | r5-r12 penalties |\n"
+      "| ground | held | total: moving / standing | margin | r1 velocity | r2 yaw rate | r3 + r4 posture | r5-r12 penalties |\n"
       "|---|---|---|---|---|---|---|---|\n";
   for (const MarginRow& r : rows) {
     j["rows"].push_back({{"ground", r.terrain ? "terrain" : "flat"},
                          {"command", r.command},
+                         {"turn", r.turn},
                          {"walking", r.walking},
                          {"standing", r.standing},
                          {"margin", r.margin()}});
     auto cell = [&](std::initializer_list<const char*> keys) {
       return fmt::format("{:.4f} / {:.4f}", sum_of(r.walking, keys), sum_of(r.standing, keys));
     };
-    md += fmt::format("| {} | {:.2f} | {} | {:+.0f} % | {} | {} | {} | {} |\n", r.terrain ? "terrain" : "flat", r.command,
+    const std::string held = r.turn != 0.0 ? fmt::format("wz {:.2f} rad/s", r.turn) : fmt::format("vx {:.2f} m/s", r.command);
+    md += fmt::format("| {} | {} | {} | {:+.0f} % | {} | {} | {} | {} |\n", r.terrain ? "terrain" : "flat", held,
                       cell({"total"}), 100 * r.margin(), cell({"r1_velocity"}), cell({"r2_yaw_rate"}),
                       cell({"r3_height", "r4_roll"}),
                       cell({"r5_action_rate", "r6_smooth_action", "r7_orientation", "r8_body_velocity", "r9_smooth_joint",
@@ -383,6 +387,7 @@ void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action) {
   mg->add_option("--policy", ma->policy, "exported low-level policy")->required();
   mg->add_option("--config", ma->config, "training config whose env (rewards, terrain, physics, preset) is measured");
   mg->add_option("--commands", ma->commands, "held forward speeds, m/s (default 0.5 1.0)")->delimiter(',');
+  mg->add_option("--turns", ma->turns, "held yaw rates turned on the spot, rad/s (default none)")->delimiter(',');
   mg->add_option("--robots", ma->robots, "robots per run")->check(CLI::PositiveNumber);
   mg->add_option("--seconds", ma->seconds, "how long each run holds its command")->check(CLI::PositiveNumber);
   mg->add_option("--seed", ma->seed, "seed")->check(CLI::NonNegativeNumber);

@@ -25,3 +25,16 @@ test:
   torque_scale: [0.8, 1.3]
   push_interval: 10.0
   push_velocity: 0.5
+train-contact:                # issue #45 (the low level v8l): train's, with the shoves a wall gives
+  payload: [0.0, 3.0]
+  com_offset: [-0.1, 0.1]
+  friction: [0.7, 1.2]
+  restitution: [0.0, 0.1]
+  torque_scale: [0.9, 1.1]
+  push_interval: 10.0
+  push_velocity: 0.5
+  shove_interval: 5.0         # s (ours)
+  shove_velocity: 0.6         # m/s sideways, U(0.3, 0.6) either side: a collision's largest 0.1 s shove on the
+                              # physics tier, v7 under HiPAN's student, is 0.31 median, 0.58 at p75, 1.15 at p90
+                              # (Bug's: docs/history/training-log.md, "v8l")
+  shove_yaw_rate: 0.5         # rad/s, U(-0.5, 0.5): a shoulder's brush also turns the body

@@ -5,3 +5,6 @@
 base: sim.yaml
 solver:
   hfield_collider: analytic  # against the surface in closed form: 1.43x the roll-out (sim.yaml: mujoco's MPR)
+falls:
+  trunk_obstacle_contact: false  # issue #45: the trunk brushing or bumping a box (the terrain's obstacle column)
+                                 # walks on, so the walker learns to survive it; on the ground it is a fall

@@ -1,12 +1,13 @@
 # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
 # command curriculum. sized for 2 cpu cores (docs/history/training-log.md, "low-level teacher"); the paper
-# trained 12 h with 4096 robots on an rtx 4090. this is v8k (issue #19; v7's: models/lowlevel/
-# teacher-config.yaml; v8i's and v8j's: this file in git): v8i's from scratch (the mirror as a loss
-# on the action mean from the first iteration, promotion by the walk along the command, a ceiling on
-# the action std) with a reward under which walking beats standing (r1 and r2 squared, r1 x 2:
-# `hipan eval reward-margin`, docs/history/training-log.md "v8j"), on today's physics and terrain (issue #18).
-# it walks 1.0 m/s but barely turns or crouches and falls 2-4x as often as v7: not shipped
-# (docs/history/training-log.md, "v8k"; its checkpoint: runs-resume/lowlevel-teacher-v8k/)
+# trained 12 h with 4096 robots on an rtx 4090. this is v8l (issue #45; v7's: models/lowlevel/
+# teacher-config.yaml; v8i's, v8j's and v8k's: this file in git): v8k resumed (the mirror as a loss on
+# the action mean, promotion by the walk along the command, r1 and r2 squared with r1 x 2) with
+#  - the std's ceiling a projection (v8h-v8k's clamp froze the std at 1.0: no gradient above it),
+#  - r2 x 2 (v8k barely turned: v7's turn earns +12 % over standing under v8k's reward, +26 % under this),
+#  - contact: a sixth terrain column of walls, posts and a bar at crouch height; the trunk may touch
+#    them (configs/sim/training.yaml); shoves of a wall's size (configs/sim/domain_randomization.yaml,
+#    train-contact); the height scan of the ground alone (docs/history/training-log.md, "v8l")
 task: locomotion
 num_envs: 256
 iterations: 20000
@@ -14,7 +15,7 @@ seed: 0
 save_interval: 50
 save_minutes: 10
 torch_threads: 1          # 2 threads measured slower (contention with the env pool)
-max_wall_hours: 0.95    # what was left of issue #19's 6 h teacher budget (v8f-v8i 4 h 30, v8j 31 min): spent
+max_wall_hours: 4.95    # the clock runs on from v8k's 57 min: issue #45's 4 h teacher budget on top
 ppo:                     # rsl_rl's legged_gym defaults unless noted
   steps_per_env: 24
   epochs: 5
@@ -48,7 +49,8 @@ ppo:                     # rsl_rl's legged_gym defaults unless noted
     latent: 32                             # z_d in R^32 (paper §IV-A)
 env:
   sim_config: sim/training.yaml    # issue #18: the legs against the heightfield in closed form (docs/simulation.md)
-  domain_randomization: train      # SPEC §6 train preset, pushes every 10 s
+  domain_randomization: train-contact  # SPEC §6 train preset, pushes every 10 s, and shoves (issue #45)
+  height_scan: ground              # issue #45: x_d's scan of the ground, not the boxes' tops (legged_gym's)
   episode_s: 20.0
   resample_s: 10.0
   min_period_s: 2.0
@@ -60,7 +62,16 @@ env:
     flat: false
     seed: 1
     levels: 6
-    types: [flat, slope, stairs_up, stairs_down, holes]   # paper §IV-D: stairs, holes, slopes, flat
+    types: [flat, slope, stairs_up, stairs_down, holes, obstacles]   # paper §IV-D: stairs, holes, slopes, flat;
+                                   # ours (issue #45): obstacles, the contact a navigator makes near walls
+    obstacles:                     # per tile, from level 0 to level 5 (world/terrain.h)
+      walls: [2, 4]
+      wall_length: [0.8, 2.0]      # m
+      wall_thickness: 0.15
+      wall_height: 0.5
+      posts: [2, 6]
+      bar_clearance: [0.40, 0.30]  # m: the bar's underside; the scenario's bar is at 0.30 (configs/locomotion-scenarios.yaml)
+      bar_length: 2.0
     tile_size: 5.0
     border: 3.0
     resolution: 0.1                # m (legged_gym's horizontal_scale); v1-v8i: 0.05. issue #18: 1.28x the roll-out (docs/simulation.md)
@@ -105,7 +116,7 @@ env:
     # 1776 (standing crouches held 5 cm high) and its forward speed fell from 0.47 to 0.36 m/s at a
     # 0.5 m/s command; v7 scales all four (docs/history/training-log.md, "v7")
     r1_velocity: 2.0               # v8k: twice the table's ratio to r2-r4 (see squared_tracking_kernels)
-    r2_yaw_rate: 0.5
+    r2_yaw_rate: 1.0               # v8l: x 2, r2's pull restored (hipan eval reward-margin --turns; docs/history/training-log.md "v8l")
     r3_height: 0.5
     r4_roll: 0.5
     # r13_feet_air_time stays the table's 0 (ours, legged_gym's feet_air_time): off since the gait

@@ -338,8 +338,9 @@ TEST(Trainer, ANonFiniteLossIsNeverAppliedAndStopsTheRun) {
   }
 }
 
-// issue #19: the action std's ceiling: above it the std is clamped and no gradient widens it further
-TEST(Trainer, TheActionStdStaysUnderItsCeiling) {
+// issue #19: the action std's ceiling; issue #45: as a projection, so that a std at the ceiling
+// can still narrow (v8h-v8k's clamp alone passed no gradient above it and the std froze at 1.0)
+TEST(Trainer, TheActionStdStaysUnderItsCeilingAndCanNarrowFromIt) {
   ActorCriticConfig c;
   c.init_std = 1.0;
   c.max_std = 1.0;
@@ -348,11 +349,36 @@ TEST(Trainer, TheActionStdStaysUnderItsCeiling) {
     torch::NoGradGuard guard;
     ac->log_std.fill_(std::log(5.0));  // as v8f's rear calves had it
   }
-  const auto sigma = ac->action_std();
-  EXPECT_NEAR(sigma[0].item<double>(), 1.0, 1e-6);
-  // the entropy bonus, the one force that widened it, has no gradient above the ceiling
-  gaussian_entropy(sigma, 4).mean().backward();
-  EXPECT_EQ(ac->log_std.grad().abs().sum().item<double>(), 0.0);
+  EXPECT_NEAR(ac->action_std()[0].item<double>(), 1.0, 1e-6);
+  ac->project_std();  // what the trainer does after every optimizer step
+  EXPECT_NEAR(ac->log_std[0].item<double>(), 0.0, 1e-7);
+  // at the ceiling a loss that wants a narrower std reaches the parameter: descent lowers it
+  ac->action_std().sum().backward();
+  EXPECT_GT(ac->log_std.grad()[0].item<double>(), 0.5);
+  torch::optim::SGD sgd(std::vector<torch::Tensor>{ac->log_std}, torch::optim::SGDOptions(0.1));
+  sgd.step();
+  ac->project_std();
+  EXPECT_LT(ac->action_std()[0].item<double>(), 0.95);
+  // and one that wants it wider is stopped at the ceiling by the projection
+  sgd.zero_grad();
+  (-20.0 * ac->action_std().sum()).backward();
+  sgd.step();
+  ac->project_std();
+  EXPECT_NEAR(ac->action_std()[1].item<double>(), 1.0, 1e-6);
+  EXPECT_LE(ac->log_std.max().item<double>(), 1e-7);
+  // the trainer projects after each step: an entropy bonus that would widen every std leaves the
+  // parameter at the ceiling, not above it (where the clamp would freeze it)
+  {
+    const testing::TempDir dir("rl_std_ceiling");
+    MirrorTask env(16, 0.0f);
+    TrainConfig t = mirror_config(4, 1.0);
+    t.ppo.network.max_std = 1.0;
+    t.ppo.entropy_coef = 5.0;
+    PpoTrainer trainer(env, t, dir.path());
+    trainer.train(false);
+    EXPECT_LE(trainer.policy()->log_std.max().item<double>(), 1e-7);
+    EXPECT_NEAR(trainer.last().extras.at("action_std_max"), 1.0, 1e-6);
+  }
   // below it the std is the parameter's
   ActorCriticConfig free = c;
   free.max_std = 0.0;

@@ -299,6 +299,25 @@ TEST(Sim, PushesKickTheTrunkOnSchedule) {
   EXPECT_GT(pushed_speed, 5 * calm_speed + 0.05);
 }
 
+// issue #45: a shove is sideways in the body's frame, whatever way the robot faces
+TEST(Sim, ShovesKickTheTrunkSideways) {
+  const auto model = SimModel::build(nullptr);
+  DomainRandomization dr;
+  dr.push_interval = 0;
+  dr.shove_interval = 0.1;  // every 5 policy steps
+  dr.shove_velocity = 1.0;
+  SimBatch shoved(*model, 1, 11, {}, dr);
+  const double yaw = 0.7;
+  shoved.set_spawn(0, Vec3(1.0, 1.0, RobotSpec::go1().nominal_height + 0.02), yaw);
+  shoved.reset({0});
+  const std::vector<float> zeros(kNumJoints, 0.0f);
+  for (int s = 0; s < 5; ++s) shoved.step(zeros);
+  const double vx = shoved.data(0)->qvel[0], vy = shoved.data(0)->qvel[1];
+  const double forward = std::cos(yaw) * vx + std::sin(yaw) * vy, sideways = -std::sin(yaw) * vx + std::cos(yaw) * vy;
+  EXPECT_GT(std::abs(sideways), 0.3);  // U(0.5, 1.0) m/s, less what the step's contacts took
+  EXPECT_LT(std::abs(forward), 0.3 * std::abs(sideways));
+}
+
 TEST(Sim, ConfigFileSetsTheSolverAndFallLimits) {
   const SimConfig c = SimConfig::load(config_dir() / "sim" / "sim.yaml");
   EXPECT_EQ(c.solver.cone, "pyramidal");
@@ -321,14 +340,19 @@ TEST(Sim, ConfigFileSetsTheSolverAndFallLimits) {
   EXPECT_EQ(r.solver.iterations, 20);
   EXPECT_FALSE(r.solver.box_bodies);
   EXPECT_EQ(r.solver.hfield_collider, "mujoco");
-  // the training physics is sim.yaml's but for the legs against the heightfield (issue #18)
+  // the training physics is sim.yaml's but for the legs against the heightfield (issue #18) and the
+  // trunk's contact with a box, which is no fall there (issue #45: the terrain's obstacle column)
   const SimConfig t = SimConfig::load(config_dir() / "sim" / "training.yaml");
   EXPECT_EQ(c.solver.hfield_collider, "mujoco");
   EXPECT_EQ(t.solver.hfield_collider, "analytic");
   SolverConfig rest = t.solver;
   rest.hfield_collider = c.solver.hfield_collider;
   EXPECT_TRUE(rest == c.solver);
-  EXPECT_TRUE(t.falls == c.falls);
+  EXPECT_TRUE(c.falls.trunk_obstacle_contact);
+  EXPECT_FALSE(t.falls.trunk_obstacle_contact);
+  FallLimits falls = t.falls;
+  falls.trunk_obstacle_contact = true;
+  EXPECT_TRUE(falls == c.falls);
   EXPECT_EQ(t.decimation, c.decimation);
   EXPECT_DOUBLE_EQ(t.max_joint_velocity, c.max_joint_velocity);
 }
@@ -414,6 +438,11 @@ TEST(Sim, ObstacleCollisionsLeaveTheGroundOut) {
   EXPECT_FALSE(sim.obstacle_collided(0));
   EXPECT_TRUE(sim.collided(1));
   EXPECT_TRUE(sim.obstacle_collided(1));
+  // the wall pushes the nose back (-x), the box pushes the trunk under it down, not sideways; the
+  // ground's push on the robot lying on its side is no obstacle's (issue #45: a collision's shove)
+  EXPECT_LT(sim.obstacle_shove(1).x(), -0.01);
+  EXPECT_LT(std::abs(sim.obstacle_shove(1).y()), std::abs(sim.obstacle_shove(1).x()));
+  EXPECT_EQ(sim.obstacle_shove(0).norm(), 0.0);
   // why they fell: the one on its side rolled over; the one under the box has its trunk in it
   // (legged_gym's base contact). (A flank pressed on a wall meets it with the hips and legs, which
   // stand out of the trunk: a trunk contact is a head-on or overhead one.)
@@ -421,6 +450,19 @@ TEST(Sim, ObstacleCollisionsLeaveTheGroundOut) {
   EXPECT_TRUE(sim.obstacle_collided(2));
   EXPECT_EQ(sim.fall_cause(2), FallCause::kTrunkContact);
   EXPECT_STREQ(fall_cause_name(sim.fall_cause(2)), "trunk_contact");
+  // issue #45: with the obstacles' trunk contact off (the low level's training among walls), the
+  // trunk under the box walks on; the robot on its side still fell
+  SimConfig ground_only;
+  ground_only.falls.trunk_obstacle_contact = false;
+  SimBatch walk_on(*model, 3, 1, ground_only);
+  walk_on.set_state(0, lying);
+  walk_on.set_state(2, flank);
+  walk_on.step(zeros);
+  EXPECT_TRUE(walk_on.obstacle_collided(2));
+  EXPECT_EQ(walk_on.fall_cause(2), FallCause::kNone);
+  EXPECT_EQ(walk_on.fall_cause(0), FallCause::kRoll);
+  EXPECT_FALSE(SimConfig::from_config(ConfigReader::parse("falls:\n  trunk_obstacle_contact: false\n", "s.yaml"))
+                   .falls.trunk_obstacle_contact);
 }
 
 // issue #23: the owners of mujoco's raw models and data cannot be copied (a copy would free twice)

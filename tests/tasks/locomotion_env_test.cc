@@ -19,6 +19,17 @@ LocomotionConfig flat_config() {
   return c;
 }
 
+// a 2-level terrain of 3 m tiles, nothing randomised
+LocomotionConfig small_terrain_config() {
+  LocomotionConfig c;
+  c.terrain.levels = 2;
+  c.terrain.tile_size = 3.0;
+  c.terrain.platform = 1.0;
+  c.terrain.border = 1.0;
+  c.dr_preset = "none";
+  return c;
+}
+
 // the terrain promotion's "along_command" progress: a step along the command counts whole, sway
 // across it nothing, a step backwards against it; the command is in the body frame
 TEST(LocomotionEnv, ProgressAlongTheCommandLeavesSwayOut) {
@@ -189,12 +200,7 @@ TEST(LocomotionEnv, TheActionPenaltiesReadDqNotTheRawOutput) {
 }
 
 TEST(LocomotionEnv, StateRoundTripsCurriculumAndLevels) {
-  LocomotionConfig c;
-  c.terrain.levels = 2;
-  c.terrain.tile_size = 3.0;
-  c.terrain.platform = 1.0;
-  c.terrain.border = 1.0;
-  c.dr_preset = "none";
+  LocomotionConfig c = small_terrain_config();
   LocomotionEnv a(c, 3, 1), b(c, 3, 2);
   a.place(2, 1, 4);
   EXPECT_EQ(a.level(2), 1);
@@ -202,6 +208,65 @@ TEST(LocomotionEnv, StateRoundTripsCurriculumAndLevels) {
   EXPECT_EQ(b.level(2), 1);
   EXPECT_EQ(b.curriculum().save_state(), a.curriculum().save_state());
   EXPECT_THROW(b.load_state("{not json"), std::exception);
+}
+
+// issue #45: a run resumed on a terrain with the obstacle column deals its robots over the six
+// columns, each keeping its level
+TEST(LocomotionEnv, AResumeOnMoreColumnsDealsTheRobotsOverThem) {
+  LocomotionConfig c = small_terrain_config();
+  LocomotionEnv five(c, 12, 1);
+  five.place(5, 1, 0);
+  c.terrain.types.push_back(TerrainType::kObstacles);
+  LocomotionEnv six(c, 12, 2);
+  six.load_state(five.save_state());
+  std::set<int> columns;
+  for (int i = 0; i < 12; ++i) {
+    columns.insert(six.column(i));
+    EXPECT_EQ(six.level(i), five.level(i));
+  }
+  EXPECT_EQ(columns.size(), 6u);
+  EXPECT_EQ(six.column(5), 5);
+  // on the same terrain a robot keeps its column
+  LocomotionEnv again(c, 12, 3);
+  six.place(5, 1, 2);
+  again.load_state(six.save_state());
+  EXPECT_EQ(again.column(5), 2);
+}
+
+// issue #45: the teacher's height scan is of the ground, not of the obstacles' tops; "surface" keeps
+// the boxes (v1-v8k's, whose terrain had none)
+TEST(LocomotionEnv, TheHeightScanSeesTheGroundUnlessToldToSeeTheBoxes) {
+  LocomotionConfig c;
+  c.terrain.levels = 1;
+  c.terrain.types = {TerrainType::kObstacles};
+  c.dr_preset = "none";
+  LocomotionEnv probe(c, 1, 1);
+  ASSERT_FALSE(probe.terrain().world.boxes.empty());
+  const Box wall = probe.terrain().world.boxes.front();  // walls come first
+  ASSERT_EQ(wall.kind, BoxKind::kWall);
+  // a robot 0.45 m beside the wall's centre, across its face
+  const Vec2 across{-std::sin(wall.yaw), std::cos(wall.yaw)};
+  const Vec2 at = Vec2(wall.center.x(), wall.center.y()) + (wall.half_extents.y() + 0.45) * across;
+  auto scan_of = [&](bool boxes) {
+    LocomotionConfig k = c;
+    k.scan_boxes = boxes;
+    LocomotionEnv env(k, 1, 1);
+    env.set_spawn_pose(0, at, wall.yaw);
+    std::vector<float> obs(env.obs_layout().size());
+    env.observe(obs.data(), nullptr);
+    const ObsSlice& s = env.obs_layout().at("height_scan");
+    return std::vector<float>(obs.begin() + s.offset, obs.begin() + s.offset + s.size);
+  };
+  const std::vector<float> ground = scan_of(false), surface = scan_of(true);
+  double ground_span = 0, largest_gap = 0;
+  for (size_t k = 0; k < ground.size(); ++k) {
+    ground_span = std::max(ground_span, std::abs(static_cast<double>(ground[k] - ground[0])));
+    largest_gap = std::max(largest_gap, std::abs(static_cast<double>(surface[k] - ground[k])));
+  }
+  EXPECT_LT(ground_span, 0.05);   // rough flat ground
+  EXPECT_GT(largest_gap, 0.3);    // the wall's 0.5 m top, seen by the surface scan only
+  EXPECT_THROW(LocomotionConfig::from_config(ConfigReader::parse("height_scan: boxes\n", "env.yaml")), Error);
+  EXPECT_FALSE(LocomotionConfig::from_config(ConfigReader::parse("{}\n", "env.yaml")).scan_boxes);
 }
 
 TEST(LocomotionEnv, StudentHistoryIsNewestFirstAndTheCriticIsTheTeachersState) {

@@ -107,17 +107,24 @@ TEST(LocomotionEval, ARewardMarginIsNoneForAPolicyThatIgnoresItsCommand) {
   env.dr_preset = "none";
   MarginConfig mc;
   mc.commands = {0.5};
+  mc.turns = {1.0};  // and a turn on the spot (issue #45)
   mc.robots = 4;
   mc.seconds = 2.0;
   const std::vector<MarginRow> rows = reward_margins(stand, env, mc);
-  ASSERT_EQ(rows.size(), 2u);  // flat, then the terrain
+  ASSERT_EQ(rows.size(), 4u);  // flat, then the terrain: the walk, then the turn
   EXPECT_FALSE(rows[0].terrain);
-  EXPECT_TRUE(rows[1].terrain);
-  // w1 e^(-|0.5| / sigma) dt, dt the default physics' 4 x 0.005 s
+  EXPECT_FALSE(rows[1].terrain);
+  EXPECT_TRUE(rows[2].terrain);
+  EXPECT_EQ(rows[1].turn, 1.0);
+  EXPECT_EQ(rows[1].command, 0.0);
+  // w1 e^(-|0.5| / sigma) dt, dt the default physics' 4 x 0.005 s; w2 e^(-|1.0| / sigma) dt
   const double r1 = env.rewards.weights[0] * std::exp(-0.5 / env.rewards.sigma[0]) * 0.02;
+  const double r2 = env.rewards.weights[1] * std::exp(-1.0 / env.rewards.sigma[1]) * 0.02;
   for (const MarginRow& r : rows) {
-    EXPECT_NEAR(r.standing.at("r1_velocity"), r1, 1e-12);
-    EXPECT_NEAR(r.walking.at("r1_velocity"), r1, 0.25 * r1);  // it stood: the spawn's settling and sway
+    const char* key = r.turn != 0.0 ? "r2_yaw_rate" : "r1_velocity";
+    const double earned = r.turn != 0.0 ? r2 : r1;
+    EXPECT_NEAR(r.standing.at(key), earned, 1e-12);
+    EXPECT_NEAR(r.walking.at(key), earned, 0.25 * earned);  // it stood: the spawn's settling and sway
     EXPECT_NEAR(r.margin(), 0.0, 0.05);
     EXPECT_GT(r.walking.at("total"), 0.0);
   }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -9,6 +10,7 @@
 #include "../test_worlds.h"
 #include "hipan/core/error.h"
 #include "hipan/core/parallel.h"
+#include "hipan/eval/diagnostics.h"
 #include "hipan/eval/evaluation.h"
 #include "hipan/nav/navigator.h"
 #include "hipan/robot/obs_layout.h"
@@ -170,6 +172,52 @@ TEST(PhysicsTier, AKnockOverIsDetectedAndRecordedAsAFall) {
   std::getline(in, header), std::getline(in, row);
   EXPECT_NE(header.find(",tier,outcome"), std::string::npos) << header;
   EXPECT_NE(row.find(",physics,fall"), std::string::npos) << row;
+}
+
+// walks straight ahead whatever it sees
+class Walker : public Navigator {
+ public:
+  std::string name() const override { return "walker"; }
+  NavNeeds needs() const override { return {}; }
+  void reset(const EpisodeStart&) override {}
+  Command act(const NavObservation&) override { return {0.5, 0, 0, 0.30, 0}; }
+};
+
+// issue #45: walking into a wall, each collision's shove (the wall's impulse over the robot's
+// mass) is recorded, written and read back
+TEST(PhysicsTier, AWallsShoveIsMeasuredPerCollision) {
+  World world = make_flat_world({10, 6});
+  world.family = "flat";
+  world.boxes.push_back(testing::make_box(BoxKind::kWall, 3.2, 3.0, -0.05, 0.8, 0.2, 4.0));
+  TaskSet ts;
+  ts.world_family = "flat";
+  NavTask t;
+  t.band = {2, 10};
+  t.start = {2.0, 3.0, 0.0};
+  t.goal = {5.0, 3.0, 0.0};
+  t.shortest_path_m = 5.0;
+  ts.tasks.push_back(t);
+  auto w = NavWorld::from(std::move(world), std::move(ts), PlannerConfig{});
+  EvalConfig config = physics_config();
+  config.time_base = 5.0, config.time_per_m = 0.0;
+  w->ensure_physics(config.physics);
+  Walker nav;
+  const EpisodeRecord r = run_episode(*w, nav, w->tasks.tasks[0], 0, config);
+  std::printf("[ result ] walking into a wall at 0.5 m/s: %d collisions, shoves", r.collisions);
+  for (float v : r.shoves) std::printf(" %.3f", v);
+  std::printf(" m/s\n");
+  ASSERT_GE(r.collisions, 1);
+  EXPECT_EQ(static_cast<int>(r.shoves.size()), r.collisions);
+  EXPECT_GT(*std::max_element(r.shoves.begin(), r.shoves.end()), 0.05);
+  testing::TempDir dir("shoves");
+  write_evaluation({r}, dir.path(), "test");
+  const auto back = read_episodes(dir.path());
+  ASSERT_EQ(back.size(), 1u);
+  ASSERT_EQ(back[0].shoves.size(), r.shoves.size());
+  EXPECT_NEAR(back[0].shoves[0], r.shoves[0], 1e-3);
+  const nlohmann::json j = diagnostics_json(back)["walker (physics)"]["all"]["collision_shoves"];
+  EXPECT_EQ(j["events"].get<int>(), r.collisions);
+  EXPECT_GT(j["max_mps"].get<double>(), 0.05);
 }
 
 TEST(PhysicsTier, EpisodesAreTheSameAtOneAndTwoThreads) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "hipan/core/error.h"
+
 namespace hipan {
 namespace {
 
@@ -80,6 +82,53 @@ TEST(Terrain, SameSeedSameGround) {
   const Terrain a = make_terrain(small(), 5), b = make_terrain(small(), 5), d = make_terrain(small(), 6);
   EXPECT_EQ(a.world.ground.heights, b.world.ground.heights);
   EXPECT_NE(a.world.ground.heights, d.world.ground.heights);
+}
+
+// issue #45: the obstacle column: walls, posts and a bar outside the platform and inside the tile,
+// more of them higher up, the bar lower; no other column has boxes
+TEST(Terrain, TheObstacleColumnHasWallsPostsAndABarOffThePlatform) {
+  TerrainConfig c = small();
+  c.tile_size = 5.0;
+  c.platform = 1.6;
+  c.types = {TerrainType::kFlat, TerrainType::kObstacles};
+  const Terrain t = make_terrain(c, 7);
+  ASSERT_FALSE(t.world.boxes.empty());
+  std::array<int, 3> walls{}, bars{};
+  for (const Box& b : t.world.boxes) {
+    int level = -1, column = -1;
+    ASSERT_TRUE(t.tile_of(b.center.x(), b.center.y(), &level, &column));
+    EXPECT_EQ(c.types[column], TerrainType::kObstacles);
+    const Vec2 ctr = t.tile_center(level, column);
+    const double keep = c.platform / 2 + 0.2;
+    EXPECT_FALSE(b.overlaps_rect(ctr.x() - keep, ctr.y() - keep, ctr.x() + keep, ctr.y() + keep));
+    const Vec2 half = b.aabb_half();
+    EXPECT_LE(std::abs(b.center.x() - ctr.x()) + half.x(), c.tile_size / 2 + 1e-9);
+    EXPECT_LE(std::abs(b.center.y() - ctr.y()) + half.y(), c.tile_size / 2 + 1e-9);
+    if (b.kind == BoxKind::kFloating) {
+      ++bars[level];
+      const double clearance = c.bar_clearance[0] + c.difficulty(level) * (c.bar_clearance[1] - c.bar_clearance[0]);
+      EXPECT_NEAR(b.bottom(), clearance, 1e-9);
+    } else {
+      ++walls[level];
+      EXPECT_LT(b.bottom(), -0.01);  // standing in the rough ground
+      EXPECT_NEAR(b.top(), c.wall_height, 1e-9);
+    }
+  }
+  EXPECT_EQ(bars, (std::array<int, 3>{1, 1, 1}));
+  EXPECT_GT(walls[2], walls[0]);  // 4 + 6 against 2 + 2 (a box that does not fit in 20 draws is left out)
+  // the other tiles' ground is what it was without the obstacle column's boxes
+  TerrainConfig plain = c;
+  plain.types = {TerrainType::kFlat, TerrainType::kFlat};
+  const Terrain p = make_terrain(plain, 7);
+  const Vec2 flat = t.tile_center(1, 0);
+  EXPECT_EQ(t.world.ground_height(flat.x() + 1.3, flat.y() + 0.7), p.world.ground_height(flat.x() + 1.3, flat.y() + 0.7));
+  EXPECT_TRUE(p.world.boxes.empty());
+  const TerrainConfig read = TerrainConfig::from_config(
+      ConfigReader::parse("types: [obstacles]\nobstacles:\n  walls: [1, 3]\n  bar_clearance: [0.35, 0.25]\n", "t.yaml"));
+  EXPECT_EQ(read.types, std::vector<TerrainType>{TerrainType::kObstacles});
+  EXPECT_EQ(read.walls[1], 3.0);
+  EXPECT_EQ(read.bar_clearance[1], 0.25);
+  EXPECT_THROW(TerrainConfig::from_config(ConfigReader::parse("obstacles:\n  wals: [1, 3]\n", "t.yaml")), Error);
 }
 
 TEST(Terrain, ConfigRefusesUnknownTypes) {

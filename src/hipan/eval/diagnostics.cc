@@ -70,9 +70,11 @@ struct Tally {
   std::array<int, kDetourBuckets> episodes{}, reached{};
   std::array<int, 4> timeouts{};  // by TimeoutKind
   std::map<std::string, int> falls;  // by cause ("unknown": a record from before the causes)
+  std::vector<float> shoves;         // m/s, every collision's (physics tier)
   int total{0};
   void add(const EpisodeRecord& e) {
     ++total;
+    shoves.insert(shoves.end(), e.shoves.begin(), e.shoves.end());
     ++timeouts[static_cast<int>(e.timeout_kind)];
     if (e.fell) ++falls[e.fall_cause.empty() ? "unknown" : e.fall_cause];
     if (e.straight_m <= 0) return;  // a record from before the diagnostics: its detour is not known
@@ -95,7 +97,25 @@ struct Tally {
     nlohmann::json f = nlohmann::json::object();
     for (const auto& [cause, n] : falls) f[cause] = total > 0 ? 100.0 * n / total : 0.0;
     j["falls_percent"] = f;
+    if (!shoves.empty()) {
+      j["collision_shoves"] = {{"events", shoves.size()},
+                               {"median_mps", quantile(0.5)},
+                               {"p90_mps", quantile(0.9)},
+                               {"max_mps", quantile(1.0)}};
+    }
     return j;
+  }
+  /// The q-quantile of the shoves (nearest rank); 0 without any.
+  double quantile(double q) const {
+    if (shoves.empty()) return 0.0;
+    std::vector<float> v = shoves;
+    const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * v.size())) - (q > 0 ? 1 : 0));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+  }
+  /// "0.21 / 0.55 (340)": median / p90 m/s (collisions); "–" without any.
+  std::string shoves_text() const {
+    return shoves.empty() ? "–" : fmt::format("{:.2f} / {:.2f} ({})", quantile(0.5), quantile(0.9), shoves.size());
   }
   /// "trunk_contact 3.0, roll 1.3" (% of episodes, the most first); "–" without falls.
   std::string falls_text() const {
@@ -133,8 +153,9 @@ std::string diagnostics_table(const std::vector<EpisodeRecord>& episodes) {
   }
   std::string md = "| method (tier) |";
   for (const char* b : detour_bucket_names()) md += fmt::format(" l/straight {} |", b);
-  md += " time-outs: circling / pinned / wandering (% of episodes) | falls by cause (% of episodes) |\n|---|";
-  for (int b = 0; b <= kDetourBuckets + 1; ++b) md += "---|";
+  md += " time-outs: circling / pinned / wandering (% of episodes) | falls by cause (% of episodes) | a collision's "
+        "shove, m/s: median / p90 (collisions) |\n|---|";
+  for (int b = 0; b <= kDetourBuckets + 2; ++b) md += "---|";
   md += "\n";
   for (const std::string& row : order) {
     const Tally& t = all[row];
@@ -144,8 +165,8 @@ std::string diagnostics_table(const std::vector<EpisodeRecord>& episodes) {
                               : std::string(" – |");
     }
     auto share = [&](TimeoutKind k) { return t.total > 0 ? 100.0 * t.timeouts[static_cast<int>(k)] / t.total : 0.0; };
-    md += fmt::format(" {:.1f} / {:.1f} / {:.1f} | {} |\n", share(TimeoutKind::kCircling), share(TimeoutKind::kPinned),
-                      share(TimeoutKind::kWandering), t.falls_text());
+    md += fmt::format(" {:.1f} / {:.1f} / {:.1f} | {} | {} |\n", share(TimeoutKind::kCircling), share(TimeoutKind::kPinned),
+                      share(TimeoutKind::kWandering), t.falls_text(), t.shoves_text());
   }
   return md;
 }

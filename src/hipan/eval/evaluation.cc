@@ -271,6 +271,7 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   EpisodeObserver observer(w, needs, config);
   if (config.guide_every > 0) observer.guide(task, config.guide_every, config.guide_radius);
   std::vector<uint8_t> flags;
+  double shove = 0;  // the collision in progress's largest step shove, m/s
   Command last{0, 0, 0, nominal.height, nominal.roll};
   auto sample = [&](double t, bool hit) {
     const TierState& s = tier.state();
@@ -294,6 +295,11 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
     const double px = s.x, py = s.y;
     const TierStep done = tier.step(last);
     flags.push_back(done.collided);
+    if (done.collided) shove = std::max(shove, std::hypot(done.shove_x, done.shove_y));
+    if (!done.collided && flags.size() > 1 && flags[flags.size() - 2]) {
+      r.shoves.push_back(static_cast<float>(shove));
+      shove = 0;
+    }
     r.path_length_m += std::hypot(tier.state().x - px, tier.state().y - py);
     const double t = (step + 1) * dt;
     if ((step + 1) % keep_every == 0) sample(t, done.collided);
@@ -313,6 +319,8 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   if (r.timeout) r.timeout_kind = classify_timeout(r.trajectory);
   r.time_s = step * dt;
   r.collisions = count_collisions(flags);
+  if (!flags.empty() && flags.back()) r.shoves.push_back(static_cast<float>(shove));  // still in contact at the end
+  if (dynamic_cast<const PhysicsTier*>(&tier) == nullptr) r.shoves.clear();  // the body tier's contacts carry no force
   r.spl = episode_spl(success, task.shortest_path_m, r.path_length_m);
   return r;
 }
@@ -403,13 +411,16 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
   fs::create_directories(dir / "trajectories");
   std::string csv =
       "method,family,world_seed,run_seed,task_id,band_lo,band_hi,success,timeout,fell,time_s,path_length_m,"
-      "shortest_path_m,spl,collisions,tier,outcome,straight_m,timeout_kind,fall_cause\n";
+      "shortest_path_m,spl,collisions,tier,outcome,straight_m,timeout_kind,fall_cause,shoves\n";
   std::map<std::string, std::string> traj;  // family -> csv
   for (const auto& e : episodes) {
-    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.3f},{:.3f},{:.4f},{},{},{},{:.3f},{},{}\n", e.method,
+    std::vector<std::string> shoves;
+    for (float v : e.shoves) shoves.push_back(fmt::format("{:.3f}", v));
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.3f},{:.3f},{:.4f},{},{},{},{:.3f},{},{},{}\n", e.method,
                        e.family, e.world_seed, e.run_seed, e.task_id, e.band_lo, e.band_hi, int(e.success),
                        int(e.timeout), int(e.fell), e.time_s, e.path_length_m, e.shortest_path_m, e.spl, e.collisions,
-                       e.tier, outcome_name(e.outcome()), e.straight_m, timeout_kind_name(e.timeout_kind), e.fall_cause);
+                       e.tier, outcome_name(e.outcome()), e.straight_m, timeout_kind_name(e.timeout_kind), e.fall_cause,
+                       fmt::join(shoves, ";"));
     std::string& t = traj[e.family];
     if (t.empty()) t = kTrajectoryHeader;
     for (const auto& s : e.trajectory) {
@@ -472,10 +483,10 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
     if (line.empty()) continue;
     const std::vector<std::string> f = split_csv(line);
     // 15 fields before the tier existed (body-tier runs), 17 before the diagnostics, 19 before the
-    // fall's cause, 20 since
-    if (f.size() != 15 && f.size() != 17 && f.size() != 19 && f.size() != 20) {
-      throw Error(fmt::format("{}: row {} has {} fields, expected 20 (or 19, 17, 15 from before the fall causes, the "
-                              "diagnostics and the tiers)",
+    // fall's cause, 20 before the collisions' shoves, 21 since
+    if (f.size() != 15 && f.size() != 17 && f.size() != 19 && f.size() != 20 && f.size() != 21) {
+      throw Error(fmt::format("{}: row {} has {} fields, expected 21 (or 20, 19, 17, 15 from before the shoves, the fall "
+                              "causes, the diagnostics and the tiers)",
                               file.string(), row, f.size()));
     }
     try {
@@ -490,7 +501,11 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
       e.collisions = std::stoi(f[14]);
       if (f.size() >= 17) e.tier = f[15];
       if (f.size() >= 19) e.straight_m = std::stod(f[17]), e.timeout_kind = timeout_kind_from_name(f[18]);
-      if (f.size() == 20) e.fall_cause = f[19];
+      if (f.size() >= 20) e.fall_cause = f[19];
+      if (f.size() == 21 && !f[20].empty()) {
+        std::stringstream list(f[20]);
+        for (std::string v; std::getline(list, v, ';');) e.shoves.push_back(std::stof(v));
+      }
       out.push_back(e);
     } catch (const std::exception&) {
       throw Error(fmt::format("{}: row {} has a malformed number", file.string(), row));

@@ -117,6 +117,10 @@ struct EpisodeRecord {
   double straight_m{0};                          // the start-goal distance (l / straight: the detour a task needs)
   TimeoutKind timeout_kind{TimeoutKind::kNone};  // what a time-out did in its second half
   int collisions{0};
+  // m/s, per collision (a run of collided steps): the largest planar shove its contacts gave the
+  // body in one step (TierStep::shove_x, _y: a bump's first tenth of a second, not a sustained
+  // push's sum, in which the legs push back); physics tier only (issue #45)
+  std::vector<float> shoves;
   std::vector<TrajectorySample> trajectory;
 };
 

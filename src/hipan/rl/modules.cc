@@ -111,6 +111,12 @@ ActorCriticImpl::ActorCriticImpl(int obs_dim, int critic_dim, int action_dim, co
   if (c.max_std > 0) max_log_std = std::log(c.max_std);
 }
 
+void ActorCriticImpl::project_std() {
+  if (max_log_std >= 1e30) return;
+  torch::NoGradGuard guard;
+  log_std.clamp_max_(max_log_std);
+}
+
 torch::Tensor ActorCriticImpl::latent(const torch::Tensor& obs) {
   if (!has_encoder()) return {};
   const auto span = obs.narrow(1, encoded.offset, encoded.size);

@@ -148,6 +148,11 @@ struct ActorCriticImpl : torch::nn::Module {
   /// The backbone on the unencoded slices and a given latent.
   torch::Tensor action_mean_with_latent(const torch::Tensor& obs, const torch::Tensor& z);
   torch::Tensor action_std() const { return max_log_std < 1e30 ? log_std.clamp_max(max_log_std).exp() : log_std.exp(); }
+  /// The ceiling as a projection: log_std clamped at log(max_std) in place, after each optimizer
+  /// step. Without it the clamp in action_std() alone froze a std that crossed the ceiling: above
+  /// it the clamp passes no gradient, so neither the entropy bonus nor a surrogate asking for a
+  /// narrower std moved it again (v8h-v8k sat at 1.0; docs/history/training-log.md, "v8l").
+  void project_std();
   torch::Tensor value(const torch::Tensor& critic_obs);
   /// An encoder of either kind (the mlp's z_d or the spatial z_s).
   bool has_encoder() const { return !encoder.is_empty() || !spatial.is_empty(); }

@@ -393,6 +393,7 @@ void PpoTrainer::update() {
       if (mirror_loss) sum_mirror += mirror_term.item<double>();
       torch::nn::utils::clip_grad_norm_(policy_->parameters(), p.max_grad_norm);
       optimizer_->step();
+      policy_->project_std();
       sum_s += ls.item<double>(), sum_v += lv.item<double>(), sum_e += entropy.mean().item<double>(), sum_kl += kl;
       ++updates;
     }
@@ -416,7 +417,11 @@ void PpoTrainer::update() {
   last_.entropy = sum_e / updates;
   last_.kl = sum_kl / updates;
   last_.learning_rate = lr_;
-  last_.action_std = policy_->action_std().mean().item<double>();
+  const auto sigma = policy_->action_std();
+  last_.action_std = sigma.mean().item<double>();
+  // the joints' spread: a mean at a ceiling hides which joints narrowed (issue #45)
+  last_.extras["action_std_min"] = sigma.min().item<double>();
+  last_.extras["action_std_max"] = sigma.max().item<double>();
 }
 
 void PpoTrainer::write_logs() const {

@@ -26,6 +26,9 @@ DomainRandomization DomainRandomization::load(const std::filesystem::path& file,
   d.torque_scale = c.get_range("torque_scale", d.torque_scale);
   d.push_interval = c.get_double("push_interval", d.push_interval);
   d.push_velocity = c.get_nonnegative("push_velocity", d.push_velocity);
+  d.shove_interval = c.get_double("shove_interval", d.shove_interval);
+  d.shove_velocity = c.get_nonnegative("shove_velocity", d.shove_velocity);
+  d.shove_yaw_rate = c.get_nonnegative("shove_yaw_rate", d.shove_yaw_rate);
   if (d.friction[0] <= 0 || d.torque_scale[0] <= 0 || d.restitution[0] < 0 || d.restitution[1] >= 1) {
     c.fail("friction", "positive friction and torque scales, restitution in [0, 1)");
   }
@@ -44,6 +47,7 @@ SimConfig SimConfig::from_config(const ConfigReader& c) {
   s.falls.roll_margin = f.get_positive("roll_margin", s.falls.roll_margin);
   s.falls.max_pitch = f.get_positive("max_pitch", s.falls.max_pitch);
   s.falls.trunk_contact = f.get_bool("trunk_contact", s.falls.trunk_contact);
+  s.falls.trunk_obstacle_contact = f.get_bool("trunk_obstacle_contact", s.falls.trunk_obstacle_contact);
   return s;
 }
 
@@ -134,6 +138,10 @@ void SimBatch::reset_one(int id) {
   for (auto& s : p.torque_scale) s = r.rng.uniform(dr_.torque_scale[0], dr_.torque_scale[1]);
   const int tb = ix.trunk_body;
   m->body_mass[tb] = base->body_mass[tb] + p.payload;
+  r.mass = 0;
+  for (int b = 0; b < m->nbody; ++b) {
+    if (m->body_rootid[b] == tb) r.mass += m->body_mass[b];
+  }
   for (int k = 0; k < 3; ++k) m->body_ipos[3 * tb + k] = base->body_ipos[3 * tb + k] + p.com_offset[k];
   const double zeta = damping_ratio_for(p.restitution);
   for (int g : ix.robot_geoms) {
@@ -151,6 +159,7 @@ void SimBatch::reset_one(int id) {
   r.last_action.fill(0);
   r.target = RobotSpec::go1().q0;
   r.time_since_push = 0;
+  r.time_since_shove = 0;
   r.command_height = RobotSpec::go1().nominal_height;
   r.command_roll = 0;
 }
@@ -196,6 +205,21 @@ void SimBatch::physics_step(int id, double kp, double kd) {
     d->ctrl[ix.actuator[j]] = r.torque[j];
   }
   mj_step(m, d);
+  // the obstacles' push on the robot over this substep (issue #45: what a collision shoves): each
+  // robot-box contact's force, from its contact frame to the world's, on the robot's side
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    const bool r1 = ix.is_robot_geom[con.geom1], r2 = ix.is_robot_geom[con.geom2];
+    if (r1 == r2 || ix.is_ground_geom[r1 ? con.geom2 : con.geom1]) continue;
+    mjtNum f[6];
+    mj_contactForce(m, d, c, f);
+    // the force acts on geom2 along the frame's rows (the first is the normal, from geom1 to geom2)
+    const double sign = r2 ? 1.0 : -1.0;
+    for (int a = 0; a < 2; ++a) {
+      r.obstacle_impulse[a] += sign * m->opt.timestep *
+                               (con.frame[a] * f[0] + con.frame[3 + a] * f[1] + con.frame[6 + a] * f[2]);
+    }
+  }
 }
 
 void SimBatch::step(const std::vector<float>& actions) {
@@ -228,6 +252,20 @@ void SimBatch::step(const std::vector<float>& actions) {
       d->qvel[rd] += r.rng.uniform(-dr_.push_velocity, dr_.push_velocity);
       d->qvel[rd + 1] += r.rng.uniform(-dr_.push_velocity, dr_.push_velocity);
     }
+    // a shove: sideways in the body's frame, with a twist (no draw while off: older streams kept)
+    r.time_since_shove += policy_dt;
+    if (dr_.shove_interval > 0 && r.time_since_shove >= dr_.shove_interval) {
+      r.time_since_shove = 0;
+      mjData* d = data_[id];
+      const int rd = model_.index().root_dof;
+      const double yaw = euler(static_cast<int>(id)).z();
+      const double side = r.rng.bernoulli(0.5) ? 1.0 : -1.0;
+      const double v = side * r.rng.uniform(0.5 * dr_.shove_velocity, dr_.shove_velocity);
+      d->qvel[rd] += -std::sin(yaw) * v;
+      d->qvel[rd + 1] += std::cos(yaw) * v;
+      d->qvel[rd + 5] += r.rng.uniform(-dr_.shove_yaw_rate, dr_.shove_yaw_rate);
+    }
+    r.obstacle_impulse = Vec2::Zero();
     for (int k = 0; k < config_.decimation; ++k) physics_step(static_cast<int>(id), spec.kp, spec.kd);
     if (unstable(static_cast<int>(id))) {
       reset_me[id] = 1;
@@ -252,6 +290,7 @@ bool SimBatch::step_pd(int id, const std::array<double, kNumJoints>& targets, do
     throw Error(fmt::format("SimBatch::step_pd: gains kp {} and kd {} must be finite and non-negative", kp, kd));
   }
   robots_[id].target = targets;
+  robots_[id].obstacle_impulse = Vec2::Zero();
   physics_step(id, kp, kd);
   if (unstable(id)) {
     ++instabilities_;
@@ -273,16 +312,18 @@ void SimBatch::update_flags(int id) {
   r.collision = false;
   r.obstacle_collision = false;
   bool trunk_contact = false;
+  const FallLimits& f = config_.falls;
   for (int c = 0; c < d->ncon; ++c) {
     const int g1 = d->contact[c].geom1, g2 = d->contact[c].geom2;
     const bool r1 = ix.is_robot_geom[g1], r2 = ix.is_robot_geom[g2];
     if (r1 == r2) continue;  // robot-world contacts only
     const int robot_geom = r1 ? g1 : g2;
+    const bool ground = ix.is_ground_geom[r1 ? g2 : g1];
     if (!ix.is_foot_geom[robot_geom]) {
       r.collision = true;
-      if (!ix.is_ground_geom[r1 ? g2 : g1]) r.obstacle_collision = true;
+      if (!ground) r.obstacle_collision = true;
     }
-    if (m->geom_bodyid[robot_geom] == ix.trunk_body) trunk_contact = true;
+    if (m->geom_bodyid[robot_geom] == ix.trunk_body && (ground || f.trunk_obstacle_contact)) trunk_contact = true;
   }
   r.joint_limit = false;
   const RobotSpec& spec = RobotSpec::go1();
@@ -291,7 +332,6 @@ void SimBatch::update_flags(int id) {
     if (q < spec.q_min[j] || q > spec.q_max[j]) r.joint_limit = true;
   }
   const Vec3 e = euler(id);
-  const FallLimits& f = config_.falls;
   // roll: a fall beyond the band from upright to the commanded roll, widened by the margin, so a body
   // still rolling towards a new command is not one (a step from 0 to 1 rad was a "fall" at once)
   const double roll_lo = std::min(0.0, r.command_roll) - f.roll_margin;

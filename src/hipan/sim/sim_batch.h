@@ -25,6 +25,11 @@ struct DomainRandomization {
   std::array<double, 2> torque_scale{1, 1};  // per motor
   double push_interval{10.0};                // s between pushes (paper §IV-D); <= 0 disables
   double push_velocity{0.5};                 // m/s: the impulse's planar velocity change, each axis ~ U(-v, v)
+  // shoves (ours, issue #45): what a shoulder brushing a wall gives, a sideways (body y) velocity
+  // change of U(v/2, v) and a yaw-rate change of U(-w, w), either side, every shove_interval s
+  double shove_interval{0.0};                // s; <= 0 disables
+  double shove_velocity{0.0};                // m/s
+  double shove_yaw_rate{0.0};                // rad/s
 
   /// Loads preset `name` from a yaml of presets (configs/sim/domain_randomization.yaml).
   static DomainRandomization load(const std::filesystem::path& file, const std::string& name);
@@ -44,6 +49,10 @@ struct FallLimits {
   double roll_margin{0.8};   // rad beyond the band from upright to the commanded roll
   double max_pitch{1.0};     // rad
   bool trunk_contact{true};  // the trunk touching the world is a fall
+  // with trunk_contact: the trunk touching a box (an obstacle) is one too; false: the ground only
+  // (legged_gym's base contact with its terrain), so a robot that brushes or bumps a wall walks on
+  // and learns to (the low level's training among obstacles, issue #45)
+  bool trunk_obstacle_contact{true};
   bool operator==(const FallLimits&) const = default;
 };
 
@@ -126,6 +135,9 @@ class SimBatch {
   /// A robot geom other than a foot touches an obstacle (not the ground): the navigation
   /// benchmark's collision, counted as the body tier counts its body against the boxes.
   bool obstacle_collided(int id) const { return robots_[id].obstacle_collision; }
+  /// The planar velocity change (world frame, m/s) the obstacles' contact forces gave the robot over
+  /// the last step: their impulse over its mass (the shove of a collision; issue #45).
+  Vec2 obstacle_shove(int id) const { return robots_[id].obstacle_impulse / robots_[id].mass; }
   bool joint_limit(int id) const { return robots_[id].joint_limit; }
   bool fell(int id) const { return robots_[id].fall_cause != FallCause::kNone; }
   /// Why it fell (kNone while it stands).
@@ -145,6 +157,9 @@ class SimBatch {
     double spawn_yaw{0};
     double command_roll{0}, command_height{0.3};
     double time_since_push{0};
+    double time_since_shove{0};
+    double mass{12.0};                    // kg, the robot's bodies with this episode's payload
+    Vec2 obstacle_impulse{Vec2::Zero()};  // N s over the last step, world xy
     bool collision{false}, obstacle_collision{false}, joint_limit{false};
     FallCause fall_cause{FallCause::kNone};  // kNone: standing (fell() is its negation)
     // measured once per state (update_flags): the ground ray and the feet's contact forces

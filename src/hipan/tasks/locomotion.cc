@@ -43,6 +43,9 @@ LocomotionConfig LocomotionConfig::from_config(const ConfigReader& c) {
   }
   l.student_history = static_cast<int>(c.get_int("student_history", l.student_history));
   l.random_initial_age = c.get_bool("random_initial_age", l.random_initial_age);
+  const std::string scan = c.get_string("height_scan", "ground");
+  if (scan != "ground" && scan != "surface") c.fail("height_scan", "ground or surface");
+  l.scan_boxes = scan == "surface";
   // a relative path names a file under the configs folder (sim/reference.yaml)
   if (const std::string f = c.get_string("sim_config", ""); !f.empty()) {
     l.sim_config = std::filesystem::path(f).is_absolute() ? std::filesystem::path(f) : config_dir() / f;
@@ -212,7 +215,13 @@ LocomotionEnv::LocomotionEnv(const LocomotionConfig& config, int n, uint64_t see
   if (!config_.pushes) dr.push_interval = 0.0;
   model_ = SimModel::build(&terrain_.world, sim_config.solver);
   sim_ = std::make_unique<SimBatch>(*model_, n, seed, sim_config, dr);
-  maps_ = WorldMaps::build(terrain_.world, MapsConfig{terrain_.world.ground.resolution, 2.0});
+  if (config_.scan_boxes || terrain_.world.boxes.empty()) {
+    maps_ = WorldMaps::build(terrain_.world, MapsConfig{terrain_.world.ground.resolution, 2.0});
+  } else {
+    World ground = terrain_.world;
+    ground.boxes.clear();
+    maps_ = WorldMaps::build(ground, MapsConfig{terrain_.world.ground.resolution, 2.0});
+  }
   layout_ = locomotion_teacher_layout(scan_);
   if (config_.student_history > 0) student_layout_ = locomotion_student_layout(config_.student_history);
   config_.rewards.dt = sim_config.decimation * sim_config.solver.timestep;
@@ -566,6 +575,7 @@ std::string LocomotionEnv::save_state() const {
     robots.push_back({{"rng", r.rng.state()}, {"level", r.level}, {"column", r.column}});
   }
   j["robots"] = robots;
+  j["columns"] = terrain_.columns();
   j["episodes"] = episodes_;
   j["falls"] = falls_;
   j["steps"] = step_count_;
@@ -582,10 +592,14 @@ void LocomotionEnv::load_state(const std::string& state) {
     if (robots.size() != robots_.size()) {
       throw Error(fmt::format("locomotion: the saved state has {} robots, this env {}", robots.size(), robots_.size()));
     }
+    // a run resumed on a terrain with other columns (issue #45: v8k's five, then the obstacles'
+    // sixth) deals the robots over the new columns as a fresh run does, each keeping its level
+    const int columns = j.value("columns", 5);
     for (size_t i = 0; i < robots_.size(); ++i) {
       robots_[i].rng.set_state(robots[i].at("rng").get<std::array<uint64_t, 4>>());
-      robots_[i].level = robots[i].at("level").get<int>();
-      robots_[i].column = robots[i].at("column").get<int>();
+      robots_[i].level = std::clamp(robots[i].at("level").get<int>(), 0, terrain_.config.levels - 1);
+      robots_[i].column = columns == terrain_.columns() ? robots[i].at("column").get<int>()
+                                                        : static_cast<int>(i) % terrain_.columns();
     }
     episodes_ = j.at("episodes").get<int64_t>();
     falls_ = j.at("falls").get<int64_t>();

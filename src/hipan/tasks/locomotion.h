@@ -69,6 +69,10 @@ struct LocomotionConfig {
   bool random_initial_age{false};   // the first episodes start at random ages (rsl_rl's
                                     // init_at_random_ep_len), so that a start or a resume does not
                                     // end every episode at once (docs/history/training-log.md, "v7": the dips)
+  // the teacher's height scan x_d: the ground only (legged_gym's measured heights of its terrain;
+  // issue #45: the boxes' tops were steps to it, and the student cannot see a wall either), or the
+  // surface, the boxes' tops included (v1-v8k; their terrain had no boxes, so both agree there)
+  bool scan_boxes{false};
   std::filesystem::path sim_config; // the physics settings; empty: configs/sim/sim.yaml (the bench's
                                     // reference: configs/sim/reference.yaml)
 
@@ -128,6 +132,7 @@ class LocomotionEnv : public VecEnv {
   const CommandCurriculum& curriculum() const { return curriculum_; }
   const Terrain& terrain() const { return terrain_; }
   int level(int id) const { return robots_[id].level; }
+  int column(int id) const { return robots_[id].column; }
   /// Per-episode counts since construction.
   int64_t episodes() const { return episodes_; }
   int64_t falls() const { return falls_; }

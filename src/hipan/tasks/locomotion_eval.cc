@@ -440,7 +440,7 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
                                       const MarginConfig& mc) {
   const double h0 = CurriculumConfig{}.start[kCmdHeight];
   // one run of every robot holding `command`: each term's mean per robot step, and the clipped total
-  auto run = [&](bool terrain, double vx, double* dt) {
+  auto run = [&](bool terrain, double vx, double wz, double* dt) {
     LocomotionConfig c = held_command_env(training_env, policy);
     c.flat = !terrain;
     c.random_initial_age = false;
@@ -448,7 +448,7 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
     c.rewards.penalty_start = 1.0;  // the penalties at full weight, where the penalty curriculum ends
     LocomotionEnv env(c, mc.robots, mc.seed);
     policy.require_layout(env.obs_layout());
-    for (int i = 0; i < mc.robots; ++i) env.hold_command(i, std::array<double, kNumCommands>{vx, 0.0, 0.0, h0, 0.0});
+    for (int i = 0; i < mc.robots; ++i) env.hold_command(i, std::array<double, kNumCommands>{vx, 0.0, wz, h0, 0.0});
     std::vector<float> obs, act;
     obs.resize(static_cast<size_t>(mc.robots) * env.obs_layout().size()), act.resize(static_cast<size_t>(mc.robots) * kNumJoints);
     StepResult res;
@@ -471,17 +471,30 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
     double dt = 0;
     // standing still (the command zero for the policy and its gait prior alike), the same for every
     // held speed but r1's, which is what standing earns against that speed
-    const std::map<std::string, double> standing = run(terrain, 0.0, &dt);
+    const std::map<std::string, double> standing = run(terrain, 0.0, 0.0, &dt);
+    // what standing earns in term `key` against the held command, in place of its own run's
+    auto held_against = [&](MarginRow& row, const char* key, double earned) {
+      earned *= rc.scale_by_dt ? dt : 1.0;
+      row.standing["total"] += earned - row.standing[key];
+      row.standing[key] = earned;
+    };
     for (double vx : mc.commands) {
       MarginRow row;
       row.terrain = terrain;
       row.command = vx;
-      row.walking = run(terrain, vx, &dt);
+      row.walking = run(terrain, vx, 0.0, &dt);
       row.standing = standing;
-      const double r1 = rc.weights[0] * reward_velocity_tracking(vx, 0.0, 0.0, 0.0, rc.sigma[0], rc.squared_tracking_kernels) *
-                        (rc.scale_by_dt ? dt : 1.0);
-      row.standing["total"] += r1 - row.standing["r1_velocity"];
-      row.standing["r1_velocity"] = r1;
+      held_against(row, "r1_velocity",
+                   rc.weights[0] * reward_velocity_tracking(vx, 0.0, 0.0, 0.0, rc.sigma[0], rc.squared_tracking_kernels));
+      rows.push_back(std::move(row));
+    }
+    for (double wz : mc.turns) {
+      MarginRow row;
+      row.terrain = terrain;
+      row.turn = wz;
+      row.walking = run(terrain, 0.0, wz, &dt);
+      row.standing = standing;
+      held_against(row, "r2_yaw_rate", rc.weights[1] * reward_yaw_rate_tracking(wz, 0.0, rc.sigma[1], rc.squared_tracking_kernels));
       rows.push_back(std::move(row));
     }
   }

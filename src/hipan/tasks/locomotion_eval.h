@@ -130,8 +130,10 @@ RollRateHazard calibrate_roll_rate(const PolicyFile& policy, const LocoEvalConfi
 /// rewards, terrain, physics and preset) with the curricula off and the penalties at full weight (the
 /// penalty curriculum's end, k = 1); flat ground, then the terrain's
 /// levels 0..max_level. Per term, the mean reward per robot step; "total" is the clipped sum PPO sees.
+/// Turn rows do the same for a yaw rate held on the spot: standing earns r2 against it.
 struct MarginConfig {
   std::vector<double> commands{0.5, 1.0};  // m/s forward
+  std::vector<double> turns;               // rad/s: held yaw rates turned on the spot, against standing (issue #45: r2's pull)
   int robots{64};
   double seconds{10.0};
   uint64_t seed{5};
@@ -139,7 +141,8 @@ struct MarginConfig {
 };
 struct MarginRow {
   bool terrain{false};
-  double command{0};
+  double command{0};  // m/s forward held, or
+  double turn{0};     // rad/s held (a turn row: command 0)
   std::map<std::string, double> walking, standing;  // reward term -> mean per step, and "total"
   double margin() const;                            // walking / standing - 1, of the totals
 };

@@ -26,6 +26,9 @@ struct TierStep {
   // why it fell (a static name; "" while it stands): the physics tier's FallCause ("low", "roll",
   // "pitch", "trunk_contact", "unstable"), the body tier's "hazard" (its measured fall hazard)
   const char* fall_cause{""};
+  // the planar velocity change the obstacles' contacts gave the body over the step, world frame, m/s
+  // (the physics tier's SimBatch::obstacle_shove; the body tier's collisions shove nothing)
+  double shove_x{0}, shove_y{0};
 };
 
 class NavTier {

@@ -133,6 +133,8 @@ TierStep PhysicsTier::step(const Command& command) {
       out.fall_cause = fall_cause_name(sim_->fall_cause(0));
       break;
     }
+    const Vec2 shove = sim_->obstacle_shove(0);
+    out.shove_x += shove.x(), out.shove_y += shove.y();
     const auto v = velocities();
     for (int j = 0; j < 6; ++j) sum[j] += v[j];
     ++n;

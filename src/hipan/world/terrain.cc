@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "hipan/core/error.h"
+#include "hipan/core/math.h"
 #include "hipan/core/rng.h"
 
 namespace hipan {
@@ -16,6 +17,7 @@ const char* terrain_type_name(TerrainType type) {
     case TerrainType::kStairsUp: return "stairs_up";
     case TerrainType::kStairsDown: return "stairs_down";
     case TerrainType::kHoles: return "holes";
+    case TerrainType::kObstacles: return "obstacles";
   }
   return "?";
 }
@@ -29,10 +31,10 @@ TerrainConfig TerrainConfig::from_config(const ConfigReader& c) {
     for (const std::string& name : c.get_strings("types", {})) {
       bool found = false;
       for (TerrainType k : {TerrainType::kFlat, TerrainType::kSlope, TerrainType::kStairsUp, TerrainType::kStairsDown,
-                            TerrainType::kHoles}) {
+                            TerrainType::kHoles, TerrainType::kObstacles}) {
         if (name == terrain_type_name(k)) t.types.push_back(k), found = true;
       }
-      if (!found) c.fail("types", "a list of flat, slope, stairs_up, stairs_down, holes");
+      if (!found) c.fail("types", "a list of flat, slope, stairs_up, stairs_down, holes, obstacles");
     }
     if (t.types.empty()) c.fail("types", "at least one terrain type");
   }
@@ -48,7 +50,31 @@ TerrainConfig TerrainConfig::from_config(const ConfigReader& c) {
   t.hole_size = c.get_positive("hole_size", t.hole_size);
   t.hole_depth = c.get_positive("hole_depth", t.hole_depth);
   if (t.platform >= t.tile_size) c.fail("platform", "a platform smaller than tile_size");
+  if (c.has("obstacles")) {
+    const ConfigReader o = c.child("obstacles");
+    t.walls = o.get_range("walls", t.walls);
+    t.wall_length = o.get_range("wall_length", t.wall_length);
+    t.wall_thickness = o.get_positive("wall_thickness", t.wall_thickness);
+    t.wall_height = o.get_positive("wall_height", t.wall_height);
+    t.posts = o.get_range("posts", t.posts);
+    const std::vector<double> bar = o.get_doubles("bar_clearance", {t.bar_clearance[0], t.bar_clearance[1]});
+    if (bar.size() != 2) o.fail("bar_clearance", "[at d = 0, at d = 1] in m");
+    t.bar_clearance = {bar[0], bar[1]};
+    t.bar_length = o.get_positive("bar_length", t.bar_length);
+    if (t.walls[0] < 0 || t.walls[1] < 0 || t.posts[0] < 0 || t.posts[1] < 0) o.fail("walls", "counts >= 0");
+    if (t.wall_length[0] <= 0) o.fail("wall_length", "a range of positive lengths, m");
+    if (t.bar_clearance[0] <= 0 || t.bar_clearance[1] <= 0) o.fail("bar_clearance", "positive clearances, m");
+    o.check_unknown();
+  }
   return t;
+}
+
+bool Terrain::tile_of(double x, double y, int* level, int* column) const {
+  const double u = x - config.border, v = y - config.border;
+  if (u < 0 || v < 0 || u >= config.levels * config.tile_size || v >= columns() * config.tile_size) return false;
+  *level = std::min(config.levels - 1, static_cast<int>(u / config.tile_size));
+  *column = std::min(columns() - 1, static_cast<int>(v / config.tile_size));
+  return true;
 }
 
 Vec2 Terrain::tile_center(int level, int column) const {
@@ -64,7 +90,8 @@ double tile_height(const TerrainConfig& c, TerrainType type, double d, double u,
   const double inward = std::clamp(c.tile_size / 2 - cheb, 0.0, (c.tile_size - c.platform) / 2);
   switch (type) {
     case TerrainType::kFlat:
-    case TerrainType::kHoles: return 0.0;
+    case TerrainType::kHoles:
+    case TerrainType::kObstacles: return 0.0;
     case TerrainType::kSlope: return c.slope_max * d * inward;  // the platform is the summit
     case TerrainType::kStairsUp:    // the platform is the top: robots walk down, then back up
     case TerrainType::kStairsDown: {  // the platform is a pit: robots climb out
@@ -74,6 +101,61 @@ double tile_height(const TerrainConfig& c, TerrainType type, double d, double u,
     }
   }
   return 0.0;
+}
+
+// a count between [0] at d = 0 and [1] at d = 1, rounded
+int count_at(const std::array<double, 2>& range, double d) {
+  return static_cast<int>(std::lround(range[0] + d * (range[1] - range[0])));
+}
+
+// one obstacle tile's walls, posts and bar, placed outside the platform (with a 0.2 m gap, so a
+// spawn never starts in contact) and inside the tile (0.3 m from its edge), each box drawn again
+// until it fits, at most 20 times. walls and posts stand 5 cm deep in the rough ground; the bar
+// floats at its clearance above the ground
+void add_obstacles(const Terrain& t, int level, int column, Rng& rng, std::vector<Box>* out) {
+  const TerrainConfig& c = t.config;
+  const double d = c.difficulty(level);
+  const Vec2 centre = t.tile_center(level, column);
+  const double keep_out = c.platform / 2 + 0.2, reach = c.tile_size / 2 - 0.3;
+  auto place = [&](Box b) {
+    for (int attempt = 0; attempt < 20; ++attempt) {
+      const double r = rng.uniform(keep_out, reach), phi = rng.uniform(-kPi, kPi);
+      b.center.x() = centre.x() + r * std::cos(phi);
+      b.center.y() = centre.y() + r * std::sin(phi);
+      b.yaw = rng.uniform(-kPi, kPi);
+      const bool on_platform = b.overlaps_rect(centre.x() - keep_out, centre.y() - keep_out, centre.x() + keep_out,
+                                               centre.y() + keep_out);
+      const Vec2 half = b.aabb_half();
+      const bool outside = std::abs(b.center.x() - centre.x()) + half.x() > c.tile_size / 2 ||
+                           std::abs(b.center.y() - centre.y()) + half.y() > c.tile_size / 2;
+      if (!on_platform && !outside) {
+        out->push_back(b);
+        return;
+      }
+    }
+  };
+  const double sunk = 0.05;
+  for (int k = 0; k < count_at(c.walls, d); ++k) {
+    Box b;
+    b.kind = BoxKind::kWall;
+    b.half_extents = {0.5 * rng.uniform(c.wall_length[0], c.wall_length[1]), 0.5 * c.wall_thickness,
+                      0.5 * (c.wall_height + sunk)};
+    b.center.z() = b.half_extents.z() - sunk;
+    place(b);
+  }
+  for (int k = 0; k < count_at(c.posts, d); ++k) {
+    Box b;
+    b.kind = BoxKind::kWall;
+    b.half_extents = {0.5 * c.wall_thickness, 0.5 * c.wall_thickness, 0.5 * (c.wall_height + sunk)};
+    b.center.z() = b.half_extents.z() - sunk;
+    place(b);
+  }
+  Box bar;
+  bar.kind = BoxKind::kFloating;
+  const double clearance = c.bar_clearance[0] + d * (c.bar_clearance[1] - c.bar_clearance[0]);
+  bar.half_extents = {0.5 * std::min(c.bar_length, 2 * (reach - keep_out) + 0.5), 0.04, 0.03};
+  bar.center.z() = clearance + bar.half_extents.z();
+  place(bar);
 }
 
 }  // namespace
@@ -114,7 +196,7 @@ Terrain make_terrain(const TerrainConfig& c, uint64_t seed) {
       const double d = c.difficulty(l);
       double h = tile_height(c, type, d, u, v);
       const bool on_platform = std::max(std::abs(u), std::abs(v)) <= c.platform / 2;
-      if ((type == TerrainType::kFlat || type == TerrainType::kSlope) && !on_platform) {
+      if ((type == TerrainType::kFlat || type == TerrainType::kSlope || type == TerrainType::kObstacles) && !on_platform) {
         h += rng.uniform(-0.5, 0.5) * c.roughness_max * d;
       }
       if (type == TerrainType::kHoles && !on_platform) {
@@ -127,6 +209,12 @@ Terrain make_terrain(const TerrainConfig& c, uint64_t seed) {
       }
       g.at(ix, iy) = static_cast<float>(h);
     }
+  }
+  // the obstacle tiles' boxes, drawn after the ground (from their own stream: the other tiles keep theirs)
+  Rng boxes(seed, 0x0b57ac1e);
+  for (int col = 0; col < t.columns(); ++col) {
+    if (c.types[col] != TerrainType::kObstacles) continue;
+    for (int l = 0; l < c.levels; ++l) add_obstacles(t, l, col, boxes, &w.boxes);
   }
   return t;
 }

@@ -12,9 +12,9 @@
 
 namespace hipan {
 
-enum class TerrainType { kFlat, kSlope, kStairsUp, kStairsDown, kHoles };
+enum class TerrainType { kFlat, kSlope, kStairsUp, kStairsDown, kHoles, kObstacles };
 
-/// "flat", "slope", "stairs_up", "stairs_down", "holes".
+/// "flat", "slope", "stairs_up", "stairs_down", "holes", "obstacles".
 const char* terrain_type_name(TerrainType type);
 
 struct TerrainConfig {
@@ -33,6 +33,16 @@ struct TerrainConfig {
   std::array<double, 2> hole_fraction{0.05, 0.35};  // share of the tile (outside the platform) that is hole
   double hole_size{0.30};              // m, square holes on a grid of this pitch
   double hole_depth{0.30};             // m
+  // obstacles (ours, issue #45: the contact a navigator makes near walls): rough flat ground with
+  // walls, posts and a bar at crouch height outside the platform, the counts and the bar's
+  // clearance going from [0] at d = 0 to [1] at d = 1
+  std::array<double, 2> walls{2, 4};             // walls per tile
+  std::array<double, 2> wall_length{0.8, 2.0};   // m, drawn uniformly
+  double wall_thickness{0.15};                   // m
+  double wall_height{0.5};                       // m: above the trunk, below the scan's reach
+  std::array<double, 2> posts{2, 6};             // posts per tile, wall_thickness square
+  std::array<double, 2> bar_clearance{0.40, 0.30};  // m, the bar's underside above the ground (one bar a tile)
+  double bar_length{2.0};                        // m
 
   static TerrainConfig from_config(const ConfigReader& c);
   double difficulty(int level) const { return levels > 1 ? static_cast<double>(level) / (levels - 1) : 0.0; }
@@ -41,6 +51,8 @@ struct TerrainConfig {
 struct Terrain {
   TerrainConfig config;
   World world;
+  /// The tile (level, column) that holds world point (x, y), if any.
+  bool tile_of(double x, double y, int* level, int* column) const;
   /// The centre of tile (level, column) in world coordinates (on its platform).
   Vec2 tile_center(int level, int column) const;
   int columns() const { return static_cast<int>(config.types.size()); }
