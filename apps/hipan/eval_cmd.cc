@@ -1,6 +1,8 @@
-// hipan eval nav | hipan eval compare
+// hipan eval nav | hipan eval compare | hipan eval knock-hazard | hipan eval episode
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <thread>
@@ -9,7 +11,9 @@
 #include "commands.h"
 #include "hipan/core/error.h"
 #include "hipan/core/files.h"
+#include "hipan/body/response.h"
 #include "hipan/eval/benchmark.h"
+#include "hipan/eval/diagnostics.h"
 #include "hipan/rl/distributed.h"
 
 namespace hipan::cli {
@@ -84,6 +88,51 @@ void run_compare(const std::vector<std::string>& dirs, const std::string& out) {
   std::cout << table;
 }
 
+struct KnockArgs {
+  std::vector<std::string> dirs;
+  std::string into, out;
+  std::vector<double> speeds{0.0, 0.15, 0.3, 0.5}, heights{0.0, 0.22, 0.27};
+  double window{1.0};
+  int min_collisions{20};
+};
+
+// the physics tier's chance that a collision ends in a fall, by approach speed and height (issue #45)
+void run_knock_hazard(const KnockArgs& a) {
+  std::vector<EpisodeRecord> all;
+  for (const auto& d : a.dirs) {
+    auto e = read_episodes(d);
+    all.insert(all.end(), e.begin(), e.end());
+  }
+  KnockHazard grid;
+  grid.speeds = a.speeds, grid.heights = a.heights, grid.window = a.window;
+  for (const auto* edges : {&a.speeds, &a.heights}) {
+    if (edges->empty() || edges->front() != 0.0 || !std::is_sorted(edges->begin(), edges->end()) ||
+        std::adjacent_find(edges->begin(), edges->end()) != edges->end()) {
+      throw UsageError("--speeds, --heights: increasing lower edges from 0 (e.g. 0,0.15,0.3,0.5)");
+    }
+  }
+  grid.source = fmt::format("hipan eval knock-hazard {}", fmt::join(a.dirs, " "));
+  if (!a.into.empty()) require_writable_output(a.into);
+  if (!a.out.empty()) require_writable_output(std::filesystem::path(a.out) / "knock.md");
+  const KnockHazard k = measure_knock_hazard(all, grid, a.min_collisions);
+  int collisions = 0;
+  for (int n : k.collisions) collisions += n;
+  const std::string md = fmt::format(
+      "A collision's chance of a fall within {:.1f} s, physics tier, by its approach (share (collisions); a cell "
+      "with fewer than {} takes its row's, or the table's): {} collisions\n\n{}",
+      k.window, a.min_collisions, collisions, knock_hazard_table(k));
+  if (!a.out.empty()) {
+    std::filesystem::create_directories(a.out);
+    write_file_atomic(std::filesystem::path(a.out) / "knock.md", md);
+  }
+  if (!a.into.empty()) {
+    ResponseModel m = ResponseModel::load(a.into);
+    m.knock = k;
+    m.save(a.into);
+  }
+  std::cout << md;
+}
+
 void run_episode_lines(const std::vector<std::string>& dirs, const std::string& family, int task, int seed) {
   for (const auto& d : dirs) {
     int found = 0;
@@ -154,6 +203,21 @@ void add_eval_commands(CLI::App& app, Action& action) {
   cmp->add_option("dirs", *dirs, "run directories of hipan eval nav")->required();
   cmp->add_option("--out", *out, "output directory")->required();
   cmp->callback([dirs, out, &action] { action = [dirs, out] { run_compare(*dirs, *out); }; });
+
+  auto ka = std::make_shared<KnockArgs>();
+  CLI::App* kn = eval->add_subcommand(
+      "knock-hazard", "the physics tier's chance that a collision ends in a fall, by approach speed and height, from "
+                      "physics-tier evaluations (the body tier's knock hazard)");
+  kn->add_option("dirs", ka->dirs, "run directories of hipan eval nav --tier physics")->required();
+  kn->add_option("--into", ka->into, "a response file (models/lowlevel/response.yaml) to write the table into");
+  kn->add_option("--out", ka->out, "output directory (knock.md)");
+  kn->add_option("--speeds", ka->speeds, "the speed cells' lower edges, m/s (default 0,0.15,0.3,0.5)")->delimiter(',');
+  kn->add_option("--heights", ka->heights, "the height cells' lower edges, m (default 0,0.22,0.27)")->delimiter(',');
+  kn->add_option("--window", ka->window, "s from a collision's onset to a fall it caused (default 1)")
+      ->check(CLI::PositiveNumber);
+  kn->add_option("--min-collisions", ka->min_collisions, "a cell with fewer takes its row's share (default 20)")
+      ->check(CLI::PositiveNumber);
+  kn->callback([ka, &action] { action = [ka] { run_knock_hazard(*ka); }; });
 
   struct EpisodeArgs {
     std::vector<std::string> dirs;

@@ -271,6 +271,65 @@ TEST(BodyModel, FlippingTheRollFallsAtTheRollRateHazard) {
   EXPECT_EQ(share(false), 0.0);
 }
 
+// issue #45: the knock hazard's cell is the one holding the approach (speed, height); it round-trips
+TEST(Response, TheKnockHazardLooksUpItsCellAndRoundTrips) {
+  KnockHazard k;
+  k.speeds = {0.0, 0.3};
+  k.heights = {0.0, 0.25};
+  k.fall_probability = {0.0, 0.01, 0.2, 0.05};  // by speed: slow (crouched, upright), fast (...)
+  k.collisions = {50, 60, 70, 80};
+  k.source = "test";
+  EXPECT_DOUBLE_EQ(k.probability(0.1, 0.3), 0.01);
+  EXPECT_DOUBLE_EQ(k.probability(0.5, 0.2), 0.2);
+  EXPECT_DOUBLE_EQ(k.probability(2.0, 0.35), 0.05);
+  EXPECT_DOUBLE_EQ(KnockHazard{}.probability(1.0, 0.3), 0.0);
+  ResponseModel m = ResponseModel::provisional();
+  m.knock = k;
+  const testing::TempDir dir("knock");
+  const auto file = saved(m, dir);
+  const ResponseModel r = ResponseModel::load(file);
+  EXPECT_EQ(r.knock.speeds, k.speeds);
+  EXPECT_EQ(r.knock.fall_probability, k.fall_probability);
+  EXPECT_EQ(r.knock.collisions, k.collisions);
+  EXPECT_EQ(r.knock.source, "test");
+  EXPECT_TRUE(ResponseModel::provisional().knock.empty());
+  expect_short_list_refused(file, read_file(file).find("knock:"), "fall_probability", "[0, 0.01, 0.2]");
+}
+
+// walking into a wall at 0.6 m/s under a knock hazard of 0.5 for approaches of 0.3 m/s and more:
+// half of 200 episodes fall at the collision's onset, by a knock; at 0.2 m/s (the 0 cell) none do,
+// and a body pressed against the wall is not knocked again at every step
+TEST(BodyModel, ACollisionsOnsetFellsAtTheKnockHazard) {
+  World w = make_flat_world({10, 10});
+  w.boxes.push_back(make_box(BoxKind::kWall, 6.0, 5.0, -0.05, 1.0, 0.05, 3.0));
+  Fixture f(std::move(w));
+  ResponseModel m = ideal();
+  m.knock.speeds = {0.0, 0.3};
+  m.knock.heights = {0.0};
+  m.knock.fall_probability = {0.0, 0.5};
+  auto share = [&](double speed) {
+    int fell = 0, knocked = 0;
+    for (int e = 0; e < 200; ++e) {
+      BodyModel body(f.body, m);
+      body.reset(5.0, 5, 0, f.shape.nominal());
+      Rng rng(static_cast<uint64_t>(e), 9);
+      for (int i = 0; i < 60 && !body.fell(); ++i) body.step({speed, 0, 0, 0.3, 0}, rng);
+      fell += body.fell(), knocked += body.knocked();
+    }
+    EXPECT_EQ(fell, knocked);
+    return fell / 200.0;
+  };
+  EXPECT_NEAR(share(0.6), 0.5, 0.1);  // one onset an episode: 60 steps pressed on would fell nearly all
+  EXPECT_EQ(share(0.2), 0.0);
+  BodyConfig off;
+  off.falls = false;
+  BodyModel calm(f.body, m, off);
+  calm.reset(5.0, 5, 0, f.shape.nominal());
+  Rng rng(1);
+  for (int i = 0; i < 30; ++i) calm.step({0.6, 0, 0, 0.3, 0}, rng);
+  EXPECT_FALSE(calm.fell());
+}
+
 // on a ramp rising along +x by 0.2 m per metre, a body facing uphill pitches nose up by atan(0.2)
 // (negative in the xyz convention), one facing across it not at all
 TEST(BodyModel, PitchFollowsTheGroundsSlope) {

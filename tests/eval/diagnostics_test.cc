@@ -84,6 +84,37 @@ TEST(Diagnostics, FallsAreSplitByTheirCause) {
   EXPECT_NE(md.find("trunk_contact 20.0, roll 10.0, unknown 10.0"), std::string::npos) << md;
 }
 
+// issue #45: the knock hazard is the share of collisions a fall followed within the window, by the
+// collision's approach; a fall is put down to the last collision before it, a late one to none
+TEST(Diagnostics, TheKnockHazardIsTheShareOfCollisionsAFallFollowed) {
+  std::vector<EpisodeRecord> eps(40);
+  for (size_t i = 0; i < eps.size(); ++i) {
+    EpisodeRecord& e = eps[i];
+    e.method = "m", e.family = "f", e.tier = "physics";
+    e.collision_log.push_back({1.0f, 0.4f, 0.28f, 0.0f, 0.3f});  // fast and upright
+    e.collision_log.push_back({3.0f, 0.1f, 0.28f, 0.0f, 0.1f});  // slow and upright
+    e.time_s = 30;
+    if (i < 10) e.fell = true, e.time_s = 3.5;  // after the slow one: its fall
+    if (i >= 10 && i < 14) e.fell = true, e.time_s = 9.0;  // long after both: no knock's
+  }
+  EpisodeRecord body = eps[0];
+  body.tier = "body";  // another tier's collisions are left out
+  eps.push_back(body);
+  KnockHazard grid;
+  grid.speeds = {0.0, 0.3};
+  grid.heights = {0.0, 0.22};
+  grid.window = 1.0;
+  const KnockHazard k = measure_knock_hazard(eps, grid, 20);
+  EXPECT_EQ(k.collisions, (std::vector<int>{0, 40, 0, 40}));
+  EXPECT_DOUBLE_EQ(k.probability(0.1, 0.28), 10.0 / 40);
+  EXPECT_DOUBLE_EQ(k.probability(0.4, 0.28), 0.0);
+  // the empty crouched cells take their row's share
+  EXPECT_DOUBLE_EQ(k.probability(0.1, 0.15), 10.0 / 40);
+  EXPECT_DOUBLE_EQ(k.probability(0.4, 0.15), 0.0);
+  EXPECT_NE(knock_hazard_table(k).find("25.0 % (40)"), std::string::npos) << knock_hazard_table(k);
+  EXPECT_THROW(measure_knock_hazard({body}, grid), Error);
+}
+
 // walks straight at the goal it is given, turning towards it: no way-finding of its own
 class GreedyNavigator : public Navigator {
  public:

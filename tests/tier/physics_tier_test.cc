@@ -203,18 +203,27 @@ TEST(PhysicsTier, AWallsShoveIsMeasuredPerCollision) {
   w->ensure_physics(config.physics);
   Walker nav;
   const EpisodeRecord r = run_episode(*w, nav, w->tasks.tasks[0], 0, config);
-  std::printf("[ result ] walking into a wall at 0.5 m/s: %d collisions, shoves", r.collisions);
-  for (float v : r.shoves) std::printf(" %.3f", v);
-  std::printf(" m/s\n");
+  std::printf("[ result ] walking into a wall at 0.5 m/s: %d collisions; t, speed, shove:", r.collisions);
+  for (const CollisionRecord& c : r.collision_log) std::printf(" (%.1f s, %.2f, %.3f m/s)", c.t, c.speed, c.shove);
+  std::printf("\n");
   ASSERT_GE(r.collisions, 1);
-  EXPECT_EQ(static_cast<int>(r.shoves.size()), r.collisions);
-  EXPECT_GT(*std::max_element(r.shoves.begin(), r.shoves.end()), 0.05);
+  ASSERT_EQ(static_cast<int>(r.collision_log.size()), r.collisions);
+  float hardest = 0;
+  for (const CollisionRecord& c : r.collision_log) {
+    hardest = std::max(hardest, c.shove);
+    EXPECT_GT(c.height, 0.15f);  // the approach: walking upright
+    EXPECT_LT(c.t, 5.0f);
+  }
+  EXPECT_GT(hardest, 0.05);
+  EXPECT_GT(r.collision_log[0].speed, 0.2);  // it walked into the wall
   testing::TempDir dir("shoves");
   write_evaluation({r}, dir.path(), "test");
   const auto back = read_episodes(dir.path());
   ASSERT_EQ(back.size(), 1u);
-  ASSERT_EQ(back[0].shoves.size(), r.shoves.size());
-  EXPECT_NEAR(back[0].shoves[0], r.shoves[0], 1e-3);
+  ASSERT_EQ(back[0].collision_log.size(), r.collision_log.size());
+  EXPECT_NEAR(back[0].collision_log[0].shove, r.collision_log[0].shove, 1e-3);
+  EXPECT_NEAR(back[0].collision_log[0].speed, r.collision_log[0].speed, 1e-3);
+  EXPECT_NEAR(back[0].collision_log[0].t, r.collision_log[0].t, 0.051);
   const nlohmann::json j = diagnostics_json(back)["walker (physics)"]["all"]["collision_shoves"];
   EXPECT_EQ(j["events"].get<int>(), r.collisions);
   EXPECT_GT(j["max_mps"].get<double>(), 0.05);

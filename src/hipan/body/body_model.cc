@@ -65,7 +65,7 @@ void BodyModel::reset(double x, double y, double yaw, const Posture& posture) {
   state_.height = posture.height, state_.roll = posture.roll;
   state_.z = ground_at(x, y) + posture.height;
   state_.pitch = pitch_at(x, y, yaw);
-  fell_ = false;
+  fell_ = knocked_ = last_hit_ = false;
   last_roll_command_ = posture.roll;
   mean_ = {0, 0, 0, posture.height, posture.roll};
   noise_.fill(0);
@@ -142,6 +142,8 @@ bool BodyModel::step(const Command& raw, Rng& rng) {
     rho[k] = std::exp(-sub_dt / std::max(p[k].tau, sub_dt));
   }
   bool hit = false;
+  // the approach, for a knock: the speed and height the body had before this step
+  const double approach_speed = std::hypot(state_.vx, state_.vy), approach_height = state_.height;
   for (int sub = 0; sub < config_.substeps; ++sub) {
     history_.push_back(cmd);
     while (static_cast<int>(history_.size()) > max_delay_steps_) history_.pop_front();
@@ -212,6 +214,12 @@ bool BodyModel::step(const Command& raw, Rng& rng) {
     const double rate = response_.posture.falls_per_s(cmd[3], cmd[4]) + response_.roll_rate.excess_falls_per_s(roll_rate);
     if (rate > 0 && rng.uniform() < 1.0 - std::exp(-rate * config_.dt)) fell_ = true;
   }
+  // a collision's onset fells the robot with the physics tier's measured chance (issue #45; drawn
+  // only where the response has the table: other streams unchanged)
+  if (config_.falls && !response_.knock.empty() && !fell_ && hit && !last_hit_) {
+    if (rng.uniform() < response_.knock.probability(approach_speed, approach_height)) fell_ = knocked_ = true;
+  }
+  last_hit_ = hit;
   return hit;
 }
 

@@ -60,6 +60,8 @@ class BodyModel {
   /// per step, probability 1 - exp(-rate dt), rate the posture table's at the commanded posture
   /// plus, where measured, the roll-rate table's excess at the roll command's change over the step).
   bool fell() const { return fell_; }
+  /// The fall was a knock's (the response's knock hazard at a collision's onset), not the posture's.
+  bool knocked() const { return knocked_; }
   /// True if the body volume at this pose and posture meets the world (or leaves the map).
   bool collides(double x, double y, double yaw, double height, double roll) const;
   const BodyConfig& config() const { return config_; }
@@ -77,7 +79,8 @@ class BodyModel {
   std::array<double, kNumCommands> noise_{};  // ar(1) tracking noise per channel
   std::deque<Command> history_;               // commands per sub-step, newest last (the delays)
   int max_delay_steps_{0};
-  bool fell_{false};
+  bool fell_{false}, knocked_{false};
+  bool last_hit_{false};  // the last step collided (a collision's onset is a hit after none)
   double last_roll_command_{0};  // the previous step's (clipped) roll command: the roll-rate hazard
   /// The ground's slope along the heading, as a pitch.
   double pitch_at(double x, double y, double yaw) const;

@@ -75,6 +75,20 @@ double RollRateHazard::excess_falls_per_s(double rate) const {
   return std::max(0.0, f - fall_rate.front());
 }
 
+namespace {
+// the cell of x among increasing lower edges (the first cell also holds what lies below it)
+size_t cell_of(const std::vector<double>& edges, double x) {
+  size_t i = 0;
+  while (i + 1 < edges.size() && x >= edges[i + 1]) ++i;
+  return i;
+}
+}  // namespace
+
+double KnockHazard::probability(double speed, double height) const {
+  if (empty() || fall_probability.size() != speeds.size() * heights.size()) return 0.0;
+  return fall_probability[cell_of(speeds, speed) * heights.size() + cell_of(heights, height)];
+}
+
 double PostureTable::deviation(double height, double roll) const { return lookup(joint_deviation, height, roll); }
 double PostureTable::falls_per_s(double height, double roll) const { return lookup(fall_rate, height, roll); }
 
@@ -161,6 +175,27 @@ ResponseModel ResponseModel::from_config(const ConfigReader& root) {
       if (!(f >= 0) || !std::isfinite(f)) p.fail("fall_rate", "non-negative falls per second");
     }
   }
+  if (root.has("knock")) {
+    const ConfigReader p = root.child("knock");
+    KnockHazard& k = m.knock;
+    k.speeds = p.get_increasing("speeds", {}, 0.0);
+    k.heights = p.get_increasing("heights", {}, 0.0);
+    k.fall_probability = p.get_doubles("fall_probability", {});
+    for (double n : p.get_doubles("collisions", {})) {
+      if (!(n >= 0 && n < 1e9) || n != std::floor(n)) p.fail("collisions", "whole counts >= 0, one per cell");
+      k.collisions.push_back(static_cast<int>(n));
+    }
+    k.window = p.get_positive("window", k.window);
+    k.source = p.get_string("source", "");
+    const size_t cells = k.speeds.size() * k.heights.size();
+    if (k.fall_probability.size() != cells) {
+      p.fail("fall_probability", fmt::format("{} values (speeds x heights, by speed)", cells));
+    }
+    for (double f : k.fall_probability) {
+      if (!(f >= 0 && f <= 1)) p.fail("fall_probability", "probabilities in [0, 1]");
+    }
+    if (!k.collisions.empty() && k.collisions.size() != cells) p.fail("collisions", fmt::format("{} counts", cells));
+  }
   if (root.has("motion_estimate")) {
     const ConfigReader p = root.child("motion_estimate");
     const std::vector<double> e = p.get_doubles("error", {});
@@ -210,6 +245,16 @@ void ResponseModel::save(const fs::path& file) const {
     e << YAML::Key << "rates" << YAML::Value << YAML::Flow << roll_rate.rates;
     e << YAML::Key << "fall_rate" << YAML::Value << YAML::Flow << roll_rate.fall_rate;
     e << YAML::Key << "amplitude" << YAML::Value << roll_rate.amplitude;
+    e << YAML::EndMap;
+  }
+  if (!knock.empty()) {
+    e << YAML::Key << "knock" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "speeds" << YAML::Value << YAML::Flow << knock.speeds;
+    e << YAML::Key << "heights" << YAML::Value << YAML::Flow << knock.heights;
+    e << YAML::Key << "fall_probability" << YAML::Value << YAML::Flow << knock.fall_probability;
+    e << YAML::Key << "collisions" << YAML::Value << YAML::Flow << knock.collisions;
+    e << YAML::Key << "window" << YAML::Value << knock.window;
+    e << YAML::Key << "source" << YAML::Value << knock.source;
     e << YAML::EndMap;
   }
   if (std::any_of(motion_estimate_error.begin(), motion_estimate_error.end(), [](double x) { return x > 0; })) {

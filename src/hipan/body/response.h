@@ -70,11 +70,28 @@ struct RollRateHazard {
   double excess_falls_per_s(double rate) const;
 };
 
+/// A collision's chance of ending in a fall on the physics tier (issue #45; `hipan eval
+/// knock-hazard`, from physics-tier evaluations): per (approach speed, height) cell, the share of
+/// collisions after which the robot fell within `window` s. The body tier draws it at each
+/// collision's onset, so that a body-tier navigator learns what a knock costs. Empty until measured.
+struct KnockHazard {
+  std::vector<double> speeds;            // the cells' lower edges, m/s, increasing from 0
+  std::vector<double> heights;           // the cells' lower edges, m, increasing from 0
+  std::vector<double> fall_probability;  // (speeds x heights), row-major by speed
+  std::vector<int> collisions;           // (speeds x heights): what each cell's share was measured on
+  double window{1.0};                    // s from a collision's onset to a fall it caused
+  std::string source;                    // what it was measured on
+  bool empty() const { return speeds.empty(); }
+  /// The share of the cell holding (speed, height); 0 when empty.
+  double probability(double speed, double height) const;
+};
+
 struct ResponseModel {
   std::string source;  // "provisional", or the policy file it was measured from
   std::array<ChannelResponse, kNumCommands> channels;
   PostureTable posture;  // empty: not measured (r8 falls back to its config estimate, no falls)
   RollRateHazard roll_rate;  // empty: not measured (no hazard from roll changes)
+  KnockHazard knock;         // empty: not measured (a body-tier collision never fells the robot)
   /// The low-level student's motion estimator's error, rmse of x_m_hat (vx, vy, vz m/s, h m, roll
   /// rad), measured with the student (its last dagger iteration's motion_rmse/*): the body tier,
   /// which has no estimator to run, adds noise of this size to x_m, in training and in evaluation

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "hipan/core/error.h"
 #include "hipan/eval/evaluation.h"
 #include "hipan/plan/path.h"
 #include "hipan/plan/planner.h"
@@ -74,7 +75,9 @@ struct Tally {
   int total{0};
   void add(const EpisodeRecord& e) {
     ++total;
-    shoves.insert(shoves.end(), e.shoves.begin(), e.shoves.end());
+    if (e.tier == "physics") {  // the body tier's collisions carry no force
+      for (const CollisionRecord& c : e.collision_log) shoves.push_back(c.shove);
+    }
     ++timeouts[static_cast<int>(e.timeout_kind)];
     if (e.fell) ++falls[e.fall_cause.empty() ? "unknown" : e.fall_cause];
     if (e.straight_m <= 0) return;  // a record from before the diagnostics: its detour is not known
@@ -167,6 +170,71 @@ std::string diagnostics_table(const std::vector<EpisodeRecord>& episodes) {
     auto share = [&](TimeoutKind k) { return t.total > 0 ? 100.0 * t.timeouts[static_cast<int>(k)] / t.total : 0.0; };
     md += fmt::format(" {:.1f} / {:.1f} / {:.1f} | {} | {} |\n", share(TimeoutKind::kCircling), share(TimeoutKind::kPinned),
                       share(TimeoutKind::kWandering), t.falls_text(), t.shoves_text());
+  }
+  return md;
+}
+
+KnockHazard measure_knock_hazard(const std::vector<EpisodeRecord>& episodes, const KnockHazard& grid,
+                                 int min_collisions) {
+  require(!grid.speeds.empty() && !grid.heights.empty(), "knock hazard", "the grid needs speed and height edges");
+  KnockHazard k = grid;
+  const size_t rows = grid.speeds.size(), cols = grid.heights.size();
+  auto cell = [](const std::vector<double>& edges, double x) {
+    size_t i = 0;
+    while (i + 1 < edges.size() && x >= edges[i + 1]) ++i;
+    return i;
+  };
+  std::vector<int> trials(rows * cols, 0), falls(rows * cols, 0);
+  int physics = 0;
+  for (const EpisodeRecord& e : episodes) {
+    if (e.tier != "physics") continue;
+    ++physics;
+    int blamed = -1;  // the collision a fall is put down to: the last to begin within the window before it
+    for (size_t c = 0; c < e.collision_log.size(); ++c) {
+      const CollisionRecord& r = e.collision_log[c];
+      ++trials[cell(grid.speeds, r.speed) * cols + cell(grid.heights, r.height)];
+      if (e.fell && r.t <= e.time_s && e.time_s - r.t <= grid.window) blamed = static_cast<int>(c);
+    }
+    if (blamed >= 0) {
+      const CollisionRecord& r = e.collision_log[blamed];
+      ++falls[cell(grid.speeds, r.speed) * cols + cell(grid.heights, r.height)];
+    }
+  }
+  if (physics == 0) throw Error("knock hazard: no physics-tier episodes (measure on `eval nav --tier physics` runs)");
+  int all_trials = 0, all_falls = 0;
+  for (size_t i = 0; i < trials.size(); ++i) all_trials += trials[i], all_falls += falls[i];
+  const double overall = all_trials > 0 ? static_cast<double>(all_falls) / all_trials : 0.0;
+  k.fall_probability.assign(rows * cols, overall);
+  k.collisions = trials;
+  for (size_t s = 0; s < rows; ++s) {
+    int row_trials = 0, row_falls = 0;
+    for (size_t h = 0; h < cols; ++h) row_trials += trials[s * cols + h], row_falls += falls[s * cols + h];
+    const double row = row_trials >= min_collisions ? static_cast<double>(row_falls) / row_trials : overall;
+    for (size_t h = 0; h < cols; ++h) {
+      const int n = trials[s * cols + h];
+      k.fall_probability[s * cols + h] = n >= min_collisions ? static_cast<double>(falls[s * cols + h]) / n : row;
+    }
+  }
+  return k;
+}
+
+std::string knock_hazard_table(const KnockHazard& k) {
+  std::string md = "| approach speed (m/s) |";
+  for (size_t h = 0; h < k.heights.size(); ++h) {
+    md += h + 1 < k.heights.size() ? fmt::format(" h {:.2f}–{:.2f} m |", k.heights[h], k.heights[h + 1])
+                                   : fmt::format(" h ≥ {:.2f} m |", k.heights[h]);
+  }
+  md += "\n|---|";
+  for (size_t h = 0; h < k.heights.size(); ++h) md += "---|";
+  md += "\n";
+  for (size_t s = 0; s < k.speeds.size(); ++s) {
+    md += s + 1 < k.speeds.size() ? fmt::format("| {:.2f}–{:.2f} |", k.speeds[s], k.speeds[s + 1])
+                                  : fmt::format("| ≥ {:.2f} |", k.speeds[s]);
+    for (size_t h = 0; h < k.heights.size(); ++h) {
+      const size_t i = s * k.heights.size() + h;
+      md += fmt::format(" {:.1f} % ({}) |", 100.0 * k.fall_probability[i], i < k.collisions.size() ? k.collisions[i] : 0);
+    }
+    md += "\n";
   }
   return md;
 }

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hipan/body/response.h"
+
 #include "hipan/core/math.h"
 
 namespace hipan {
@@ -43,6 +45,17 @@ nlohmann::json diagnostics_json(const std::vector<EpisodeRecord>& episodes);
 /// The same as a markdown table: a row per method (tier), SR per bucket (with its episodes) and
 /// the time-outs by kind.
 std::string diagnostics_table(const std::vector<EpisodeRecord>& episodes);
+
+/// The body tier's knock hazard measured on physics-tier episodes (issue #45): every collision a
+/// trial in the cell of its approach (speed, height) on `grid`'s edges, and a fall within
+/// grid.window s of a collision's onset (the last one before the fall) its failure. A cell with
+/// fewer than `min_collisions` takes its speed row's pooled share, and a row with too few the whole
+/// table's; `collisions` keeps each cell's own count. Episodes of other tiers are left out; none on
+/// the physics tier is an Error.
+KnockHazard measure_knock_hazard(const std::vector<EpisodeRecord>& episodes, const KnockHazard& grid,
+                                 int min_collisions = 20);
+/// The table as markdown: a row per speed cell, a column per height cell, share (collisions).
+std::string knock_hazard_table(const KnockHazard& k);
 
 /// Privileged sub-goals every `every` metres along the planner's gvd path from the task's start to
 /// its goal, ending at the goal (the path-guided curriculum's placement); the goal alone when there

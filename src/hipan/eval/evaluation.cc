@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fmt/format.h>
 #include <fstream>
 #include <map>
@@ -271,7 +272,6 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   EpisodeObserver observer(w, needs, config);
   if (config.guide_every > 0) observer.guide(task, config.guide_every, config.guide_radius);
   std::vector<uint8_t> flags;
-  double shove = 0;  // the collision in progress's largest step shove, m/s
   Command last{0, 0, 0, nominal.height, nominal.roll};
   auto sample = [&](double t, bool hit) {
     const TierState& s = tier.state();
@@ -293,12 +293,15 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
     const TierState& s = tier.state();
     last = nav.act(observer.observe(tier, task, step * dt, last));
     const double px = s.x, py = s.y;
+    const CollisionRecord approach{static_cast<float>(step * dt), static_cast<float>(std::hypot(s.vx, s.vy)),
+                                   static_cast<float>(s.height), static_cast<float>(s.roll), 0.0f};
     const TierStep done = tier.step(last);
+    const bool onset = done.collided && (flags.empty() || !flags.back());
     flags.push_back(done.collided);
-    if (done.collided) shove = std::max(shove, std::hypot(done.shove_x, done.shove_y));
-    if (!done.collided && flags.size() > 1 && flags[flags.size() - 2]) {
-      r.shoves.push_back(static_cast<float>(shove));
-      shove = 0;
+    if (onset) r.collision_log.push_back(approach);
+    if (done.collided) {
+      float& shove = r.collision_log.back().shove;
+      shove = std::max(shove, static_cast<float>(std::hypot(done.shove_x, done.shove_y)));
     }
     r.path_length_m += std::hypot(tier.state().x - px, tier.state().y - py);
     const double t = (step + 1) * dt;
@@ -319,8 +322,6 @@ EpisodeRecord run_episode(const NavWorld& w, Navigator& nav, NavTier& tier, cons
   if (r.timeout) r.timeout_kind = classify_timeout(r.trajectory);
   r.time_s = step * dt;
   r.collisions = count_collisions(flags);
-  if (!flags.empty() && flags.back()) r.shoves.push_back(static_cast<float>(shove));  // still in contact at the end
-  if (dynamic_cast<const PhysicsTier*>(&tier) == nullptr) r.shoves.clear();  // the body tier's contacts carry no force
   r.spl = episode_spl(success, task.shortest_path_m, r.path_length_m);
   return r;
 }
@@ -411,16 +412,19 @@ void write_evaluation(const std::vector<EpisodeRecord>& episodes, const fs::path
   fs::create_directories(dir / "trajectories");
   std::string csv =
       "method,family,world_seed,run_seed,task_id,band_lo,band_hi,success,timeout,fell,time_s,path_length_m,"
-      "shortest_path_m,spl,collisions,tier,outcome,straight_m,timeout_kind,fall_cause,shoves\n";
+      "shortest_path_m,spl,collisions,tier,outcome,straight_m,timeout_kind,fall_cause,collision_log\n";
   std::map<std::string, std::string> traj;  // family -> csv
   for (const auto& e : episodes) {
-    std::vector<std::string> shoves;
-    for (float v : e.shoves) shoves.push_back(fmt::format("{:.3f}", v));
+    // a collision a field, t:speed:height:roll:shove, separated by ';'
+    std::vector<std::string> log;
+    for (const CollisionRecord& c : e.collision_log) {
+      log.push_back(fmt::format("{:.1f}:{:.3f}:{:.3f}:{:.3f}:{:.3f}", c.t, c.speed, c.height, c.roll, c.shove));
+    }
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{:.2f},{:.3f},{:.3f},{:.4f},{},{},{},{:.3f},{},{},{}\n", e.method,
                        e.family, e.world_seed, e.run_seed, e.task_id, e.band_lo, e.band_hi, int(e.success),
                        int(e.timeout), int(e.fell), e.time_s, e.path_length_m, e.shortest_path_m, e.spl, e.collisions,
                        e.tier, outcome_name(e.outcome()), e.straight_m, timeout_kind_name(e.timeout_kind), e.fall_cause,
-                       fmt::join(shoves, ";"));
+                       fmt::join(log, ";"));
     std::string& t = traj[e.family];
     if (t.empty()) t = kTrajectoryHeader;
     for (const auto& s : e.trajectory) {
@@ -483,9 +487,9 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
     if (line.empty()) continue;
     const std::vector<std::string> f = split_csv(line);
     // 15 fields before the tier existed (body-tier runs), 17 before the diagnostics, 19 before the
-    // fall's cause, 20 before the collisions' shoves, 21 since
+    // fall's cause, 20 before the collision log, 21 since
     if (f.size() != 15 && f.size() != 17 && f.size() != 19 && f.size() != 20 && f.size() != 21) {
-      throw Error(fmt::format("{}: row {} has {} fields, expected 21 (or 20, 19, 17, 15 from before the shoves, the fall "
+      throw Error(fmt::format("{}: row {} has {} fields, expected 21 (or 20, 19, 17, 15 from before the collision log, the fall "
                               "causes, the diagnostics and the tiers)",
                               file.string(), row, f.size()));
     }
@@ -504,7 +508,13 @@ std::vector<EpisodeRecord> read_episodes(const fs::path& dir) {
       if (f.size() >= 20) e.fall_cause = f[19];
       if (f.size() == 21 && !f[20].empty()) {
         std::stringstream list(f[20]);
-        for (std::string v; std::getline(list, v, ';');) e.shoves.push_back(std::stof(v));
+        for (std::string item; std::getline(list, item, ';');) {
+          CollisionRecord c;
+          if (std::sscanf(item.c_str(), "%f:%f:%f:%f:%f", &c.t, &c.speed, &c.height, &c.roll, &c.shove) != 5) {
+            throw Error("collision_log");
+          }
+          e.collision_log.push_back(c);
+        }
       }
       out.push_back(e);
     } catch (const std::exception&) {

@@ -105,6 +105,15 @@ struct TrajectorySample {
   std::array<float, 12> joints{};
 };
 
+/// One collision of an episode (a run of collided steps; issue #45): when it began, the body's
+/// planar speed, height and roll on the step before it (its approach), and the largest planar shove
+/// its contacts gave the body in one step (TierStep::shove_x, _y; m/s: a bump's first tenth of a
+/// second, not a sustained push's sum, in which the legs push back; 0 on the body tier, whose
+/// collisions carry no force).
+struct CollisionRecord {
+  float t{0}, speed{0}, height{0}, roll{0}, shove{0};
+};
+
 struct EpisodeRecord {
   std::string method, family, tier{"body"};
   uint64_t world_seed{0}, run_seed{0};
@@ -117,10 +126,7 @@ struct EpisodeRecord {
   double straight_m{0};                          // the start-goal distance (l / straight: the detour a task needs)
   TimeoutKind timeout_kind{TimeoutKind::kNone};  // what a time-out did in its second half
   int collisions{0};
-  // m/s, per collision (a run of collided steps): the largest planar shove its contacts gave the
-  // body in one step (TierStep::shove_x, _y: a bump's first tenth of a second, not a sustained
-  // push's sum, in which the legs push back); physics tier only (issue #45)
-  std::vector<float> shoves;
+  std::vector<CollisionRecord> collision_log;  // one per collision, in order (issue #45)
   std::vector<TrajectorySample> trajectory;
 };
 

@@ -17,7 +17,7 @@ TierStep BodyTier::step(const Command& command) {
   TierStep out;
   out.collided = body_.step(command, rng_);
   out.fell = body_.fell();
-  if (out.fell) out.fall_cause = "hazard";
+  if (out.fell) out.fall_cause = body_.knocked() ? "knock" : "hazard";
   sync(false);
   return out;
 }

@@ -24,7 +24,8 @@ struct TierStep {
   bool collided{false};
   bool fell{false};
   // why it fell (a static name; "" while it stands): the physics tier's FallCause ("low", "roll",
-  // "pitch", "trunk_contact", "unstable"), the body tier's "hazard" (its measured fall hazard)
+  // "pitch", "trunk_contact", "unstable"), the body tier's "hazard" (its measured fall hazard) or
+  // "knock" (its measured chance that a collision ends in a fall)
   const char* fall_cause{""};
   // the planar velocity change the obstacles' contacts gave the body over the step, world frame, m/s
   // (the physics tier's SimBatch::obstacle_shove; the body tier's collisions shove nothing)
