@@ -34,7 +34,7 @@ train-contact:                # issue #45 (the low level v8l): train's, with the
   push_interval: 10.0
   push_velocity: 0.5
   shove_interval: 5.0         # s (ours)
-  shove_velocity: 0.6         # m/s sideways, U(0.3, 0.6) either side: a collision's largest 0.1 s shove on the
-                              # physics tier, v7 under HiPAN's student, is 0.31 median, 0.58 at p75, 1.15 at p90
-                              # (Bug's: docs/history/training-log.md, "v8l")
+  shove_velocity: 0.6         # m/s sideways, U(0.3, 0.6) either side: the hard collisions' shoves. a collision's
+                              # largest 0.1 s shove on the physics tier (v7, HiPAN's student and Bug) is 0.23
+                              # median, 0.31-0.40 at p75, 0.48-0.76 at p90 (docs/history/training-log.md, "v8l")
   shove_yaw_rate: 0.5         # rad/s, U(-0.5, 0.5): a shoulder's brush also turns the body
