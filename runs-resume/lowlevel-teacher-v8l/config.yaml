@@ -5,7 +5,7 @@ seed: 0
 save_interval: 50
 save_minutes: 10
 torch_threads: 1
-max_wall_hours: 0.95
+max_wall_hours: 4.95
 ppo:
   steps_per_env: 24
   epochs: 5
@@ -19,10 +19,11 @@ ppo:
   schedule: adaptive
   desired_kl: 0.01
   max_grad_norm: 1.0
-  update_threads: 1
+  update_threads: 2
   symmetry:
     augmentation: false
     mirror_loss: 0.2
+    old_log_prob: original
   network:
     actor_hidden: [256, 128, 64]
     critic_hidden: [256, 128, 64]
@@ -31,8 +32,16 @@ ppo:
     encoder_slices: [domain, height_scan]
     encoder_hidden: [128, 64]
     latent: 32
+  clipped_value_loss: true
+  critic_warmup: 0
+  init_policy: ""
+  normalize_obs: true
+  resume_widening: []
+  unnormalized_slices: []
 env:
-  domain_randomization: train
+  sim_config: sim/training.yaml
+  domain_randomization: train-contact
+  height_scan: ground
   episode_s: 20.0
   resample_s: 10.0
   min_period_s: 2.0
@@ -44,7 +53,15 @@ env:
     flat: false
     seed: 1
     levels: 6
-    types: [flat, slope, stairs_up, stairs_down, holes]
+    types: [flat, slope, stairs_up, stairs_down, holes, obstacles]
+    obstacles:
+      walls: [2, 4]
+      wall_length: [0.8, 2.0]
+      wall_thickness: 0.15
+      wall_height: 0.5
+      posts: [2, 6]
+      bar_clearance: [0.40, 0.30]
+      bar_length: 2.0
     tile_size: 5.0
     border: 3.0
     resolution: 0.1
@@ -69,6 +86,7 @@ env:
     max_swing: 0.6
     full_speed: 0.2
     full_yaw: 0.4
+    from: ""
   commands:
     curriculum: true
     standing_share: 0.1
@@ -80,30 +98,40 @@ env:
     wz: {range: [-1.5, 1.5], bins: 7, start: 0.0, tolerance: 0.3}
     h: {range: [0.1, 0.4], bins: 6, start: 0.28, tolerance: 0.03}
     roll: {range: [-1.0, 1.0], bins: 9, start: 0.0, tolerance: 0.1}
+    mastered_weight: 1
+    ranges_from: ""
   rewards:
     r1_velocity: 2.0
-    r2_yaw_rate: 0.5
+    r2_yaw_rate: 1.0
     r3_height: 0.5
     r4_roll: 0.5
-    r5_action_rate: -1.0e-2
-    r6_smooth_action: -0.1
-    r7_orientation: -0.5
-    r8_body_velocity: 1.0
-    w8: -0.2
-    w9: -1.0e-3
-    r9_smooth_joint: 1.0
-    w10: -1.0e-4
-    w11: -2.0e-7
-    r10_torque: -1.0e-4
-    r11_joint_limit: -10.0
-    r12_collision: -10.0
-    r13_feet_air_time: 0.0
     air_time_target: 0.5
     air_time_min_command: 0.1
-    sigma: [0.25, 0.25, 0.0025, 0.05]
     squared_tracking_kernels: true
     squared_posture_kernels: true
     scale_by_dt: true
     only_positive: true
     penalty_start: 0.05
     penalty_decay: 0.997
+    r10_torque: -0.0001
+    r11_joint_limit: -10
+    r12_collision: -10
+    r13_feet_air_time: 0
+    r5_action_rate: -0.01
+    r6_smooth_action: -0.10000000000000001
+    r7_orientation: -0.5
+    r8_body_velocity: 1
+    r9_smooth_joint: 1
+    sigma:
+      - 0.25
+      - 0.25
+      - 0.0025000000000000001
+      - 0.050000000000000003
+    w10: -0.0001
+    w11: -1.9999999999999999e-07
+    w8: -0.20000000000000001
+    w9: -0.001
+  dr_file: ""
+  student_history: 0
+algorithm: ppo
+snapshot_interval: 0
