@@ -1,8 +1,7 @@
 # the high-level student pi_H^S (SPEC §5, paper Sec. IV-B; issue #21): dagger from the shipped
 # teacher on its own roll-outs, on the body tier over the six training worlds. the student sees the
 # depth image, o_p^H, x_m_hat and the final goal; a cnn + gru estimates z_s, a backbone copied from
-# the teacher maps them to c. paper: 6 h, 128 robots on an rtx 4090; ours: <= 3 h on 2 cores (v2f's
-# student); v3's (shipped 2026-12-25, issue #44): 2 h from the teacher v3, body tier only.
+# the teacher maps them to c. paper: 6 h, 128 robots on an rtx 4090; ours: <= 3 h on 2 cores.
 task: navigation
 algorithm: dagger
 num_envs: 64             # paper: 128

@@ -41,18 +41,19 @@ struct Recorded : HighLevelPolicy {
 TEST(SimToSim, TheRuntimeBringsTheSimulatedGo1ToARoomGoalTheEvaluationReaches) {
   EvalConfig eval = EvalConfig::load_default();
   eval.tier = "physics";
-  auto world = NavWorld::build("room", load_family("room").benchmark_seed, 6, eval.planner());
+  auto world = NavWorld::build("room", load_family("room").benchmark_seed, 20, eval.planner());
   world->ensure_physics(eval.physics);
   NavContext context;
   context.camera = eval.camera;
-  // the first short task the evaluation's student reaches on the physics tier
+  // the first short task the evaluation's student reaches on the physics tier with two run seeds:
+  // the runtime's robot draws its own stream, and one reaching episode can be a lucky one (v3's
+  // student, not yet trained with physics, fell in the runtime on the first task seed 0 reached)
   const NavTask* task = nullptr;
   auto evaluated = make_navigator("hipan", context);
   world->ensure_renderer(fitted_camera(eval.camera, evaluated->needs()));
   for (const NavTask& t : world->tasks.tasks) {
     if (t.shortest_path_m > 8) continue;
-    const EpisodeRecord r = run_episode(*world, *evaluated, t, 0, eval);
-    if (r.success) {
+    if (run_episode(*world, *evaluated, t, 0, eval).success && run_episode(*world, *evaluated, t, 1, eval).success) {
       task = &t;
       break;
     }

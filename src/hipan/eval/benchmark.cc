@@ -95,7 +95,7 @@ template <class F, class R>
 void each_field(R& e, F&& f) {
   f(e.method), f(e.family), f(e.tier), f(e.world_seed), f(e.run_seed), f(e.task_id), f(e.band_lo), f(e.band_hi);
   f(e.success), f(e.timeout), f(e.fell), f(e.time_s), f(e.path_length_m), f(e.shortest_path_m), f(e.spl);
-  f(e.straight_m), f(e.timeout_kind), f(e.collisions);
+  f(e.straight_m), f(e.timeout_kind), f(e.collisions), f(e.fall_cause);
 }
 
 template <class F, class S>
@@ -112,6 +112,8 @@ std::string encode_episodes(const std::vector<EpisodeRecord>& records, const std
     const EpisodeRecord& e = records.at(static_cast<size_t>(i));
     w.put(i);
     each_field(e, [&](const auto& v) { w.put(v); });
+    w.put(static_cast<uint64_t>(e.collision_log.size()));
+    for (const CollisionRecord& c : e.collision_log) w.put(c);
     w.put(static_cast<uint64_t>(e.trajectory.size()));
     for (const TrajectorySample& s : e.trajectory) each_sample_field(s, [&](const auto& v) { w.put(v); });
   }
@@ -132,6 +134,11 @@ void decode_episodes(const std::string& bytes, std::vector<EpisodeRecord>& recor
     }
     EpisodeRecord& e = records[static_cast<size_t>(i)];
     each_field(e, [&](auto& v) { u.get(v); });
+    uint64_t collisions = 0;
+    u.get(collisions);
+    if (collisions > bytes.size()) throw Error("a rank's episodes: truncated bytes (the ranks run different builds?)");
+    e.collision_log.resize(collisions);
+    for (CollisionRecord& c : e.collision_log) u.get(c);
     uint64_t samples = 0;
     u.get(samples);
     e.trajectory.resize(samples);
