@@ -84,9 +84,13 @@ size_t cell_of(const std::vector<double>& edges, double x) {
 }
 }  // namespace
 
+size_t KnockHazard::cell(double speed, double height) const {
+  return cell_of(speeds, speed) * heights.size() + cell_of(heights, height);
+}
+
 double KnockHazard::probability(double speed, double height) const {
   if (empty() || fall_probability.size() != speeds.size() * heights.size()) return 0.0;
-  return fall_probability[cell_of(speeds, speed) * heights.size() + cell_of(heights, height)];
+  return fall_probability[cell(speed, height)];
 }
 
 double PostureTable::deviation(double height, double roll) const { return lookup(joint_deviation, height, roll); }

@@ -82,6 +82,9 @@ struct KnockHazard {
   double window{1.0};                    // s from a collision's onset to a fall it caused
   std::string source;                    // what it was measured on
   bool empty() const { return speeds.empty(); }
+  /// The index (row-major by speed) of the cell holding (speed, height): below the first edge is the
+  /// first cell, above the last the last.
+  size_t cell(double speed, double height) const;
   /// The share of the cell holding (speed, height); 0 when empty.
   double probability(double speed, double height) const;
 };

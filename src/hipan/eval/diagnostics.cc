@@ -179,11 +179,6 @@ KnockHazard measure_knock_hazard(const std::vector<EpisodeRecord>& episodes, con
   require(!grid.speeds.empty() && !grid.heights.empty(), "knock hazard", "the grid needs speed and height edges");
   KnockHazard k = grid;
   const size_t rows = grid.speeds.size(), cols = grid.heights.size();
-  auto cell = [](const std::vector<double>& edges, double x) {
-    size_t i = 0;
-    while (i + 1 < edges.size() && x >= edges[i + 1]) ++i;
-    return i;
-  };
   std::vector<int> trials(rows * cols, 0), falls(rows * cols, 0);
   int physics = 0;
   for (const EpisodeRecord& e : episodes) {
@@ -192,12 +187,12 @@ KnockHazard measure_knock_hazard(const std::vector<EpisodeRecord>& episodes, con
     int blamed = -1;  // the collision a fall is put down to: the last to begin within the window before it
     for (size_t c = 0; c < e.collision_log.size(); ++c) {
       const CollisionRecord& r = e.collision_log[c];
-      ++trials[cell(grid.speeds, r.speed) * cols + cell(grid.heights, r.height)];
+      ++trials[grid.cell(r.speed, r.height)];
       if (e.fell && r.t <= e.time_s && e.time_s - r.t <= grid.window) blamed = static_cast<int>(c);
     }
     if (blamed >= 0) {
       const CollisionRecord& r = e.collision_log[blamed];
-      ++falls[cell(grid.speeds, r.speed) * cols + cell(grid.heights, r.height)];
+      ++falls[grid.cell(r.speed, r.height)];
     }
   }
   if (physics == 0) throw Error("knock hazard: no physics-tier episodes (measure on `eval nav --tier physics` runs)");
