@@ -17,6 +17,20 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# the build machine's own vector units (issue #46): eigen's matrix products (the torch-free
+# policies, batched over robots on the physics tier) run 3x faster with avx-512 than with the sse2
+# of the default x86-64 target (docs/PERFORMANCE.md). the binaries then need this cpu; turn it off
+# to build for another machine. libtorch, mujoco and openblas choose their kernels at run time.
+# -ffp-contract=off: no fused multiply-adds the source did not ask for, so scalar arithmetic
+# rounds as on any x86-64 (g++ contracts by default in c++ wherever the cpu has fma)
+option(HIPAN_NATIVE_ARCH "compile for the build machine's cpu (-march=native)" ON)
+if(HIPAN_NATIVE_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native HIPAN_HAS_MARCH_NATIVE)
+  if(HIPAN_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native -ffp-contract=off)
+  endif()
+endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # gcc 12 reports false maybe-uninitialized warnings inside eigen's sse code
   add_compile_options(-Wno-maybe-uninitialized)

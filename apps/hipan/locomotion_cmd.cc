@@ -25,7 +25,8 @@ namespace {
 struct MarginArgs {
   std::string policy, config{"configs/train/locomotion-teacher.yaml"}, out;
   std::vector<double> commands{0.5, 1.0};
-  std::vector<double> turns;
+  std::vector<double> turns, heights;
+  double height_speed{0.5};
   int robots{64};
   double seconds{10};
   int64_t seed{5};
@@ -313,6 +314,11 @@ void run_margin(const MarginArgs& a) {
   MarginConfig mc;
   mc.commands = a.commands;
   mc.turns = a.turns;
+  for (double h : a.heights) {
+    if (!(h > 0.0 && h < 0.5)) throw UsageError(fmt::format("--heights: {} is not a stance height in (0, 0.5) m", h));
+  }
+  mc.heights = a.heights;
+  mc.height_speed = a.height_speed;
   mc.robots = a.robots;
   mc.seconds = a.seconds;
   mc.seed = static_cast<uint64_t>(a.seed);
@@ -332,13 +338,17 @@ void run_margin(const MarginArgs& a) {
     j["rows"].push_back({{"ground", r.terrain ? "terrain" : "flat"},
                          {"command", r.command},
                          {"turn", r.turn},
+                         {"height", r.height},
+                         {"achieved_height", r.achieved_height},
                          {"walking", r.walking},
                          {"standing", r.standing},
                          {"margin", r.margin()}});
     auto cell = [&](std::initializer_list<const char*> keys) {
       return fmt::format("{:.4f} / {:.4f}", sum_of(r.walking, keys), sum_of(r.standing, keys));
     };
-    const std::string held = r.turn != 0.0 ? fmt::format("wz {:.2f} rad/s", r.turn) : fmt::format("vx {:.2f} m/s", r.command);
+    const std::string held = r.height != 0.0 ? fmt::format("h {:.2f} m at vx {:.2f} (held {:.3f})", r.height, r.command, r.achieved_height)
+                             : r.turn != 0.0 ? fmt::format("wz {:.2f} rad/s", r.turn)
+                                             : fmt::format("vx {:.2f} m/s", r.command);
     md += fmt::format("| {} | {} | {} | {:+.0f} % | {} | {} | {} | {} |\n", r.terrain ? "terrain" : "flat", held,
                       cell({"total"}), 100 * r.margin(), cell({"r1_velocity"}), cell({"r2_yaw_rate"}),
                       cell({"r3_height", "r4_roll"}),
@@ -388,6 +398,10 @@ void add_locomotion_commands(CLI::App& app, CLI::App& eval, Action& action) {
   mg->add_option("--config", ma->config, "training config whose env (rewards, terrain, physics, preset) is measured");
   mg->add_option("--commands", ma->commands, "held forward speeds, m/s (default 0.5 1.0)")->delimiter(',');
   mg->add_option("--turns", ma->turns, "held yaw rates turned on the spot, rad/s (default none)")->delimiter(',');
+  mg->add_option("--heights", ma->heights,
+                 "held stance heights, m, walked at --height-speed against walking it tall (default none)")
+      ->delimiter(',');
+  mg->add_option("--height-speed", ma->height_speed, "forward speed of the height rows, m/s (default 0.5)");
   mg->add_option("--robots", ma->robots, "robots per run")->check(CLI::PositiveNumber);
   mg->add_option("--seconds", ma->seconds, "how long each run holds its command")->check(CLI::PositiveNumber);
   mg->add_option("--seed", ma->seed, "seed")->check(CLI::NonNegativeNumber);

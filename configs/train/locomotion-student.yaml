@@ -2,6 +2,8 @@
 # shipped teacher; o = [o_p^50, c], a domain estimator o_p^50 -> z_d_hat, a motion estimator
 # o_p^10 -> x_m_hat and the teacher's backbone form (initialised from it). sized for the issue's
 # 1 h on 2 cores (docs/history/training-log.md, "low-level student"); the paper: 2 h, 300 robots, rtx 4090.
+# v8's (issue #45): the v8 teacher's env (the obstacle column, the train-contact shoves, its reward),
+# 1 h 30 min, on the teacher shipped in models/lowlevel/ (scripts/ship-lowlevel teacher first)
 task: locomotion
 algorithm: dagger
 num_envs: 256
@@ -10,7 +12,7 @@ seed: 1
 save_interval: 25
 save_minutes: 10
 torch_threads: 1
-max_wall_hours: 1.0      # the issue's budget for the student
+max_wall_hours: 1.5      # issue #45's budget for the v8 student (v7's: 1.0)
 dagger:
   teacher: models/lowlevel/teacher.safetensors
   steps_per_env: 24
@@ -33,7 +35,8 @@ dagger:
     motion_hidden: [128, 64]
 env:
   sim_config: sim/training.yaml    # issue #18: the legs against the heightfield in closed form (docs/simulation.md)
-  domain_randomization: train      # SPEC §6 train preset, pushes every 10 s
+  domain_randomization: train-contact  # SPEC §6 train preset, pushes every 10 s, and the teacher's shoves (issue #45)
+  height_scan: ground              # the teacher's x_d, as it trained (issue #45; v7's teacher: surface)
   episode_s: 20.0
   resample_s: 10.0
   min_period_s: 2.0
@@ -44,7 +47,16 @@ env:
     flat: false
     seed: 1
     levels: 6
-    types: [flat, slope, stairs_up, stairs_down, holes]   # paper §IV-D: stairs, holes, slopes, flat
+    types: [flat, slope, stairs_up, stairs_down, holes, obstacles]   # paper §IV-D: stairs, holes, slopes, flat;
+                                   # ours (issue #45): the teacher's obstacle column
+    obstacles:                     # as configs/train/locomotion-teacher.yaml
+      walls: [2, 4]
+      wall_length: [0.8, 2.0]
+      wall_thickness: 0.15
+      wall_height: 0.5
+      posts: [2, 6]
+      bar_clearance: [0.40, 0.30]
+      bar_length: 2.0
     tile_size: 5.0
     border: 3.0
     resolution: 0.1                # m (legged_gym's horizontal_scale); v1-v7: 0.05. issue #18 (docs/simulation.md)
@@ -77,10 +89,12 @@ env:
   rewards:                         # the table (configs/rewards/locomotion.yaml, SPEC §4) with what this run changes
     # dagger does not train on the reward: it is logged as the return, so the weights are the
     # teacher's (the table's four tracking weights x 2.5; docs/history/training-log.md, "v7")
-    r1_velocity: 1.0
-    r2_yaw_rate: 0.5
-    r3_height: 0.5
+    r1_velocity: 2.0               # the v8m teacher's (configs/train/locomotion-teacher.yaml)
+    r2_yaw_rate: 1.0
+    r3_height: 1.0
     r4_roll: 0.5
+    sigma: [0.25, 0.25, 0.01, 0.05]
+    squared_tracking_kernels: true
     squared_posture_kernels: true  # departure: r3, r4 as exp(-err^2/sigma); the table's exp(-|err|/0.0025)
                                    # gives no signal beyond ~1 cm (docs/history/training-log.md)
     scale_by_dt: true              # legged_gym: every term times dt

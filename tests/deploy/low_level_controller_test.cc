@@ -167,6 +167,49 @@ TEST(LowLevelController, ActRunsTheShippedStudentAndItsMotionEstimator) {
   for (int k = 0; k < 5; ++k) EXPECT_EQ(ctl.motion_estimate(0)[k], 0.0f);  // robot 0 never acted
 }
 
+// issue #46: a batch of robots through the student at once gives what act() gives robot by robot,
+// up to the matrix product's float rounding, the history and stride phase advanced alike
+TEST(LowLevelController, ABatchActsAsEachRobotAlone) {
+  const auto dir = lowlevel_dir();
+  const int n = 5;
+  auto load = [&] {
+    return LowLevelController::load(n, (dir / "student.safetensors").string(), (dir / "motion_estimator.safetensors").string());
+  };
+  LowLevelController one = load(), many = load();
+  Rng rng(9);
+  std::vector<float> o(static_cast<size_t>(n) * P);
+  for (float& v : o) v = static_cast<float>(rng.uniform(-0.5, 0.5));
+  std::vector<LowLevelController::Slot> slots;
+  for (int i = 0; i < n; ++i) {
+    one.reset(i, 0.3 * i, o.data() + i * P), many.reset(i, 0.3 * i, o.data() + i * P);
+    slots.push_back({&many, n - 1 - i});  // the batch in another order than the ids
+  }
+  std::vector<Command> cmds(n);
+  std::vector<float> got(static_cast<size_t>(n) * kNumJoints), want(kNumJoints), o_batch(o.size());
+  double worst = 0;
+  for (int t = 0; t < 3; ++t) {
+    for (float& v : o) v = static_cast<float>(rng.uniform(-0.5, 0.5));
+    for (int j = 0; j < n; ++j) {
+      const int id = slots[j].id;
+      cmds[j] = {rng.uniform(-1, 1), 0.0, rng.uniform(-1, 1), rng.uniform(0.15, 0.35), rng.uniform(-0.5, 0.5)};
+      std::copy_n(o.begin() + id * P, P, o_batch.begin() + j * P);
+    }
+    LowLevelController::act_batch(slots, o_batch.data(), cmds.data(), got.data());
+    for (int j = 0; j < n; ++j) {
+      const int id = slots[j].id;
+      one.act(id, o.data() + id * P, cmds[j], want.data());
+      for (int k = 0; k < kNumJoints; ++k) worst = std::max(worst, std::abs(static_cast<double>(got[j * kNumJoints + k] - want[k])));
+      for (int k = 0; k < 5; ++k) EXPECT_NEAR(many.motion_estimate(id)[k], one.motion_estimate(id)[k], 1e-4);
+      EXPECT_EQ(many.phase(id), one.phase(id));
+    }
+  }
+  EXPECT_LT(worst, 1e-4);  // offsets in action units (0.25 rad each)
+  // a batch over two students is refused: it would run one of them for both
+  LowLevelController other = load();
+  other.reset(0, 0.0, o.data());
+  EXPECT_THROW(LowLevelController::act_batch({{&many, 0}, {&other, 0}}, o.data(), cmds.data(), got.data()), Error);
+}
+
 TEST(LowLevelController, RefusesFilesOfTheWrongKind) {
   const auto dir = lowlevel_dir();
   // the teacher reads the privileged state, not a history: not a student

@@ -130,6 +130,37 @@ TEST(LocomotionEval, ARewardMarginIsNoneForAPolicyThatIgnoresItsCommand) {
   }
 }
 
+TEST(LocomotionEval, AHeightRowPaysAPolicyThatIgnoresTheHeightWhatTheTallWalkEarns) {
+  // issue #45 (r3's pull): a height row walks a held stance height against the tall walk, whose r3
+  // is the kernel at its own held height against the row's. A policy that stands whatever it is
+  // told holds the same height in both, so the two earn the same and the margin is nil
+  const testing::TempDir dir("loco_margin_h");
+  const PolicyFile stand = constant_policy(dir / "stand.safetensors", 0.0f);
+  LocomotionConfig env;
+  env.dr_preset = "none";
+  env.rewards.squared_posture_kernels = true;
+  env.rewards.sigma[2] = 0.01;
+  MarginConfig mc;
+  mc.commands = {};
+  mc.heights = {0.16};
+  mc.robots = 4;
+  mc.seconds = 2.0;
+  const std::vector<MarginRow> rows = reward_margins(stand, env, mc);
+  ASSERT_EQ(rows.size(), 2u);  // flat, then the terrain
+  for (const MarginRow& r : rows) {
+    EXPECT_EQ(r.height, 0.16);
+    EXPECT_EQ(r.command, mc.height_speed);
+    EXPECT_GT(r.achieved_height, 0.2);  // it stood at its stance, not at the 0.16 it was told
+    EXPECT_LT(r.achieved_height, 0.4);
+    // what standing at the held height earns against 0.16, up to the first half's settling
+    const double earned =
+        env.rewards.weights[2] * std::exp(-std::pow(0.16 - r.achieved_height, 2) / 0.01) * 0.02;
+    EXPECT_NEAR(r.standing.at("r3_height"), r.walking.at("r3_height"), 0.1 * earned);
+    EXPECT_NEAR(r.walking.at("r3_height"), earned, 0.1 * earned);
+    EXPECT_NEAR(r.margin(), 0.0, 0.05);
+  }
+}
+
 TEST(LocomotionEval, AStandingPolicyHasZeroGainAndTheCommandsRmsAsItsError) {
   // robot i starts on channel i: every channel is varied once per 5 s hold
   const LocoEvalResult r = evaluate_constant("stand", 0.0f, 5, 10.0);

@@ -130,6 +130,68 @@ TEST(PhysicsTier, StartsStandingAtRestWhereAsked) {
   EXPECT_LT(std::abs(s.roll) + std::abs(s.pitch), 0.1);
 }
 
+TEST(PhysicsTier, EachStepReportsTheRealJointsDeviationFromTheirNominal) {
+  // SPEC §5's r8 from the joints on the physics tier (issue #46): the mean ||q - q0||^2 over the
+  // step, small standing at the nominal height and larger crouched, as the calibration's table has it
+  auto w = flat_world();
+  const EvalConfig config = physics_config();
+  w->ensure_physics(config.physics);
+  PhysicsTier tier(*w->physics);
+  tier.reset(2.0, 3.0, 0.0, {0.28, 0.0}, 7);
+  auto mean_deviation = [&](double h) {
+    double sum = 0;
+    for (int k = 0; k < 20; ++k) {
+      const TierStep ts = tier.step({0, 0, 0, h, 0});
+      EXPECT_FALSE(ts.fell);
+      EXPECT_TRUE(std::isfinite(ts.joint_deviation_sq));
+      EXPECT_GE(ts.joint_deviation_sq, 0.0);
+      if (k >= 10) sum += ts.joint_deviation_sq / 10;  // after 1 s of settling
+    }
+    return sum;
+  };
+  const double tall = mean_deviation(0.28), crouched = mean_deviation(0.16);
+  // the v7 student standing: 1.14 at 0.28 m, 3.30 at 0.16 (its table, walking at random speeds:
+  // 0.74 and 2.42)
+  EXPECT_LT(tall, 2.0);
+  EXPECT_GT(crouched, tall + 1.0);
+  EXPECT_TRUE(std::isnan(TierStep{}.joint_deviation_sq));  // a tier without joints says so
+}
+
+TEST(PhysicsTier, AStepInABatchIsTheStepAlone) {
+  // issue #46: the low-level student batched over robots; each robot's physics as its own step()'s
+  // up to the matrix product's float rounding, its fall and its joints' deviation included
+  auto w = flat_world(3);
+  const EvalConfig config = physics_config();
+  w->ensure_physics(config.physics);
+  std::vector<std::unique_ptr<PhysicsTier>> alone, batched;
+  std::vector<PhysicsTier*> tiers;
+  for (int i = 0; i < 3; ++i) {
+    for (auto* v : {&alone, &batched}) {
+      v->push_back(std::make_unique<PhysicsTier>(*w->physics));
+      v->back()->reset(2.0, 2.0 + i, 0.3 * i, {0.28, 0.0}, 11 + i);
+    }
+    tiers.push_back(batched.back().get());
+  }
+  const std::vector<Command> commands{{0.5, 0, 0, 0.28, 0}, {0.2, 0, 0.5, 0.22, 0.1}, {0, 0, 0, 0.28, 0}};
+  for (int t = 0; t < 10; ++t) {
+    const std::vector<TierStep> got = PhysicsTier::step_batch(tiers, commands, 2);  // batches of 2 and 1
+    ASSERT_EQ(got.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+      const TierStep want = alone[i]->step(commands[i]);
+      EXPECT_EQ(got[i].fell, want.fell);
+      EXPECT_NEAR(got[i].joint_deviation_sq, want.joint_deviation_sq, 1e-3);
+      const TierState &a = batched[i]->state(), &b = alone[i]->state();
+      EXPECT_NEAR(a.x, b.x, 1e-3) << "robot " << i << " step " << t;
+      EXPECT_NEAR(a.y, b.y, 1e-3);
+      EXPECT_NEAR(a.yaw, b.yaw, 1e-3);
+      EXPECT_NEAR(a.height, b.height, 1e-3);
+    }
+  }
+  EXPECT_GT(batched[0]->state().x, 2.3);  // it walked
+  EXPECT_GT(batched[0]->times().controller_s, 0.0);
+  EXPECT_EQ(batched[0]->times().low_level_steps, alone[0]->times().low_level_steps);
+}
+
 // a navigator that commands a stand and, at its third step, knocks the robot over
 class Knocker : public Navigator {
  public:

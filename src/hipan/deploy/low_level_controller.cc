@@ -179,4 +179,39 @@ void LowLevelController::act(int id, const float* o_p, const Command& cmd, float
   map_action(id, cmd, a.data(), offsets);
 }
 
+void LowLevelController::act_batch(const std::vector<Slot>& slots, const float* o_p, const Command* commands,
+                                   float* offsets) {
+  if (slots.empty()) return;
+  const LowLevelController& first = *slots[0].controller;
+  require(first.policy_ != nullptr, "LowLevelController::act_batch", "no policy loaded");
+  for (const Slot& s : slots) {
+    if (s.controller->policy_ != first.policy_ || s.controller->motion_ != first.motion_) {
+      throw Error("LowLevelController::act_batch: a batch's robots run different low-level students");
+    }
+  }
+  const int n = static_cast<int>(slots.size()), d = first.policy_->obs_dim(), P = proprioception_layout().size();
+  std::vector<float> obs(static_cast<size_t>(n) * d), act(static_cast<size_t>(n) * kNumJoints);
+  for (int j = 0; j < n; ++j) {
+    slots[j].controller->record(slots[j].id, o_p + static_cast<size_t>(j) * P);
+    slots[j].controller->student_obs(slots[j].id, commands[j], obs.data() + static_cast<size_t>(j) * d);
+  }
+  first.policy_->act_batch(obs.data(), n, act.data());
+  if (first.motion_) {
+    // its input is the student observation's first obs_dim values (the newest frames)
+    const int md = first.motion_->obs_dim();
+    std::vector<float> mo(static_cast<size_t>(n) * md), m(static_cast<size_t>(n) * 5);
+    for (int j = 0; j < n; ++j) {
+      std::copy_n(obs.begin() + static_cast<size_t>(j) * d, md, mo.begin() + static_cast<size_t>(j) * md);
+    }
+    first.motion_->act_batch(mo.data(), n, m.data());
+    for (int j = 0; j < n; ++j) {
+      std::copy_n(m.begin() + static_cast<size_t>(j) * 5, 5, slots[j].controller->robots_[slots[j].id].motion.begin());
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    slots[j].controller->map_action(slots[j].id, commands[j], act.data() + static_cast<size_t>(j) * kNumJoints,
+                                    offsets + static_cast<size_t>(j) * kNumJoints);
+  }
+}
+
 }  // namespace hipan

@@ -89,6 +89,17 @@ class LowLevelController {
   /// The whole deployed step: records o_p, runs the student and its motion estimator, maps the
   /// action. Needs the policy. Safe to call for different ids from many threads.
   void act(int id, const float* o_p, const Command& cmd, float* offsets);
+  /// One robot of a batch: robot `id` of `controller`.
+  struct Slot {
+    LowLevelController* controller{nullptr};
+    int id{0};
+  };
+  /// act() for many robots at once (issue #46): the student and the estimator run as one matrix
+  /// product over the batch (PolicyFile::act_batch), the same as act() robot by robot up to float
+  /// rounding. o_p is (slots x 57), commands one a slot, offsets (slots x 12). The slots'
+  /// controllers share one student and one estimator (the same loaded files); a batch that mixes
+  /// them is refused.
+  static void act_batch(const std::vector<Slot>& slots, const float* o_p, const Command* commands, float* offsets);
   /// x̂_m (5: body vx, vy, vz, height, roll; x_m's units) from the last act(); zeros without a
   /// motion estimator.
   const std::array<float, 5>& motion_estimate(int id) const { return robots_[id].motion; }

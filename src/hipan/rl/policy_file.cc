@@ -222,6 +222,10 @@ PolicyFile PolicyFile::parse(const std::string& bytes, const std::string& origin
   }
   p.mean_ = &p.file_.at("obs_norm.mean");
   p.var_ = &p.file_.at("obs_norm.var");
+  p.norm_scale_.resize(p.obs_dim_);
+  for (int i = 0; i < p.obs_dim_; ++i) {
+    p.norm_scale_[i] = static_cast<float>(1.0 / (std::sqrt(static_cast<double>(p.var_->data[i])) + p.eps_));
+  }
   return p;
 }
 
@@ -235,6 +239,13 @@ void PolicyFile::require_layout(const ObsLayout& expected) const {
 
 namespace {
 
+// elu in place, as e^v - 1 below zero on eigen's vectorised exp: libm's expm1, a call a value, was a
+// fifth of a batched pass (issue #46); the two differ by ~1e-7 near zero
+template <typename M>
+void elu(M&& y) {
+  y = (y.array() > 0.0f).select(y.array(), y.array().exp() - 1.0f).matrix();
+}
+
 // linear layers with elu between them and none after the last
 std::vector<float> run_mlp(const std::vector<const NamedTensor*>& ws, const std::vector<const NamedTensor*>& bs,
                            std::vector<float> x) {
@@ -246,9 +257,22 @@ std::vector<float> run_mlp(const std::vector<const NamedTensor*>& ws, const std:
     Eigen::Map<Eigen::VectorXf> yv(y.data(), out);
     yv.noalias() = Eigen::Map<const RowMajor>(W.data.data(), out, in) * Eigen::Map<const Eigen::VectorXf>(x.data(), in);
     yv += Eigen::Map<const Eigen::VectorXf>(bs[k]->data.data(), out);
-    if (k + 1 < ws.size()) {
-      for (float& v : y) v = v > 0 ? v : std::expm1(v);
-    }
+    if (k + 1 < ws.size()) elu(yv);
+    x = std::move(y);
+  }
+  return x;
+}
+
+// run_mlp over a batch: one observation a column
+Eigen::MatrixXf run_mlp_batch(const std::vector<const NamedTensor*>& ws, const std::vector<const NamedTensor*>& bs,
+                              Eigen::MatrixXf x) {
+  for (size_t k = 0; k < ws.size(); ++k) {
+    const NamedTensor& W = *ws[k];
+    const int out = static_cast<int>(W.shape[0]), in = static_cast<int>(W.shape[1]);
+    Eigen::MatrixXf y(out, x.cols());
+    y.noalias() = Eigen::Map<const RowMajor>(W.data.data(), out, in) * x;
+    y.colwise() += Eigen::Map<const Eigen::VectorXf>(bs[k]->data.data(), out);
+    if (k + 1 < ws.size()) elu(y);
     x = std::move(y);
   }
   return x;
@@ -256,17 +280,56 @@ std::vector<float> run_mlp(const std::vector<const NamedTensor*>& ws, const std:
 
 }  // namespace
 
+void PolicyFile::act_batch(const float* obs, int n, float* out) const {
+  if (recurrent_) throw Error(origin_ + ": a recurrent policy: act_batch runs feed-forward policies only");
+  for (const Estimator& e : estimators_) {
+    if (e.spatial) throw Error(origin_ + ": a spatial encoder ('" + e.name + "'): act_batch runs mlp policies only");
+  }
+  if (n <= 0) return;
+  Eigen::MatrixXf x(obs_dim_, n);
+  for (int j = 0; j < n; ++j) normalize_into(obs + static_cast<size_t>(j) * obs_dim_, x.col(j).data());
+  int rows = 0;
+  for (const Input& i : inputs_) rows += i.estimator >= 0 ? estimators_[i.estimator].out : i.size;
+  Eigen::MatrixXf in(rows, n);
+  int row = 0;
+  for (const Input& i : inputs_) {
+    if (i.estimator >= 0) {
+      const Estimator& e = estimators_[i.estimator];
+      in.middleRows(row, e.out) = run_mlp_batch(e.chain.weights, e.chain.biases, x.middleRows(e.offset, e.size));
+      row += e.out;
+    } else {
+      in.middleRows(row, i.size) = x.middleRows(i.offset, i.size);
+      row += i.size;
+    }
+  }
+  Eigen::Map<Eigen::MatrixXf>(out, action_dim_, n) = run_mlp_batch(actor_.weights, actor_.biases, std::move(in));
+}
+
 std::vector<float> PolicyFile::normalized(const std::vector<float>& obs) const {
   if (static_cast<int>(obs.size()) != obs_dim_) {
     throw Error(origin_ + ": expected " + std::to_string(obs_dim_) + " observation values, got " +
                 std::to_string(obs.size()));
   }
-  std::vector<float> x(obs);
-  for (int i = 0; i < obs_dim_; ++i) {
-    if (!std::isfinite(x[i])) throw Error(origin_ + ": observation " + std::to_string(i) + " is not finite");
-    if (normalize_) x[i] = static_cast<float>((x[i] - mean_->data[i]) / (std::sqrt(var_->data[i]) + eps_));
-  }
+  std::vector<float> x(obs_dim_);
+  normalize_into(obs.data(), x.data());
   return x;
+}
+
+void PolicyFile::normalize_into(const float* obs, float* x) const {
+  // (x - mean) / (sqrt(var) + eps), the reciprocal taken once at load (in double, then float): a
+  // division and a square root a value were half of a low-level student's pass (issue #46)
+  const Eigen::Map<const Eigen::ArrayXf> o(obs, obs_dim_);
+  if (!o.allFinite()) {
+    for (int i = 0; i < obs_dim_; ++i) {
+      if (!std::isfinite(obs[i])) throw Error(origin_ + ": observation " + std::to_string(i) + " is not finite");
+    }
+  }
+  if (!normalize_) {
+    std::copy_n(obs, obs_dim_, x);
+    return;
+  }
+  Eigen::Map<Eigen::ArrayXf>(x, obs_dim_) = (o - Eigen::Map<const Eigen::ArrayXf>(mean_->data.data(), obs_dim_)) *
+                                            Eigen::Map<const Eigen::ArrayXf>(norm_scale_.data(), obs_dim_);
 }
 
 std::vector<float> PolicyFile::run_conv_net(const ConvNet& net, const float* x) {

@@ -49,6 +49,11 @@ class PolicyFile {
   /// The same action, and the encoder's latent (as latent() gives it) from the same pass: the
   /// encoder runs once.
   std::vector<float> act(const std::vector<float>& obs, std::vector<float>* latent) const;
+  /// The mean actions for n observations at once: `obs` row after row (n x obs_dim), `out` the same
+  /// (n x action_dim). Each layer is one matrix product over the batch, so the weights are read once
+  /// for all n (issue #46: the physics tier's low-level passes); the same as act() row by row up to
+  /// float rounding. A policy with a spatial or recurrent part refuses it.
+  void act_batch(const float* obs, int n, float* out) const;
   /// A recurrent policy's step: reads and updates `memory` (memory_dim() values, zeros at an
   /// episode's start); writes the recurrent estimator's output into `latent` when given.
   std::vector<float> act(const std::vector<float>& obs, std::vector<float>& memory,
@@ -77,6 +82,8 @@ class PolicyFile {
   std::string origin_;
   int obs_dim_{0}, action_dim_{0};
   std::vector<float> normalized(const std::vector<float>& obs) const;
+  /// One observation (obs_dim values) normalised into `out`; throws on a value that is not finite.
+  void normalize_into(const float* obs, float* out) const;
   struct Chain {
     std::vector<const NamedTensor*> weights, biases;
   };
@@ -132,6 +139,7 @@ class PolicyFile {
   const NamedTensor* mean_{nullptr};
   const NamedTensor* var_{nullptr};
   double eps_{1e-2};
+  std::vector<float> norm_scale_;  // 1 / (sqrt(var) + eps), one a value
   bool normalize_{true};
   ObsLayout layout_;
 };

@@ -440,7 +440,8 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
                                       const MarginConfig& mc) {
   const double h0 = CurriculumConfig{}.start[kCmdHeight];
   // one run of every robot holding `command`: each term's mean per robot step, and the clipped total
-  auto run = [&](bool terrain, double vx, double wz, double* dt) {
+  auto run = [&](bool terrain, double vx, double wz, double* dt, double h = -1.0, double* held_h = nullptr) {
+    if (h < 0) h = h0;
     LocomotionConfig c = held_command_env(training_env, policy);
     c.flat = !terrain;
     c.random_initial_age = false;
@@ -448,7 +449,7 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
     c.rewards.penalty_start = 1.0;  // the penalties at full weight, where the penalty curriculum ends
     LocomotionEnv env(c, mc.robots, mc.seed);
     policy.require_layout(env.obs_layout());
-    for (int i = 0; i < mc.robots; ++i) env.hold_command(i, std::array<double, kNumCommands>{vx, 0.0, wz, h0, 0.0});
+    for (int i = 0; i < mc.robots; ++i) env.hold_command(i, std::array<double, kNumCommands>{vx, 0.0, wz, h, 0.0});
     std::vector<float> obs, act;
     obs.resize(static_cast<size_t>(mc.robots) * env.obs_layout().size()), act.resize(static_cast<size_t>(mc.robots) * kNumJoints);
     StepResult res;
@@ -461,7 +462,11 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
       for (const auto& [k, v] : res.extras) {
         if (k.rfind("reward/", 0) == 0) sum[k.substr(7)] += v;
       }
+      if (held_h && 2 * s >= steps) {  // the stance height held over the run's second half
+        for (int i = 0; i < mc.robots; ++i) *held_h += env.achieved(i)[kCmdHeight] / mc.robots;
+      }
     }
+    if (held_h) *held_h /= steps - (steps + 1) / 2;
     for (auto& [k, v] : sum) v /= steps;
     return sum;
   };
@@ -496,6 +501,22 @@ std::vector<MarginRow> reward_margins(const PolicyFile& policy, const Locomotion
       row.standing = standing;
       held_against(row, "r2_yaw_rate", rc.weights[1] * reward_yaw_rate_tracking(wz, 0.0, rc.sigma[1], rc.squared_tracking_kernels));
       rows.push_back(std::move(row));
+    }
+    if (!mc.heights.empty()) {
+      // walking tall at the height rows' speed: the same run for every held height but r3's, which is
+      // what the tall walk (its mean height over the run's second half) earns against that height
+      double tall_h = 0;
+      const std::map<std::string, double> tall = run(terrain, mc.height_speed, 0.0, &dt, h0, &tall_h);
+      for (double h : mc.heights) {
+        MarginRow row;
+        row.terrain = terrain;
+        row.command = mc.height_speed;
+        row.height = h;
+        row.walking = run(terrain, mc.height_speed, 0.0, &dt, h, &row.achieved_height);
+        row.standing = tall;
+        held_against(row, "r3_height", rc.weights[2] * reward_height_tracking(h, tall_h, rc.sigma[2], rc.squared_posture_kernels));
+        rows.push_back(std::move(row));
+      }
     }
   }
   return rows;

@@ -130,10 +130,14 @@ RollRateHazard calibrate_roll_rate(const PolicyFile& policy, const LocoEvalConfi
 /// rewards, terrain, physics and preset) with the curricula off and the penalties at full weight (the
 /// penalty curriculum's end, k = 1); flat ground, then the terrain's
 /// levels 0..max_level. Per term, the mean reward per robot step; "total" is the clipped sum PPO sees.
-/// Turn rows do the same for a yaw rate held on the spot: standing earns r2 against it.
+/// Turn rows do the same for a yaw rate held on the spot: standing earns r2 against it. Height rows
+/// hold a stance height while walking `height_speed` forwards, against walking it at the nominal
+/// height: the tall walk earns r3 against the held height (issue #45: r3's pull for a crouch).
 struct MarginConfig {
   std::vector<double> commands{0.5, 1.0};  // m/s forward
   std::vector<double> turns;               // rad/s: held yaw rates turned on the spot, against standing (issue #45: r2's pull)
+  std::vector<double> heights;             // m: held stance heights, walked at height_speed, against walking tall
+  double height_speed{0.5};                // m/s forward in the height rows
   int robots{64};
   double seconds{10.0};
   uint64_t seed{5};
@@ -143,6 +147,8 @@ struct MarginRow {
   bool terrain{false};
   double command{0};  // m/s forward held, or
   double turn{0};     // rad/s held (a turn row: command 0)
+  double height{0};   // m held (a height row: command height_speed, against the tall walk in `standing`)
+  double achieved_height{0};  // m: the mean stance height the policy held in `walking`
   std::map<std::string, double> walking, standing;  // reward term -> mean per step, and "total"
   double margin() const;                            // walking / standing - 1, of the totals
 };

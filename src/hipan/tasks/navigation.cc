@@ -134,6 +134,8 @@ NavPhysicsConfig NavPhysicsConfig::from_config(const ConfigReader& c) {
   NavPhysicsConfig p;
   p.share = c.get_nonnegative("share", p.share);
   if (p.share > 1) c.fail("share", "a fraction of the robots in [0, 1]");
+  p.controller_batch = static_cast<int>(c.get_int("controller_batch", p.controller_batch));
+  if (p.controller_batch < 1) c.fail("controller_batch", "a positive count of robots a pass of the low-level student");
   p.tier.read(c);
   return p;
 }
@@ -450,9 +452,26 @@ void NavigationEnv::step(const float* actions, StepResult& out) {
   out.truncated.assign(N, 0);
   out.final_critic_obs.resize(static_cast<size_t>(N) * d);
   std::fill(log_.ended.begin(), log_.ended.end(), 0);
+  std::vector<PreStep> pre(N);
+  parallel_for(N, [&](int64_t i) { pre[i] = pre_step(static_cast<int>(i), actions + i * kNumCommands); }, 64);
+  // the physics-tier robots step together: the low-level student batched over them (issue #46)
+  std::vector<TierStep> ts(N);
+  if (physics_robots_ > 0) {
+    std::vector<PhysicsTier*> tiers;
+    std::vector<Command> commands;
+    std::vector<int> ids;
+    for (int i = 0; i < N; ++i) {
+      if (!robots_[i].physics) continue;
+      tiers.push_back(static_cast<PhysicsTier*>(robots_[i].tier.get()));
+      commands.push_back(pre[i].command), ids.push_back(i);
+    }
+    const std::vector<TierStep> stepped = PhysicsTier::step_batch(tiers, commands, config_.physics.controller_batch);
+    for (size_t k = 0; k < ids.size(); ++k) ts[ids[k]] = stepped[k];
+  }
   parallel_for(N, [&](int64_t i64) {
     const int i = static_cast<int>(i64);
-    const NavStep st = step_state(i, actions + i64 * kNumCommands);
+    if (!robots_[i].physics) ts[i] = robots_[i].tier->step(pre[i].command);
+    const NavStep st = step_state(i, pre[i], ts[i]);
     const NavReward rw = navigation_reward(st, config_.rewards);
     out.rewards[i] = static_cast<float>(rw.total);
     log_.terms[i] = rw.terms;
@@ -467,14 +486,23 @@ double NavigationEnv::progress_distance(const Robot& r, Vec2 p, Vec2 observed) c
   return config_.rewards.progress_geodesic ? r.potential.at(p) : (p - observed).norm();
 }
 
-NavStep NavigationEnv::step_state(int i, const float* action) {
-  Robot& r = robots_[i];
-  bool beyond = false;
-  const Command c = command_from_action(action, command_map_, &beyond);
-  const Vec2 observed = observed_subgoal(r.pgcl);
+NavigationEnv::PreStep NavigationEnv::pre_step(int i, const float* action) const {
+  const Robot& r = robots_[i];
+  PreStep pre;
+  pre.command = command_from_action(action, command_map_, &pre.beyond);
+  pre.observed = observed_subgoal(r.pgcl);
   const TierState& s = r.tier->state();
-  const double before = progress_distance(r, {s.x, s.y}, observed);
-  const TierStep ts = r.tier->step(c);
+  pre.before = progress_distance(r, {s.x, s.y}, pre.observed);
+  return pre;
+}
+
+NavStep NavigationEnv::step_state(int i, const PreStep& pre, const TierStep& ts) {
+  Robot& r = robots_[i];
+  const Command& c = pre.command;
+  const bool beyond = pre.beyond;
+  const Vec2 observed = pre.observed;
+  const double before = pre.before;
+  const TierState& s = r.tier->state();
   const Vec2 p{s.x, s.y};  // s is the tier's state, now after the step
   const bool reached = reach_subgoal(config_.curriculum, p, r.pgcl);
   // the state count (SPEC §5 IR): this step's visit included
@@ -493,7 +521,9 @@ NavStep NavigationEnv::step_state(int i, const float* action) {
   st.cmd = c, st.cmd_prev = r.c1, st.cmd_prev2 = r.c2;
   st.achieved = {s.vx, s.vy, s.wz, s.height, s.roll};
   st.vz = s.vz, st.roll_rate = s.wx, st.pitch_rate = s.wy;
-  if (config_.posture_cost_measured && !response_.posture.empty()) {
+  if (std::isfinite(ts.joint_deviation_sq)) {
+    st.joint_deviation_sq = ts.joint_deviation_sq;  // the physics tier's real joints (SPEC §5; issue #46)
+  } else if (config_.posture_cost_measured && !response_.posture.empty()) {
     st.joint_deviation_sq = response_.posture.deviation(s.height, s.roll);
   } else {
     const double dh = s.height - worlds_[r.world].planner->shape().nominal().height;

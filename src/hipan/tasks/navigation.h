@@ -50,6 +50,7 @@ struct NavStudentObsConfig {
 /// low-level student in the loop, the rest on the body tier. Each robot holds one NavTier either way.
 struct NavPhysicsConfig {
   double share{0};           // of the robots, spread evenly over the indices; 0: none
+  int controller_batch{64};  // robots a pass of the low-level student (issue #46; 1: one at a time)
   PhysicsTierConfig tier = PhysicsTierConfig::defaults();  // low_level, dr, sim_file, ... (PhysicsTierConfig::read)
   static NavPhysicsConfig from_config(const ConfigReader& c);
 };
@@ -155,6 +156,8 @@ class NavigationEnv : public VecEnv {
   const TierState& tier_state(int i) const { return robots_.at(i).tier->state(); }
   /// Whether robot i runs on the physics tier.
   bool on_physics(int i) const { return robots_.at(i).physics; }
+  /// The robots a pass of the low-level student from now on (config physics.controller_batch; the benchmark's reference runs 1).
+  void set_controller_batch(int robots) { config_.physics.controller_batch = std::max(1, robots); }
   const NavProblem& problem(int i) const;
   /// Places robot i on world w's problem p at its current level (tests, scripted checks).
   void set_problem(int i, int world, int problem);
@@ -185,7 +188,16 @@ class NavigationEnv : public VecEnv {
   void write_student_obs(const Robot& r, float* out) const;
   /// The step, as LocomotionEnv's: the tier's step and what it reached (state), the pure reward, the
   /// episode's end (curriculum, restart), the log.
-  NavStep step_state(int i, const float* action);
+  // a robot's step in two halves: its command and where it stood, then (once its tier has
+  // stepped: the physics-tier robots together, issue #46) the step's reward inputs
+  struct PreStep {
+    Command command{};
+    bool beyond{false};
+    Vec2 observed{0, 0};  // the sub-goal it is heading for
+    double before{0};     // its progress distance before the step
+  };
+  PreStep pre_step(int i, const float* action) const;
+  NavStep step_state(int i, const PreStep& pre, const TierStep& ts);
   void end_of_step(int i, const NavStep& st, StepResult& out);
   void log_step(StepResult& out);
   void draw_problem(Robot& r);

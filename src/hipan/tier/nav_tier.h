@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct TierStep {
   // the planar velocity change the obstacles' contacts gave the body over the step, world frame, m/s
   // (the physics tier's SimBatch::obstacle_shove; the body tier's collisions shove nothing)
   double shove_x{0}, shove_y{0};
+  // the mean ||q - q0||^2 of the real joints over the step (the physics tier: SPEC §5's r8 from the
+  // joints, issue #46); NaN where the tier has no joints (the body tier: the response's table)
+  double joint_deviation_sq{std::numeric_limits<double>::quiet_NaN()};
 };
 
 class NavTier {

@@ -1,11 +1,13 @@
 #include "hipan/tier/physics_tier.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 
 #include "hipan/core/error.h"
 #include "hipan/core/math.h"
+#include "hipan/core/parallel.h"
 #include "hipan/rl/policy_file.h"
 
 namespace hipan {
@@ -123,31 +125,119 @@ bool PhysicsTier::low_level_step(const Command& command, bool* collided) {
 }
 
 TierStep PhysicsTier::step(const Command& command) {
-  TierStep out;
-  sim_->set_posture_command(0, command[3], command[4]);
-  std::array<double, 6> sum{};
-  int n = 0;
-  for (int k = 0; k < world_.config().low_level_steps; ++k) {
-    if (!low_level_step(command, &out.collided)) {
-      out.fell = true;
-      out.fall_cause = fall_cause_name(sim_->fall_cause(0));
-      break;
-    }
-    const Vec2 shove = sim_->obstacle_shove(0);
-    out.shove_x += shove.x(), out.shove_y += shove.y();
-    const auto v = velocities();
-    for (int j = 0; j < 6; ++j) sum[j] += v[j];
-    ++n;
+  Pending p;
+  begin(command);
+  for (int k = 0; k < world_.config().low_level_steps && !p.done; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim_->proprioception(0, o_p_.data());
+    controller_.act(0, o_p_.data(), command, offsets_.data());
+    times_.controller_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    advance(p, offsets_.data());
   }
+  return finish(p);
+}
+
+std::vector<TierStep> PhysicsTier::step_batch(const std::vector<PhysicsTier*>& tiers, const std::vector<Command>& commands,
+                                              int batch) {
+  require(tiers.size() == commands.size(), "PhysicsTier::step_batch", "one command a tier");
+  require(batch >= 1, "PhysicsTier::step_batch", "a batch of at least one robot");
+  const int n = static_cast<int>(tiers.size()), P = proprioception_layout().size();
+  std::vector<Pending> pending(n);
+  int steps = 0;
+  for (int i = 0; i < n; ++i) {
+    tiers[i]->begin(commands[i]);
+    steps = std::max(steps, tiers[i]->world_.config().low_level_steps);
+  }
+  std::vector<int> live;
+  std::vector<float> o_p, offsets;
+  std::vector<Command> live_commands;
+  std::vector<std::array<int, 2>> chunks;  // [first, last) positions in `live`
+  for (int k = 0; k < steps; ++k) {
+    live.clear(), live_commands.clear(), chunks.clear();
+    for (int i = 0; i < n; ++i) {
+      if (!pending[i].done && k < tiers[i]->world_.config().low_level_steps) live.push_back(i);
+    }
+    if (live.empty()) break;
+    const int m = static_cast<int>(live.size());
+    o_p.resize(static_cast<size_t>(m) * P), offsets.resize(static_cast<size_t>(m) * kNumJoints);
+    // the robots grouped by their student (each PhysicsWorld loads its own), in order within a
+    // group, and each group cut into batches: by position alone, not by the pool
+    std::stable_sort(live.begin(), live.end(), [&](int a, int b) {
+      const LowLevelController &ca = tiers[a]->controller_, &cb = tiers[b]->controller_;
+      return std::make_pair(ca.policy().get(), ca.motion().get()) < std::make_pair(cb.policy().get(), cb.motion().get());
+    });
+    for (int j = 0; j < m; ++j) live_commands.push_back(commands[live[j]]);
+    for (int j = 0; j < m; ++j) {
+      const LowLevelController& c = tiers[live[j]]->controller_;
+      const bool same = !chunks.empty() && j - chunks.back()[0] < batch &&
+                        c.policy() == tiers[live[chunks.back()[0]]]->controller_.policy() &&
+                        c.motion() == tiers[live[chunks.back()[0]]]->controller_.motion();
+      if (same) {
+        chunks.back()[1] = j + 1;
+      } else {
+        chunks.push_back({j, j + 1});
+      }
+    }
+    parallel_for(static_cast<int64_t>(chunks.size()), [&](int64_t c) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto [a, b] = chunks[c];
+      std::vector<LowLevelController::Slot> slots;
+      for (int j = a; j < b; ++j) {
+        tiers[live[j]]->sim_->proprioception(0, o_p.data() + static_cast<size_t>(j) * P);
+        slots.push_back({&tiers[live[j]]->controller_, 0});
+      }
+      LowLevelController::act_batch(slots, o_p.data() + static_cast<size_t>(a) * P, live_commands.data() + a,
+                                    offsets.data() + static_cast<size_t>(a) * kNumJoints);
+      // the batch's time, shared out over its robots
+      const double share = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / (b - a);
+      for (int j = a; j < b; ++j) tiers[live[j]]->times_.controller_s += share;
+    });
+    parallel_for(m, [&](int64_t j) {
+      tiers[live[j]]->advance(pending[live[j]], offsets.data() + static_cast<size_t>(j) * kNumJoints);
+    });
+  }
+  std::vector<TierStep> out;
+  out.reserve(n);
+  for (int i = 0; i < n; ++i) out.push_back(tiers[i]->finish(pending[i]));
+  return out;
+}
+
+void PhysicsTier::begin(const Command& command) { sim_->set_posture_command(0, command[3], command[4]); }
+
+void PhysicsTier::advance(Pending& p, const float* offsets) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (offsets != offsets_.data()) std::copy_n(offsets, kNumJoints, offsets_.begin());
+  sim_->step(offsets_);
+  times_.physics_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++times_.low_level_steps;
+  p.out.collided = p.out.collided || sim_->obstacle_collided(0);
+  if (sim_->fell(0)) {
+    p.out.fell = true;
+    p.out.fall_cause = fall_cause_name(sim_->fall_cause(0));
+    p.done = true;
+    return;
+  }
+  const Vec2 shove = sim_->obstacle_shove(0);
+  p.out.shove_x += shove.x(), p.out.shove_y += shove.y();
+  const auto v = velocities();
+  for (int j = 0; j < 6; ++j) p.sum[j] += v[j];
+  const auto q = joint_positions();
+  const auto& q0 = RobotSpec::go1().q0;
+  for (int j = 0; j < kNumJoints; ++j) p.q2 += (q[j] - q0[j]) * (q[j] - q0[j]);
+  ++p.n;
+}
+
+TierStep PhysicsTier::finish(Pending& p) {
   // the velocities over the step, as the body tier reports them (what moved the body in the step),
   // not one instant of the trot's sway
-  if (n > 0) {
-    for (double& x : sum) x /= n;
-    sync(sum);
+  if (p.n > 0) {
+    for (double& x : p.sum) x /= p.n;
+    p.out.joint_deviation_sq = p.q2 / p.n;
+    sync(p.sum);
   } else {
     sync(velocities());
   }
-  return out;
+  return p.out;
 }
 
 std::array<double, 6> PhysicsTier::velocities() const {

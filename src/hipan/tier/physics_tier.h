@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "hipan/core/config.h"
 #include "hipan/deploy/low_level_controller.h"
@@ -84,6 +85,13 @@ class PhysicsTier : public NavTier {
   /// Spawns at rest (q0) above the ground at (x, y), then stands in `posture` for settle_s.
   void reset(double x, double y, double yaw, const Posture& posture, uint64_t seed) override;
   TierStep step(const Command& command) override;
+  /// step() for many robots at once, each under its command (issue #46): their low-level passes
+  /// run as batches of up to `batch` robots through the student (LowLevelController::act_batch),
+  /// and the robots' physics in parallel. The same as each tier's step() up to the student's float
+  /// rounding; the batches are cut by position in `tiers`, so the numbers do not depend on the
+  /// thread count. Robots in one batch share a student (one PhysicsWorld, or its files).
+  static std::vector<TierStep> step_batch(const std::vector<PhysicsTier*>& tiers, const std::vector<Command>& commands,
+                                          int batch = 32);
   const TierState& state() const override { return state_; }
   double dt() const override;
   double ground_at(double x, double y) const override;
@@ -103,6 +111,19 @@ class PhysicsTier : public NavTier {
  private:
   /// One low-level step under `command`; false if the robot fell.
   bool low_level_step(const Command& command, bool* collided);
+  // a high-level step in progress: begin, then per low-level step the controller's offsets into
+  // advance (until it says the step is over), then finish
+  struct Pending {
+    TierStep out;
+    std::array<double, 6> sum{};  // the velocities summed over the low-level steps
+    double q2{0};                 // ||q - q0||^2 summed over them
+    int n{0};
+    bool done{false};
+  };
+  void begin(const Command& command);
+  /// The physics of one low-level step under the controller's offsets (12).
+  void advance(Pending& p, const float* offsets);
+  TierStep finish(Pending& p);
   /// The state from the simulation now, with these velocities (vx, vy, vz, wx, wy, wz).
   void sync(const std::array<double, 6>& velocities);
   /// vx, vy, vz (the motion state's, body frame) and the angular velocity (body frame) now.
