@@ -1,8 +1,9 @@
 # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
 # command curriculum. sized for 2 cpu cores (docs/history/training-log.md, "low-level teacher"); the paper
-# trained 12 h with 4096 robots on an rtx 4090. this is v8m (issue #45; v7's: models/lowlevel/
-# teacher-config.yaml; v8i's to v8l's: this file in git): v8l resumed with r3 x 2 on a 4x wider kernel
-# (v8l did not crouch). v8l was: v8k resumed (the mirror as a loss on
+# trained 12 h with 4096 robots on an rtx 4090. this is v8n (issue #45; v7's: models/lowlevel/
+# teacher-config.yaml; v8i's to v8m's: this file in git): v8m resumed with r11 counting a joint past
+# its stop by more than 0.02 rad (v8m sat instead of crouching: a level crouch puts the calves on
+# their stops). v8m was v8l with r3 x 2 on a 4x wider kernel (v8l did not crouch). v8l was: v8k resumed (the mirror as a loss on
 # the action mean, promotion by the walk along the command, r1 and r2 squared with r1 x 2) with
 #  - the std's ceiling a projection (v8h-v8k's clamp froze the std at 1.0: no gradient above it),
 #  - r2 x 2 (v8k barely turned: v7's turn earns +12 % over standing under v8k's reward, +26 % under this),
@@ -125,6 +126,10 @@ env:
                                    # e^(-e^2/sigma) pays a crouch from 10 cm off (0.0025: from 5 cm) and loses
                                    # about as much as before at 3 cm (0.09 x 1.0 against 0.30 x 0.5)
     r4_roll: 0.5
+    joint_limit_tolerance: 0.02    # v8n, departure: r11 counts a joint over 0.02 rad past its range (the table: any
+                                   # excess). a crouch's calf rests on its stop and the soft limit lets it past by
+                                   # less than 0.02: v7 crouched standing to 0.16 m hit r11 in 16 % of steps,
+                                   # 0.12 m in 75 % (margin -70 % against standing tall; with 0.02: none, +21 %)
     # r13_feet_air_time stays the table's 0 (ours, legged_gym's feet_air_time): off since the gait
     # prior, whose 2 hz trot's touch-downs its 0.5 s target pays negatively
     air_time_target: 0.5           # s, r13's touch-down target (SPEC Departures 7, legged_gym's)

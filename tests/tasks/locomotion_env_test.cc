@@ -199,6 +199,34 @@ TEST(LocomotionEnv, TheActionPenaltiesReadDqNotTheRawOutput) {
   EXPECT_NEAR(res.extras.at("reward/r5_action_rate"), want, 1e-9);
 }
 
+TEST(LocomotionEnv, R11CountsAJointPastItsStopByMoreThanTheTolerance) {
+  // issue #45: the calves driven onto their stops (pd targets far past the range, no margin) rest
+  // on them; r11 counts that under the table's rule (any excess) and not with a tolerance past
+  // the soft limit's give
+  auto r11 = [](double tolerance) {
+    LocomotionConfig c = flat_config();
+    c.target_margin = -1;  // no clamp: the targets go past the range
+    c.rewards.joint_limit_tolerance = tolerance;
+    c.rewards.penalty_start = 1.0;
+    LocomotionEnv env(c, 1, 3);
+    env.hold_command(0, std::array<double, kNumCommands>{0, 0, 0, 0.28, 0});
+    std::vector<float> a(kNumJoints, 0.0f);
+    for (int l = 0; l < 4; ++l) a[3 * l + 2] = -10.0f;  // calf targets 2.5 rad further folded
+    StepResult res;
+    double sum = 0;
+    for (int t = 0; t < 50; ++t) {
+      env.step(a.data(), res);
+      if (t >= 25) sum += res.extras.at("reward/r11_joint_limit");
+    }
+    return sum / 25;
+  };
+  const double table = r11(0.0), tolerant = r11(0.5);
+  EXPECT_LT(table, -0.5 * 10 * 0.02);  // on its stop most steps: -10 dt each
+  EXPECT_EQ(tolerant, 0.0);
+  ConfigReader bad = ConfigReader::parse("joint_limit_tolerance: -0.1\n", "rewards.yaml");
+  EXPECT_THROW(LocoRewardConfig::from_config(bad), Error);
+}
+
 TEST(LocomotionEnv, StateRoundTripsCurriculumAndLevels) {
   LocomotionConfig c = small_terrain_config();
   LocomotionEnv a(c, 3, 1), b(c, 3, 2);

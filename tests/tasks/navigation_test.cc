@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "../test_dirs.h"
 #include "../test_worlds.h"
@@ -228,6 +231,32 @@ NavigationConfig open_world_config() {
   c.problems_per_band = 20;
   c.response_randomisation = 0.25;
   return c;
+}
+
+// issue #46: the physics fine-tune's config is v3's with memory, half the robots in mujoco under the
+// train preset and its pushes, batched through the student, and no second widening on resume
+TEST(NavigationEnv, ThePhysicsFineTuneConfigIsV3sWithHalfItsRobotsInMujoco) {
+  const ConfigReader reader = ConfigReader::load(config_dir() / "train" / "navigation-teacher-physics.yaml");
+  const NavigationConfig c = NavigationConfig::from_config(reader.child("env"));
+  EXPECT_EQ(c.physics.share, 0.5);
+  EXPECT_EQ(c.physics.tier.dr, "train");
+  EXPECT_TRUE(c.physics.tier.pushes);
+  EXPECT_EQ(c.physics.controller_batch, 64);
+  EXPECT_TRUE(c.visit_channel);
+  const ConfigReader v3 = ConfigReader::load(config_dir() / "train" / "navigation-teacher-v3-visits.yaml");
+  EXPECT_EQ(NavigationConfig::from_config(v3.child("env")).physics.share, 0.0);
+  // the cap leaves issue #46's 4 h beyond the clock of the checkpoint it resumes (its metrics' last row)
+  std::ifstream metrics(config_dir().parent_path() / "models" / "highlevel" / "teacher-metrics.csv");
+  std::string line, last;
+  while (std::getline(metrics, line)) {
+    if (!line.empty()) last = line;
+  }
+  std::stringstream row(last);
+  std::string field;
+  for (int k = 0; k < 3; ++k) std::getline(row, field, ',');  // iteration, samples, wall_s
+  const double clock_h = std::stod(field) / 3600;
+  EXPECT_GT(clock_h, 9.0);
+  EXPECT_NEAR(reader.get_double("max_wall_hours", 0) - clock_h, 4.0, 0.05);
 }
 
 TEST(NavigationEnv, ObservationSlicesHoldTheMapsTheStateAndTheSubGoal) {

@@ -466,6 +466,16 @@ LocoStep LocomotionEnv::step_state(int i, const float* offsets) {
   s.action_prev = r.a1, s.action_prev2 = r.a2, s.qd_prev = r.qd_prev;
   s.torque = sim_->torques(i);
   s.joint_limit = sim_->joint_limit(i);
+  if (s.joint_limit && config_.rewards.joint_limit_tolerance > 0) {
+    // beyond the range by more than the tolerance (r11, issue #45)
+    const RobotSpec& spec = RobotSpec::go1();
+    const double tol = config_.rewards.joint_limit_tolerance;
+    s.joint_limit = false;
+    for (int j = 0; j < kNumJoints; ++j) {
+      const double q = md->qpos[ix.qpos[j]];
+      if (q < spec.q_min[j] - tol || q > spec.q_max[j] + tol) s.joint_limit = true;
+    }
+  }
   s.collision = sim_->collided(i);
   // legged_gym's air time: a contact counts if seen now or last step (mujoco's contacts flicker)
   const auto forces = sim_->foot_forces(i);

@@ -104,6 +104,7 @@ LocoRewardConfig LocoRewardConfig::from_config(const ConfigReader& c) {
   if (r.penalty_start > 1 || r.penalty_decay > 1) c.fail("penalty_start", "penalty_start and penalty_decay in (0, 1]");
   r.air_time_target = c.get_nonnegative("air_time_target", r.air_time_target);
   r.air_time_min_command = c.get_nonnegative("air_time_min_command", r.air_time_min_command);
+  r.joint_limit_tolerance = c.get_nonnegative("joint_limit_tolerance", r.joint_limit_tolerance);
   return r;
 }
 

@@ -87,6 +87,9 @@ struct LocoRewardConfig {
   // paid against, s, and the planar command below which it pays nothing, m/s
   double air_time_target{0.5};
   double air_time_min_command{0.1};
+  // r11's "beyond its limit", rad past the joint's range (0: the table's, any excess; issue #45: a
+  // crouch's calf rests on its stop, whose soft constraint lets it past by the load's share)
+  double joint_limit_tolerance{0};
 
   /// The table: configs/rewards/locomotion.yaml, every weight required.
   static const LocoRewardConfig& paper();
