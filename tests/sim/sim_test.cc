@@ -340,19 +340,18 @@ TEST(Sim, ConfigFileSetsTheSolverAndFallLimits) {
   EXPECT_EQ(r.solver.iterations, 20);
   EXPECT_FALSE(r.solver.box_bodies);
   EXPECT_EQ(r.solver.hfield_collider, "mujoco");
-  // the training physics is sim.yaml's but for the legs against the heightfield (issue #18) and the
-  // trunk's contact with a box, which is no fall there (issue #45: the terrain's obstacle column)
+  // the training physics is sim.yaml's but for the legs against the heightfield (issue #18); in both
+  // the trunk's contact with a box is no fall (issue #45: the terrain's obstacle column; issue #46: the
+  // benchmark counts it as a collision)
   const SimConfig t = SimConfig::load(config_dir() / "sim" / "training.yaml");
   EXPECT_EQ(c.solver.hfield_collider, "mujoco");
   EXPECT_EQ(t.solver.hfield_collider, "analytic");
   SolverConfig rest = t.solver;
   rest.hfield_collider = c.solver.hfield_collider;
   EXPECT_TRUE(rest == c.solver);
-  EXPECT_TRUE(c.falls.trunk_obstacle_contact);
-  EXPECT_FALSE(t.falls.trunk_obstacle_contact);
-  FallLimits falls = t.falls;
-  falls.trunk_obstacle_contact = true;
-  EXPECT_TRUE(falls == c.falls);
+  EXPECT_FALSE(c.falls.trunk_obstacle_contact);
+  EXPECT_TRUE(c.falls.trunk_contact);
+  EXPECT_TRUE(t.falls == c.falls);
   EXPECT_EQ(t.decimation, c.decimation);
   EXPECT_DOUBLE_EQ(t.max_joint_velocity, c.max_joint_velocity);
 }
