@@ -701,6 +701,7 @@ std::map<std::string, std::string> NavigationEnv::metadata() const {
     md["physics"] = nlohmann::json({{"share", config_.physics.share},
                                     {"robots", physics_robots_},
                                     {"dr", config_.physics.tier.dr},
+                                    {"controller_batch", config_.physics.controller_batch},
                                     {"low_level", config_.physics.tier.policy.string()}})
                         .dump();
   }

@@ -101,14 +101,16 @@
 configs/train/locomotion-teacher.yaml: |
   # the low-level teacher pi_L^T (SPEC §4): ppo on the terrain curriculum with the grid-adaptive
   # command curriculum. sized for 2 cpu cores (docs/history/training-log.md, "low-level teacher"); the paper
-  # trained 12 h with 4096 robots on an rtx 4090. this is v8l (issue #45; v7's: models/lowlevel/
-  # teacher-config.yaml; v8i's, v8j's and v8k's: this file in git): v8k resumed (the mirror as a loss on
+  # trained 12 h with 4096 robots on an rtx 4090. this is v8n (issue #45; v7's: models/lowlevel/
+  # teacher-config.yaml; v8i's to v8m's: this file in git): v8m resumed with r11 counting a joint past
+  # its stop by more than 0.02 rad (v8m sat instead of crouching: a level crouch puts the calves on
+  # their stops). v8m was v8l with r3 x 2 on a 4x wider kernel (v8l did not crouch). v8l was: v8k resumed (the mirror as a loss on
   # the action mean, promotion by the walk along the command, r1 and r2 squared with r1 x 2) with
   #  - the std's ceiling a projection (v8h-v8k's clamp froze the std at 1.0: no gradient above it),
   #  - r2 x 2 (v8k barely turned: v7's turn earns +12 % over standing under v8k's reward, +26 % under this),
   #  - contact: a sixth terrain column of walls, posts and a bar at crouch height; the trunk may touch
   #    them (configs/sim/training.yaml); shoves of a wall's size (configs/sim/domain_randomization.yaml,
-  #    train-contact); the height scan of the ground alone (docs/history/training-log.md, "v8l")
+  #    train-contact); the height scan of the ground alone (docs/history/training-log.md, "v8l", "v8m")
   task: locomotion
   num_envs: 256
   iterations: 20000
@@ -218,8 +220,17 @@ configs/train/locomotion-teacher.yaml: |
       # 0.5 m/s command; v7 scales all four (docs/history/training-log.md, "v7")
       r1_velocity: 2.0               # v8k: twice the table's ratio to r2-r4 (see squared_tracking_kernels)
       r2_yaw_rate: 1.0               # v8l: x 2, r2's pull restored (hipan eval reward-margin --turns; docs/history/training-log.md "v8l")
-      r3_height: 0.5
+      r3_height: 1.0                 # v8m: x 2, and its kernel 4x wider (sigma below): v8l did not crouch (a 0.20 m
+                                     # command held 0.276); under v8l's r3 v7's crouch to 0.12 m earns -1 % against
+                                     # walking tall, under v8m's +16 % (hipan eval reward-margin --heights)
+      sigma: [0.25, 0.25, 0.01, 0.05]  # r1..r4's kernels (configs/rewards/locomotion.yaml); v8m: r3's 0.0025 -> 0.01,
+                                     # e^(-e^2/sigma) pays a crouch from 10 cm off (0.0025: from 5 cm) and loses
+                                     # about as much as before at 3 cm (0.09 x 1.0 against 0.30 x 0.5)
       r4_roll: 0.5
+      joint_limit_tolerance: 0.02    # v8n, departure: r11 counts a joint over 0.02 rad past its range (the table: any
+                                     # excess). a crouch's calf rests on its stop and the soft limit lets it past by
+                                     # less than 0.02: v7 crouched standing to 0.16 m hit r11 in 16 % of steps,
+                                     # 0.12 m in 75 % (margin -70 % against standing tall; with 0.02: none, +21 %)
       # r13_feet_air_time stays the table's 0 (ours, legged_gym's feet_air_time): off since the gait
       # prior, whose 2 hz trot's touch-downs its 0.5 s target pays negatively
       air_time_target: 0.5           # s, r13's touch-down target (SPEC Departures 7, legged_gym's)

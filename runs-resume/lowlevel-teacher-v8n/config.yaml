@@ -103,8 +103,10 @@ env:
   rewards:
     r1_velocity: 2.0
     r2_yaw_rate: 1.0
-    r3_height: 0.5
+    r3_height: 1.0
+    sigma: [0.25, 0.25, 0.01, 0.05]
     r4_roll: 0.5
+    joint_limit_tolerance: 0.02
     air_time_target: 0.5
     air_time_min_command: 0.1
     squared_tracking_kernels: true
@@ -122,11 +124,6 @@ env:
     r7_orientation: -0.5
     r8_body_velocity: 1
     r9_smooth_joint: 1
-    sigma:
-      - 0.25
-      - 0.25
-      - 0.0025000000000000001
-      - 0.050000000000000003
     w10: -0.0001
     w11: -1.9999999999999999e-07
     w8: -0.20000000000000001
