@@ -102,38 +102,23 @@ void PhysicsTier::reset(double x, double y, double yaw, const Posture& posture, 
   const Command stand{0, 0, 0, posture.height, posture.roll};
   sim_->set_posture_command(0, posture.height, posture.roll);
   const int settle = static_cast<int>(std::lround(world_.config().settle_s / (world_.sim().decimation * world_.sim().solver.timestep)));
-  bool collided = false;
-  for (int k = 0; k < settle; ++k) low_level_step(stand, &collided);
+  Pending settling;  // its collisions and falls are not the episode's
+  for (int k = 0; k < settle; ++k) act_and_advance(settling, stand);
   sync(velocities());
 }
 
-bool PhysicsTier::low_level_step(const Command& command, bool* collided) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+void PhysicsTier::act_and_advance(Pending& p, const Command& command) {
+  const auto t0 = std::chrono::steady_clock::now();
   sim_->proprioception(0, o_p_.data());
   controller_.act(0, o_p_.data(), command, offsets_.data());
-  const auto t1 = Clock::now();
-  sim_->step(offsets_);
-  const auto t2 = Clock::now();
-  times_.controller_s += std::chrono::duration<double>(t1 - t0).count();
-  times_.physics_s += std::chrono::duration<double>(t2 - t1).count();
-  ++times_.low_level_steps;
-  // the benchmark's collision: the body against an obstacle, as the body tier counts it (a knee on the
-  // ground is not one; the trunk on the ground is a fall)
-  *collided = *collided || sim_->obstacle_collided(0);
-  return !sim_->fell(0);
+  times_.controller_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  advance(p, offsets_.data());
 }
 
 TierStep PhysicsTier::step(const Command& command) {
   Pending p;
   begin(command);
-  for (int k = 0; k < world_.config().low_level_steps && !p.done; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    sim_->proprioception(0, o_p_.data());
-    controller_.act(0, o_p_.data(), command, offsets_.data());
-    times_.controller_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    advance(p, offsets_.data());
-  }
+  for (int k = 0; k < world_.config().low_level_steps && !p.done; ++k) act_and_advance(p, command);
   return finish(p);
 }
 
@@ -210,6 +195,8 @@ void PhysicsTier::advance(Pending& p, const float* offsets) {
   sim_->step(offsets_);
   times_.physics_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++times_.low_level_steps;
+  // the benchmark's collision: the body against an obstacle, as the body tier counts it (a knee on the
+  // ground is not one; the trunk on the ground is a fall)
   p.out.collided = p.out.collided || sim_->obstacle_collided(0);
   if (sim_->fell(0)) {
     p.out.fell = true;

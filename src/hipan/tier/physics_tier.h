@@ -109,8 +109,6 @@ class PhysicsTier : public NavTier {
   const PhysicsTierTimes& times() const { return times_; }
 
  private:
-  /// One low-level step under `command`; false if the robot fell.
-  bool low_level_step(const Command& command, bool* collided);
   // a high-level step in progress: begin, then per low-level step the controller's offsets into
   // advance (until it says the step is over), then finish
   struct Pending {
@@ -124,6 +122,8 @@ class PhysicsTier : public NavTier {
   /// The physics of one low-level step under the controller's offsets (12).
   void advance(Pending& p, const float* offsets);
   TierStep finish(Pending& p);
+  /// One low-level step alone: the controller's offsets for `command`, then advance.
+  void act_and_advance(Pending& p, const Command& command);
   /// The state from the simulation now, with these velocities (vx, vy, vz, wx, wy, wz).
   void sync(const std::array<double, 6>& velocities);
   /// vx, vy, vz (the motion state's, body frame) and the angular velocity (body frame) now.
