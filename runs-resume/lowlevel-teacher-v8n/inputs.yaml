@@ -85,6 +85,10 @@
     roll_margin: 0.8     # rad beyond the band from upright (0) to the commanded roll
     max_pitch: 1.0       # rad
     trunk_contact: true
+    trunk_obstacle_contact: false  # issue #46 (2026-12-25): the trunk against a box is a collision, counted, and the
+                                   # episode goes on (the paper counts collisions per episode, Fig. 7); on the ground
+                                   # it is a fall. before, the benchmark ended an episode on either (legged_gym's base
+                                   # contact): Complex-2's HiPAN lost a third of its episodes to overhang touches
 
 /work/main/configs/sim/training.yaml: |
   # the low level's training physics (issue #18): sim.yaml's settings but for the legs against the
